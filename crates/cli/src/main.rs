@@ -1,0 +1,5 @@
+//! The `dualspin` command-line tool.
+
+fn main() {
+    println!("dualspin");
+}

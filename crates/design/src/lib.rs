@@ -1,0 +1,1 @@
+//! Compensators, feedback loops, root-locus design and automatic tuning.

@@ -1,0 +1,1 @@
+//! The dual-spin satellite: parameters, the paper's model, consistent linear models, time-varying terms, nonlinear equations of motion.

@@ -1,0 +1,47 @@
+//! Domain-independent linear time-invariant systems.
+//!
+//! Conventions used throughout the crate:
+//! - Polynomials store coefficients in **ascending** powers: `c[0] + c[1] s + ... + c[n] s^n`.
+//! - Complex numbers are [`num_complex::Complex64`].
+//! - Feedback sign is always explicit ([`FeedbackSign`]): for a loop with forward path `G` and
+//!   feedback path `H`, negative feedback means `u = r - H y`, closed loop `G / (1 + G H)`.
+//! - State-space systems are continuous time `x' = A x + B u`, `y = C x + D u`.
+
+pub mod error;
+pub mod poly;
+pub mod ss;
+pub mod tf;
+
+pub use error::LtiError;
+pub use num_complex::Complex64;
+pub use poly::Polynomial;
+pub use ss::StateSpace;
+pub use tf::TransferFunction;
+
+/// The sign with which a feedback path is summed into the reference.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FeedbackSign {
+    /// `u = r - H y`; closed loop `G / (1 + G H)`.
+    Negative,
+    /// `u = r + H y`; closed loop `G / (1 - G H)`.
+    Positive,
+}
+
+impl FeedbackSign {
+    /// `-1.0` for negative feedback, `+1.0` for positive: the factor multiplying `H y`.
+    pub fn factor(self) -> f64 {
+        match self {
+            FeedbackSign::Negative => -1.0,
+            FeedbackSign::Positive => 1.0,
+        }
+    }
+
+    /// The other sign.
+    pub fn flipped(self) -> Self {
+        match self {
+            FeedbackSign::Negative => FeedbackSign::Positive,
+            FeedbackSign::Positive => FeedbackSign::Negative,
+        }
+    }
+}

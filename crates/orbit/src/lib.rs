@@ -1,0 +1,1 @@
+//! Keplerian orbits: elements, Kepler's equation, propagation, frames.

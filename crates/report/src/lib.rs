@@ -1,0 +1,1 @@
+//! Figures (SVG) and documents: data in, documents out.

@@ -1,0 +1,1 @@
+//! Integrators, closed-loop simulation, metrics and sweeps.
