@@ -9,8 +9,10 @@
 
 pub mod error;
 pub mod poly;
+pub mod rlocus;
 pub mod ss;
 pub mod tf;
+pub mod timeresp;
 
 pub use error::LtiError;
 pub use num_complex::Complex64;

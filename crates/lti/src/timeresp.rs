@@ -1,0 +1,1 @@
+//! Time responses by exact discretisation.
