@@ -41,7 +41,9 @@ pub enum LtiError {
         iterations: usize,
     },
     /// A transfer function was improper where a proper one is needed.
-    #[error("transfer function is not proper: numerator degree {num_degree} > denominator degree {den_degree}")]
+    #[error(
+        "transfer function is not proper: numerator degree {num_degree} > denominator degree {den_degree}"
+    )]
     NotProper {
         /// Numerator degree.
         num_degree: usize,
@@ -58,4 +60,24 @@ pub enum LtiError {
         /// What was found.
         found: String,
     },
+    /// A transfer function has a pole at the origin where a finite value (DC gain) is asked.
+    #[error("pole of multiplicity {multiplicity} at s = 0: the DC gain is infinite")]
+    PoleAtOrigin {
+        /// Multiplicity of the pole left at the origin after exact cancellation.
+        multiplicity: usize,
+    },
+    /// An input or output index was out of range.
+    #[error("{what} index {index} out of range (there are {count})")]
+    IndexOutOfRange {
+        /// Which index (input, output, state).
+        what: &'static str,
+        /// The index given.
+        index: usize,
+        /// How many there are.
+        count: usize,
+    },
+    /// The system pencil `[[A - sI, B], [C, D]]` loses rank for every `s` (the transfer
+    /// matrix is singular), so transmission zeros are not defined.
+    #[error("system pencil is rank deficient for every s: transmission zeros are undefined")]
+    SingularPencil,
 }

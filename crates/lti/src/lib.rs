@@ -7,18 +7,24 @@
 //!   feedback path `H`, negative feedback means `u = r - H y`, closed loop `G / (1 + G H)`.
 //! - State-space systems are continuous time `x' = A x + B u`, `y = C x + D u`.
 
+pub mod controllability;
+pub mod damp;
 pub mod error;
+pub mod interconnect;
+mod linalg;
 pub mod poly;
 pub mod rlocus;
 pub mod ss;
 pub mod tf;
 pub mod timeresp;
 
+pub use controllability::{ModeTest, PBH_DEFAULT_TOL};
+pub use damp::{Damp, ModeInfo};
 pub use error::LtiError;
 pub use num_complex::Complex64;
 pub use poly::Polynomial;
 pub use ss::StateSpace;
-pub use tf::TransferFunction;
+pub use tf::{Cancellation, MINREAL_DEFAULT_TOL, TransferFunction};
 
 /// The sign with which a feedback path is summed into the reference.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]

@@ -1,6 +1,14 @@
 //! Continuous-time state-space systems `x' = A x + B u`, `y = C x + D u`.
+//!
+//! Conversions: [`StateSpace::to_tf`] takes one SISO channel to a transfer function in
+//! zero-pole-gain form (poles = eigenvalues of `A`, zeros = transmission zeros of the channel,
+//! gain = first nonzero Markov parameter); [`StateSpace::from_tf`] builds the controllable
+//! canonical realisation. Transmission zeros are in [`zeros`](mod@zeros), interconnections in
+//! [`crate::interconnect`], controllability in [`crate::controllability`].
 
-use crate::LtiError;
+pub mod zeros;
+
+use crate::{Complex64, LtiError, Polynomial, TransferFunction, linalg};
 use nalgebra::DMatrix;
 
 /// A continuous-time state-space system. Invariant: A is n×n, B is n×m, C is p×n, D is p×m.
@@ -60,6 +68,97 @@ impl StateSpace {
     /// Number of outputs.
     pub fn n_outputs(&self) -> usize {
         self.c.nrows()
+    }
+
+    /// Poles: eigenvalues of `A` (balanced real Schur form), sorted by increasing real part then
+    /// imaginary part; conjugate pairs are exactly conjugate.
+    pub fn poles(&self) -> Result<Vec<Complex64>, LtiError> {
+        linalg::eigenvalues(&self.a)
+    }
+
+    /// The subsystem from the listed inputs to the listed outputs (in the order given; indices
+    /// may repeat). The state is unchanged.
+    pub fn subsystem(&self, inputs: &[usize], outputs: &[usize]) -> Result<Self, LtiError> {
+        check_indices("input", inputs, self.n_inputs())?;
+        check_indices("output", outputs, self.n_outputs())?;
+        let b = self.b.select_columns(inputs);
+        let c = self.c.select_rows(outputs);
+        let d = self.d.select_rows(outputs).select_columns(inputs);
+        Self::new(self.a.clone(), b, c, d)
+    }
+
+    /// The transfer function from input `input` to output `output`.
+    ///
+    /// Built in zero-pole-gain form, which avoids forming `det(sI - A)` by expansion: poles are
+    /// the eigenvalues of `A` (all of them, so uncontrollable or unobservable modes of the
+    /// channel appear as cancelling pole-zero pairs; use [`TransferFunction::minreal`]), zeros
+    /// are the channel's transmission zeros ([`zeros`](mod@zeros)), and the gain is the first
+    /// Markov parameter that can be nonzero, `C A^(r-1) B` with `r = n - (number of zeros)` the
+    /// relative degree (`D` when `r = 0`). A channel that is identically zero gives `0 / det(sI-A)`.
+    pub fn to_tf(&self, input: usize, output: usize) -> Result<TransferFunction, LtiError> {
+        let sub = self.subsystem(&[input], &[output])?;
+        let den = Polynomial::from_roots(&sub.poles()?);
+        let zeros = match sub.zeros() {
+            Ok(z) => z,
+            Err(LtiError::SingularPencil) => {
+                return TransferFunction::new(Polynomial::zero(), den);
+            }
+            Err(e) => return Err(e),
+        };
+        let n = sub.n_states();
+        let relative_degree = n - zeros.len().min(n);
+        let gain = if relative_degree == 0 {
+            sub.d[(0, 0)]
+        } else {
+            let mut v = sub.b.clone();
+            for _ in 1..relative_degree {
+                v = &sub.a * v;
+            }
+            (&sub.c * v)[(0, 0)]
+        };
+        TransferFunction::new(Polynomial::from_roots(&zeros).scale(gain), den)
+    }
+
+    /// Controllable canonical realisation of a proper transfer function
+    /// `(b_n s^n + ... + b_0) / (s^n + a_(n-1) s^(n-1) + ... + a_0)` (denominator made monic):
+    /// `A` has first row `[-a_(n-1), ..., -a_0]` and ones on the subdiagonal, `B = e_1`,
+    /// `C = [beta_(n-1), ..., beta_0]` with `beta = num - D den`, `D = b_n`. This is the form
+    /// of MATLAB's and scipy's `tf2ss`. Improper input is [`LtiError::NotProper`]; a constant
+    /// gives a static system with zero states.
+    pub fn from_tf(tf: &TransferFunction) -> Result<Self, LtiError> {
+        if !tf.is_proper() {
+            return Err(tf.not_proper());
+        }
+        let tf = tf.normalized();
+        let n = tf.den().degree();
+        let d = if tf.num().degree() == n {
+            tf.num().coeff(n)
+        } else {
+            0.0
+        };
+        let beta = tf.num() - tf.den().scale(d);
+        let mut a = DMatrix::zeros(n, n);
+        let mut b = DMatrix::zeros(n, 1);
+        let mut c = DMatrix::zeros(1, n);
+        for j in 0..n {
+            // State x_(j+1) carries s^(n-1-j): first row holds -a_(n-1-j), C holds beta_(n-1-j).
+            a[(0, j)] = -tf.den().coeff(n - 1 - j);
+            c[(0, j)] = beta.coeff(n - 1 - j);
+            if j + 1 < n {
+                a[(j + 1, j)] = 1.0;
+            }
+        }
+        if n > 0 {
+            b[(0, 0)] = 1.0;
+        }
+        Self::new(a, b, c, DMatrix::from_element(1, 1, d))
+    }
+}
+
+fn check_indices(what: &'static str, idx: &[usize], count: usize) -> Result<(), LtiError> {
+    match idx.iter().find(|&&i| i >= count) {
+        Some(&index) => Err(LtiError::IndexOutOfRange { what, index, count }),
+        None => Ok(()),
     }
 }
 
