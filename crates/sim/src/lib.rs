@@ -1,1 +1,6 @@
 //! Integrators, closed-loop simulation, metrics and sweeps.
+
+pub mod error;
+pub mod integrate;
+
+pub use error::SimError;

@@ -1,0 +1,68 @@
+//! ODE integrators: one explicit Runge–Kutta engine driven by Butcher tableaux, and a
+//! Magnus exponential integrator for linear time-varying systems.
+//!
+//! - [`FixedRk`]: any tableau at a fixed step (RK4 for the paper-style runs; also DP5 and
+//!   DOP853 without error control, for convergence studies).
+//! - [`AdaptiveRk`]: embedded pairs with error control — Dormand–Prince 5(4) ([`DP54`]) and
+//!   8(5,3) ([`DOP853`], Hairer's coefficients, blended error estimator, 7th-order dense
+//!   output). PI step-size control, see [`AdaptiveConfig`].
+//! - [`Magnus4`]: `x' = A(t) x + g(t)` by the 4th-order Magnus method with two Gauss points
+//!   and an exact matrix exponential (see its module for why it suits the orbit-scale
+//!   time variation of the closed loop).
+//!
+//! Systems implement [`OdeSystem`]; the state is a `&[f64]` of length [`OdeSystem::dim`] and
+//! the derivative is written into a caller-owned buffer, so nothing allocates per call.
+//!
+//! Why not a crate: `ode_solvers` 0.6 (DOP853, DOPRI5) takes `&self` systems, stores every
+//! output in vectors and ties the state to its own nalgebra version; `diffsol` targets stiff
+//! and sparse problems. Neither streams output samples to a callback at a fixed output step
+//! without restricting the step, so the engine is written once here, tableau-driven.
+//!
+//! Time runs forward only (`t_end > t0`).
+
+pub mod adaptive;
+mod dense;
+pub mod dop853_coeffs;
+pub mod fixed;
+pub mod magnus;
+pub mod tableau;
+
+pub use adaptive::{AdaptiveConfig, AdaptiveRk, Output};
+pub use fixed::FixedRk;
+pub use magnus::{LinearTimeVarying, LtvOde, Magnus4};
+pub use tableau::{DOP853, DP54, RK4, Tableau};
+
+/// A first-order system `x' = f(t, x)`.
+pub trait OdeSystem {
+    /// Dimension of the state.
+    fn dim(&self) -> usize;
+    /// Writes `f(t, x)` into `dx` (both of length [`OdeSystem::dim`]). Must not allocate in
+    /// hot loops; may update internal caches (hence `&mut self`).
+    fn rhs(&mut self, t: f64, x: &[f64], dx: &mut [f64]);
+}
+
+/// Work counters of a run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// Right-hand-side evaluations.
+    pub n_rhs: u64,
+    /// Accepted steps.
+    pub n_accepted: u64,
+    /// Rejected steps.
+    pub n_rejected: u64,
+}
+
+/// `y = x + h Σ_j a_j k_j` over the given stages (no allocation).
+#[inline]
+pub(crate) fn combine(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[Vec<f64>]) {
+    y.copy_from_slice(x);
+    for (aj, kj) in a.iter().zip(k) {
+        if *aj == 0.0 {
+            continue;
+        }
+        let f = h * aj;
+        for (yi, ki) in y.iter_mut().zip(kj) {
+            *yi += f * ki;
+        }
+    }
+}
