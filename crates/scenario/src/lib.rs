@@ -1,1 +1,44 @@
 //! Typed, validated TOML scenarios, with the paper's Palapa B2R scenario embedded.
+//!
+//! A scenario names a spacecraft (the paper's printed matrix elements and/or physical
+//! parameters), an orbit, the three feedback loops and the simulation settings. Reading is in two
+//! steps: the TOML text is parsed into a table, then [`Scenario::from_toml`] reads and validates
+//! it section by section ([`reader::Section`]), so a bad file gets an error that names the field
+//! (`loops.lateral.poles[1]: expected a finite number, found "abc"`). The embedded default
+//! ([`DEFAULT_TOML`], printed by `dualspin scenario show`) is the paper's scenario and doubles as
+//! the commented reference of the format.
+
+pub mod analysis;
+pub mod error;
+mod parse;
+mod plants;
+pub mod reader;
+mod types;
+
+pub use error::ScenarioError;
+pub use types::*;
+
+/// The paper's Palapa B2R scenario, as a commented TOML file.
+pub const DEFAULT_TOML: &str = include_str!("default.toml");
+
+impl Scenario {
+    /// The embedded default scenario.
+    pub fn paper_default() -> Self {
+        Self::from_toml(DEFAULT_TOML).expect("the embedded default scenario is valid (tested)")
+    }
+
+    /// Reads and validates a scenario from TOML text.
+    pub fn from_toml(text: &str) -> Result<Self, ScenarioError> {
+        let table = reader::parse_table(text)?;
+        parse::scenario(&reader::Section::root(&table))
+    }
+
+    /// Reads and validates a scenario file.
+    pub fn from_file(path: &std::path::Path) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        Self::from_toml(&text)
+    }
+}

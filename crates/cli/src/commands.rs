@@ -1,0 +1,34 @@
+//! Dispatch of the subcommands.
+
+mod analyze;
+
+use crate::args::{Cli, Command, ScenarioAction};
+use anyhow::{Context, Result};
+use scenario::Scenario;
+use std::path::Path;
+
+/// Runs one parsed command line.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Analyze { scenario, json } => analyze::run(&load(scenario.as_deref())?, json),
+        Command::Scenario { action } => match action {
+            ScenarioAction::Show => {
+                print!("{}", scenario::DEFAULT_TOML);
+                Ok(())
+            }
+            ScenarioAction::Check { file } => {
+                let s = load(Some(&file))?;
+                println!("{}: valid scenario \"{}\"", file.display(), s.name);
+                Ok(())
+            }
+        },
+    }
+}
+
+/// The scenario from `path`, or the embedded default.
+pub fn load(path: Option<&Path>) -> Result<Scenario> {
+    match path {
+        None => Ok(Scenario::paper_default()),
+        Some(p) => Scenario::from_file(p).with_context(|| format!("scenario {}", p.display())),
+    }
+}

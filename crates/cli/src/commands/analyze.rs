@@ -1,0 +1,170 @@
+//! `dualspin analyze`: tables or one JSON document.
+
+use crate::output::{complex, num};
+use anyhow::Result;
+use design::analysis::{ClosedLoop, PoleIssue};
+use scenario::Scenario;
+use scenario::analysis::ScenarioAnalysis;
+
+/// Runs the analysis and prints it.
+pub fn run(scenario: &Scenario, json: bool) -> Result<()> {
+    let analysis = scenario.analyze()?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&analysis)?);
+    } else {
+        print!("{}", tables(&analysis));
+    }
+    Ok(())
+}
+
+fn tables(a: &ScenarioAnalysis) -> String {
+    let mut out = format!("dualspin analyze: scenario \"{}\"\n", a.scenario);
+    for (name, m) in &a.models {
+        out += &format!(
+            "\n== Model {name}: open-loop modes (δe controls a {}-dimensional subspace of {})\n",
+            m.controllability_rank_delta_e,
+            m.states.len()
+        );
+        out += &format!(
+            "{:>26} {:>11} {:>9} {:>12} {:>12}  {:<6} {}\n",
+            "pole (1/s)",
+            "wn (rad/s)",
+            "zeta",
+            "tau (s)",
+            "t_double (s)",
+            "δe",
+            "seen by p r theta"
+        );
+        for mode in &m.modes {
+            let i = &mode.info;
+            let seen: Vec<&str> = ["p", "r", "theta"]
+                .iter()
+                .map(|s| if mode.observable_from[s] { "yes" } else { "no" })
+                .collect();
+            out += &format!(
+                "{:>26} {:>11} {:>9} {:>12} {:>12}  {:<6} {}\n",
+                if mode.numerically_zero {
+                    "≈0 (noise)".into()
+                } else {
+                    complex(i.pole_re, i.pole_im)
+                },
+                num(i.wn_rad_s),
+                i.zeta.map_or("-".into(), |z| format!("{z:.5}")),
+                i.time_constant_s.map_or("-".into(), num),
+                i.time_to_double_s.map_or("-".into(), num),
+                if mode.controllable_from_delta_e {
+                    "ctrb"
+                } else {
+                    "UNCTRB"
+                },
+                seen.join(" "),
+            );
+        }
+    }
+    for (name, l) in &a.loops {
+        out += &format!(
+            "\n== Loop {name}: {}-feedback on {}, δe = δe_ref {} C(s)·{}\n",
+            l.sensed.name(),
+            l.model,
+            if l.closed.feedback == lti::FeedbackSign::Negative {
+                "−"
+            } else {
+                "+"
+            },
+            l.sensed.name()
+        );
+        out += &format!(
+            "C(s) = {} · zeros {:?} / poles {:?}   (root-locus gain k = {})\n",
+            num(l.compensator.gain()),
+            l.compensator
+                .zeros()
+                .iter()
+                .map(|z| complex(z.re, z.im))
+                .collect::<Vec<_>>(),
+            l.compensator
+                .poles()
+                .iter()
+                .map(|p| complex(p.re, p.im))
+                .collect::<Vec<_>>(),
+            num(l.root_locus_gain)
+        );
+        out += &format!("plant poles: {}\n", list(&l.plant_poles));
+        out += &format!(
+            "plant zeros ({}/δe): {}\n",
+            l.sensed.name(),
+            list(&l.plant_zeros)
+        );
+        for c in &l.near_cancellations {
+            out += &format!(
+                "  near cancellation: pole {} and zero {} ({} apart)\n",
+                complex(c.pole.re, c.pole.im),
+                complex(c.zero.re, c.zero.im),
+                num(c.distance)
+            );
+        }
+        out += &closed_table(&l.closed);
+        let o = &l.other_sign;
+        let worst = o
+            .closed_loop_poles
+            .iter()
+            .max_by(|x, y| x.re.total_cmp(&y.re))
+            .map_or("-".into(), |p| complex(p.re, p.im));
+        out += &format!(
+            "with the other sign ({:?}): {}; rightmost pole {}, smallest oscillatory ζ {}\n",
+            o.feedback,
+            if o.stable { "stable" } else { "NOT stable" },
+            worst,
+            o.min_oscillatory_damping
+                .map_or("-".into(), |z| format!("{z:.5}"))
+        );
+    }
+    out +=
+        "\n== Findings: where the paper's printed numbers contradict its formulas or the physics\n";
+    for f in &a.findings {
+        out += &format!(
+            "{} {}: paper {} vs ours {} ({})\n",
+            f.id,
+            f.title,
+            num(f.paper_value),
+            num(f.our_value),
+            f.quantity
+        );
+    }
+    out
+}
+
+fn closed_table(c: &ClosedLoop) -> String {
+    let mut out = format!(
+        "closed loop: {}\n{:>26} {:>9} {:>12}\n",
+        if c.stable { "STABLE" } else { "NOT STABLE" },
+        "pole (1/s)",
+        "zeta",
+        "tau (s)"
+    );
+    for m in &c.modes {
+        out += &format!(
+            "{:>26} {:>9} {:>12}\n",
+            complex(m.pole_re, m.pole_im),
+            m.zeta.map_or("-".into(), |z| format!("{z:.5}")),
+            m.time_constant_s.map_or("-".into(), num)
+        );
+    }
+    for f in &c.flagged {
+        let tag = match f.issue {
+            PoleIssue::Unstable { .. } => "UNSTABLE",
+            PoleIssue::Marginal => "MARGINAL",
+        };
+        out += &format!("  {tag} {}: {}\n", complex(f.pole.re, f.pole.im), f.cause);
+    }
+    out
+}
+
+fn list(v: &[lti::Complex64]) -> String {
+    if v.is_empty() {
+        return "none".into();
+    }
+    v.iter()
+        .map(|z| complex(z.re, z.im))
+        .collect::<Vec<_>>()
+        .join(", ")
+}

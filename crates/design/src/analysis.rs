@@ -1,0 +1,221 @@
+//! Closed-loop analysis of a [`Loop`]: poles, modal data and a stability verdict that names
+//! every unstable or marginal pole with its time to double or its cause.
+//!
+//! # Classification (stated tolerances)
+//! A closed-loop pole λ is
+//! - **unstable** when `Re λ > MARGINAL_TOL`: reported with its time to double `ln 2 / Re λ`;
+//! - **marginal** when `|Re λ| <= MARGINAL_TOL`: a pole at the origin or on the jω axis;
+//! - **stable** otherwise.
+//!
+//! `MARGINAL_TOL = 1e-12` 1/s: the acceptance bound for poles at the origin (issue 2), and far
+//! below the slowest genuine instability of the paper's loops (+9.7e-7 1/s, a doubling time of
+//! 8.3 days), far above the rounding of a structurally zero eigenvalue of these matrices
+//! (`eps·‖A‖ ≈ 1e-15`).
+//!
+//! The **cause** of a marginal or unstable pole is found by PBH tests of the closed loop
+//! against the loop's own input δe_ref and output y (the sensed state): a mode the reference
+//! cannot reach or the sensor cannot see is one the loop cannot move — for example the yaw
+//! integrator ψ̇ = r in the θ-loop.
+
+use crate::{DesignError, Loop};
+use dualspin::states::DELTA_E;
+use lti::{Complex64, FeedbackSign, MINREAL_DEFAULT_TOL, ModeInfo, PBH_DEFAULT_TOL};
+use serde::Serialize;
+
+/// Poles with `|Re λ|` at most this (1/s) are marginal (module docs).
+pub const MARGINAL_TOL: f64 = 1e-12;
+
+/// Why a closed-loop pole is not stable.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum PoleIssue {
+    /// `Re λ > 0`: grows, doubling every `time_to_double_s`.
+    Unstable {
+        /// `ln 2 / Re λ`, s.
+        time_to_double_s: f64,
+    },
+    /// `|Re λ| <= MARGINAL_TOL`: neither grows nor decays.
+    Marginal,
+}
+
+/// A closed-loop pole that is unstable or marginal, with what the loop can do about it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FlaggedPole {
+    /// The pole, `[re, im]`.
+    #[serde(serialize_with = "lti::serde_complex::one")]
+    pub pole: Complex64,
+    /// Unstable or marginal.
+    pub issue: PoleIssue,
+    /// Whether δe_ref can excite the mode (PBH, [`PBH_DEFAULT_TOL`]).
+    pub reachable_from_input: bool,
+    /// Whether the sensed state shows the mode (PBH, [`PBH_DEFAULT_TOL`]).
+    pub visible_to_sensor: bool,
+    /// A sentence naming the cause.
+    pub cause: String,
+}
+
+/// A pole–zero pair of the plant `y/δe` closer than [`MINREAL_DEFAULT_TOL`] (scale-aware).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct NearCancellation {
+    /// The zero, `[re, im]`.
+    #[serde(serialize_with = "lti::serde_complex::one")]
+    pub zero: Complex64,
+    /// The pole, `[re, im]`.
+    #[serde(serialize_with = "lti::serde_complex::one")]
+    pub pole: Complex64,
+    /// `|pole − zero|`.
+    pub distance: f64,
+}
+
+/// The closed loop at one feedback sign.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClosedLoop {
+    /// The feedback sign.
+    pub feedback: FeedbackSign,
+    /// Closed-loop poles, `[re, im]`.
+    #[serde(serialize_with = "lti::serde_complex::list")]
+    pub closed_loop_poles: Vec<Complex64>,
+    /// Modal data of each pole.
+    pub modes: Vec<ModeInfo>,
+    /// Whether every pole is strictly stable.
+    pub stable: bool,
+    /// Every unstable or marginal pole.
+    pub flagged: Vec<FlaggedPole>,
+    /// The smallest damping ratio among the oscillatory poles (the nutation modes).
+    pub min_oscillatory_damping: Option<f64>,
+}
+
+/// Everything `dualspin analyze` reports about a loop.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoopAnalysis {
+    /// The plant model's name.
+    pub model: String,
+    /// The sensed state.
+    pub sensed: crate::SensedState,
+    /// The compensator.
+    pub compensator: crate::Compensator,
+    /// The root-locus parameter `k` of `1 + k C0 G = 0` at this design.
+    pub root_locus_gain: f64,
+    /// Poles of the plant (eigenvalues of A).
+    #[serde(serialize_with = "lti::serde_complex::list")]
+    pub plant_poles: Vec<Complex64>,
+    /// Transmission zeros of the plant channel `y/δe`.
+    #[serde(serialize_with = "lti::serde_complex::list")]
+    pub plant_zeros: Vec<Complex64>,
+    /// Near pole–zero cancellations of `y/δe`.
+    pub near_cancellations: Vec<NearCancellation>,
+    /// The closed loop with the loop's sign (its `feedback` field is the loop's sign).
+    #[serde(flatten)]
+    pub closed: ClosedLoop,
+    /// The closed loop with the other sign, to show what it does.
+    pub other_sign: ClosedLoop,
+}
+
+impl Loop {
+    /// Analyses the loop with its sign and with the other sign.
+    pub fn analyze(&self) -> Result<LoopAnalysis, DesignError> {
+        let channel = self
+            .plant()
+            .subsystem(&[DELTA_E], &[self.sensed().index()])?;
+        let (_, cancellations) = self.plant_tf()?.minreal(MINREAL_DEFAULT_TOL)?;
+        Ok(LoopAnalysis {
+            model: self.model().to_string(),
+            sensed: self.sensed(),
+            compensator: self.compensator().clone(),
+            root_locus_gain: self.root_locus_gain(),
+            plant_poles: self.plant().poles()?,
+            plant_zeros: channel.zeros()?,
+            near_cancellations: cancellations
+                .iter()
+                .map(|c| NearCancellation {
+                    zero: c.zero,
+                    pole: c.pole,
+                    distance: c.distance,
+                })
+                .collect(),
+            closed: self.closed_loop_analysis()?,
+            other_sign: self.with_flipped_sign().closed_loop_analysis()?,
+        })
+    }
+
+    /// Poles, modal data and flagged poles of the closed loop.
+    pub fn closed_loop_analysis(&self) -> Result<ClosedLoop, DesignError> {
+        let cl = self.closed_loop()?;
+        let poles = cl.poles()?;
+        let seen = cl.subsystem(&[DELTA_E], &[self.sensed().index()])?;
+        let reach = seen.controllability_modes(PBH_DEFAULT_TOL)?;
+        let see = seen.observability_modes(PBH_DEFAULT_TOL)?;
+        let mut flagged = Vec::new();
+        for (i, &pole) in poles.iter().enumerate() {
+            let issue = if pole.re > MARGINAL_TOL {
+                PoleIssue::Unstable {
+                    time_to_double_s: std::f64::consts::LN_2 / pole.re,
+                }
+            } else if pole.re.abs() <= MARGINAL_TOL {
+                PoleIssue::Marginal
+            } else {
+                continue;
+            };
+            let reachable = !reach[i].deficient;
+            let visible = !see[i].deficient;
+            flagged.push(FlaggedPole {
+                pole,
+                issue,
+                reachable_from_input: reachable,
+                visible_to_sensor: visible,
+                cause: cause(issue, pole, reachable, visible, self.sensed().name()),
+            });
+        }
+        let modes: Vec<ModeInfo> = poles.iter().copied().map(ModeInfo::of).collect();
+        let min_oscillatory_damping = modes
+            .iter()
+            .filter(|m| m.pole_im.abs() > 0.0)
+            .filter_map(|m| m.zeta)
+            .reduce(f64::min);
+        Ok(ClosedLoop {
+            feedback: self.feedback(),
+            stable: flagged.is_empty(),
+            closed_loop_poles: poles,
+            modes,
+            flagged,
+            min_oscillatory_damping,
+        })
+    }
+}
+
+fn cause(
+    issue: PoleIssue,
+    pole: Complex64,
+    reachable: bool,
+    visible: bool,
+    sensed: &str,
+) -> String {
+    let what = match issue {
+        PoleIssue::Unstable { time_to_double_s } => {
+            format!("unstable, doubling every {}", human_time(time_to_double_s))
+        }
+        PoleIssue::Marginal if pole.norm() <= MARGINAL_TOL => {
+            "an integrator (pole at the origin)".into()
+        }
+        PoleIssue::Marginal => format!("undamped oscillation at {:.4e} rad/s", pole.im.abs()),
+    };
+    let why = match (reachable, visible) {
+        (true, true) => {
+            "the loop sees and drives it but does not move it into the left half-plane".to_string()
+        }
+        (true, false) => format!("the loop cannot see it: it does not show in {sensed}"),
+        (false, true) => "the loop cannot drive it: δe does not reach it".to_string(),
+        (false, false) => format!("the loop can neither see it in {sensed} nor drive it with δe"),
+    };
+    format!("{what}; {why}")
+}
+
+/// Seconds in the most readable unit.
+fn human_time(t_s: f64) -> String {
+    match t_s {
+        t if t < 120.0 => format!("{t:.1} s"),
+        t if t < 7200.0 => format!("{:.1} min", t / 60.0),
+        t if t < 172_800.0 => format!("{:.1} h", t / 3600.0),
+        t => format!("{:.1} days", t / 86_400.0),
+    }
+}
