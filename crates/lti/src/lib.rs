@@ -14,6 +14,7 @@ pub mod interconnect;
 mod linalg;
 pub mod poly;
 pub mod rlocus;
+pub mod serde_complex;
 pub mod ss;
 pub mod tf;
 pub mod timeresp;
