@@ -1,0 +1,254 @@
+//! The consistent 7-state linear model in orbit (physics.md §5, re-derived).
+//!
+//! x = [p q r φ θ ψ δΩ], u = [δe δn] ([`crate::states`]).
+//!
+//! # Axes, nominal and assumptions
+//! Stability (LVLH) axes S: Z_S nadir, Y_S = +orbit normal (spin/pitch axis), X_S = Y_S × Z_S;
+//! S rotates at ν̇ about +Y_S. The nominal is the circular orbit: platform body axes on S,
+//! platform inertial rate (0, n0, 0) in body axes, rotor rate Ω_R0 **relative to the platform**
+//! (h = I_S Ω_R0), μ/R³ = w2 = n0². Point-mass Earth, no disturbance torque.
+//!
+//! # Equations linearised (physics.md §6)
+//! ```text
+//! [ J       I_S ŷ ] [ω̇]   [ −ω × (J ω + I_S Ω ŷ) + T_gg ]      T_gg = 3 w2 ĉ × J ĉ,
+//! [ I_S ŷᵀ  I_S  ] [Ω̇] = [  b (e − K_V Ω) − c Ω          ]      ĉ = C_BS (0,0,1) ≈ (−θ, φ, 1)
+//! ω_B/S = ω − C_BS (0, ν̇, 0)  ⇒  φ̇ = p − c_φψ ψ,  θ̇ = q + δn,  ψ̇ = r + c_ψφ φ,   δn = n0 − ν̇
+//! ```
+//! with (c_φψ, c_ψφ) from the chosen [`AttitudeAngles`] (default 3-2-1: (ν̇, n0); physics.md's
+//! linearised form: (ν̇, ν̇)); all equal n0 in a circular orbit ([`crate::kinematics`]).
+//! Linearising about the nominal (J_y = I_Y + I_S, Δ = I_Y J_z − I_YZ², h = I_S Ω_R0):
+//! ```text
+//! ṗ  = [−2 I_YZ n0 q + (h + n0(J_y − J_z)) r + 3w2 (J_z − J_y) φ − (n0² + 3w2) I_YZ] / J_x
+//! q̇  = [I_YZ (h + n0(J_y − J_x + J_z)) p + 3w2 (I_YZ² + J_z² − J_x J_z) θ + J_z k δΩ − J_z b δe] / Δ
+//! ṙ  = [−(I_Y h + n0(I_Y J_y − I_Y J_x + I_YZ²)) p − 3w2 I_YZ (I_Y − J_x + J_z) θ
+//!        − I_YZ k δΩ + I_YZ b δe] / Δ
+//! δΩ̇ = (b δe − k δΩ)/I_S − q̇
+//! ```
+//! The constant −(n0² + 3w2) I_YZ / J_x is the roll torque bias (gyroscopic ω0 × H0 with
+//! H0 = (0, J_y n0 + h, I_YZ n0), plus the gravity-gradient torque at the nominal); it is
+//! returned separately by [`ConsistentModel::bias`] (ẋ = A x + B u + bias).
+//! Checked against the sympy Jacobian of the exact nonlinear model
+//! (tests/oracles/dualspin_consistent.py) and, by reduction (n0 = 0, w2 = 0, δH_Y = 0), against
+//! the paper-form rows of [`crate::paper_form`].
+//!
+//! # Inputs
+//! δe (V) enters through the motor. δn enters only θ̇ = q + δn in the linear model: its products
+//! with ψ and φ in φ̇, ψ̇ are second order about the circular nominal. For an elliptic orbit the
+//! orbit terms are not inputs but coefficients: [`ConsistentModel::a`] takes w2 = μ/R³ and ν̇, and
+//! [`ConsistentModel::bias`] takes w2; the gyroscopic n0 terms stay at the mean motion (the
+//! linearisation point). δn(t) = n0 − ν̇(t) then drives the δn column.
+//!
+//! Differences from physics.md §5: the kinematic rows for an elliptic orbit depend on the angle
+//! definition (physics.md uses ν̇ in both; exact only for the linearised-DCM approximation).
+//!
+//! Eigenvalues for the reconstructed parameters (period 7225.67 s): −4.2565e−4,
+//! −2.7079e−4 ± 5.9885e−4j, −1.4811e−6 ± 3.868568j, ±8.69558e−4j (the orbital roll–yaw mode).
+
+use crate::DualspinError;
+use crate::kinematics::AttitudeAngles;
+use crate::paper_form::{PaperA, PaperB};
+use crate::params::PhysicalParams;
+use crate::states::{
+    CONSISTENT_STATES, DELTA_E, DELTA_N, DELTA_OMEGA, INPUTS, P, PAPER_STATES, PHI, PSI, Q, R,
+    THETA,
+};
+use lti::StateSpace;
+use nalgebra::{DMatrix, SMatrix, SVector};
+
+/// 7×7 state matrix.
+pub type ConsistentA = SMatrix<f64, CONSISTENT_STATES, CONSISTENT_STATES>;
+/// 7×2 input matrix.
+pub type ConsistentB = SMatrix<f64, CONSISTENT_STATES, INPUTS>;
+/// 7-vector (state, bias).
+pub type ConsistentVector = SVector<f64, CONSISTENT_STATES>;
+
+/// The consistent 7-state model, A(w2, ν̇) = A₀ + w2 A_w2 + (kinematic ν̇ entries), precomputed
+/// for cheap evaluation in a simulator's hot path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConsistentModel {
+    params: PhysicalParams,
+    angles: AttitudeAngles,
+    a_fixed: ConsistentA,
+    a_per_w2: ConsistentA,
+    b: ConsistentB,
+    bias_fixed: ConsistentVector,
+    bias_per_w2: ConsistentVector,
+}
+
+/// A linear model with an affine term: ẋ = A x + B u + bias.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AffineModel {
+    /// State matrix.
+    pub a: ConsistentA,
+    /// Input matrix (columns δe, δn).
+    pub b: ConsistentB,
+    /// Constant term (roll torque bias / J_x in the p row), rad/s².
+    pub bias: ConsistentVector,
+}
+
+impl ConsistentModel {
+    /// Builds the model for `params` (n0 = `params.mean_motion_rad_s()`) with the default
+    /// 3-2-1 attitude angles.
+    pub fn new(params: &PhysicalParams) -> Self {
+        Self::with_angles(params, AttitudeAngles::default())
+    }
+
+    /// Builds the model with the kinematic rows of the given attitude angles.
+    pub fn with_angles(params: &PhysicalParams, angles: AttitudeAngles) -> Self {
+        let jx = params.jx_kgm2();
+        let jz = params.jz_kgm2();
+        let iy = params.iy_platform_kgm2();
+        let is = params.is_rotor_kgm2();
+        let iyz = params.iyz_platform_kgm2();
+        let jy = params.jy_total_kgm2();
+        let d = params.delta_kgm4();
+        let h = params.rotor_momentum_rel_nms();
+        let k = params.motor_damping_nms_per_rad();
+        let bm = params.motor_gain_nm_per_v();
+        let n0 = params.mean_motion_rad_s();
+
+        let mut a = ConsistentA::zeros();
+        a[(P, Q)] = -2.0 * iyz * n0 / jx;
+        a[(P, R)] = (h + n0 * (jy - jz)) / jx;
+        a[(Q, P)] = iyz * (h + n0 * (jy - jx + jz)) / d;
+        a[(Q, DELTA_OMEGA)] = jz * k / d;
+        a[(R, P)] = -(iy * h + n0 * (iy * jy - iy * jx + iyz * iyz)) / d;
+        a[(R, DELTA_OMEGA)] = -iyz * k / d;
+        a[(PHI, P)] = 1.0;
+        a[(THETA, Q)] = 1.0;
+        a[(PSI, R)] = 1.0;
+        a[(DELTA_OMEGA, P)] = -a[(Q, P)];
+        a[(DELTA_OMEGA, DELTA_OMEGA)] = -k / is - jz * k / d;
+
+        let mut aw = ConsistentA::zeros();
+        aw[(P, PHI)] = 3.0 * (jz - jy) / jx;
+        aw[(Q, THETA)] = 3.0 * (iyz * iyz + jz * jz - jx * jz) / d;
+        aw[(R, THETA)] = -3.0 * iyz * (iy - jx + jz) / d;
+        aw[(DELTA_OMEGA, THETA)] = -aw[(Q, THETA)];
+
+        let mut b = ConsistentB::zeros();
+        b[(Q, DELTA_E)] = -jz * bm / d;
+        b[(R, DELTA_E)] = iyz * bm / d;
+        b[(DELTA_OMEGA, DELTA_E)] = bm / is + jz * bm / d;
+        b[(THETA, DELTA_N)] = 1.0;
+
+        let mut bias_fixed = ConsistentVector::zeros();
+        bias_fixed[P] = -n0 * n0 * iyz / jx;
+        let mut bias_per_w2 = ConsistentVector::zeros();
+        bias_per_w2[P] = -3.0 * iyz / jx;
+
+        Self {
+            params: *params,
+            angles,
+            a_fixed: a,
+            a_per_w2: aw,
+            b,
+            bias_fixed,
+            bias_per_w2,
+        }
+    }
+
+    /// The parameters the model was built from.
+    pub fn params(&self) -> &PhysicalParams {
+        &self.params
+    }
+
+    /// The attitude angles of the kinematic rows.
+    pub fn angles(&self) -> AttitudeAngles {
+        self.angles
+    }
+
+    /// A(w2, ν̇): `w2_rad2_s2` = μ/R³ scales the gravity-gradient stiffness, `nu_dot_rad_s` the
+    /// frame rate in the roll/yaw kinematics. Circular orbit: w2 = n0², ν̇ = n0.
+    pub fn a(&self, w2_rad2_s2: f64, nu_dot_rad_s: f64) -> ConsistentA {
+        let mut a = self.a_fixed + self.a_per_w2 * w2_rad2_s2;
+        let (c_phi_psi, c_psi_phi) = self
+            .angles
+            .frame_rate_coefficients(self.params.mean_motion_rad_s(), nu_dot_rad_s);
+        a[(PHI, PSI)] = -c_phi_psi;
+        a[(PSI, PHI)] = c_psi_phi;
+        a
+    }
+
+    /// B (constant): columns δe (V) and δn (rad/s).
+    pub fn b(&self) -> ConsistentB {
+        self.b
+    }
+
+    /// The affine term at μ/R³ = `w2_rad2_s2`: −(n0² + 3 w2) I_YZ / J_x in the p row.
+    pub fn bias(&self, w2_rad2_s2: f64) -> ConsistentVector {
+        self.bias_fixed + self.bias_per_w2 * w2_rad2_s2
+    }
+
+    /// The model at the circular nominal (w2 = n0², ν̇ = n0).
+    pub fn circular(&self) -> AffineModel {
+        let n0 = self.params.mean_motion_rad_s();
+        AffineModel {
+            a: self.a(n0 * n0, n0),
+            b: self.b,
+            bias: self.bias(n0 * n0),
+        }
+    }
+
+    /// The circular-orbit model as a [`StateSpace`] with C = I₇, D = 0 (the bias is not part of
+    /// a `StateSpace`; see [`ConsistentModel::bias`]).
+    pub fn circular_state_space(&self) -> Result<StateSpace, DualspinError> {
+        let m = self.circular();
+        let n = CONSISTENT_STATES;
+        Ok(StateSpace::new(
+            DMatrix::from_column_slice(n, n, m.a.as_slice()),
+            DMatrix::from_column_slice(n, INPUTS, m.b.as_slice()),
+            DMatrix::identity(n, n),
+            DMatrix::zeros(n, INPUTS),
+        )?)
+    }
+
+    /// The steady state of the circular model with u = 0: x_eq solving A x + bias = 0 (a small
+    /// roll offset with the matching yaw rate r = −n0 φ), or `None` if A is singular (n0 = 0).
+    pub fn circular_equilibrium(&self) -> Option<ConsistentVector> {
+        let m = self.circular();
+        m.a.lu().solve(&(-m.bias))
+    }
+
+    /// Eliminates δΩ with the paper's constraint δH_Y = 0, δΩ = −[(I_Y+I_S) q + I_YZ r]/I_S,
+    /// from A(w2, ν̇) and B, giving 6-state matrices. For n0 = 0, w2 = 0 this is exactly the
+    /// paper form (physically valid only without axial torque: finding F8).
+    pub fn eliminate_rotor_rate(&self, w2_rad2_s2: f64, nu_dot_rad_s: f64) -> (PaperA, PaperB) {
+        let a7 = self.a(w2_rad2_s2, nu_dot_rad_s);
+        let is = self.params.is_rotor_kgm2();
+        let mut c = [0.0; PAPER_STATES];
+        c[Q] = -self.params.jy_total_kgm2() / is;
+        c[R] = -self.params.iyz_platform_kgm2() / is;
+        let a6 = PaperA::from_fn(|i, j| a7[(i, j)] + a7[(i, DELTA_OMEGA)] * c[j]);
+        let b6 = PaperB::from_fn(|i, j| self.b[(i, j)]);
+        (a6, b6)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::identify::identify_from_paper;
+
+    #[test]
+    fn equilibrium_solves_the_affine_model() {
+        let id = identify_from_paper().expect("printed numbers identify");
+        let m = ConsistentModel::new(&id.params);
+        let x = m.circular_equilibrium().expect("A is regular for n0 > 0");
+        let c = m.circular();
+        let res = c.a * x + c.bias;
+        // Residual relative to the bias (9.7e-8 rad/s²): LU in double, 1e-9 is ample.
+        assert!(res.norm() < 1e-9 * c.bias.norm(), "{res}");
+        // r = −n0 φ makes ψ̇ = 0; φ̇ = p − n0 ψ = 0.
+        let n0 = id.params.mean_motion_rad_s();
+        assert!((x[R] + n0 * x[PHI]).abs() < 1e-9 * x[PHI].abs().max(1e-30));
+        assert!(x[PHI] != 0.0);
+    }
+
+    #[test]
+    fn without_orbit_rate_the_model_is_singular() {
+        let id = identify_from_paper().expect("identifies");
+        let p0 = id.params.with_mean_motion(0.0).expect("n0 = 0 valid");
+        assert!(ConsistentModel::new(&p0).circular_equilibrium().is_none());
+    }
+}

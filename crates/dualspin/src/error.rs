@@ -1,0 +1,46 @@
+//! The crate's one error type.
+
+/// Errors of the dual-spin satellite crate. Each variant names the offending quantity.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DualspinError {
+    /// A parameter that must be finite was NaN or infinite.
+    #[error("{what}: expected a finite number, found {value}")]
+    NotFinite {
+        /// Which parameter (field name, with units).
+        what: &'static str,
+        /// The value found.
+        value: f64,
+    },
+    /// A parameter that must be strictly positive was zero or negative.
+    #[error("{what}: expected a positive value, found {value}")]
+    NotPositive {
+        /// Which parameter (field name, with units).
+        what: &'static str,
+        /// The value found.
+        value: f64,
+    },
+    /// A parameter that must be non-negative was negative.
+    #[error("{what}: expected a non-negative value, found {value}")]
+    Negative {
+        /// Which parameter (field name, with units).
+        what: &'static str,
+        /// The value found.
+        value: f64,
+    },
+    /// The platform's spin-plane inertia determinant Δ = I_Y J_z − I_YZ² is not positive, so the
+    /// platform inertia matrix [[I_Y, I_YZ], [I_YZ, J_z]] is not positive definite.
+    #[error("Δ = I_Y J_z − I_YZ² must be positive, found {delta_kgm4} kg²m⁴")]
+    InertiaNotPositiveDefinite {
+        /// The determinant found, kg²·m⁴.
+        delta_kgm4: f64,
+    },
+    /// An identification step of [`crate::identify`] divided by a printed number that is zero.
+    #[error("identification step `{step}` divides by a zero coefficient")]
+    Unidentifiable {
+        /// The identification step.
+        step: &'static str,
+    },
+    /// A linear-systems construction failed.
+    #[error(transparent)]
+    Lti(#[from] lti::LtiError),
+}
