@@ -17,7 +17,8 @@
 //!    `[m, min(m + e, π)]`.
 //! 2. Starter: Markley's cubic approximation followed by his fifth-order correction
 //!    (F. L. Markley, "Kepler equation solver", Celest. Mech. Dyn. Astron. 63, 101–111,
-//!    1995). A warm start (the previous solution plus one Newton step) may replace it.
+//!    1995). A warm start (a third-order expansion of E(M) about a previous nearby
+//!    solution) may replace it; a warm guess outside the bracket falls back to Markley.
 //! 3. Safeguarded Halley iterations: a step that leaves the bracket is replaced by
 //!    bisection, so the iteration cannot diverge for any `e < 1`.
 //! 4. The residual is evaluated as `f(E) = (1-e)E + e(E - sin E) - m` with `E - sin E`
@@ -164,11 +165,17 @@ fn solve_reduced(m: f64, e: f64, guess: Option<f64>) -> KeplerSolution {
             iterations: 0,
         };
     }
-    let start = guess.unwrap_or_else(|| markley_start(m, e));
-    let mut ecc = if start.is_finite() && start >= lo && start <= hi {
-        start
-    } else {
-        0.5 * (lo + hi)
+    let in_bracket = |x: f64| x.is_finite() && x >= lo && x <= hi;
+    let mut ecc = match guess {
+        Some(g) if in_bracket(g) => g,
+        _ => {
+            let start = markley_start(m, e);
+            if in_bracket(start) {
+                start
+            } else {
+                0.5 * (lo + hi)
+            }
+        }
     };
     // Rounding floor of the residual: f is a sum of terms of size <= m.
     let tol = 4.0 * f64::EPSILON * m;
@@ -206,13 +213,42 @@ fn solve_reduced(m: f64, e: f64, guess: Option<f64>) -> KeplerSolution {
     }
 }
 
-/// Solves Kepler's equation, optionally warm-started from a nearby previous solution
-/// `(m_prev, E_prev, 1 - e cos E_prev)` on the same half-orbit (reduced, signed values).
+/// A previous solution (reduced signed `m` and `E` in `[-π, π]`, with `sin E`, `cos E`) from
+/// which a nearby solve is warm-started.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct WarmStart {
+    pub m_rad: f64,
+    pub ecc_rad: f64,
+    pub sin_e: f64,
+    pub cos_e: f64,
+}
+
+impl WarmStart {
+    /// Third-order Taylor expansion of the inverse `E(M)` about the previous solution:
+    /// `dE/dM = 1/f1`, `d²E/dM² = -f2/f1³`, `d³E/dM³ = (3f2² - f1 f3)/f1⁵` with
+    /// `f1 = 1 - e cos E`, `f2 = e sin E`, `f3 = e cos E`. The guess error is O(ΔM⁴): ~1e-20 rad
+    /// for a 10 ms step of the paper orbit, so the residual check usually passes at once.
+    fn guess(&self, m: f64, e: f64) -> f64 {
+        let d = m - self.m_rad;
+        let f1 = one_minus_e_cos(e, self.sin_e, self.cos_e);
+        let f2 = e * self.sin_e;
+        let f3 = e * self.cos_e;
+        let inv = 1.0 / f1;
+        let e1 = inv;
+        let e2 = -f2 * inv * inv * inv;
+        let e3 = (3.0 * f2 * f2 - f1 * f3) * inv * inv * inv * inv * inv;
+        self.ecc_rad + d * (e1 + d * (0.5 * e2 + d * e3 / 6.0))
+    }
+}
+
+/// Solves Kepler's equation, optionally warm-started from a nearby previous solution.
+/// Returns the solution and its reduced signed form (to warm-start the next solve: the
+/// unwrapped E = E_red + 2πk has lost the low bits of E_red, which would spoil the guess).
 pub(crate) fn solve_unchecked(
     mean_anomaly_rad: f64,
     e: f64,
-    previous: Option<(f64, f64, f64)>,
-) -> (KeplerSolution, f64) {
+    previous: Option<WarmStart>,
+) -> (KeplerSolution, WarmStart) {
     let (m, k) = reduce_angle(mean_anomaly_rad);
     if e == 0.0 {
         let (s, c) = m.sin_cos();
@@ -222,12 +258,18 @@ pub(crate) fn solve_unchecked(
             cos_e: c,
             iterations: 0,
         };
-        return (sol, m);
+        let reduced = WarmStart {
+            m_rad: m,
+            ecc_rad: m,
+            sin_e: s,
+            cos_e: c,
+        };
+        return (sol, reduced);
     }
     let sign = if m < 0.0 { -1.0 } else { 1.0 };
-    let guess = previous.and_then(|(m_prev, e_prev, fp_prev)| {
-        (m_prev * sign >= 0.0 && fp_prev > 0.0).then(|| sign * (e_prev + (m - m_prev) / fp_prev))
-    });
+    // The expansion is valid across perigee (E(M) is analytic there); the solve itself is
+    // done on |m| by symmetry, so the guess is mirrored with m.
+    let guess = previous.map(|w| sign * w.guess(m, e));
     let red = solve_reduced(m.abs(), e, guess);
     let e_signed = sign * red.eccentric_anomaly_rad;
     let sol = KeplerSolution {
@@ -236,7 +278,13 @@ pub(crate) fn solve_unchecked(
         cos_e: red.cos_e,
         iterations: red.iterations,
     };
-    (sol, m)
+    let reduced = WarmStart {
+        m_rad: m,
+        ecc_rad: e_signed,
+        sin_e: sol.sin_e,
+        cos_e: sol.cos_e,
+    };
+    (sol, reduced)
 }
 
 /// Solves Kepler's equation `M = E - e sin E` for the eccentric anomaly.

@@ -27,7 +27,7 @@ use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::Orbit;
-use crate::kepler::{self, KeplerSolution};
+use crate::kepler::{self, KeplerSolution, WarmStart};
 
 /// The full state of the orbit at one time. All angles rad, lengths km, times s.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -217,20 +217,21 @@ impl Orbit {
     }
 }
 
-/// Mean-anomaly jump (rad) up to which a warm start is tried; beyond it (or across
-/// perigee/apogee) the cold Markley starter is used. 0.1 rad keeps the one-Newton-step guess
-/// within about e·0.01/(1-e)³ of the root, which the safeguarded Halley loop finishes in a few
-/// iterations; larger jumps are rare in time-stepping loops.
+/// Mean-anomaly jump (rad) up to which a warm start is tried; beyond it (or across the
+/// apogee wrap at M = ±π) the cold Markley starter is used. Within 0.1 rad the third-order
+/// guess is close enough for the safeguarded Halley loop to finish in a few iterations
+/// (tested up to e = 0.999); larger jumps are rare in time-stepping loops.
 const WARM_START_MAX_DM_RAD: f64 = 0.1;
 
 /// A warm-started evaluator for loops over nearby times (millions of calls): each Kepler
-/// solve starts from the previous solution plus one Newton step. Results agree with
+/// solve starts from a third-order expansion about the previous solution. Results agree with
 /// [`Orbit::state_at`] to the solver's accuracy (1e-14 rad in E) whatever the call order.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Propagator {
     orbit: Orbit,
-    /// Previous reduced signed (m, E, 1 - e cos E).
-    previous: Option<(f64, f64, f64)>,
+    /// Previous solution, reduced and signed.
+    previous: Option<WarmStart>,
+    last_iterations: u32,
 }
 
 impl Propagator {
@@ -239,6 +240,7 @@ impl Propagator {
         Self {
             orbit,
             previous: None,
+            last_iterations: 0,
         }
     }
 
@@ -252,12 +254,17 @@ impl Propagator {
         let (m_red, _) = kepler::reduce_angle(m);
         let guess = self
             .previous
-            .filter(|(m_prev, _, _)| (m_red - m_prev).abs() <= WARM_START_MAX_DM_RAD);
-        let (sol, m_red) = kepler::solve_unchecked(m, self.orbit.e, guess);
-        let (e_red, _) = kepler::reduce_angle(sol.eccentric_anomaly_rad);
-        let fp = kepler::one_minus_e_cos(self.orbit.e, sol.sin_e, sol.cos_e);
-        self.previous = (e_red.is_finite() && fp.is_finite()).then_some((m_red, e_red, fp));
+            .filter(|w| (m_red - w.m_rad).abs() <= WARM_START_MAX_DM_RAD);
+        let (sol, reduced) = kepler::solve_unchecked(m, self.orbit.e, guess);
+        self.last_iterations = sol.iterations;
+        self.previous = reduced.ecc_rad.is_finite().then_some(reduced);
         (m, sol)
+    }
+
+    /// Kepler iterations taken by the last solve (0 when the warm or cold starter was
+    /// already at the residual floor); for diagnostics and tests.
+    pub fn last_iterations(&self) -> u32 {
+        self.last_iterations
     }
 
     /// The full state at `t_s` (warm-started Kepler solve).

@@ -249,3 +249,35 @@ fn non_finite_time_gives_nan_not_a_panic() {
     // And it recovers on the next finite time.
     assert!((p.rates_at(10.0).w2_rad2_s2 / o.rates_at(10.0).w2_rad2_s2 - 1.0).abs() < 1e-14);
 }
+
+#[test]
+fn warm_start_needs_almost_no_iterations_in_time_stepping_loops() {
+    // 10 ms steps over one paper orbit (e = 0.2): the third-order guess is within ~1e-20 rad
+    // of the previous root's continuation, so the residual check passes with no Halley
+    // iteration except when the previous root sat near the 4εm acceptance edge (0.4 % of calls
+    // observed); allow 1 %.
+    let o = Orbit::paper(0.2, 30f64.to_radians()).expect("valid");
+    let mut prop = Propagator::new(o);
+    let steps = (o.period_s() / 0.01) as usize;
+    let mut iterating = 0;
+    for k in 0..steps {
+        prop.rates_at(k as f64 * 0.01);
+        if prop.last_iterations() > 0 {
+            iterating += 1;
+        }
+    }
+    assert!(
+        iterating * 100 < steps,
+        "{iterating} of {steps} calls iterated"
+    );
+    // Worst case: large jumps (just under the 0.1 rad warm-start limit) at e = 0.999.
+    let o = inclined(0.999);
+    let mut prop = Propagator::new(o);
+    let dt = 0.099 / o.mean_motion_rad_s();
+    let mut worst = 0;
+    for k in 0..2000 {
+        prop.rates_at(k as f64 * dt);
+        worst = worst.max(prop.last_iterations());
+    }
+    assert!(worst <= 8, "worst {worst}");
+}
