@@ -22,6 +22,11 @@
 //!   pole; the rate of the satellite's right ascension α):
 //!   `α̇ = h_z/(x² + y²) = sqrt(μp) cos i/(R² cos²β)` (physics.md §5). It is singular over
 //!   the poles, which only an orbit with i = 90° reaches.
+//! * derivatives from the conserved `h = R²ν̇` and `h_z = ρ²α̇` (ρ² = x² + y²):
+//!   `ν̈ = -2ν̇ V_r/R`, `α̈ = -2α̇ (x ẋ + y ẏ)/ρ²`.
+//!
+//! Accuracy (tests): energy and |r × v| conserved to 1e-12 relative; positions agree with a
+//! scipy DOP853 integration (rtol 1e-13) to 2e-8 km over five orbits at e = 0.2, i = 30°.
 
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -50,6 +55,8 @@ pub struct OrbitState {
     pub transverse_velocity_km_s: f64,
     /// True-anomaly rate ν̇, rad/s.
     pub nu_dot_rad_s: f64,
+    /// True-anomaly acceleration ν̈ = -2 ν̇ V_r/R, rad/s² (from h = R²ν̇ constant).
+    pub nu_ddot_rad_s2: f64,
     /// Gravity-gradient rate squared w2 = μ/R³, rad²/s².
     pub w2_rad2_s2: f64,
     /// Orbital drift rate δn = n0 - ν̇, rad/s (zero mean over an orbit).
@@ -58,8 +65,13 @@ pub struct OrbitState {
     pub z_eci_km: f64,
     /// sin β = R_ZI/R (β: geocentric latitude).
     pub sin_beta: f64,
+    /// Right ascension α = atan2(y, x) of the satellite, rad, in (-π, π]: the angle of the
+    /// equatorial stability frame about the pole.
+    pub right_ascension_rad: f64,
     /// Frame rate α̇ of the equatorially referenced stability frame, rad/s.
     pub alpha_dot_rad_s: f64,
+    /// Its derivative α̈ = -2 α̇ (x ẋ + y ẏ)/(x² + y²), rad/s² (from h_z = ρ²α̇ constant).
+    pub alpha_ddot_rad_s2: f64,
     /// Position in ECI, km.
     pub position_eci_km: Vector3<f64>,
     /// Velocity in ECI, km/s.
@@ -179,6 +191,9 @@ impl Orbit {
         let v_theta = self.h_km2_s / c.radius_km;
         // V_r = sqrt(μ/p) e sin ν = sqrt(μ a) e sin E / R.
         let v_r = vs * self.e * sol.sin_e;
+        let rho2 = position.x * position.x + position.y * position.y;
+        let rho_rho_dot = position.x * velocity.x + position.y * velocity.y;
+        let alpha_dot = c.rates.alpha_dot_rad_s;
         debug_assert!(c.ome > 0.0 && c.cos_nu.is_finite() && c.sin_nu.is_finite() || ecc.is_nan());
         OrbitState {
             t_s,
@@ -190,11 +205,14 @@ impl Orbit {
             radial_velocity_km_s: v_r,
             transverse_velocity_km_s: v_theta,
             nu_dot_rad_s: c.rates.nu_dot_rad_s,
+            nu_ddot_rad_s2: -2.0 * c.rates.nu_dot_rad_s * v_r / c.radius_km,
             w2_rad2_s2: c.rates.w2_rad2_s2,
             delta_n_rad_s: c.rates.delta_n_rad_s,
             z_eci_km: position.z,
             sin_beta: c.rates.sin_beta,
-            alpha_dot_rad_s: c.rates.alpha_dot_rad_s,
+            right_ascension_rad: position.y.atan2(position.x),
+            alpha_dot_rad_s: alpha_dot,
+            alpha_ddot_rad_s2: -2.0 * alpha_dot * rho_rho_dot / rho2,
             position_eci_km: position,
             velocity_eci_km_s: velocity,
             normal_eci: self.w_hat,

@@ -157,6 +157,13 @@ fn rates_are_derivatives_of_the_angles_and_position() {
         };
         let a_dot = derivative(alpha, t, 1.0);
         assert!((a_dot / s.alpha_dot_rad_s - 1.0).abs() < 1e-9);
+        let nu_ddot = derivative(|t| o.state_at(t).nu_dot_rad_s, t, 1.0);
+        assert!((nu_ddot - s.nu_ddot_rad_s2).abs() < 1e-9 * s.nu_dot_rad_s * o.mean_motion_rad_s());
+        let alpha_ddot = derivative(|t| o.state_at(t).alpha_dot_rad_s, t, 1.0);
+        assert!(
+            (alpha_ddot - s.alpha_ddot_rad_s2).abs()
+                < 1e-9 * s.alpha_dot_rad_s * o.mean_motion_rad_s()
+        );
         // w2 = μ/R³ and ν̇ = h/R².
         assert!((s.w2_rad2_s2 / (EARTH_MU_KM3_S2 / s.radius_km.powi(3)) - 1.0).abs() < 1e-14);
         let h = o.angular_momentum_km2_s();
@@ -280,4 +287,22 @@ fn warm_start_needs_almost_no_iterations_in_time_stepping_loops() {
         worst = worst.max(prop.last_iterations());
     }
     assert!(worst <= 8, "worst {worst}");
+}
+
+#[test]
+fn equatorial_frame_angle_departs_from_argument_of_latitude_by_at_most_4_1_deg_at_i_30() {
+    // physics.md §5: |α - u| up to 4.1° at i = 30°, α measured from the node. Closed form:
+    // tan(α - Ω) = cos i tan u, maximal departure atan(1/sqrt(cos i)) - atan(sqrt(cos i)) = 4.117°.
+    let o = inclined(0.2);
+    let c = 30f64.to_radians().cos();
+    let bound = ((1.0 / c.sqrt()).atan() - c.sqrt().atan()).to_degrees();
+    assert!((bound - 4.1).abs() < 0.05);
+    let mut worst = 0.0f64;
+    for k in 0..20_000 {
+        let s = o.state_at(k as f64 * o.period_s() / 20_000.0);
+        let d = s.right_ascension_rad - 40f64.to_radians() - s.arg_latitude_rad;
+        let d = d.sin().atan2(d.cos()).to_degrees();
+        worst = worst.max(d.abs());
+    }
+    assert!((worst - bound).abs() < 1e-3, "{worst} vs {bound}");
 }
