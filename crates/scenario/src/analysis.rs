@@ -16,9 +16,11 @@ pub struct OpenLoopMode {
     /// Modal data (pole, natural frequency, damping ratio, time constant or doubling time).
     #[serde(flatten)]
     pub info: ModeInfo,
-    /// Whether `|λ| <= design::analysis::MARGINAL_TOL`: a structurally zero eigenvalue whose
-    /// computed value is rounding noise, shown as 0 in tables.
-    pub numerically_zero: bool,
+    /// Whether `|λ| <= design::analysis::MARGINAL_TOL` (1e-12 1/s): zero for every practical
+    /// purpose (a time scale beyond 30 000 years), whatever the sign of its computed value.
+    /// Some are structural zeros; others, like Eq. 6's −3.18e-13, are genuine eigenvalues of the
+    /// printed matrices (confirmed in 60-digit arithmetic, tests/oracles/analyze_paper.py).
+    pub effectively_zero: bool,
     /// Whether δe reaches the mode (PBH against the δe column of B, [`PBH_DEFAULT_TOL`]).
     pub controllable_from_delta_e: bool,
     /// Normalised PBH singular value of the controllability test (small: nearly uncontrollable).
@@ -101,7 +103,7 @@ impl Scenario {
             .enumerate()
             .map(|(i, &pole)| OpenLoopMode {
                 info: ModeInfo::of(pole),
-                numerically_zero: pole.norm() <= design::analysis::MARGINAL_TOL,
+                effectively_zero: pole.norm() <= design::analysis::MARGINAL_TOL,
                 controllable_from_delta_e: !reach[i].deficient,
                 controllability_sigma: reach[i].sigma_normalized,
                 observable_from: seen.iter().map(|(n, m)| (*n, !m[i].deficient)).collect(),

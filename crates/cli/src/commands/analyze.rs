@@ -43,8 +43,8 @@ fn tables(a: &ScenarioAnalysis) -> String {
                 .collect();
             out += &format!(
                 "{:>26} {:>11} {:>9} {:>12} {:>12}  {:<6} {}\n",
-                if mode.numerically_zero {
-                    "≈0 (noise)".into()
+                if mode.effectively_zero {
+                    format!("{} (≈0)", complex(i.pole_re, i.pole_im))
                 } else {
                     complex(i.pole_re, i.pole_im)
                 },
