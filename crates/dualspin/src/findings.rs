@@ -55,6 +55,23 @@ pub struct Finding {
     pub explanation: &'static str,
 }
 
+impl std::fmt::Display for Finding {
+    /// One line: `F2 A33 has the wrong sign — A33 (1/s): paper -1.1912e-6, ours 1.1912e-6
+    /// (relative difference 2.000)`; the explanation is left to the caller.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} {} — {}: paper {:.5e}, ours {:.5e} (relative difference {:.3})",
+            self.id,
+            self.title,
+            self.quantity,
+            self.paper_value,
+            self.our_value,
+            self.relative_difference
+        )
+    }
+}
+
 fn finding(
     id: &'static str,
     title: &'static str,

@@ -17,6 +17,7 @@
 //! * [`mod@findings`]: the audited contradictions of the paper, as data.
 //! * [`kinematics`]: which attitude angles; their effect on the kinematic rows.
 //! * [`states`]: state and input names and indices.
+//! * [`motor`]: the despin motor's separate constants and their combinations b, k.
 //! * [`modes`]: eigenvalues of the model matrices.
 
 pub mod consistent;
@@ -25,6 +26,7 @@ pub mod findings;
 pub mod identify;
 pub mod kinematics;
 pub mod modes;
+pub mod motor;
 pub mod paper;
 pub mod paper_form;
 pub mod params;
@@ -35,5 +37,6 @@ pub use error::DualspinError;
 pub use findings::{Finding, findings};
 pub use identify::{Identification, dimensional_example, identify_from_paper};
 pub use kinematics::AttitudeAngles;
+pub use motor::DespinMotor;
 pub use paper_form::{PaperElements, PaperGravityGradient};
 pub use params::{GravityGradientCoeffs, ParamValues, PhysicalParams};

@@ -215,6 +215,12 @@ impl PhysicalParams {
     pub fn rotor_rate_inertial_rad_s(&self) -> f64 {
         self.values.rotor_rate_rel_platform_rad_s + self.values.mean_motion_rad_s
     }
+    /// e0 = k Ω_R0 / b, the armature voltage holding the nominal rotor rate, V
+    /// ([`crate::motor`]; δe is measured from it).
+    pub fn nominal_voltage_v(&self) -> f64 {
+        self.values.motor_damping_nms_per_rad * self.values.rotor_rate_rel_platform_rad_s
+            / self.values.motor_gain_nm_per_v
+    }
     /// Rotor rate in revolutions per minute (relative to the platform).
     pub fn rotor_rate_rel_platform_rpm(&self) -> f64 {
         self.values.rotor_rate_rel_platform_rad_s * 60.0 / std::f64::consts::TAU

@@ -98,6 +98,18 @@ fn findings_values_match_independent_sources() {
         close(f.paper_value, printed, 1e-15, id);
         close(f.our_value, num(&o["textbook_gg"][key]), 1e-9, id);
     }
+    // physics.md §4.4: no single scale factor (of either sign) maps the printed entries onto the
+    // textbook ones: the three ratios differ pairwise by more than a factor 2.
+    let ratios: Vec<f64> = ["F4a", "F4b", "F4c"]
+        .iter()
+        .map(|id| get(&all, id).paper_value / get(&all, id).our_value)
+        .collect();
+    for i in 0..3 {
+        for j in i + 1..3 {
+            let r = (ratios[i] / ratios[j]).abs();
+            assert!(!(0.5..=2.0).contains(&r), "ratios {ratios:?}");
+        }
+    }
     let f5 = get(&all, "F5");
     close(
         f5.paper_value,
@@ -159,6 +171,7 @@ fn finding_ids_are_unique_and_documented() {
         );
         assert!(!f.title.is_empty() && !f.quantity.is_empty() && f.explanation.len() > 40);
         assert!((0.0..=2.0).contains(&f.relative_difference), "{}", f.id);
+        assert!(f.to_string().starts_with(f.id));
         let scale = f.paper_value.abs().max(f.our_value.abs());
         if scale > 0.0 {
             let want = (f.paper_value - f.our_value).abs() / scale;
