@@ -306,3 +306,35 @@ fn equatorial_frame_angle_departs_from_argument_of_latitude_by_at_most_4_1_deg_a
     }
     assert!((worst - bound).abs() < 1e-3, "{worst} vs {bound}");
 }
+
+#[test]
+fn stability_frames_rotate_about_plus_y_at_nu_dot_and_alpha_dot() {
+    // Poisson's equation for C = C_IS: dC/dt = C [ω×] with ω_S = (0, rate, 0), so
+    // Cᵀ dC/dt must be the skew matrix of (0, rate, 0). Five-point differences with dt = 1 s
+    // are accurate to ~1e-12 rad/s here; tolerance 1e-9 of the rate.
+    let o = inclined(0.2);
+    let skew_y = |m: nalgebra::Matrix3<f64>| (m[(0, 2)] - m[(2, 0)]) / 2.0;
+    for k in 0..30 {
+        let t = 241.0 * k as f64;
+        let s = o.state_at(t);
+        for (frame, rate) in [(0, s.nu_dot_rad_s), (1, s.alpha_dot_rad_s)] {
+            let c = |tt: f64| {
+                let st = o.state_at(tt);
+                if frame == 0 {
+                    st.eci_from_lvlh()
+                } else {
+                    st.eci_from_equatorial_stability()
+                }
+            };
+            let dc = (c(t - 2.0) - 8.0 * c(t - 1.0) + 8.0 * c(t + 1.0) - c(t + 2.0)) / 12.0;
+            let w = c(t).transpose() * dc;
+            // [ω×] for ω = (0, w_y, 0) has (0,2) = +w_y, (2,0) = -w_y and zeros elsewhere.
+            assert!(
+                (skew_y(w) - rate).abs() < 1e-9 * rate.abs(),
+                "frame {frame} t={t}"
+            );
+            let off = w[(0, 1)].abs() + w[(1, 0)].abs() + w[(1, 2)].abs() + w[(2, 1)].abs();
+            assert!(off < 1e-9 * rate.abs(), "frame {frame} t={t}: {off}");
+        }
+    }
+}
