@@ -109,6 +109,10 @@ pub struct LoopAnalysis {
     pub closed: ClosedLoop,
     /// The closed loop with the other sign, to show what it does.
     pub other_sign: ClosedLoop,
+    /// The sign under which the nutation modes are damped (the larger smallest oscillatory
+    /// damping ratio of the two signs); the paper's printed signs are inconsistent, so this is
+    /// what fixes each loop's sign (issue 2, item 4).
+    pub nutation_damping_sign: FeedbackSign,
 }
 
 impl Loop {
@@ -118,6 +122,8 @@ impl Loop {
             .plant()
             .subsystem(&[DELTA_E], &[self.sensed().index()])?;
         let (_, cancellations) = self.plant_tf()?.minreal(MINREAL_DEFAULT_TOL)?;
+        let closed = self.closed_loop_analysis()?;
+        let other = self.with_flipped_sign().closed_loop_analysis()?;
         Ok(LoopAnalysis {
             model: self.model().to_string(),
             sensed: self.sensed(),
@@ -133,8 +139,9 @@ impl Loop {
                     distance: c.distance,
                 })
                 .collect(),
-            closed: self.closed_loop_analysis()?,
-            other_sign: self.with_flipped_sign().closed_loop_analysis()?,
+            nutation_damping_sign: nutation_damping_sign(&closed, &other),
+            closed,
+            other_sign: other,
         })
     }
 
@@ -180,6 +187,16 @@ impl Loop {
             flagged,
             min_oscillatory_damping,
         })
+    }
+}
+
+/// The sign whose closed loop has the larger smallest oscillatory damping ratio.
+fn nutation_damping_sign(a: &ClosedLoop, b: &ClosedLoop) -> FeedbackSign {
+    let worst = |c: &ClosedLoop| c.min_oscillatory_damping.unwrap_or(f64::NEG_INFINITY);
+    if worst(a) >= worst(b) {
+        a.feedback
+    } else {
+        b.feedback
     }
 }
 

@@ -102,6 +102,10 @@ fn verdicts_name_every_unstable_pole() {
         // sign destabilises (lateral, directional) or leaves a real divergence (longitudinal).
         assert!(l.closed.min_oscillatory_damping.unwrap() > 0.0, "{name}");
         assert!(!l.other_sign.stable, "{name}");
+        assert_eq!(
+            l.nutation_damping_sign, l.closed.feedback,
+            "{name}: the scenario's sign damps nutation"
+        );
     }
     // Longitudinal integrators: invisible to θ and unreachable from δe (φ̇ = p, ψ̇ = r).
     let lon = &a.loops["longitudinal"].closed.flagged;

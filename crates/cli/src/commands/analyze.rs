@@ -102,6 +102,15 @@ fn tables(a: &ScenarioAnalysis) -> String {
                 num(c.distance)
             );
         }
+        out += &format!(
+            "sign that damps nutation: {:?}{}\n",
+            l.nutation_damping_sign,
+            if l.nutation_damping_sign == l.closed.feedback {
+                " (the loop's sign)"
+            } else {
+                " (NOT the loop's sign)"
+            }
+        );
         out += &closed_table(&l.closed);
         let o = &l.other_sign;
         let worst = o
