@@ -214,6 +214,7 @@ proptest! {
     #![proptest_config(ProptestConfig {
         cases: 256,
         rng_seed: proptest::test_runner::RngSeed::Fixed(7),
+        failure_persistence: None,
         ..ProptestConfig::default()
     })]
 

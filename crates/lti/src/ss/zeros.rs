@@ -20,10 +20,22 @@
 //!
 //! Every step is an orthogonal transformation or a rank decision, so the computed zeros are exact
 //! for a system within `O(eps ||P||)` of the given one (no polynomial expansion, no powers of
-//! `A`). Rank decisions count singular values above
+//! `A`). Rank decisions on `C1` and on the *given* `D` count singular values above
 //! `tol = max(n + p, n + m) * eps * ||[[A, B], [C, D]]||_F`, the usual numerical-rank threshold
-//! (that of MATLAB's `rank`) scaled to the whole pencil, so entries of `B` as small as `1e-5`
-//! of the norm are treated as structurally present.
+//! (that of MATLAB's `rank`) scaled to the whole pencil, so entries of `B` as small as `1e-5` of
+//! the norm are structurally present.
+//!
+//! The *reduced* feedthroughs `V2' B` need a looser test. Rounding in the computed row space of
+//! `C1` (an angle of a few `eps`, growing from pass to pass with the relative degree) leaks into
+//! `V2' B` as `angle * ||B||`: structurally zero "Markov parameters" come out as `1e-15..1e-12`
+//! of `||B||` (measured for relative degrees 6 to 10), and treating such noise as full rank gives
+//! a spurious finite zero of size `~1/noise` and ruins the others (MATLAB's `tzero` docs warn of
+//! "large finite zeros instead of infinite"). So after the first pass a singular value of the
+//! reduced `D` counts only above `max(tol, sqrt(eps) ||B_k||_F)`. `sqrt(eps) = 1.5e-8` leaves
+//! four decades over that noise, and for the paper's plants the reduced feedthroughs are of the
+//! order of `||B_k||` itself. The price: a genuine zero larger than about
+//! `||A|| / sqrt(eps) ≈ 7e7 ||A||` is reported as infinite (dropped), which at working precision it
+//! is.
 //!
 //! Only square systems (`m = p`, including SISO) are handled; for them the pencil is square and
 //! its reduced form has an invertible feedthrough.
@@ -50,7 +62,9 @@ impl StateSpace {
         }
         let (n, m, p) = (self.n_states(), self.n_inputs(), self.n_outputs());
         let norm = pencil_norm(self);
-        let tol = (n + p).max(n + m) as f64 * f64::EPSILON * norm;
+        let dims = (n + p).max(n + m) as f64;
+        let floor = f64::EPSILON * norm;
+        let mut first_pass = true;
         let (mut a, mut b, mut c, mut d) = (
             self.a().clone(),
             self.b().clone(),
@@ -60,7 +74,13 @@ impl StateSpace {
         loop {
             let n = a.nrows();
             let svd_d = linalg::svd(d.clone())?;
-            let sigma = svd_d.singular_values.iter().filter(|s| **s > tol).count();
+            let tol_d = if first_pass {
+                dims * floor
+            } else {
+                (dims * floor).max(f64::EPSILON.sqrt() * b.norm())
+            };
+            first_pass = false;
+            let sigma = svd_d.singular_values.iter().filter(|s| **s > tol_d).count();
             if sigma == p {
                 if n == 0 {
                     return Ok(Vec::new());
@@ -84,7 +104,8 @@ impl StateSpace {
             let c2 = cw.rows(0, sigma).into_owned();
             let d2 = dw.rows(0, sigma).into_owned();
             let svd_c = linalg::svd(c1)?;
-            let rho = svd_c.singular_values.iter().filter(|s| **s > tol).count();
+            let tol_c = dims * floor;
+            let rho = svd_c.singular_values.iter().filter(|s| **s > tol_c).count();
             if rho < k {
                 return Err(LtiError::SingularPencil);
             }

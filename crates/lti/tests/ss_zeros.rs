@@ -1,0 +1,155 @@
+//! Transmission zeros and controllability on textbook systems with closed-form answers, and on
+//! a seeded random square MIMO system against scipy QZ on the Rosenbrock pencil
+//! (tests/oracles/lti_ss.py).
+
+use lti::{Complex64, LtiError, PBH_DEFAULT_TOL, StateSpace, TransferFunction};
+use nalgebra::DMatrix;
+
+fn c(re: f64, im: f64) -> Complex64 {
+    Complex64::new(re, im)
+}
+
+fn assert_roots(got: &[Complex64], want: &[Complex64], tol: f64) {
+    assert_eq!(got.len(), want.len(), "{got:?} vs {want:?}");
+    let mut used = vec![false; got.len()];
+    for w in want {
+        let (j, d) = got
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| !used[*j])
+            .map(|(j, g)| (j, (g - w).norm()))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap();
+        used[j] = true;
+        assert!(d <= tol * w.norm().max(1.0), "{w}: {d:e}; got {got:?}");
+    }
+}
+
+fn ss_of(num: &[f64], den: &[f64]) -> StateSpace {
+    StateSpace::from_tf(&TransferFunction::from_descending(num, den).unwrap()).unwrap()
+}
+
+#[test]
+fn siso_zeros_closed_forms() {
+    // (s+2)(s+3) / ((s+1)(s+4)(s+5)) = (s^2 + 5s + 6) / (s^3 + 10 s^2 + 29 s + 20).
+    let z = ss_of(&[1.0, 5.0, 6.0], &[1.0, 10.0, 29.0, 20.0])
+        .zeros()
+        .unwrap();
+    assert_roots(&z, &[c(-2.0, 0.0), c(-3.0, 0.0)], 1e-12);
+    // Non-minimum phase, relative degree 2: (s - 1) / (s + 1)^3.
+    let z = ss_of(&[1.0, -1.0], &[1.0, 3.0, 3.0, 1.0]).zeros().unwrap();
+    assert_roots(&z, &[c(1.0, 0.0)], 1e-12);
+    // Biproper with complex zeros: (s^2 + 2 s + 5) / (s^2 + 3 s + 2): zeros -1 ± 2j.
+    let z = ss_of(&[1.0, 2.0, 5.0], &[1.0, 3.0, 2.0]).zeros().unwrap();
+    assert_roots(&z, &[c(-1.0, 2.0), c(-1.0, -2.0)], 1e-12);
+    // Relative degree 8: no finite zeros.
+    let den: Vec<f64> = [1.0, 8.0, 28.0, 56.0, 70.0, 56.0, 28.0, 8.0, 1.0].to_vec();
+    assert!(ss_of(&[3.0], &den).zeros().unwrap().is_empty());
+}
+
+#[test]
+fn decoupling_zero_of_an_uncontrollable_mode() {
+    // A = diag(-1, -2), B = [1, 0]', C = [1, 1]: G = 1/(s+1); the uncontrollable mode -2 is
+    // an input-decoupling zero of the pencil, rank drops at s = -2.
+    let sys = StateSpace::new(
+        DMatrix::from_row_slice(2, 2, &[-1.0, 0.0, 0.0, -2.0]),
+        DMatrix::from_row_slice(2, 1, &[1.0, 0.0]),
+        DMatrix::from_row_slice(1, 2, &[1.0, 1.0]),
+        DMatrix::zeros(1, 1),
+    )
+    .unwrap();
+    assert_roots(&sys.zeros().unwrap(), &[c(-2.0, 0.0)], 1e-14);
+    assert_eq!(sys.controllability_rank().unwrap(), 1);
+    assert_eq!(sys.observability_rank().unwrap(), 2);
+    let modes = sys.controllability_modes(PBH_DEFAULT_TOL).unwrap();
+    let bad: Vec<_> = modes.iter().filter(|m| m.deficient).collect();
+    assert_eq!(bad.len(), 1);
+    assert_eq!(bad[0].eigenvalue, c(-2.0, 0.0));
+    // The controllable mode -1: [A + I, B] = [[0, 0, 1], [0, -1, 0]] has σ = (1, 1), ratio 1.
+    let good = modes.iter().find(|m| !m.deficient).unwrap();
+    assert!((good.sigma_normalized - 1.0).abs() < 1e-14);
+    // to_tf keeps the cancelling pair; minreal removes it.
+    let g = sys.to_tf(0, 0).unwrap();
+    let (g, cancelled) = g.minreal(lti::MINREAL_DEFAULT_TOL).unwrap();
+    assert_eq!(cancelled.len(), 1);
+    assert_eq!(g.den().degree(), 1);
+}
+
+#[test]
+fn mimo_zero_with_invertible_feedthrough() {
+    // Skogestad & Postlethwaite's G(s) = 1/(s+2) [[s-1, 4], [4.5, 2(s-1)]]: det G = 2(s-4)/(s+2),
+    // a single transmission zero at s = 4. Minimal realisation (by hand): G = D + C B/(s+2) with
+    // D = diag(1, 2), C B = [[-3, 4], [4.5, -6]] = [1, -1.5]' [-3, 4].
+    let sys = StateSpace::new(
+        DMatrix::from_element(1, 1, -2.0),
+        DMatrix::from_row_slice(1, 2, &[-3.0, 4.0]),
+        DMatrix::from_row_slice(2, 1, &[1.0, -1.5]),
+        DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, 2.0]),
+    )
+    .unwrap();
+    assert_roots(&sys.zeros().unwrap(), &[c(4.0, 0.0)], 1e-14);
+}
+
+#[derive(serde::Deserialize)]
+struct Mimo {
+    #[serde(rename = "A")]
+    a: Vec<Vec<f64>>,
+    #[serde(rename = "B")]
+    b: Vec<Vec<f64>>,
+    #[serde(rename = "C")]
+    c: Vec<Vec<f64>>,
+    #[serde(rename = "D")]
+    d: Vec<Vec<f64>>,
+    zeros: Vec<[f64; 2]>,
+}
+
+#[derive(serde::Deserialize)]
+struct Oracle {
+    mimo_example: Mimo,
+}
+
+fn mat(rows: &[Vec<f64>]) -> DMatrix<f64> {
+    DMatrix::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j])
+}
+
+#[test]
+fn mimo_zeros_with_zero_feedthrough_match_qz() {
+    let o: Oracle =
+        serde_json::from_str(include_str!("../../../tests/oracles/lti_ss.json")).unwrap();
+    let m = o.mimo_example;
+    let sys = StateSpace::new(mat(&m.a), mat(&m.b), mat(&m.c), mat(&m.d)).unwrap();
+    let want: Vec<Complex64> = m.zeros.iter().map(|z| c(z[0], z[1])).collect();
+    assert_roots(&sys.zeros().unwrap(), &want, 1e-10);
+}
+
+#[test]
+fn degenerate_and_invalid_cases() {
+    // Identically zero channel: C B = C A B = 0 with C orthogonal to the reachable space.
+    let sys = StateSpace::new(
+        DMatrix::from_row_slice(2, 2, &[-1.0, 0.0, 0.0, -2.0]),
+        DMatrix::from_row_slice(2, 1, &[1.0, 0.0]),
+        DMatrix::from_row_slice(1, 2, &[0.0, 1.0]),
+        DMatrix::zeros(1, 1),
+    )
+    .unwrap();
+    assert!(matches!(sys.zeros(), Err(LtiError::SingularPencil)));
+    let g = sys.to_tf(0, 0).unwrap();
+    assert!(g.num().is_zero());
+    assert_eq!(g.den().degree(), 2);
+    // Non-square.
+    let wide = StateSpace::new(
+        DMatrix::from_element(1, 1, -1.0),
+        DMatrix::from_row_slice(1, 2, &[1.0, 1.0]),
+        DMatrix::from_element(1, 1, 1.0),
+        DMatrix::zeros(1, 2),
+    )
+    .unwrap();
+    assert!(matches!(
+        wide.zeros(),
+        Err(LtiError::InvalidArgument { .. })
+    ));
+    assert!(matches!(
+        wide.to_tf(2, 0),
+        Err(LtiError::IndexOutOfRange { index: 2, .. })
+    ));
+}
