@@ -250,12 +250,30 @@ impl PhysicalParams {
         })
     }
 
+    /// The same vehicle in a circular orbit of period `period_s` (> 0): n0 = 2π / period.
+    pub fn with_orbit_period_s(&self, period_s: f64) -> Result<Self, DualspinError> {
+        if !(period_s.is_finite() && period_s > 0.0) {
+            return Err(DualspinError::NotPositive {
+                what: "period_s",
+                value: period_s,
+            });
+        }
+        self.with_mean_motion(std::f64::consts::TAU / period_s)
+    }
+
     /// The same vehicle with a different mean motion n0 (rad/s, ≥ 0).
     pub fn with_mean_motion(&self, mean_motion_rad_s: f64) -> Result<Self, DualspinError> {
         Self::new(ParamValues {
             mean_motion_rad_s,
             ..self.values
         })
+    }
+}
+
+impl TryFrom<ParamValues> for PhysicalParams {
+    type Error = DualspinError;
+    fn try_from(values: ParamValues) -> Result<Self, Self::Error> {
+        Self::new(values)
     }
 }
 
@@ -376,6 +394,14 @@ mod tests {
         let p = PhysicalParams::new(good()).expect("valid");
         assert!(p.scaled(0.0).is_err());
         assert!(p.scaled(f64::INFINITY).is_err());
+        assert!(p.with_orbit_period_s(0.0).is_err());
+        let o = p.with_orbit_period_s(7225.67).expect("positive period");
+        // n0 = 2π/T; 1e-15 relative is rounding.
+        assert!((o.mean_motion_rad_s() * 7225.67 / std::f64::consts::TAU - 1.0).abs() < 1e-15);
+        assert_eq!(
+            PhysicalParams::try_from(good()),
+            PhysicalParams::new(good())
+        );
         let s = p.scaled(2.0).expect("positive factor");
         assert_eq!(s.rotor_momentum_rel_nms(), 2.0 * p.rotor_momentum_rel_nms());
     }
