@@ -116,6 +116,31 @@ fn coefficients_spanning_1e_minus_28_to_1e1() {
 }
 
 #[test]
+fn paper_loop_like_roots_with_coefficients_down_to_1e_minus_30() {
+    // A closed-loop set of the kind physics.md §4.10 reports (r-loop and p-loop): roots from
+    // 1e-13 to 26 rad/s in magnitude, both half planes, two exact zeros. The constant term of the
+    // nonzero part is 26 * 14.96 * 1.46e-3 * 4.88e-4 * 9.7e-7 * 3e-8 * 1e-13 ≈ 8.1e-31.
+    let roots = [
+        c(-26.0, 0.0),
+        c(-2.660, 2.808),
+        c(-2.660, -2.808),
+        c(-1.46e-3, 0.0),
+        c(4.88e-4, 0.0),
+        c(9.7e-7, 0.0),
+        c(-3e-8, 0.0),
+        c(-1e-13, 0.0),
+        c(0.0, 0.0),
+        c(0.0, 0.0),
+    ];
+    let p = Polynomial::from_roots(&roots);
+    let low = p.coeffs()[2].abs();
+    assert!(low > 1e-31 && low < 1e-29, "{low:e}");
+    let r = p.roots().unwrap();
+    assert_eq!(r.iter().filter(|z| **z == c(0.0, 0.0)).count(), 2);
+    assert_roots_rel(&r, &roots, 1e-10);
+}
+
+#[test]
 fn exact_zero_roots_are_exact() {
     // s^3 (s + 1)(s + 2): three exact zeros.
     let p = Polynomial::new(vec![0.0, 0.0, 0.0, 2.0, 3.0, 1.0]);

@@ -278,3 +278,34 @@ fn damp_of_theta_loop_matches_python_control() {
     let json = serde_json::to_string(&d).unwrap();
     assert!(json.contains("wn_rad_s"));
 }
+
+#[test]
+fn positive_feedback_channel_equals_negative_with_negated_compensator() {
+    let o = oracle();
+    let plant = plant_all_states(&o);
+    let neg = plant
+        .feedback_channel_tf(&k_theta(), DE, THETA, FeedbackSign::Negative)
+        .unwrap();
+    let pos = plant
+        .feedback_channel_tf(&k_theta().negate(), DE, THETA, FeedbackSign::Positive)
+        .unwrap();
+    assert_eq!(neg.a(), pos.a());
+    // The δn input passes through: its channel to θ differs from the open loop only through
+    // the loop, and at high frequency both tend to the open-loop 1/s of θ' = q + δn.
+    let w = 1e4;
+    let open = plant.to_tf(1, THETA).unwrap().freq_response(w);
+    let closed = neg.to_tf(1, THETA).unwrap().freq_response(w);
+    assert!((closed - open).norm() < 1e-6 * open.norm());
+    assert!((open - Complex64::new(0.0, -1.0 / w)).norm() < 1e-6 * open.norm());
+    // Bad indices are errors, not panics.
+    assert!(
+        plant
+            .feedback_channel_tf(&k_theta(), 2, THETA, FeedbackSign::Negative)
+            .is_err()
+    );
+    assert!(
+        plant
+            .feedback_channel_tf(&k_theta(), DE, 6, FeedbackSign::Negative)
+            .is_err()
+    );
+}
