@@ -203,6 +203,50 @@ impl ConsistentModel {
         )?)
     }
 
+    /// The map G from an external body torque T (N·m, body axes) to the state derivative,
+    /// ẋ += G T: ṗ = T_x/J_x, (q̇, ṙ) = Δ⁻¹ [[J_z, −I_YZ], [−I_YZ, I_Y]] (T_y, T_z) (the platform's
+    /// spin-plane inertia, because the rotor's axial torque is internal), δΩ̇ = −q̇ (rotor
+    /// inertial rate unchanged by an external torque). For disturbance torques, and for
+    /// gravity-gradient linearisations other than LVLH ([`crate::gravity_gradient`]).
+    pub fn torque_input(&self) -> SMatrix<f64, CONSISTENT_STATES, 3> {
+        let p = &self.params;
+        let d = p.delta_kgm4();
+        let (jz, iy, iyz) = (p.jz_kgm2(), p.iy_platform_kgm2(), p.iyz_platform_kgm2());
+        let mut g = SMatrix::<f64, CONSISTENT_STATES, 3>::zeros();
+        g[(P, 0)] = 1.0 / p.jx_kgm2();
+        g[(Q, 1)] = jz / d;
+        g[(Q, 2)] = -iyz / d;
+        g[(R, 1)] = -iyz / d;
+        g[(R, 2)] = iy / d;
+        g[(DELTA_OMEGA, 1)] = -jz / d;
+        g[(DELTA_OMEGA, 2)] = iyz / d;
+        g
+    }
+
+    /// A with a general gravity-gradient stiffness instead of the LVLH one: `stiffness_nm_per_rad`
+    /// K (T ≈ T₀ + K (φ, θ, ψ), e.g. from [`crate::gravity_gradient::linearised`] for an inclined
+    /// orbit) and frame rate `nu_dot_rad_s`.
+    pub fn a_with_stiffness(
+        &self,
+        stiffness_nm_per_rad: &nalgebra::Matrix3<f64>,
+        nu_dot_rad_s: f64,
+    ) -> ConsistentA {
+        let mut a = self.a(0.0, nu_dot_rad_s);
+        let gk = self.torque_input() * stiffness_nm_per_rad;
+        for i in 0..CONSISTENT_STATES {
+            for (col, state) in [PHI, THETA, PSI].into_iter().enumerate() {
+                a[(i, state)] += gk[(i, col)];
+            }
+        }
+        a
+    }
+
+    /// The affine term with a general gravity-gradient torque at zero attitude `t0_nm` (T₀):
+    /// the gyroscopic −n0² I_YZ/J_x in ṗ plus G T₀.
+    pub fn bias_with_torque(&self, t0_nm: &nalgebra::Vector3<f64>) -> ConsistentVector {
+        self.bias_fixed + self.torque_input() * t0_nm
+    }
+
     /// The steady state of the circular model with u = 0: x_eq solving A x + bias = 0 (a small
     /// roll offset with the matching yaw rate r = −n0 φ), or `None` if A is singular (n0 = 0).
     pub fn circular_equilibrium(&self) -> Option<ConsistentVector> {

@@ -14,6 +14,7 @@
 //!   its paper-fidelity time-varying form.
 //! * [`consistent`]: the 7-state model in orbit with textbook gravity gradient, orbit-rate
 //!   coupling and the roll torque bias; A(w2, ν̇) for elliptic orbits.
+//! * [`gravity_gradient`]: exact torque, its linearisation, inclined-orbit terms.
 //! * [`mod@findings`]: the audited contradictions of the paper, as data.
 //! * [`kinematics`]: which attitude angles; their effect on the kinematic rows.
 //! * [`states`]: state and input names and indices.
@@ -23,6 +24,7 @@
 pub mod consistent;
 pub mod error;
 pub mod findings;
+pub mod gravity_gradient;
 pub mod identify;
 pub mod kinematics;
 pub mod modes;

@@ -458,3 +458,30 @@ fn dimensional_example_matches_physics_note() {
     assert!((a.a - a0.a).norm() < 1e-12 * a0.a.norm());
     assert!((a.b - a0.b).norm() < 1e-12 * a0.b.norm());
 }
+
+#[test]
+fn general_stiffness_path_reproduces_the_lvlh_model() {
+    // The LVLH stiffness and torque from gravity_gradient, mapped by torque_input, equal the
+    // closed-form entries (itself checked against sympy above): 1e-12 relative.
+    use dualspin::gravity_gradient::{linearised, total_inertia_kgm2};
+    let id = identify_from_paper().expect("identifies");
+    let m = ConsistentModel::new(&id.params);
+    let n0 = paper_mean_motion_rad_s();
+    let (t0, k) = linearised(
+        &total_inertia_kgm2(&id.params),
+        &nalgebra::Vector3::z(),
+        n0 * n0,
+    );
+    let a = m.a_with_stiffness(&k, n0);
+    let want = m.circular();
+    assert!((a - want.a).norm() < 1e-12 * want.a.norm());
+    let bias = m.bias_with_torque(&t0);
+    assert!((bias - want.bias).norm() < 1e-12 * want.bias.norm());
+    // δe enters like a torque −b δe on the platform's spin axis plus b δe/I_S on the rotor.
+    let g = m.torque_input();
+    let bm = id.params.motor_gain_nm_per_v();
+    for i in 0..6 {
+        let via_torque = -bm * g[(i, 1)];
+        assert!((m.b()[(i, 0)] - via_torque).abs() < 1e-12 * m.b()[(i, 0)].abs() + 1e-300);
+    }
+}
