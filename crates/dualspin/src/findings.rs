@@ -124,9 +124,9 @@ pub fn findings() -> Result<Vec<Finding>, DualspinError> {
         finding(
             "F1",
             "Printed element formulas have the wrong overall sign",
-            "A22 (1/s) from the printed formula with positive h, N/R_dc, k vs the printed number",
+            "A22 (1/s) from the printed formula vs our formula, both with positive h, N/R_dc, k",
             printed_formulas.a22,
-            EQ2.a22,
+            ours_no_gg.a22,
             "The gyroscopic group (A13, A21, A31) and the motor group (A22, A23, A32, A33, B21, \
              B31) are printed with the opposite sign to the physics: with positive rotor momentum, \
              motor gain and back-EMF damping they give A22 > 0, i.e. anti-damping of the spin-axis \

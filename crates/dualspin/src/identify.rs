@@ -1,5 +1,8 @@
 //! Recovering Palapa B2R's grouped parameters from the paper's printed numbers (physics.md §3).
 //!
+//! Axes as in [`crate::params`]: Z nadir, Y = +orbit normal (spin/pitch), X = Y × Z; I_YZ and h
+//! come out positive (rotor spinning along +Y, the sense of the orbit rate).
+//!
 //! A and B depend only on inertia ratios, so the identification normalises J_z = 1 kg·m². The
 //! seven unknowns I_YZ, I_Y, h, J_x, I_S, b, k (over J_z) come from seven printed elements;
 //! A32 and A33 are left over as checks. Each step inverts one formula of

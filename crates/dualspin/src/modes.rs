@@ -1,4 +1,7 @@
 //! Eigenvalues of the fixed-size model matrices, sorted for comparison and printing.
+//!
+//! Continuous time: Re λ < 0 is a decaying mode; for these models Im λ ≈ 3.87 rad/s is the
+//! body-frame nutation, Im λ ≈ n0 the orbital roll–yaw mode.
 
 use lti::Complex64;
 use nalgebra::{DMatrix, SMatrix};

@@ -44,7 +44,8 @@ fn findings_values_match_independent_sources() {
     // Same arithmetic in numpy: 1e-9 relative; printed numbers: exact literals (1e-15).
     let f1 = get(&all, "F1");
     close(f1.paper_value, 9.7138e-4, 1e-4, "F1 printed formula A22");
-    close(f1.our_value, -9.7138e-4, 1e-15, "F1 printed number");
+    // Our formula reproduces the printed A22 (identified from it): 1e-12.
+    close(f1.our_value, -9.7138e-4, 1e-12, "F1 our formula");
     let f2 = get(&all, "F2");
     close(f2.paper_value, -1.1912e-6, 1e-15, "F2 printed");
     close(
