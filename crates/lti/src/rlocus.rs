@@ -1,1 +1,644 @@
-//! Root locus of `1 + K C0(s) G(s) = 0` over both gain signs.
+//! Root locus of `1 + K N(s)/D(s) = 0` over both gain signs, with its features as data.
+//!
+//! # Convention
+//! `N/D = C0(s) G(s)`: the compensator in unit-gain zero–pole form times the plant from the
+//! actuator to the sensed output. With the control law `u = -K C0(s) y` the closed-loop
+//! characteristic polynomial is `D(s) + K N(s)`, so
+//! * a negative-feedback design `u = -K C0 y` sits at its printed gain `K`;
+//! * a positive-feedback design `u = +K C0 y` sits at `-K`.
+//!
+//! The paper's loops (Muliadi–Jenie–Budiyono, Section 5): longitudinal `theta`-feedback at
+//! `K = -29800`, lateral `u = +1.5e6 C0 p` at `K = -1.5e6`, directional `u = -3e5 r` at
+//! `K = +3e5`. Both signs are first class ([`GainSign`]); the combined result runs each branch
+//! from its `K -> -inf` end through its open-loop pole at `K = 0` to its `K -> +inf` end, gains
+//! ascending. The classical angle rules hold for the gain `K lead(N)/lead(D)`: when the leading
+//! coefficients have opposite signs (the paper's plants, whose `B21 < 0`) the `K > 0` locus
+//! obeys the 0-degree rules and the `K < 0` locus the 180-degree ones; every feature reported
+//! here already accounts for that.
+//!
+//! # Method
+//! 1. **Cancellations.** Exact common factors `s^k` are stripped (poles at the origin stay
+//!    exact); pole–zero pairs closer than `cancellation_rel_tol` (default `sqrt(eps)`) times the
+//!    largest pole/zero modulus are removed from the drawn locus and reported in
+//!    [`RootLocus::near_cancellations`] (see [`Cancellation`] for why that tolerance).
+//! 2. **Features**, analytic from the reduced `N`, `D`: asymptote centroid
+//!    `(sum p - sum z)/(n - m)` and angles `(2k+1) 180/(n-m)` (`K > 0`), `2k 180/(n-m)` (`K < 0`);
+//!    real-axis segments; breakaway/break-in points, the roots of `N D' - N' D` where
+//!    `K = -D/N` is real (complex ones included); j-omega crossings, the real roots of
+//!    `Im(D(jw) conj N(jw)) = 0`; departure and arrival angles from the angle condition.
+//!    Feature points are polished by Newton steps on `N`, `D` themselves.
+//! 3. **View**: the bounding box of the finite poles, zeros, breakaway points, j-omega crossings
+//!    (`+-j omega`) and the centroid; its size is `max(width, height)` (1 if all coincide).
+//! 4. **Adaptive gains**, no fixed grid and no fixed `K_max`: each sign is marched in `|K|` from
+//!    the open-loop poles. A step is accepted when every branch moves by at most
+//!    `step_fraction * view size` (within one view size of the view centre; beyond, the bound
+//!    grows with the square of the distance, capped at half of it) and turns by at most
+//!    `max_turn_deg` (except at a breakaway, a genuine corner). The gain increment is adapted
+//!    to the measured step, breakaway and crossing gains are stepped onto exactly, and the march
+//!    ends once every branch is at its zero (within `zero_fraction` of the local scale) or beyond
+//!    `far_factor` view sizes within `asymptote_tol_deg` of an asymptote.
+//! 5. **Tracking**: the roots at each new gain come from Aberth sweeps warm-started at the
+//!    secant prediction and are assigned to branches by the Hungarian algorithm on distances,
+//!    so branches never swap or jump.
+//!
+//! Compute takes no axis limits, colours or paths: figures are drawn from this data elsewhere.
+
+mod assign;
+mod cancel;
+mod features;
+mod polish;
+mod sweep;
+mod wire;
+
+pub use cancel::Cancellation;
+
+use crate::{LtiError, Polynomial};
+use num_complex::Complex64;
+use serde::Serialize;
+
+/// Which gains to sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum GainSign {
+    /// `K >= 0`.
+    Positive,
+    /// `K <= 0`.
+    Negative,
+    /// Both halves, joined at the open-loop poles.
+    Both,
+}
+
+impl GainSign {
+    fn includes(self, sigma: f64) -> bool {
+        match self {
+            GainSign::Positive => sigma > 0.0,
+            GainSign::Negative => sigma < 0.0,
+            GainSign::Both => true,
+        }
+    }
+}
+
+/// Resolution and termination settings; every length is relative to the view size.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
+pub struct RootLocusOptions {
+    /// Which gain sign(s) to sweep.
+    pub sign: GainSign,
+    /// Largest distance between consecutive points of a branch, as a fraction of the view size
+    /// (beyond the view, of the distance to its centre). Default `0.01`: 100 steps across the
+    /// view, under 1 % of a figure's width per segment.
+    pub step_fraction: f64,
+    /// Largest turn between consecutive segments of a branch, degrees. Default `5`: visually
+    /// smooth (a circle drawn with 5 degree turns deviates from the true arc by 0.1 % of its
+    /// radius).
+    pub max_turn_deg: f64,
+    /// A branch has reached a zero when within this fraction of `min(view size, distance from
+    /// the zero to its nearest other pole or zero)`. Default `1e-3`: invisible at that scale.
+    pub zero_fraction: f64,
+    /// A branch follows its asymptote when its angle seen from the centroid is within this many
+    /// degrees of an asymptote angle. Default `1`.
+    pub asymptote_tol_deg: f64,
+    /// ... and it is at least this many view sizes from the centroid. Default `5`.
+    pub far_factor: f64,
+    /// Relative pole–zero distance (times the largest finite pole/zero modulus) below which a
+    /// pair is a near cancellation. Default `sqrt(eps) ~ 1.49e-8`, see [`Cancellation`].
+    pub cancellation_rel_tol: f64,
+    /// Upper bound on the points per gain sign (a safety net; the paper's loops need a few
+    /// hundred). Default `20000`.
+    pub max_points: usize,
+}
+
+impl Default for RootLocusOptions {
+    fn default() -> Self {
+        Self {
+            sign: GainSign::Both,
+            step_fraction: 0.01,
+            max_turn_deg: 5.0,
+            zero_fraction: 1e-3,
+            asymptote_tol_deg: 1.0,
+            far_factor: 5.0,
+            cancellation_rel_tol: f64::EPSILON.sqrt(),
+            max_points: 20_000,
+        }
+    }
+}
+
+/// The bounding box that sets the locus' resolution.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct View {
+    /// Smallest real part.
+    pub re_min: f64,
+    /// Largest real part.
+    pub re_max: f64,
+    /// Smallest imaginary part.
+    pub im_min: f64,
+    /// Largest imaginary part.
+    pub im_max: f64,
+    /// `max(width, height)`, or 1 when the box is a point.
+    pub size: f64,
+}
+
+impl View {
+    /// The box centre.
+    pub fn centre(&self) -> Complex64 {
+        Complex64::new(
+            0.5 * (self.re_min + self.re_max),
+            0.5 * (self.im_min + self.im_max),
+        )
+    }
+}
+
+/// Asymptote angles for each gain sign, degrees in `[0, 360)`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AsymptoteAngles {
+    /// `(2k+1) 180 / (n-m)`.
+    pub positive: Vec<f64>,
+    /// `2k 180 / (n-m)`.
+    pub negative: Vec<f64>,
+}
+
+/// Asymptotes of the `n - m` branches that go to infinity.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Asymptotes {
+    /// `(sum p - sum z)/(n - m)`; `None` when `n = m`.
+    pub centroid: Option<f64>,
+    /// Angles per sign.
+    pub angles_deg: AsymptoteAngles,
+}
+
+/// A point of the locus with its (real) gain.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LocusPoint {
+    /// The point, serialised `[re, im]`.
+    #[serde(serialize_with = "wire::complex")]
+    pub s: Complex64,
+    /// `K` with `D(s) + K N(s) = 0`.
+    pub gain: f64,
+}
+
+/// A crossing of the imaginary axis at `s = +-j omega`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AxisCrossing {
+    /// Crossing frequency, rad/s (`>= 0`; the conjugate crossing is implied).
+    pub omega: f64,
+    /// The gain there.
+    pub gain: f64,
+}
+
+/// Angles (degrees in `(-180, 180]`) with which branches leave a complex pole or reach a complex
+/// zero, per gain sign (one per multiplicity).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BranchAngles {
+    /// The pole or zero, `[re, im]`.
+    #[serde(serialize_with = "wire::complex")]
+    pub at: Complex64,
+    /// For `K > 0`.
+    pub positive_deg: Vec<f64>,
+    /// For `K < 0`.
+    pub negative_deg: Vec<f64>,
+}
+
+/// A real-axis interval of the locus, `[left, right]`; `None` is unbounded.
+pub type RealSegment = (Option<f64>, Option<f64>);
+
+/// Real-axis segments per gain sign.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RealAxisSegments {
+    /// On the `K > 0` locus.
+    pub positive: Vec<RealSegment>,
+    /// On the `K < 0` locus.
+    pub negative: Vec<RealSegment>,
+}
+
+/// The gain at a point (rlocfind), `K = -D(s)/N(s)`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GainAtPoint {
+    /// `Re K`.
+    pub gain: f64,
+    /// `Im K`: zero on the locus; its size says how far off the locus `s` is.
+    pub imaginary_residual: f64,
+}
+
+/// A computed root locus: features and sampled branches.
+#[derive(Debug, Clone, Serialize)]
+pub struct RootLocus {
+    /// The swept sign(s).
+    pub gain_sign: GainSign,
+    /// Open-loop poles of the drawn locus (after cancellations), `[re, im]`.
+    #[serde(serialize_with = "wire::complex_vec")]
+    pub poles: Vec<Complex64>,
+    /// Open-loop zeros of the drawn locus (after cancellations).
+    #[serde(serialize_with = "wire::complex_vec")]
+    pub zeros: Vec<Complex64>,
+    /// Removed pole–zero pairs (exact origin factors have distance 0).
+    pub near_cancellations: Vec<Cancellation>,
+    /// The view that sets the resolution.
+    pub view: View,
+    /// Asymptotes.
+    pub asymptotes: Asymptotes,
+    /// Real-axis segments.
+    pub real_axis_segments: RealAxisSegments,
+    /// Breakaway and break-in points of the swept sign(s).
+    pub breakaway_points: Vec<LocusPoint>,
+    /// Imaginary-axis crossings of the swept sign(s), `omega >= 0`, ascending.
+    pub imaginary_axis_crossings: Vec<AxisCrossing>,
+    /// Departure angles from complex poles.
+    pub departure_angles: Vec<BranchAngles>,
+    /// Arrival angles at complex zeros.
+    pub arrival_angles: Vec<BranchAngles>,
+    /// Gains of the samples, ascending; `branches[i][k]` is branch `i` at `gains[k]`.
+    pub gains: Vec<f64>,
+    /// One polyline per open-loop pole of the drawn locus.
+    #[serde(serialize_with = "wire::complex_vec_vec")]
+    pub branches: Vec<Vec<Complex64>>,
+    /// Whether every swept sign reached its termination test (zeros and asymptotes) within
+    /// `max_points`.
+    pub complete: bool,
+    #[serde(skip)]
+    num: Polynomial,
+    #[serde(skip)]
+    den: Polynomial,
+    #[serde(skip)]
+    num_reduced: Polynomial,
+    #[serde(skip)]
+    den_reduced: Polynomial,
+}
+
+impl RootLocus {
+    /// The root locus of `D(s) + K N(s) = 0` for the gains selected by `options.sign`.
+    ///
+    /// Errors: zero or non-finite polynomials, `deg N > deg D` ([`LtiError::NotProper`]),
+    /// invalid options, or a root-finder failure.
+    pub fn compute(
+        num: &Polynomial,
+        den: &Polynomial,
+        options: &RootLocusOptions,
+    ) -> Result<RootLocus, LtiError> {
+        validate(num, den, options)?;
+        let red = cancel::reduce(num, den, options.cancellation_rel_tol)?;
+        let (n, m) = (red.poles.len(), red.zeros.len());
+        let q = n - m;
+        let centroid = (q > 0).then(|| {
+            (red.poles.iter().map(|p| p.re).sum::<f64>()
+                - red.zeros.iter().map(|z| z.re).sum::<f64>())
+                / q as f64
+        });
+        let angles = |offset: f64| -> Vec<f64> {
+            (0..q)
+                .map(|k| (offset + 360.0 * k as f64) / q as f64)
+                .collect()
+        };
+        // The classical rules hold for the gain `K lead(N)/lead(D)`: with leading coefficients
+        // of opposite signs (the paper's plants, B21 < 0) the K > 0 locus obeys the 0-degree
+        // rules and the K < 0 locus the 180-degree ones.
+        let flipped = red.num.leading_coefficient() / red.den.leading_coefficient() < 0.0;
+        let (pos_offset, neg_offset) = if flipped { (0.0, 180.0) } else { (180.0, 0.0) };
+        let asymptotes = Asymptotes {
+            centroid,
+            angles_deg: AsymptoteAngles {
+                positive: angles(pos_offset),
+                negative: angles(neg_offset),
+            },
+        };
+        let wanted = |k: f64| options.sign.includes(k.signum());
+        let breakaway_points: Vec<LocusPoint> = features::breakaway(&red.num, &red.den)?
+            .into_iter()
+            .filter(|(_, k)| wanted(*k))
+            .map(|(s, gain)| LocusPoint { s, gain })
+            .collect();
+        let imaginary_axis_crossings: Vec<AxisCrossing> = features::line_crossings(
+            &red.num,
+            &red.den,
+            Complex64::new(0.0, 0.0),
+            Complex64::new(0.0, 1.0),
+            0.0,
+        )?
+        .into_iter()
+        .filter(|(_, _, k)| wanted(*k))
+        .map(|(omega, _, gain)| AxisCrossing { omega, gain })
+        .collect();
+        let view =
+            make_view(
+                red.poles
+                    .iter()
+                    .chain(&red.zeros)
+                    .copied()
+                    .chain(breakaway_points.iter().map(|b| b.s))
+                    .chain(imaginary_axis_crossings.iter().flat_map(|c| {
+                        [Complex64::new(0.0, c.omega), Complex64::new(0.0, -c.omega)]
+                    }))
+                    .chain(centroid.map(|c| Complex64::new(c, 0.0))),
+            );
+        // Poles/zeros closer than this are one multiple root for the angle formulas: the
+        // forward error of a computed double root is about sqrt(eps) relative.
+        let coincide = options.cancellation_rel_tol * view.size;
+        let angles_at = |points: &[Complex64], at_zero: bool| -> Vec<BranchAngles> {
+            points
+                .iter()
+                .filter(|z| z.im != 0.0)
+                .map(|&at| {
+                    let (mut positive_deg, mut negative_deg) = features::departure_or_arrival(
+                        &red.poles, &red.zeros, at, at_zero, coincide,
+                    );
+                    if flipped {
+                        std::mem::swap(&mut positive_deg, &mut negative_deg);
+                    }
+                    BranchAngles {
+                        at,
+                        positive_deg,
+                        negative_deg,
+                    }
+                })
+                .collect()
+        };
+        let departure_angles = angles_at(&red.poles, false);
+        let arrival_angles = angles_at(&red.zeros, true);
+        let real_axis_segments = RealAxisSegments {
+            positive: features::real_axis_segments(&red.poles, &red.zeros, !flipped),
+            negative: features::real_axis_segments(&red.poles, &red.zeros, flipped),
+        };
+
+        let mut halves = Vec::new();
+        for sigma in [-1.0, 1.0] {
+            if !options.sign.includes(sigma) {
+                continue;
+            }
+            let exact: Vec<(f64, bool)> = breakaway_points
+                .iter()
+                .filter(|b| b.gain * sigma > 0.0)
+                .map(|b| (b.gain.abs(), true))
+                .chain(
+                    imaginary_axis_crossings
+                        .iter()
+                        .filter(|c| c.gain * sigma > 0.0)
+                        .map(|c| (c.gain.abs(), false)),
+                )
+                .collect();
+            let params = sweep::Params {
+                num: &red.num,
+                den: &red.den,
+                sigma,
+                poles: &red.poles,
+                zeros: &red.zeros,
+                view_centre: view.centre(),
+                view_size: view.size,
+                step_fraction: options.step_fraction,
+                max_turn_rad: options.max_turn_deg.to_radians(),
+                zero_fraction: options.zero_fraction,
+                centroid,
+                asymptote_angles_rad: if sigma > 0.0 {
+                    &asymptotes.angles_deg.positive
+                } else {
+                    &asymptotes.angles_deg.negative
+                }
+                .iter()
+                .map(|a| a.to_radians())
+                .collect(),
+                asymptote_tol_rad: options.asymptote_tol_deg.to_radians(),
+                far_factor: options.far_factor,
+                exact,
+                max_points: options.max_points,
+            };
+            halves.push((sigma, sweep::march(&params)?));
+        }
+        let complete = halves.iter().all(|(_, h)| h.complete);
+        let (gains, branches) = join(n, halves);
+        Ok(RootLocus {
+            gain_sign: options.sign,
+            poles: red.poles,
+            zeros: red.zeros,
+            near_cancellations: red.cancellations,
+            view,
+            asymptotes,
+            real_axis_segments,
+            breakaway_points,
+            imaginary_axis_crossings,
+            departure_angles,
+            arrival_angles,
+            gains,
+            branches,
+            complete,
+            num: num.clone(),
+            den: den.clone(),
+            num_reduced: red.num,
+            den_reduced: red.den,
+        })
+    }
+
+    /// The gain that puts a closed-loop pole at `s` (rlocfind): `K = -D(s)/N(s)` on the full
+    /// open loop, with its imaginary part as the residual. Errors if `N(s) = 0` or `s` is not
+    /// finite.
+    pub fn gain_at(&self, s: Complex64) -> Result<GainAtPoint, LtiError> {
+        if !s.is_finite() {
+            return Err(LtiError::NotFinite {
+                what: "s",
+                value: if s.re.is_finite() { s.im } else { s.re },
+            });
+        }
+        let n = self.num.eval_complex(s);
+        if n.norm() == 0.0 {
+            return Err(LtiError::InvalidArgument {
+                what: "s",
+                expected: "a point that is not an open-loop zero",
+                found: format!("{s}"),
+            });
+        }
+        let k = -self.den.eval_complex(s) / n;
+        Ok(GainAtPoint {
+            gain: k.re,
+            imaginary_residual: k.im,
+        })
+    }
+
+    /// All closed-loop poles at gain `k` (the roots of `D + k N` for the full open loop),
+    /// sorted by real then imaginary part. The roots of cancelled pairs come from
+    /// [`Cancellation`]'s first-order formula, exact origin factors stay exactly 0, the rest are
+    /// the roots of the reduced characteristic polynomial.
+    pub fn closed_loop_poles(&self, k: f64) -> Result<Vec<Complex64>, LtiError> {
+        if !k.is_finite() {
+            return Err(LtiError::NotFinite {
+                what: "gain",
+                value: k,
+            });
+        }
+        let c = sweep::combine(&self.den_reduced, &self.num_reduced, k);
+        let mut out = if c.len() > 1 {
+            Polynomial::new(c).roots()?
+        } else {
+            Vec::new()
+        };
+        for (i, pair) in self.near_cancellations.iter().enumerate() {
+            let rest = |s: Complex64| {
+                let others = self
+                    .near_cancellations
+                    .iter()
+                    .enumerate()
+                    .filter(|(j, _)| *j != i);
+                let mut d = self.den_reduced.eval_complex(s);
+                let mut n = self.num_reduced.eval_complex(s);
+                for (_, o) in others {
+                    d *= s - o.pole;
+                    n *= s - o.zero;
+                }
+                (d, n)
+            };
+            out.push(pair.closed_loop_root(k, rest));
+        }
+        out.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+        Ok(out)
+    }
+
+    /// Where the swept branches cross the damping-ratio ray `s = w(-zeta + j sqrt(1 - zeta^2))`,
+    /// `w > 0` (upper half plane; the lower crossings are the conjugates), with their gains,
+    /// ordered by increasing `w`. `zeta` must lie in `[0, 1]`.
+    pub fn damping_ray_crossings(&self, zeta: f64) -> Result<Vec<LocusPoint>, LtiError> {
+        if !(0.0..=1.0).contains(&zeta) {
+            return Err(LtiError::InvalidArgument {
+                what: "zeta",
+                expected: "a damping ratio in [0, 1]",
+                found: format!("{zeta}"),
+            });
+        }
+        let dir = Complex64::new(-zeta, (1.0 - zeta * zeta).sqrt());
+        self.crossings(Complex64::new(0.0, 0.0), dir, f64::MIN_POSITIVE)
+    }
+
+    /// Where the swept branches cross the settling-time line `Re s = -4/Ts` (2 % criterion,
+    /// `Ts = 4/(zeta omega_n)`), `Im s >= 0`, with their gains, ordered by increasing `Im s`.
+    pub fn settling_line_crossings(
+        &self,
+        settling_time_s: f64,
+    ) -> Result<Vec<LocusPoint>, LtiError> {
+        if !(settling_time_s.is_finite() && settling_time_s > 0.0) {
+            return Err(LtiError::InvalidArgument {
+                what: "settling_time_s",
+                expected: "a positive finite time",
+                found: format!("{settling_time_s}"),
+            });
+        }
+        let a = Complex64::new(-4.0 / settling_time_s, 0.0);
+        self.crossings(a, Complex64::new(0.0, 1.0), 0.0)
+    }
+
+    fn crossings(
+        &self,
+        a: Complex64,
+        b: Complex64,
+        t_min: f64,
+    ) -> Result<Vec<LocusPoint>, LtiError> {
+        Ok(
+            features::line_crossings(&self.num_reduced, &self.den_reduced, a, b, t_min)?
+                .into_iter()
+                .filter(|(_, _, k)| self.gain_sign.includes(k.signum()))
+                .map(|(_, s, gain)| LocusPoint { s, gain })
+                .collect(),
+        )
+    }
+
+    /// The full open-loop numerator `N` as given.
+    pub fn num(&self) -> &Polynomial {
+        &self.num
+    }
+
+    /// The full open-loop denominator `D` as given.
+    pub fn den(&self) -> &Polynomial {
+        &self.den
+    }
+
+    /// The numerator of the drawn locus: `N` without its cancelled factors (see
+    /// [`near_cancellations`](Self::near_cancellations)); `branches` are roots of
+    /// `locus_den() + K locus_num()`.
+    pub fn locus_num(&self) -> &Polynomial {
+        &self.num_reduced
+    }
+
+    /// The denominator of the drawn locus: `D` without its cancelled factors.
+    pub fn locus_den(&self) -> &Polynomial {
+        &self.den_reduced
+    }
+}
+
+fn validate(num: &Polynomial, den: &Polynomial, o: &RootLocusOptions) -> Result<(), LtiError> {
+    for (what, p) in [("numerator", num), ("denominator", den)] {
+        if p.is_zero() {
+            return Err(LtiError::ZeroPolynomial { what });
+        }
+        if let Some(v) = p.coeffs().iter().find(|v| !v.is_finite()) {
+            return Err(LtiError::NotFinite { what, value: *v });
+        }
+    }
+    if num.degree() > den.degree() {
+        return Err(LtiError::NotProper {
+            num_degree: num.degree(),
+            den_degree: den.degree(),
+        });
+    }
+    let positive = [
+        ("step_fraction", o.step_fraction),
+        ("max_turn_deg", o.max_turn_deg),
+        ("zero_fraction", o.zero_fraction),
+        ("asymptote_tol_deg", o.asymptote_tol_deg),
+        ("far_factor", o.far_factor),
+        ("cancellation_rel_tol", o.cancellation_rel_tol),
+    ];
+    for (what, v) in positive {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(LtiError::InvalidArgument {
+                what,
+                expected: "a positive finite number",
+                found: format!("{v}"),
+            });
+        }
+    }
+    if o.max_points < 2 {
+        return Err(LtiError::InvalidArgument {
+            what: "max_points",
+            expected: "at least 2",
+            found: format!("{}", o.max_points),
+        });
+    }
+    Ok(())
+}
+
+fn make_view(points: impl Iterator<Item = Complex64>) -> View {
+    let mut v = View {
+        re_min: f64::INFINITY,
+        re_max: f64::NEG_INFINITY,
+        im_min: f64::INFINITY,
+        im_max: f64::NEG_INFINITY,
+        size: 1.0,
+    };
+    for p in points {
+        v.re_min = v.re_min.min(p.re);
+        v.re_max = v.re_max.max(p.re);
+        v.im_min = v.im_min.min(p.im);
+        v.im_max = v.im_max.max(p.im);
+    }
+    if !v.re_min.is_finite() {
+        (v.re_min, v.re_max, v.im_min, v.im_max) = (0.0, 0.0, 0.0, 0.0);
+    }
+    let size = (v.re_max - v.re_min).max(v.im_max - v.im_min);
+    v.size = if size > 0.0 { size } else { 1.0 };
+    v
+}
+
+/// Joins the halves into ascending gains, each branch through its pole at `K = 0`.
+fn join(n: usize, halves: Vec<(f64, sweep::Sweep)>) -> (Vec<f64>, Vec<Vec<Complex64>>) {
+    let mut gains = Vec::new();
+    let mut branches = vec![Vec::new(); n];
+    for (sigma, h) in halves {
+        let order: Vec<usize> = if sigma < 0.0 {
+            (0..h.ts.len()).rev().collect()
+        } else {
+            // Skip K = 0 when the negative half already supplied it.
+            let skip = usize::from(!gains.is_empty());
+            (skip..h.ts.len()).collect()
+        };
+        for k in order {
+            gains.push(sigma * h.ts[k]);
+            for (i, b) in branches.iter_mut().enumerate() {
+                b.push(h.roots[k][i]);
+            }
+        }
+    }
+    (gains, branches)
+}

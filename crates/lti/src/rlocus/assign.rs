@@ -1,0 +1,124 @@
+//! Optimal assignment of new roots to branches (Hungarian algorithm).
+//!
+//! Between two gains every branch must continue to exactly one new root. Greedy nearest-root
+//! matching (python-control) can give two branches the same root or swap branches where they
+//! pass close to each other; the assignment that minimises the *sum* of distances cannot.
+//! Kuhn–Munkres with row/column potentials (Jonker–Volgenant shortest augmenting paths), `O(n^3)`,
+//! microseconds for the `n <= 10` of a root locus.
+
+use num_complex::Complex64;
+
+/// Returns `perm` with `perm[i]` the index in `next` assigned to branch `i` (whose predicted
+/// position is `predicted[i]`), minimising `sum_i |predicted[i] - next[perm[i]]|`.
+pub(super) fn assign(predicted: &[Complex64], next: &[Complex64]) -> Vec<usize> {
+    let n = predicted.len();
+    debug_assert_eq!(n, next.len());
+    if n <= 1 {
+        return (0..n).collect();
+    }
+    let cost = |i: usize, j: usize| (predicted[i] - next[j]).norm();
+    // 1-based arrays as in the classic formulation; index 0 is the virtual column.
+    let inf = f64::INFINITY;
+    let mut u = vec![0.0; n + 1];
+    let mut v = vec![0.0; n + 1];
+    let mut p = vec![0usize; n + 1]; // p[j]: row matched to column j
+    let mut way = vec![0usize; n + 1];
+    for i in 1..=n {
+        p[0] = i;
+        let mut j0 = 0;
+        let mut minv = vec![inf; n + 1];
+        let mut used = vec![false; n + 1];
+        loop {
+            used[j0] = true;
+            let i0 = p[j0];
+            let mut delta = inf;
+            let mut j1 = 0;
+            for j in 1..=n {
+                if !used[j] {
+                    let cur = cost(i0 - 1, j - 1) - u[i0] - v[j];
+                    if cur < minv[j] {
+                        minv[j] = cur;
+                        way[j] = j0;
+                    }
+                    if minv[j] < delta {
+                        delta = minv[j];
+                        j1 = j;
+                    }
+                }
+            }
+            if j1 == 0 {
+                // Only non-finite costs remain (NaN input): stop augmenting this row.
+                break;
+            }
+            for j in 0..=n {
+                if used[j] {
+                    u[p[j]] += delta;
+                    v[j] -= delta;
+                } else {
+                    minv[j] -= delta;
+                }
+            }
+            j0 = j1;
+            if p[j0] == 0 {
+                break;
+            }
+        }
+        loop {
+            let j1 = way[j0];
+            p[j0] = p[j1];
+            j0 = j1;
+            if j0 == 0 {
+                break;
+            }
+        }
+    }
+    let mut perm = vec![usize::MAX; n];
+    for j in 1..=n {
+        if p[j] > 0 {
+            perm[p[j] - 1] = j - 1;
+        }
+    }
+    // Any row left unmatched (only with NaN costs) takes the unused columns in order.
+    let taken = perm.clone();
+    let mut free = (0..n).filter(|j| !taken.contains(j));
+    for slot in perm.iter_mut() {
+        if *slot == usize::MAX {
+            *slot = free.next().expect("as many free columns as unmatched rows");
+        }
+    }
+    perm
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> Complex64 {
+        Complex64::new(re, im)
+    }
+
+    #[test]
+    fn beats_greedy_where_greedy_steals_a_root() {
+        // Greedy would give branch 0 the root at 1.0 (distance 0.1) and leave branch 1 with the
+        // far root at 3.0 (total 2.1 + 0.1). The optimum is 0 -> 0.0 (0.9), 1 -> 1.0 (0.2).
+        let predicted = [c(0.9, 0.0), c(1.2, 0.0)];
+        let next = [c(1.0, 0.0), c(0.0, 0.0)];
+        assert_eq!(assign(&predicted, &next), vec![1, 0]);
+    }
+
+    #[test]
+    fn matches_exhaustive_search_on_a_scrambled_set() {
+        let predicted: Vec<_> = (0..7)
+            .map(|k| c(k as f64 * 0.37, (k * k) as f64 * 0.11))
+            .collect();
+        let order = [3, 6, 0, 5, 1, 4, 2];
+        let next: Vec<_> = order
+            .iter()
+            .map(|&k| predicted[k] + c(0.05, -0.02))
+            .collect();
+        let perm = assign(&predicted, &next);
+        for (i, &j) in perm.iter().enumerate() {
+            assert_eq!(order[j], i);
+        }
+    }
+}

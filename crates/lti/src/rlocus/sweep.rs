@@ -1,0 +1,289 @@
+//! Adaptive gain selection along one gain sign, with optimal-assignment branch tracking.
+//!
+//! The locus of `D(s) + sigma t N(s) = 0` (`sigma = +-1`, `t = |K| >= 0`) is marched from the
+//! open-loop poles at `t = 0` with a step-size controller on the *relative* gain increment
+//! `rho = t_next / t - 1`: a step is accepted when, on every branch,
+//! * the point moved by at most `h(s)`: `step_fraction * view_size` within one view size of the
+//!   view centre `c`, growing as `|s - c|^2` beyond (capped at half of `|s - c|`), so a branch
+//!   running out along its asymptote needs a bounded number of points per decade of `|s|`;
+//! * the polyline turns by at most `max_turn` at the previous point (not checked at an exactly
+//!   inserted breakaway gain, where the branches have a genuine corner, nor for segments shorter
+//!   than [`STATIONARY_FRACTION`] of the view).
+//!
+//! The controller scales `rho` by `0.7 / usage` (within `[1/8, 2]`), where `usage` is the
+//! largest ratio of step to bound or turn to `max_turn`; a step with `usage > 1` is retried. Feature
+//! gains (breakaway points, axis crossings) are stepped onto exactly. New roots come from
+//! Aberth sweeps warm-started at the secant prediction `S_a + (S_a - S_prev) dt_b / dt_a`, and
+//! are assigned to branches by the Hungarian algorithm on distances to that prediction.
+//! The march stops, after the largest feature gain, when `m` branches sit (one each) within
+//! `zero_fraction * min(view_size, distance to the nearest other pole or zero)` of the `m`
+//! zeros and the other `n - m` are farther than `far_factor * view_size` from the centroid with
+//! an angle within `asymptote_tol` of an asymptote.
+
+use super::assign::assign;
+use super::polish::polish;
+use crate::{LtiError, Polynomial};
+use num_complex::Complex64;
+
+/// Largest accepted relative gain increment per step (`t` grows at most tenfold per step).
+const RHO_MAX: f64 = 9.0;
+/// Smallest relative increment: below it the gain cannot be resolved in f64 any more, so the
+/// step is accepted as is (a "forced" step) to guarantee termination.
+const RHO_MIN: f64 = 1e-12;
+/// The step controller aims at this fraction of the allowed step length / turn, leaving a margin
+/// for the growth of the next step so that few steps are rejected.
+const TARGET_USAGE: f64 = 0.7;
+/// Largest step beyond the view, relative to the distance from the view centre.
+const FAR_REL_STEP: f64 = 0.5;
+/// Segments shorter than this fraction of the view are treated as stationary for the turn test:
+/// their direction is rounding noise.
+pub(super) const STATIONARY_FRACTION: f64 = 1e-10;
+
+/// What the march needs to know; all lengths absolute (rad/s).
+pub(super) struct Params<'a> {
+    pub num: &'a Polynomial,
+    pub den: &'a Polynomial,
+    pub sigma: f64,
+    pub poles: &'a [Complex64],
+    pub zeros: &'a [Complex64],
+    pub view_centre: Complex64,
+    pub view_size: f64,
+    pub step_fraction: f64,
+    pub max_turn_rad: f64,
+    pub zero_fraction: f64,
+    pub centroid: Option<f64>,
+    pub asymptote_angles_rad: Vec<f64>,
+    pub asymptote_tol_rad: f64,
+    pub far_factor: f64,
+    /// Feature gains `|K|` of this sign, with whether each is a corner (breakaway).
+    pub exact: Vec<(f64, bool)>,
+    pub max_points: usize,
+}
+
+/// The sampled half-locus: `roots[k][i]` is branch `i` at gain `sigma * ts[k]`.
+pub(super) struct Sweep {
+    pub ts: Vec<f64>,
+    pub roots: Vec<Vec<Complex64>>,
+    pub complete: bool,
+}
+
+pub(super) fn march(p: &Params) -> Result<Sweep, LtiError> {
+    let n = p.poles.len();
+    let mut ts = vec![0.0];
+    let mut roots = vec![p.poles.to_vec()];
+    if n == 0 {
+        return Ok(Sweep {
+            ts,
+            roots,
+            complete: true,
+        });
+    }
+    let zero_tols = zero_tolerances(p);
+    let mut exact = p.exact.clone();
+    exact.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let t_last_feature = exact.last().map_or(0.0, |e| e.0);
+    let mut t_first = first_gain(p);
+    let mut rho: f64 = 1.0;
+    let mut corner_at_a = false;
+    let mut complete = false;
+    while ts.len() < p.max_points {
+        let k = ts.len() - 1;
+        let t_a = ts[k];
+        let mut t_b = if t_a == 0.0 {
+            t_first
+        } else {
+            t_a * (1.0 + rho)
+        };
+        let next_exact = exact.iter().find(|e| e.0 > t_a * (1.0 + RHO_MIN));
+        let mut hit = None;
+        if let Some(&(e, corner)) = next_exact
+            && e <= t_b
+        {
+            t_b = e;
+            hit = Some(corner);
+        }
+        if !t_b.is_finite() {
+            break;
+        }
+        let s_a = &roots[k];
+        let pred: Vec<Complex64> = if k >= 1 && t_a > 0.0 && !corner_at_a {
+            let s_p = &roots[k - 1];
+            let f = (t_b - t_a) / (t_a - ts[k - 1]);
+            s_a.iter().zip(s_p).map(|(a, b)| a + (a - b) * f).collect()
+        } else {
+            s_a.clone()
+        };
+        let new = solve(p, t_b, &pred)?;
+        let perm = assign(&pred, &new);
+        let s_b: Vec<Complex64> = perm.iter().map(|&j| new[j]).collect();
+        let relative = if t_a == 0.0 { 1.0 } else { t_b / t_a - 1.0 };
+        let usage = step_usage(
+            p,
+            s_a,
+            &s_b,
+            (k >= 1 && !corner_at_a).then(|| &roots[k - 1]),
+        );
+        // Step lengths and turns grow about linearly with the gain increment, so the next
+        // increment is scaled by TARGET_USAGE / usage (within [1/8, 2] per step).
+        let scale = (TARGET_USAGE / usage.max(1e-300)).clamp(0.125, 2.0);
+        if usage > 1.0 && relative > RHO_MIN {
+            if t_a == 0.0 {
+                t_first *= scale;
+            } else {
+                rho = relative * scale;
+            }
+            continue;
+        }
+        if t_a > 0.0 && hit.is_none() {
+            rho = (relative * scale).clamp(RHO_MIN, RHO_MAX);
+        } else if t_a == 0.0 {
+            // Continue from the accepted first step with the increment it suggests.
+            rho = scale.clamp(RHO_MIN, RHO_MAX);
+        }
+        corner_at_a = hit == Some(true);
+        ts.push(t_b);
+        roots.push(s_b);
+        if t_b >= t_last_feature && finished(p, &zero_tols, roots.last().expect("just pushed")) {
+            complete = true;
+            break;
+        }
+    }
+    Ok(Sweep {
+        ts,
+        roots,
+        complete,
+    })
+}
+
+/// Roots of `D + sigma t N`, warm-started at `guess`, cold on failure.
+fn solve(p: &Params, t: f64, guess: &[Complex64]) -> Result<Vec<Complex64>, LtiError> {
+    let c = combine(p.den, p.num, p.sigma * t);
+    let mut z = guess.to_vec();
+    if c.len() == z.len() + 1 && polish(&c, &mut z) {
+        return Ok(z);
+    }
+    let r = Polynomial::new(c).roots()?;
+    if r.len() != guess.len() {
+        return Err(LtiError::InvalidArgument {
+            what: "gain",
+            expected: "a gain at which D + K N keeps the degree of D",
+            found: format!("{}", p.sigma * t),
+        });
+    }
+    Ok(r)
+}
+
+/// Ascending coefficients of `den + k num`.
+pub(super) fn combine(den: &Polynomial, num: &Polynomial, k: f64) -> Vec<f64> {
+    let n = den.coeffs().len().max(num.coeffs().len());
+    let mut c: Vec<f64> = (0..n).map(|i| den.coeff(i) + k * num.coeff(i)).collect();
+    while c.last() == Some(&0.0) {
+        c.pop();
+    }
+    c
+}
+
+/// Step bound at `s`: `step_fraction * view_size` within one view size of the view centre;
+/// beyond, it grows with the square of the distance `r` (the turn test alone shapes a branch
+/// out there, where it runs towards its asymptote), capped at `FAR_REL_STEP * r`.
+fn bound(p: &Params, s: Complex64) -> f64 {
+    let r = (s - p.view_centre).norm() / p.view_size;
+    let h = p.step_fraction * p.view_size * r.max(1.0).powi(2);
+    h.min((FAR_REL_STEP * r * p.view_size).max(p.step_fraction * p.view_size))
+}
+
+/// The largest of `step / bound` and `turn / max_turn` over the branches: `<= 1` accepts.
+fn step_usage(
+    p: &Params,
+    s_a: &[Complex64],
+    s_b: &[Complex64],
+    s_prev: Option<&Vec<Complex64>>,
+) -> f64 {
+    let tiny = STATIONARY_FRACTION * p.view_size;
+    let mut usage: f64 = 0.0;
+    for i in 0..s_a.len() {
+        let d = s_b[i] - s_a[i];
+        usage = usage.max(d.norm() / bound(p, s_a[i]).min(bound(p, s_b[i])));
+        if let Some(prev) = s_prev {
+            let d0 = s_a[i] - prev[i];
+            if d0.norm() > tiny && d.norm() > tiny {
+                usage = usage.max((d / d0).arg().abs() / p.max_turn_rad);
+            }
+        }
+    }
+    usage
+}
+
+/// Gain of the first trial step: `|D/N|` at one view size from the view centre, times 1e-6.
+/// Only a starting guess: too large a step is halved until accepted, too small a step grows
+/// geometrically.
+fn first_gain(p: &Params) -> f64 {
+    let s = p.view_centre + Complex64::new(p.view_size, p.view_size);
+    let k = (p.den.eval_complex(s) / p.num.eval_complex(s)).norm() * 1e-6;
+    if k.is_finite() && k > 0.0 { k } else { 1e-6 }
+}
+
+fn zero_tolerances(p: &Params) -> Vec<f64> {
+    p.zeros
+        .iter()
+        .enumerate()
+        .map(|(j, z)| {
+            let nearest = p
+                .poles
+                .iter()
+                .chain(
+                    p.zeros
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, _)| *i != j)
+                        .map(|(_, w)| w),
+                )
+                .map(|w| (w - z).norm())
+                .filter(|d| *d > 0.0)
+                .fold(p.view_size, f64::min);
+            p.zero_fraction * nearest
+        })
+        .collect()
+}
+
+fn finished(p: &Params, zero_tols: &[f64], s: &[Complex64]) -> bool {
+    // Greedy unique matching of branches to zeros within tolerance.
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    for (i, si) in s.iter().enumerate() {
+        for (j, z) in p.zeros.iter().enumerate() {
+            let d = (si - z).norm();
+            if d <= zero_tols[j] {
+                pairs.push((d, i, j));
+            }
+        }
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut branch_done = vec![false; s.len()];
+    let mut zero_used = vec![false; p.zeros.len()];
+    let mut matched = 0;
+    for (_, i, j) in pairs {
+        if !branch_done[i] && !zero_used[j] {
+            branch_done[i] = true;
+            zero_used[j] = true;
+            matched += 1;
+        }
+    }
+    if matched != p.zeros.len() {
+        return false;
+    }
+    let Some(c) = p.centroid else {
+        return branch_done.iter().all(|d| *d);
+    };
+    let far = p.far_factor * p.view_size;
+    s.iter()
+        .zip(&branch_done)
+        .filter(|(_, d)| !**d)
+        .all(|(si, _)| {
+            let v = si - Complex64::new(c, 0.0);
+            v.norm() >= far
+                && p.asymptote_angles_rad.iter().any(|phi| {
+                    let diff = (v / Complex64::from_polar(1.0, *phi)).arg().abs();
+                    diff <= p.asymptote_tol_rad
+                })
+        })
+}

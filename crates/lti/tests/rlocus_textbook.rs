@@ -1,0 +1,256 @@
+//! Root locus against closed forms and textbook examples.
+
+use lti::rlocus::{GainSign, RootLocus, RootLocusOptions};
+use lti::{Complex64, Polynomial};
+
+fn textbook() -> RootLocus {
+    // 1/(s(s+1)(s+2)): D = s^3 + 3 s^2 + 2 s.
+    let num = Polynomial::new(vec![1.0]);
+    let den = Polynomial::new(vec![0.0, 2.0, 3.0, 1.0]);
+    RootLocus::compute(&num, &den, &RootLocusOptions::default()).expect("valid loop")
+}
+
+#[test]
+fn textbook_breakaway_and_crossing() {
+    let rl = textbook();
+    // Breakaway: 3 s^2 + 6 s + 2 = 0 -> s = -1 + 1/sqrt(3) = -0.42265, K = -s(s+1)(s+2) = 2/(3 sqrt 3)
+    // = 0.38490 (K > 0); and s = -1 - 1/sqrt(3) with K = -0.38490 (K < 0 locus).
+    let s_b = -1.0 + 1.0 / 3f64.sqrt();
+    let k_b = 2.0 / (3.0 * 3f64.sqrt());
+    let pos: Vec<_> = rl
+        .breakaway_points
+        .iter()
+        .filter(|b| b.gain > 0.0)
+        .collect();
+    assert_eq!(pos.len(), 1);
+    assert!((pos[0].s.re - s_b).abs() < 1e-12 && pos[0].s.im == 0.0);
+    assert!((pos[0].gain - k_b).abs() < 1e-12);
+    let neg: Vec<_> = rl
+        .breakaway_points
+        .iter()
+        .filter(|b| b.gain < 0.0)
+        .collect();
+    assert_eq!(neg.len(), 1);
+    assert!((neg[0].s.re - (-1.0 - 1.0 / 3f64.sqrt())).abs() < 1e-12);
+    assert!((neg[0].gain + k_b).abs() < 1e-12);
+    // Routh: s^3 + 3 s^2 + 2 s + K crosses at K = 6, omega = sqrt(2).
+    assert_eq!(rl.imaginary_axis_crossings.len(), 1);
+    let c = rl.imaginary_axis_crossings[0];
+    assert!((c.omega - 2f64.sqrt()).abs() < 1e-12);
+    assert!((c.gain - 6.0).abs() < 1e-10);
+}
+
+#[test]
+fn textbook_asymptotes_and_segments() {
+    let rl = textbook();
+    assert_eq!(rl.asymptotes.centroid, Some(-1.0));
+    assert_eq!(rl.asymptotes.angles_deg.positive, vec![60.0, 180.0, 300.0]);
+    assert_eq!(rl.asymptotes.angles_deg.negative, vec![0.0, 120.0, 240.0]);
+    assert_eq!(
+        rl.real_axis_segments.positive,
+        vec![(None, Some(-2.0)), (Some(-1.0), Some(0.0))]
+    );
+    assert_eq!(
+        rl.real_axis_segments.negative,
+        vec![(Some(-2.0), Some(-1.0)), (Some(0.0), None)]
+    );
+}
+
+#[test]
+fn textbook_branches_are_continuous_and_complete() {
+    let rl = textbook();
+    assert!(rl.complete);
+    assert_branches_smooth(&rl, 0.01);
+    // Gains ascend from K -> -inf through 0 to K -> +inf and every branch starts at its pole.
+    assert!(rl.gains.windows(2).all(|w| w[0] < w[1]));
+    let k0 = rl
+        .gains
+        .iter()
+        .position(|k| *k == 0.0)
+        .expect("K = 0 sampled");
+    for (b, p) in rl.branches.iter().zip(&rl.poles) {
+        assert_eq!(b[k0], *p);
+    }
+    // The breakaway and crossing gains are samples, and there the branches are where they
+    // should be.
+    let kb = 2.0 / (3.0 * 3f64.sqrt());
+    let ib = rl
+        .gains
+        .iter()
+        .position(|k| (k - kb).abs() < 1e-12)
+        .expect("breakaway gain sampled");
+    let at_b = rl
+        .branches
+        .iter()
+        .filter(|b| (b[ib] - Complex64::new(-1.0 + 1.0 / 3f64.sqrt(), 0.0)).norm() < 1e-6)
+        .count();
+    assert_eq!(at_b, 2);
+    let ic = rl
+        .gains
+        .iter()
+        .position(|k| (k - 6.0).abs() < 1e-9)
+        .expect("crossing gain sampled");
+    let on_axis = rl
+        .branches
+        .iter()
+        .filter(|b| b[ic].re.abs() < 1e-9 && (b[ic].im.abs() - 2f64.sqrt()).abs() < 1e-9)
+        .count();
+    assert_eq!(on_axis, 2);
+    // Every sample is a closed-loop root: D(s) + K N(s) = 0 to rounding.
+    for (k, gain) in rl.gains.iter().enumerate() {
+        for b in &rl.branches {
+            let s = b[k];
+            let r = rl.den().eval_complex(s) + rl.num().eval_complex(s) * *gain;
+            let scale = 1.0 + s.norm().powi(3) + gain.abs();
+            assert!(
+                r.norm() < 1e-12 * scale,
+                "residual {r} at K = {gain}, s = {s}"
+            );
+        }
+    }
+}
+
+/// No step longer than the refinement bound, no turn above 5 degrees except at breakaway gains.
+pub fn assert_branches_smooth(rl: &RootLocus, step_fraction: f64) {
+    let size = rl.view.size;
+    let centre = rl.view.centre();
+    let corner: Vec<usize> = rl
+        .breakaway_points
+        .iter()
+        .filter_map(|b| rl.gains.iter().position(|k| *k == b.gain))
+        .collect();
+    for b in &rl.branches {
+        for k in 1..b.len() {
+            // The documented bound: step_fraction * size within one view size of the centre,
+            // growing as r^2 beyond, capped at r / 2.
+            let h = |s: Complex64| {
+                let r = (s - centre).norm() / size;
+                (step_fraction * size * r.max(1.0).powi(2))
+                    .min((0.5 * r * size).max(step_fraction * size))
+            };
+            let step = (b[k] - b[k - 1]).norm();
+            assert!(
+                step <= h(b[k]).max(h(b[k - 1])) * (1.0 + 1e-9),
+                "step {step} at K = {}",
+                rl.gains[k]
+            );
+            if k >= 2 && !corner.contains(&(k - 1)) && rl.gains[k - 1] != 0.0 {
+                let d0 = b[k - 1] - b[k - 2];
+                let d1 = b[k] - b[k - 1];
+                if d0.norm() > 1e-10 * size && d1.norm() > 1e-10 * size {
+                    let turn = (d1 / d0).arg().abs().to_degrees();
+                    assert!(
+                        turn <= 5.0 + 1e-9,
+                        "turn {turn} deg at K = {}",
+                        rl.gains[k - 1]
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn textbook_damping_ray_and_settling_line() {
+    let rl = textbook();
+    // zeta = 0.5: s = w(-1/2 + j sqrt(3)/2). On the locus, angle condition for K > 0: the point
+    // on the ray with s(s+1)(s+2) real negative. Closed form: w = 2/3 (s = -1/3 + j/sqrt(3)),
+    // K = |s||s+1||s+2| = 28/27.
+    let ray = rl.damping_ray_crossings(0.5).expect("valid zeta");
+    let hit = ray.iter().find(|p| p.gain > 0.0).expect("K > 0 crossing");
+    assert!((hit.s - Complex64::new(-1.0 / 3.0, 1.0 / 3f64.sqrt())).norm() < 1e-12);
+    assert!((hit.gain - 28.0 / 27.0).abs() < 1e-12);
+    // Settling line Ts = 8 s: Re s = -1/2.
+    let line = rl.settling_line_crossings(8.0).expect("valid Ts");
+    assert!(!line.is_empty());
+    for p in &line {
+        assert!((p.s.re + 0.5).abs() < 1e-15);
+        let k = rl.gain_at(p.s).expect("not a zero");
+        assert!(k.imaginary_residual.abs() < 1e-12 * (1.0 + k.gain.abs()));
+        assert!((k.gain - p.gain).abs() < 1e-12 * (1.0 + p.gain.abs()));
+    }
+    // Closed form: at s = -1/2 + j w, s (s + 1) = -(1/4 + w^2) is real, so
+    // Im D(s) = -(1/4 + w^2) w vanishes only at w = 0, where K = -D(-1/2) = 3/8.
+    assert_eq!(line.len(), 1);
+    assert!(line[0].s.im == 0.0 && (line[0].gain - 0.375).abs() < 1e-12);
+}
+
+#[test]
+fn gain_at_is_rlocfind() {
+    let rl = textbook();
+    // At s = j sqrt(2): K = -D(s) = 6 exactly, residual 0.
+    let g = rl
+        .gain_at(Complex64::new(0.0, 2f64.sqrt()))
+        .expect("not a zero");
+    assert!((g.gain - 6.0).abs() < 1e-12 && g.imaginary_residual.abs() < 1e-12);
+    // Off the locus the residual is Im(-D(s)): D(j) = -j - 3 + 2j = -3 + j, so K = 3 - j.
+    let g = rl.gain_at(Complex64::new(0.0, 1.0)).expect("not a zero");
+    assert!((g.gain - 3.0).abs() < 1e-12 && (g.imaginary_residual + 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn negative_gain_only() {
+    let num = Polynomial::new(vec![1.0]);
+    let den = Polynomial::new(vec![0.0, 2.0, 3.0, 1.0]);
+    let opts = RootLocusOptions {
+        sign: GainSign::Negative,
+        ..Default::default()
+    };
+    let rl = RootLocus::compute(&num, &den, &opts).expect("valid loop");
+    assert!(rl.complete);
+    assert!(rl.gains.iter().all(|k| *k <= 0.0));
+    assert!(rl.breakaway_points.iter().all(|b| b.gain < 0.0));
+    // K < 0: one branch runs from 0 along the positive real axis (asymptote 0 deg).
+    let last = rl.gains.len() - 1;
+    assert_eq!(rl.gains[last], 0.0);
+    let far = rl
+        .branches
+        .iter()
+        .filter(|b| b[0].re > 0.0 && b[0].im.abs() < 1e-9 * b[0].re)
+        .count();
+    assert_eq!(far, 1);
+}
+
+#[test]
+fn complex_pair_departure_angles() {
+    // G = (s + 2)/(s^2 + 2 s + 2): poles -1 +- j, zero -2. Departure from -1 + j for K > 0:
+    // 180 + angle(-1+j+2) - angle(2j) = 180 + 45 - 90 = 135 deg.
+    let num = Polynomial::new(vec![2.0, 1.0]);
+    let den = Polynomial::new(vec![2.0, 2.0, 1.0]);
+    let rl = RootLocus::compute(&num, &den, &RootLocusOptions::default()).expect("valid loop");
+    let dep = rl
+        .departure_angles
+        .iter()
+        .find(|d| d.at.im > 0.0)
+        .expect("upper pole");
+    assert!((dep.positive_deg[0] - 135.0).abs() < 1e-9);
+    assert!((dep.negative_deg[0] + 45.0).abs() < 1e-9);
+    // The K > 0 locus is the circle |s + 2| = sqrt(2); break-in at -2 - sqrt(2) with
+    // K = 2 + 2 sqrt(2).
+    let b = rl
+        .breakaway_points
+        .iter()
+        .find(|b| b.gain > 0.0)
+        .expect("break-in");
+    assert!((b.s.re + 2.0 + 2f64.sqrt()).abs() < 1e-12);
+    assert!((b.gain - (2.0 + 2.0 * 2f64.sqrt())).abs() < 1e-9);
+    assert!(rl.complete);
+    for b in &rl.branches {
+        for (k, s) in b.iter().enumerate() {
+            if rl.gains[k] > 0.0 && s.im.abs() > 1e-9 {
+                assert!(
+                    ((s + 2.0).norm() - 2f64.sqrt()).abs() < 1e-9,
+                    "{s} off the circle"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn rejects_improper_and_zero() {
+    let one = Polynomial::new(vec![1.0]);
+    let s2 = Polynomial::new(vec![0.0, 0.0, 1.0]);
+    assert!(RootLocus::compute(&s2, &one, &RootLocusOptions::default()).is_err());
+    assert!(RootLocus::compute(&Polynomial::zero(), &s2, &RootLocusOptions::default()).is_err());
+}
