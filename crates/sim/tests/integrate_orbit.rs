@@ -81,3 +81,14 @@ fn magnus_step_study() {
         eprintln!("h = {h:5} s: magnus {magnus:.3e}, dop853(1e-10) {dop:.3e}");
     }
 }
+
+/// Issue 4's full horizon, 10 orbits (72,256.7 s): Magnus 4 at 1 s is at least as accurate
+/// as DOP853 at scipy's tolerances. Slow (the rtol 1e-13 reference takes ~10 s): run with
+/// `--ignored`.
+#[test]
+#[ignore]
+fn magnus_matches_dop853_over_ten_orbits() {
+    let (magnus, dop) = orbit_errors(10.0, 1.0);
+    eprintln!("10 orbits: magnus {magnus:.3e}, dop853(1e-10) {dop:.3e}");
+    assert!(magnus <= dop, "magnus {magnus:e} vs dop853 {dop:e}");
+}

@@ -11,8 +11,8 @@
 //! z(t + h) ≈ exp(Ω) z(t)              local error O(h⁵)
 //! ```
 //!
-//! The exponential is exact (nalgebra's scaling-and-squaring Padé, see
-//! `lti::timeresp::discretize`), so the constant part of `A` — the fast nutation and
+//! The exponential is exact to rounding ([`expm`](super::expm): scaling and squaring with
+//! Padé 13), so the constant part of `A` — the fast nutation and
 //! controller dynamics of the closed loop — is propagated without truncation error whatever
 //! the step; only the *variation* of `A(t)` over a step is approximated. The method's error
 //! constant involves `[A, A']`-type commutators and `A''`, which are tiny when the time
@@ -21,10 +21,15 @@
 //! (then `exp(∫A)` is the solution and Gauss quadrature of `∫A` is 4th order).
 //!
 //! Cost per step: two evaluations of `A(t), g(t)`, one commutator and one `(n+1)²`
-//! exponential (which allocates inside nalgebra; at 10⁴–10⁵ steps per run that is not the
-//! bottleneck).
+//! exponential; nothing allocates after [`Magnus4::new`].
+//!
+//! **Step size.** On the 9-state orbit-like model of `tests/integrate_orbit.rs` (nutation
+//! 3.9 rad/s, a pole at −26 s⁻¹, gravity-gradient-size variation over a 7225.67 s orbit of
+//! eccentricity 0.2) the maximum error over one orbit, relative to the largest state, is
+//! 1.1e-11 at h = 0.5 s, 1.3e-10 at 1 s, 6.8e-9 at 2 s and 5e-8 at 10 s, against 1.9e-9 for
+//! DOP853 at rtol 1e-10, atol 1e-14. h = 1 s is the recommended step for such runs.
 
-use super::{OdeSystem, Stats};
+use super::{OdeSystem, Stats, expm::Expm};
 use crate::SimError;
 use nalgebra::{DMatrix, DVector};
 
@@ -47,6 +52,8 @@ pub struct Magnus4 {
     omega: DMatrix<f64>,
     z: DVector<f64>,
     z_new: DVector<f64>,
+    phi: DMatrix<f64>,
+    expm: Expm,
 }
 
 impl Magnus4 {
@@ -60,6 +67,8 @@ impl Magnus4 {
             omega: DMatrix::zeros(dim + 1, dim + 1),
             z: DVector::zeros(dim + 1),
             z_new: DVector::zeros(dim + 1),
+            phi: DMatrix::zeros(dim + 1, dim + 1),
+            expm: Expm::new(dim + 1),
         }
     }
 
@@ -90,10 +99,10 @@ impl Magnus4 {
         let k = 3f64.sqrt() / 12.0 * h * h;
         self.omega.gemm(k, &self.aug2, &self.aug1, 1.0);
         self.omega.gemm(-k, &self.aug1, &self.aug2, 1.0);
-        let e = self.omega.exp();
+        self.expm.exp_into(&self.omega, &mut self.phi);
         self.z.as_mut_slice()[..n].copy_from_slice(x);
         self.z[n] = 1.0;
-        self.z_new.gemv(1.0, &e, &self.z, 0.0);
+        self.z_new.gemv(1.0, &self.phi, &self.z, 0.0);
         x.copy_from_slice(&self.z_new.as_slice()[..n]);
     }
 

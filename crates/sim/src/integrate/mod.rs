@@ -23,6 +23,7 @@
 pub mod adaptive;
 mod dense;
 pub mod dop853_coeffs;
+pub mod expm;
 pub mod fixed;
 pub mod magnus;
 pub mod tableau;
