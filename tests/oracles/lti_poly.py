@@ -42,6 +42,26 @@ out = {
     "numpy_eigvals_re": [complex(v).real for v in np.linalg.eigvals(np.array(A))],
     "numpy_eigvals_im": [complex(v).imag for v in np.linalg.eigvals(np.array(A))],
 }
+# Wilkinson's polynomial prod_{k=1..20} (s - k): exact integer coefficients rounded once to f64,
+# and the 60-digit roots of exactly those f64 coefficients (not the integers 1..20: the rounding
+# moves the ill-conditioned middle roots by up to ~5e-4). numpy's np.roots error is recorded.
+w = [1]
+for k in range(1, 21):
+    nxt = [0] * (len(w) + 1)
+    for i, c in enumerate(w):
+        nxt[i] += c
+        nxt[i + 1] -= k * c
+    w = nxt
+wdesc = [float(c) for c in w]
+mp.mp.dps = 60
+wroots = sorted((complex(r) for r in mp.polyroots([mp.mpf(c) for c in wdesc], maxsteps=500, extraprec=500)),
+                key=lambda z: (z.real, z.imag))
+nroots = sorted(np.roots(wdesc), key=lambda z: (z.real, z.imag))
+out["wilkinson20_descending"] = wdesc
+out["wilkinson20_roots_re"] = [z.real for z in wroots]
+out["wilkinson20_roots_im"] = [z.imag for z in wroots]
+out["wilkinson20_numpy_max_error"] = max(abs(complex(a) - b) for a, b in zip(nroots, wroots))
+
 with open(__file__.replace(".py", ".json"), "w") as f:
     json.dump(out, f, indent=1)
 print(json.dumps(out, indent=1))

@@ -254,3 +254,32 @@ proptest! {
         }
     }
 }
+
+#[derive(serde::Deserialize)]
+struct WilkinsonOracle {
+    wilkinson20_descending: Vec<f64>,
+    wilkinson20_roots_re: Vec<f64>,
+    wilkinson20_roots_im: Vec<f64>,
+    wilkinson20_numpy_max_error: f64,
+}
+
+#[test]
+fn wilkinson_20_no_worse_than_numpy() {
+    // Roots of the f64-rounded coefficients of prod (s - k), k = 1..20, against their 60-digit
+    // values. Their condition numbers reach 1e13, so eps-level backward error allows errors of
+    // order 1e-2 here; the polishing sweeps get 0.01, numpy's companion-matrix roots 0.07.
+    let o: WilkinsonOracle =
+        serde_json::from_str(include_str!("../../../tests/oracles/lti_poly.json")).unwrap();
+    let r = Polynomial::from_descending(&o.wilkinson20_descending)
+        .roots()
+        .unwrap();
+    let want: Vec<Complex64> = o
+        .wilkinson20_roots_re
+        .iter()
+        .zip(&o.wilkinson20_roots_im)
+        .map(|(re, im)| c(*re, *im))
+        .collect();
+    let worst = match_distances(&r, &want).into_iter().fold(0.0, f64::max);
+    assert!(worst < 0.03, "worst error {worst}");
+    assert!(worst < o.wilkinson20_numpy_max_error, "{worst} vs numpy");
+}

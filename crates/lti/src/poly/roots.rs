@@ -21,6 +21,7 @@
 //!    coefficients differ from `p`'s by a few `eps` relative. The forward error is then about
 //!    `eps * cond(root)`; for a root of multiplicity `m` that is `eps^(1/m)` relative (about 1e-8
 //!    for a double root, 6e-6 for a triple one). This is inherent to the data, not to the method.
+//!    A few polishing sweeps follow, each update kept only if it lowers the residual.
 //! 5. **Conjugate symmetrisation.** `p` is real, so each computed root `z` is paired with the
 //!    remaining root nearest to `conj(z)` when that one is closer to `conj(z)` than `z` itself is
 //!    (i.e. closer than `2|Im z|`); the pair is replaced by `m, conj(m)` with `m` their mean. A root
@@ -43,6 +44,12 @@ pub const MAX_SWEEPS: usize = 2000;
 /// 0.7`: an irrational-looking offset keeps the starts off the real axis, so that conjugate pairs
 /// can separate by symmetry breaking.
 const START_ANGLE_OFFSET_RAD: f64 = 0.7;
+
+/// Polishing sweeps after convergence (see `polish`). Measured on Wilkinson's degree-20
+/// polynomial against 60-digit roots of the same f64 coefficients: worst error 0.36 after 3 sweeps,
+/// 0.01 after 10 (numpy's companion-matrix `roots`: 0.07). Each sweep costs `O(n^2)`, a few
+/// microseconds at the degrees of control loops.
+const POLISH_SWEEPS: usize = 10;
 
 impl Polynomial {
     /// All `degree()` roots, counted with multiplicity, sorted by increasing real part and then by
@@ -86,34 +93,19 @@ fn aberth(c: &[f64]) -> Result<Vec<Complex64>, LtiError> {
             if done[k] {
                 continue;
             }
-            let zk = z[k];
-            let ratio = if zk.norm() <= 1.0 {
-                let (p, dp, bound) = horner(c, zk);
-                if p.norm() <= f64::EPSILON * bound {
-                    done[k] = true;
-                    continue;
-                }
-                p / dp
-            } else {
-                // p(z) = z^n r(1/z), so p/p' = z / (n - y r'(y)/r(y)) with y = 1/z.
-                let y = zk.inv();
-                let (r, dr, bound) = horner(&rev, y);
-                if r.norm() <= f64::EPSILON * bound {
-                    done[k] = true;
-                    continue;
-                }
-                zk / (n as f64 - y * dr / r)
-            };
-            let sum: Complex64 = (0..n).filter(|&j| j != k).map(|j| (zk - z[j]).inv()).sum();
-            let step = ratio / (Complex64::new(1.0, 0.0) - ratio * sum);
-            if step.is_finite() {
-                z[k] = zk - step;
-            } else {
-                // p'(z) = 0 or a coincidence with another estimate: nudge and retry next sweep.
-                z[k] = zk * Complex64::from_polar(1.0 + 1e-8, START_ANGLE_OFFSET_RAD);
+            let (ratio, residual) = newton_ratio(c, &rev, z[k]);
+            if residual <= f64::EPSILON {
+                done[k] = true;
+                continue;
             }
+            z[k] = match aberth_step(&z, k, ratio) {
+                Some(next) => next,
+                // p'(z) = 0 or a coincidence with another estimate: nudge and retry next sweep.
+                None => z[k] * Complex64::from_polar(1.0 + 1e-8, START_ANGLE_OFFSET_RAD),
+            };
         }
         if done.iter().all(|d| *d) {
+            polish(c, &rev, &mut z);
             return Ok(z);
         }
     }
@@ -121,6 +113,52 @@ fn aberth(c: &[f64]) -> Result<Vec<Complex64>, LtiError> {
         algorithm: "Aberth-Ehrlich polynomial roots",
         iterations: MAX_SWEEPS,
     })
+}
+
+/// `z_k - N / (1 - N sum_{j != k} 1/(z_k - z_j))`, or `None` if not finite.
+fn aberth_step(z: &[Complex64], k: usize, ratio: Complex64) -> Option<Complex64> {
+    let sum: Complex64 = (0..z.len())
+        .filter(|&j| j != k)
+        .map(|j| (z[k] - z[j]).inv())
+        .sum();
+    let step = ratio / (Complex64::new(1.0, 0.0) - ratio * sum);
+    step.is_finite().then(|| z[k] - step)
+}
+
+/// The Newton ratio `p(z)/p'(z)` and the relative residual `|p(z)| / sum_i (4i+1)|c_i||z|^i`
+/// (evaluated on the reversed polynomial in `1/z` when `|z| > 1`).
+fn newton_ratio(c: &[f64], rev: &[f64], z: Complex64) -> (Complex64, f64) {
+    let n = (c.len() - 1) as f64;
+    if z.norm() <= 1.0 {
+        let (p, dp, bound) = horner(c, z);
+        (p / dp, p.norm() / bound)
+    } else {
+        // p(z) = z^n r(1/z), so p/p' = z / (n - y r'(y)/r(y)) with y = 1/z.
+        let y = z.inv();
+        let (r, dr, bound) = horner(rev, y);
+        (z / (n - y * dr / r), r.norm() / bound)
+    }
+}
+
+/// Extra Aberth sweeps after every root met the stopping test, each update kept only if it
+/// lowers the relative residual. The stopping bound is a worst case for Horner's rounding, often
+/// reached while the true residual can still drop by a few decades; for ill-conditioned roots
+/// that matters (see [`POLISH_SWEEPS`]).
+fn polish(c: &[f64], rev: &[f64], z: &mut [Complex64]) {
+    for _ in 0..POLISH_SWEEPS {
+        for k in 0..z.len() {
+            let (ratio, residual) = newton_ratio(c, rev, z[k]);
+            if residual == 0.0 || !ratio.is_finite() {
+                continue;
+            }
+            if let Some(next) = aberth_step(z, k, ratio) {
+                let (_, next_residual) = newton_ratio(c, rev, next);
+                if next_residual < residual {
+                    z[k] = next;
+                }
+            }
+        }
+    }
 }
 
 /// `(p(z), p'(z), sum_i (4i+1)|c_i||z|^i)` by Horner's rule.
