@@ -57,11 +57,12 @@ fn kepler_orbit_closes_and_conserves_energy() {
     let e: f64 = 0.6;
     let x0 = [1.0 - e, 0.0, 0.0, ((1.0 + e) / (1.0 - e)).sqrt()];
     let period = 2.0 * std::f64::consts::PI;
-    for (tab, rtol, tol) in [
+    for (tab, rtol, tol, energy_tol) in [
         // Global error grows ~linearly in the revolutions; 10 revolutions at rtol 1e-12
-        // (DOP853) and 1e-10 (DP5) stay well inside these bounds (measured ~1e-9 / 1e-7).
-        (DOP853, 1e-12, 1e-8),
-        (DP54, 1e-10, 1e-6),
+        // (DOP853) and 1e-10 (DP5) stay inside these bounds with a margin of ~3
+        // (measured: state 3.4e-9 / 3.6e-7, energy 6.8e-12 / 5.4e-10).
+        (DOP853, 1e-12, 1e-8, 3e-11),
+        (DP54, 1e-10, 1e-6, 2e-9),
     ] {
         let mut x = x0;
         let mut rk = AdaptiveRk::new(tab, 4, AdaptiveConfig::new(rtol, rtol * 1e-2)).unwrap();
@@ -142,7 +143,9 @@ fn van_der_pol_matches_scipy_reference_and_work() {
 
 #[test]
 fn dense_output_is_accurate_and_does_not_restrict_steps() {
-    for (tab, rtol, tol) in [(DOP853, 1e-11, 1e-9), (DP54, 1e-8, 1e-6)] {
+    // Measured worst dense-output errors: 2.9e-11 (DOP853, 7th-order interpolant) and 1.5e-7
+    // (DP5, 4th-order interpolant); the bounds leave a margin for platform rounding.
+    for (tab, rtol, tol) in [(DOP853, 1e-11, 2e-10), (DP54, 1e-8, 1e-6)] {
         let cfg = AdaptiveConfig::new(rtol, rtol);
         let mut rk = AdaptiveRk::new(tab, 2, cfg).unwrap();
         let mut x = [1.0, 0.0];

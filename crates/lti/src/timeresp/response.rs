@@ -245,18 +245,20 @@ impl Discretized {
             if k + 1 == n_samples {
                 break;
             }
-            let inside: Vec<f64> = snapped
-                .iter()
-                .map(|(s, _)| *s)
-                .filter(|s| *s > gk && *s < gk + 1.0)
-                .collect();
-            if inside.is_empty() {
+            let inside = |s: &f64| *s > gk && *s < gk + 1.0;
+            if !snapped.iter().any(|(s, _)| inside(s)) {
                 self.advance(&x, &u, &u, &mut x_next);
             } else {
-                // Split the step at each interior breakpoint: exact ZOH sub-steps.
+                // Split the step at each interior breakpoint into exact ZOH sub-steps (this
+                // allocates, but only in the few steps that hold a switch).
                 let mut g0 = gk;
                 x_next.copy_from_slice(&x);
-                for g1 in inside.into_iter().chain(std::iter::once(gk + 1.0)) {
+                let ends = snapped
+                    .iter()
+                    .map(|(s, _)| *s)
+                    .filter(inside)
+                    .chain(std::iter::once(gk + 1.0));
+                for g1 in ends {
                     let (phi, gamma0, _) = hold_matrices(self.a(), self.b(), (g1 - g0) * h);
                     let v = value_at(g0);
                     let mut tmp = vec![0.0; n];
