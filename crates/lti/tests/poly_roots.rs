@@ -166,6 +166,19 @@ fn multiple_roots_reach_eps_to_the_one_over_m() {
 }
 
 #[test]
+fn multiple_real_roots_come_back_real() {
+    // (s + 1)^2 (s + 3) and (s + 2)^3: the clusters are reported on the real axis (a polynomial
+    // within the backward-error bound has real multiple roots there), not as x ± j 1e-8 pairs.
+    for p in [factor(&[-1.0, -1.0, -3.0]), factor(&[-2.0, -2.0, -2.0])] {
+        let r = p.roots().unwrap();
+        assert!(r.iter().all(|z| z.im == 0.0), "{r:?}");
+    }
+    // A genuine but lightly damped pair stays complex: s^2 + 2e-9 s + 1.
+    let r = Polynomial::new(vec![1.0, 2e-9, 1.0]).roots().unwrap();
+    assert!((r[0].im.abs() - 1.0).abs() < 1e-15 && (r[0].re + 1e-9).abs() < 1e-20);
+}
+
+#[test]
 fn degenerate_inputs() {
     assert!(matches!(
         Polynomial::zero().roots(),

@@ -25,7 +25,11 @@
 //! 5. **Conjugate symmetrisation.** `p` is real, so each computed root `z` is paired with the
 //!    remaining root nearest to `conj(z)` when that one is closer to `conj(z)` than `z` itself is
 //!    (i.e. closer than `2|Im z|`); the pair is replaced by `m, conj(m)` with `m` their mean. A root
-//!    with no such partner is real and its imaginary part is set to exactly 0.
+//!    with no such partner is real and its imaginary part is set to exactly 0. A pair whose mean
+//!    real part itself passes the stopping test of step 4 is reported as a double *real* root:
+//!    a polynomial within the backward-error bound has it, and a multiple real root otherwise
+//!    comes back as a pair `x ± j eps^(1/2)` (e.g. `(s + 1)^2`), which would, for example, wrongly
+//!    split a real-axis segment of a root locus.
 //!
 //! Limits: the iteration cap is [`MAX_SWEEPS`]; it is reached only by pathological inputs
 //! (it is ~50x the sweeps a clustered degree-20 case needs). Accuracy is backward-stable per
@@ -74,7 +78,7 @@ impl Polynomial {
         let mut roots = match reduced.len() {
             0 | 1 => Vec::new(),
             2 => vec![Complex64::new(-reduced[0] / reduced[1], 0.0)],
-            _ => conjugate_symmetrise(aberth(reduced)?),
+            _ => conjugate_symmetrise(reduced, aberth(reduced)?),
         };
         roots.extend(std::iter::repeat_n(Complex64::new(0.0, 0.0), n_zero));
         roots.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
@@ -215,7 +219,8 @@ fn newton_polygon_starts(c: &[f64]) -> Vec<Complex64> {
 }
 
 /// Pairs each root with the remaining root nearest its conjugate, or makes it real.
-fn conjugate_symmetrise(mut z: Vec<Complex64>) -> Vec<Complex64> {
+fn conjugate_symmetrise(c: &[f64], mut z: Vec<Complex64>) -> Vec<Complex64> {
+    let rev: Vec<f64> = c.iter().rev().copied().collect();
     let n = z.len();
     let mut assigned = vec![false; n];
     // Most clearly complex roots first, so near-real ones cannot steal their partners.
@@ -236,6 +241,15 @@ fn conjugate_symmetrise(mut z: Vec<Complex64>) -> Vec<Complex64> {
                 assigned[j] = true;
                 let mean = (z[i] + z[j].conj()) * 0.5;
                 let upper = Complex64::new(mean.re, mean.im.abs());
+                // A pair whose real part passes the stopping test itself is a double real root
+                // of a polynomial within the backward-error bound: report it real.
+                let real = Complex64::new(mean.re, 0.0);
+                let (_, residual) = newton_ratio(c, &rev, real);
+                let upper = if residual <= f64::EPSILON {
+                    real
+                } else {
+                    upper
+                };
                 z[i] = upper;
                 z[j] = upper.conj();
             }
@@ -261,11 +275,15 @@ mod tests {
 
     #[test]
     fn symmetrisation_pairs_and_realises() {
-        let z = conjugate_symmetrise(vec![
-            Complex64::new(-1.0, 2.0 + 1e-14),
-            Complex64::new(3.0, 1e-15),
-            Complex64::new(-1.0 + 1e-15, -2.0),
-        ]);
+        // Near-roots of (s - 3)(s^2 + 2 s + 5) = s^3 - s^2 - s - 15.
+        let z = conjugate_symmetrise(
+            &[-15.0, -1.0, -1.0, 1.0],
+            vec![
+                Complex64::new(-1.0, 2.0 + 1e-14),
+                Complex64::new(3.0, 1e-15),
+                Complex64::new(-1.0 + 1e-15, -2.0),
+            ],
+        );
         assert_eq!(z[1], Complex64::new(3.0, 0.0));
         assert_eq!(z[0], z[2].conj());
     }
