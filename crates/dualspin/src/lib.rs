@@ -29,6 +29,7 @@ pub mod identify;
 pub mod kinematics;
 pub mod modes;
 pub mod motor;
+pub mod nonlinear;
 pub mod paper;
 pub mod paper_form;
 pub mod params;

@@ -9,7 +9,7 @@
 //!
 //! # Direction cosines and elementary rotations
 //! C_XY maps Y-coordinates to X-coordinates. The elementary *frame* rotations are
-//! R_n(a) = C of a frame turned by a about axis n, e.g. R1(a) = [[1,0,0],[0,c,s],[0,−s,c]]
+//! R_n(a) = C of a frame turned by a about axis n, e.g. `R1(a) = [[1,0,0],[0,c,s],[0,−s,c]]`
 //! (Hughes 1986, eq. 2.2.12).
 //!
 //! # Euler angles (body B relative to stability axes S)
@@ -177,7 +177,12 @@ pub fn quaternion_from_inertial_from_body(c_ib: &Matrix3<f64>) -> [f64; 4] {
 pub fn quaternion_rate(q: &[f64; 4], omega_rad_s: &Vector3<f64>) -> [f64; 4] {
     let (w, v) = (q[0], Vector3::new(q[1], q[2], q[3]));
     let vd = w * omega_rad_s + v.cross(omega_rad_s);
-    [-0.5 * v.dot(omega_rad_s), 0.5 * vd.x, 0.5 * vd.y, 0.5 * vd.z]
+    [
+        -0.5 * v.dot(omega_rad_s),
+        0.5 * vd.x,
+        0.5 * vd.y,
+        0.5 * vd.z,
+    ]
 }
 
 #[cfg(test)]

@@ -1,0 +1,25 @@
+//! The nonlinear dual-spin model (physics.md §6): platform attitude quaternion, platform
+//! inertial rate and relative rotor rate; coupled platform–rotor equations with the despin
+//! motor's electrical model and the full gravity-gradient torque of the Keplerian orbit; Euler
+//! angles relative to a chosen stability frame; nutation angle; linearisation; energy-sink
+//! analysis.
+//!
+//! * [`attitude`]: quaternion (scalar first, Hamilton, R(q) = C_IB), DCMs, Euler sequences.
+//! * [`motor`]: a split of the identifiable b, k into N, K_V, R_dc, c.
+//! * [`frame`]: the stability frame (LVLH or equatorial) and the orbit sample of one time.
+//! * [`model`]: the equations of motion and outputs.
+//! * [`mod@linearize`]: Ridders finite-difference Jacobian about the circular nominal.
+//!
+//! Time integration, orbit propagation and the closed loop live in the `sim` crate.
+
+pub mod attitude;
+pub mod frame;
+pub mod linearize;
+pub mod model;
+pub mod motor;
+
+pub use attitude::EulerSequence;
+pub use frame::{OrbitSample, StabilityFrame};
+pub use linearize::{Linearization, linearize};
+pub use model::{NONLINEAR_STATES, NonlinearModel, NonlinearOptions, NonlinearState};
+pub use motor::split_motor;

@@ -1,0 +1,321 @@
+//! The nonlinear platform–rotor equations of motion (physics.md §6).
+//!
+//! # State (8 numbers, [`NonlinearState`] indices)
+//! x = [q0 q1 q2 q3 | ω_x ω_y ω_z | Ω]: the platform attitude quaternion `q_inertial_from_body`
+//! (scalar first, Hamilton, R(q) = C_IB; [`super::attitude`]), the platform's inertial angular
+//! rate ω in platform body axes (rad/s) and the rotor rate Ω relative to the platform (rad/s,
+//! about +Y; the rate the despin motor's back-EMF sees, physics.md §4.12 "relative" reading).
+//!
+//! # Equations
+//! With J the total inertia in platform axes (constant: the rotor is axisymmetric about Y),
+//! J = [[J_x, 0, 0], [0, I_Y + I_S, I_YZ], [0, I_YZ, J_z]], and H = J ω + I_S Ω ŷ:
+//! ```text
+//! [ J       I_S ŷ ] [ω̇]   [ −ω × H + T_gg ]
+//! [ I_S ŷᵀ  I_S  ] [Ω̇] = [  T_m           ]        T_m = b (e − K_V Ω) − c Ω   ([`crate::motor`])
+//! T_gg = 3 (μ/R³) ĉ × J ĉ,   ĉ = C_BI R_I/|R|        (Hughes 1986 §8.1; physics.md §6)
+//! q̇ = ½ q ⊗ (0, ω) + κ (1 − |q|²) q
+//! ```
+//! The 4×4 mass matrix is solved by eliminating Ω̇ = T_m/I_S − ω̇_y, which leaves
+//! J_p ω̇ = −ω × H + T_gg − T_m ŷ with `J_p = J − I_S ŷŷᵀ = [[J_x,0,0],[0,I_Y,I_YZ],[0,I_YZ,J_z]]`
+//! (positive definite by the invariant Δ > 0), inverted once. The rotor's share of T_gg about
+//! its own axis is zero (axisymmetric rotor), so the rotor row carries only T_m.
+//! κ = [`QUATERNION_NORM_GAIN_PER_S`] pulls |q| back to 1; the term vanishes on |q| = 1, so exact
+//! solutions are unchanged.
+//!
+//! Energy: T = ½ ωᵀ J ω + I_S Ω ω_y + ½ I_S Ω². Torque-free with the motor off (T_m = 0) both T and
+//! the inertial H_I = C_IB H are constant.
+
+use super::attitude::{
+    EulerSequence, inertial_from_body, quaternion_from_inertial_from_body, quaternion_rate,
+};
+use super::frame::OrbitSample;
+use super::motor::split_motor;
+use crate::DualspinError;
+use crate::gravity_gradient;
+use crate::motor::DespinMotor;
+use crate::params::PhysicalParams;
+use crate::states::{CONSISTENT_STATES, DELTA_OMEGA, P, PHI, PSI, Q, R, THETA};
+use nalgebra::{Matrix3, SVector, Vector3};
+use serde::Serialize;
+
+/// Number of states of the nonlinear model.
+pub const NONLINEAR_STATES: usize = 8;
+/// Index of q0 (the quaternion's scalar part); q1..q3 follow.
+pub const QUAT: usize = 0;
+/// Index of ω_x; ω_y, ω_z follow.
+pub const RATE: usize = 4;
+/// Index of the relative rotor rate Ω.
+pub const ROTOR: usize = 7;
+
+/// Gain κ of the quaternion-norm restoring term, 1/s. Any κ > 0 keeps |q| at 1 without touching
+/// the exact solution; 1/s makes drift decay within seconds while its eigenvalue −2κ stays far
+/// inside every explicit method's stability region at the 0.01–0.2 s steps used here.
+pub const QUATERNION_NORM_GAIN_PER_S: f64 = 1.0;
+
+/// A nonlinear state as an array (indices [`QUAT`], [`RATE`], [`ROTOR`]).
+pub type NonlinearState = [f64; NONLINEAR_STATES];
+
+/// Which torques act.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct NonlinearOptions {
+    /// Gravity-gradient torque of the point-mass Earth on (default true).
+    pub gravity_gradient: bool,
+    /// Despin motor on (default true); off means T_m = 0 (open circuit, no friction).
+    pub motor_on: bool,
+}
+
+impl Default for NonlinearOptions {
+    fn default() -> Self {
+        Self {
+            gravity_gradient: true,
+            motor_on: true,
+        }
+    }
+}
+
+/// The nonlinear model: inertias, motor and options, with the constant matrices precomputed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NonlinearModel {
+    params: PhysicalParams,
+    motor: DespinMotor,
+    options: NonlinearOptions,
+    inertia_kgm2: Matrix3<f64>,
+    platform_inertia_inv: Matrix3<f64>,
+    nominal_voltage_v: f64,
+}
+
+impl NonlinearModel {
+    /// The model of `params` with motor constants `motor` (e.g. [`split_motor`]).
+    pub fn new(params: &PhysicalParams, motor: DespinMotor, options: NonlinearOptions) -> Self {
+        let (jx, jz, iy, iyz) = (
+            params.jx_kgm2(),
+            params.jz_kgm2(),
+            params.iy_platform_kgm2(),
+            params.iyz_platform_kgm2(),
+        );
+        let inertia = gravity_gradient::total_inertia_kgm2(params);
+        let d = params.delta_kgm4();
+        // Closed-form inverse of [[J_x,0,0],[0,I_Y,I_YZ],[0,I_YZ,J_z]] (Δ > 0 by invariant).
+        let platform_inv = Matrix3::new(
+            1.0 / jx,
+            0.0,
+            0.0,
+            0.0,
+            jz / d,
+            -iyz / d,
+            0.0,
+            -iyz / d,
+            iy / d,
+        );
+        Self {
+            params: *params,
+            motor,
+            options,
+            inertia_kgm2: inertia,
+            platform_inertia_inv: platform_inv,
+            nominal_voltage_v: motor.nominal_voltage_v(params.rotor_rate_rel_platform_rad_s()),
+        }
+    }
+
+    /// The model with the c = 0 split of physics.md §3 ([`split_motor`]) and default options.
+    /// Errors if k = 0 (no back-EMF constant can be split off).
+    pub fn from_params(params: &PhysicalParams) -> Result<Self, DualspinError> {
+        let motor = split_motor(params, 0.0)?;
+        Ok(Self::new(params, motor, NonlinearOptions::default()))
+    }
+
+    /// The same model with other options.
+    pub fn with_options(&self, options: NonlinearOptions) -> Self {
+        Self {
+            options,
+            ..self.clone()
+        }
+    }
+
+    /// Parameters.
+    pub fn params(&self) -> &PhysicalParams {
+        &self.params
+    }
+    /// Motor constants.
+    pub fn motor(&self) -> &DespinMotor {
+        &self.motor
+    }
+    /// Options.
+    pub fn options(&self) -> NonlinearOptions {
+        self.options
+    }
+    /// Total inertia J in platform axes, kg·m².
+    pub fn inertia_kgm2(&self) -> &Matrix3<f64> {
+        &self.inertia_kgm2
+    }
+    /// e0, the armature voltage that holds Ω = Ω_R0 with zero torque, V.
+    pub fn nominal_voltage_v(&self) -> f64 {
+        self.nominal_voltage_v
+    }
+
+    /// Motor torque on the rotor at armature-voltage deviation `delta_e_v` and relative rate
+    /// `rotor_rate_rad_s`, N·m (zero with the motor off).
+    #[inline]
+    pub fn motor_torque_nm(&self, delta_e_v: f64, rotor_rate_rad_s: f64) -> f64 {
+        if self.options.motor_on {
+            self.motor
+                .torque_nm(self.nominal_voltage_v + delta_e_v, rotor_rate_rad_s)
+        } else {
+            0.0
+        }
+    }
+
+    /// Gravity-gradient torque in body axes, N·m, at attitude C_BI.
+    #[inline]
+    pub fn gravity_gradient_nm(
+        &self,
+        body_from_inertial: &Matrix3<f64>,
+        orbit: &OrbitSample,
+    ) -> Vector3<f64> {
+        if !self.options.gravity_gradient {
+            return Vector3::zeros();
+        }
+        let c = body_from_inertial * orbit.r_hat_eci;
+        gravity_gradient::torque_nm(&self.inertia_kgm2, &c, orbit.w2_rad2_s2)
+    }
+
+    /// H = J ω + I_S Ω ŷ, body axes, N·m·s.
+    #[inline]
+    pub fn angular_momentum_body(&self, x: &NonlinearState) -> Vector3<f64> {
+        let w = Vector3::new(x[RATE], x[RATE + 1], x[RATE + 2]);
+        let mut h = self.inertia_kgm2 * w;
+        h.y += self.params.is_rotor_kgm2() * x[ROTOR];
+        h
+    }
+
+    /// The inertial angular momentum C_IB H, ECI axes, N·m·s.
+    pub fn angular_momentum_inertial(&self, x: &NonlinearState) -> Vector3<f64> {
+        inertial_from_body(&quat(x)) * self.angular_momentum_body(x)
+    }
+
+    /// Kinetic energy T = ½ ωᵀ J ω + I_S Ω ω_y + ½ I_S Ω², J.
+    pub fn kinetic_energy_j(&self, x: &NonlinearState) -> f64 {
+        let w = Vector3::new(x[RATE], x[RATE + 1], x[RATE + 2]);
+        let is = self.params.is_rotor_kgm2();
+        0.5 * w.dot(&(self.inertia_kgm2 * w)) + is * x[ROTOR] * (w.y + 0.5 * x[ROTOR])
+    }
+
+    /// Nutation angle atan(|H_⊥| / H_y) of the body-axis momentum (H_⊥ = (H_x, H_z)), rad.
+    pub fn nutation_angle_rad(&self, x: &NonlinearState) -> f64 {
+        let h = self.angular_momentum_body(x);
+        h.x.hypot(h.z).atan2(h.y)
+    }
+
+    /// The right-hand side ẋ at armature-voltage deviation `delta_e_v` (module docs). No
+    /// allocation.
+    #[inline]
+    pub fn rhs(&self, x: &NonlinearState, orbit: &OrbitSample, delta_e_v: f64) -> NonlinearState {
+        let q = quat(x);
+        let w = Vector3::new(x[RATE], x[RATE + 1], x[RATE + 2]);
+        let tm = self.motor_torque_nm(delta_e_v, x[ROTOR]);
+        let mut torque = -w.cross(&self.angular_momentum_body(x));
+        if self.options.gravity_gradient {
+            let c_bi = inertial_from_body(&q).transpose();
+            torque += self.gravity_gradient_nm(&c_bi, orbit);
+        }
+        torque.y -= tm;
+        let wdot = self.platform_inertia_inv * torque;
+        let omega_dot = tm / self.params.is_rotor_kgm2() - wdot.y;
+        let mut qd = quaternion_rate(&q, &w);
+        let n2 = q.iter().map(|v| v * v).sum::<f64>();
+        let restore = QUATERNION_NORM_GAIN_PER_S * (1.0 - n2);
+        for n in 0..4 {
+            qd[n] += restore * q[n];
+        }
+        [
+            qd[0], qd[1], qd[2], qd[3], wdot.x, wdot.y, wdot.z, omega_dot,
+        ]
+    }
+
+    /// C_BS = C_BI C_IS at attitude `x` and orbit sample `orbit`.
+    pub fn body_from_stability(x: &NonlinearState, orbit: &OrbitSample) -> Matrix3<f64> {
+        inertial_from_body(&quat(x)).transpose() * orbit.eci_from_stability
+    }
+
+    /// Euler angles (φ, θ, ψ) of the body relative to S, rad.
+    pub fn euler_angles_rad(
+        x: &NonlinearState,
+        orbit: &OrbitSample,
+        seq: EulerSequence,
+    ) -> Vector3<f64> {
+        seq.angles_from_dcm(&Self::body_from_stability(x, orbit))
+    }
+
+    /// The linear models' state [p q r φ θ ψ δΩ] of `x`: p, r = ω_x, ω_z; q = ω_y − n0;
+    /// angles relative to S; δΩ = Ω − Ω_R0.
+    pub fn linear_state(
+        &self,
+        x: &NonlinearState,
+        orbit: &OrbitSample,
+        seq: EulerSequence,
+    ) -> SVector<f64, CONSISTENT_STATES> {
+        let a = Self::euler_angles_rad(x, orbit, seq);
+        let mut out = SVector::<f64, CONSISTENT_STATES>::zeros();
+        out[P] = x[RATE];
+        out[Q] = x[RATE + 1] - self.params.mean_motion_rad_s();
+        out[R] = x[RATE + 2];
+        out[PHI] = a[0];
+        out[THETA] = a[1];
+        out[PSI] = a[2];
+        out[DELTA_OMEGA] = x[ROTOR] - self.params.rotor_rate_rel_platform_rad_s();
+        out
+    }
+
+    /// The nonlinear state whose [`Self::linear_state`] is `lin` (the inverse map).
+    pub fn state_from_linear(
+        &self,
+        lin: &SVector<f64, CONSISTENT_STATES>,
+        orbit: &OrbitSample,
+        seq: EulerSequence,
+    ) -> NonlinearState {
+        let c_bs = seq.dcm(&Vector3::new(lin[PHI], lin[THETA], lin[PSI]));
+        let c_ib = orbit.eci_from_stability * c_bs.transpose();
+        let q = quaternion_from_inertial_from_body(&c_ib);
+        [
+            q[0],
+            q[1],
+            q[2],
+            q[3],
+            lin[P],
+            lin[Q] + self.params.mean_motion_rad_s(),
+            lin[R],
+            lin[DELTA_OMEGA] + self.params.rotor_rate_rel_platform_rad_s(),
+        ]
+    }
+
+    /// ẋ of the linear models' state at nonlinear state `x`: [ω̇, (φ̇, θ̇, ψ̇), Ω̇], with the angle
+    /// rates from ω_B/S = ω − C_BS (0, frame rate, 0). `None` at gimbal lock.
+    pub fn linear_state_rate(
+        &self,
+        x: &NonlinearState,
+        orbit: &OrbitSample,
+        seq: EulerSequence,
+        delta_e_v: f64,
+    ) -> Option<SVector<f64, CONSISTENT_STATES>> {
+        let f = self.rhs(x, orbit, delta_e_v);
+        let c_bs = Self::body_from_stability(x, orbit);
+        let angles = seq.angles_from_dcm(&c_bs);
+        let w = Vector3::new(x[RATE], x[RATE + 1], x[RATE + 2]);
+        let w_bs = w - c_bs * Vector3::new(0.0, orbit.frame_rate_rad_s, 0.0);
+        let rates = seq.angle_rates(&angles, &w_bs)?;
+        let mut out = SVector::<f64, CONSISTENT_STATES>::zeros();
+        out[P] = f[RATE];
+        out[Q] = f[RATE + 1];
+        out[R] = f[RATE + 2];
+        out[PHI] = rates[0];
+        out[THETA] = rates[1];
+        out[PSI] = rates[2];
+        out[DELTA_OMEGA] = f[ROTOR];
+        Some(out)
+    }
+}
+
+#[inline]
+fn quat(x: &NonlinearState) -> [f64; 4] {
+    [x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]
+}
