@@ -269,3 +269,40 @@ fn error_cases() {
     assert!(AdaptiveRk::new(DOP853, 1, AdaptiveConfig::new(-1.0, 1e-9)).is_err());
     assert!(AdaptiveRk::new(DOP853, 1, AdaptiveConfig::new(0.0, 0.0)).is_err());
 }
+
+/// A rotation on the unit circle with a projection that renormalises: the norm is 1 to
+/// rounding after every step and each projection costs one extra RHS call.
+#[test]
+fn projection_hook_renormalises() {
+    struct Circle;
+    impl OdeSystem for Circle {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) {
+            dx[0] = -3.0 * x[1];
+            dx[1] = 3.0 * x[0];
+        }
+        fn project(&mut self, _t: f64, x: &mut [f64]) -> bool {
+            let r = (x[0] * x[0] + x[1] * x[1]).sqrt();
+            x.iter_mut().for_each(|v| *v /= r);
+            true
+        }
+    }
+    let mut rk = AdaptiveRk::new(DP54, 2, AdaptiveConfig::new(1e-6, 1e-9)).unwrap();
+    let mut x = [1.0, 0.0];
+    let mut worst: f64 = 0.0;
+    let stats = rk
+        .integrate(&mut Circle, 0.0, &mut x, 100.0, Output::Steps, |_, x| {
+            worst = worst.max((x[0].hypot(x[1]) - 1.0).abs())
+        })
+        .unwrap();
+    assert!(worst < 4.0 * f64::EPSILON, "norm error {worst:e}");
+    // 6 stages per attempted step, 1 start + 1 initial-step probe, 1 per projection.
+    assert_eq!(
+        stats.n_rhs,
+        6 * (stats.n_accepted + stats.n_rejected) + 2 + stats.n_accepted
+    );
+    // The phase still follows the exact rotation to the tolerance level (1e-4 over 300 rad).
+    assert!((x[0] - 300f64.cos()).abs() < 1e-4 && (x[1] - 300f64.sin()).abs() < 1e-4);
+}

@@ -20,6 +20,9 @@
 //! is still non-finite when the step underflows ends the run with
 //! [`SimError::StepSizeTooSmall`].
 //!
+//! **Discontinuities** (a doublet's switch, a controller mode change): integrate piecewise,
+//! one [`AdaptiveRk::integrate`] call per smooth segment; each call restarts the controller.
+//!
 //! **Output**: [`Output::Uniform`] emits samples at `t0 + k·Δ` by the method's dense output
 //! without restricting the step (DOP853 spends its three extra stages only in steps that
 //! contain a sample).
@@ -396,6 +399,10 @@ impl AdaptiveRk {
                 x.copy_from_slice(&self.y_new);
                 self.k.swap(0, s);
                 t = t_new;
+                if sys.project(t, x) {
+                    sys.rhs(t, x, &mut self.k[0]);
+                    stats.n_rhs += 1;
+                }
                 if output == Output::Steps || (last && output == Output::Ends) {
                     sink(t, x);
                 }

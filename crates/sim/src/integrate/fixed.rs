@@ -48,7 +48,7 @@ impl FixedRk {
     }
 
     /// `n_steps` steps of `step_s` from `(t0_s, x)`; `x` holds the final state. Calls
-    /// `sink(t, x)` at `t0_s` and after every step. Errors on a dimension mismatch, a
+    /// [`OdeSystem::project`] and then `sink(t, x)` after every step (and `sink` at `t0_s`). Errors on a dimension mismatch, a
     /// non-positive step, or a state that stops being finite.
     pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64])>(
         &mut self,
@@ -75,6 +75,7 @@ impl FixedRk {
             stats.n_rhs += self.step(sys, t, x, step_s);
             stats.n_accepted += 1;
             let t_new = t0_s + n as f64 * step_s;
+            sys.project(t_new, x);
             if x.iter().any(|v| !v.is_finite()) {
                 return Err(SimError::NonFiniteState { t_s: t_new });
             }

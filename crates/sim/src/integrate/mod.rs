@@ -40,6 +40,14 @@ pub trait OdeSystem {
     /// Writes `f(t, x)` into `dx` (both of length [`OdeSystem::dim`]). Must not allocate in
     /// hot loops; may update internal caches (hence `&mut self`).
     fn rhs(&mut self, t: f64, x: &[f64], dx: &mut [f64]);
+    /// Projects an accepted state back onto an invariant manifold (e.g. renormalises a
+    /// quaternion) and returns whether it changed `x`. Called after every accepted step:
+    /// uniform-grid samples inside the step come from the unprojected interpolant, step-end
+    /// samples are the projected state. When it returns `true` the adaptive engine
+    /// re-evaluates `f(t, x)` for the next step (one extra RHS call). Default: no projection.
+    fn project(&mut self, _t: f64, _x: &mut [f64]) -> bool {
+        false
+    }
 }
 
 /// Work counters of a run.
