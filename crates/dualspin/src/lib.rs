@@ -18,6 +18,7 @@
 //! * [`mod@findings`]: the audited contradictions of the paper, as data.
 //! * [`kinematics`]: which attitude angles; their effect on the kinematic rows.
 //! * [`states`]: state and input names and indices.
+//! * [`timevarying`]: paper-fidelity and consistent models with orbit-varying coefficients.
 //! * [`motor`]: the despin motor's separate constants and their combinations b, k.
 //! * [`modes`]: eigenvalues of the model matrices.
 
@@ -34,6 +35,7 @@ pub mod paper;
 pub mod paper_form;
 pub mod params;
 pub mod states;
+pub mod timevarying;
 
 pub use consistent::{AffineModel, ConsistentModel};
 pub use error::DualspinError;
