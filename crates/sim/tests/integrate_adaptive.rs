@@ -89,7 +89,7 @@ fn kepler_orbit_closes_and_conserves_energy() {
             );
         }
         assert!(
-            energy_drift < tol,
+            energy_drift < energy_tol,
             "{}: energy drift {energy_drift}",
             tab.name
         );
