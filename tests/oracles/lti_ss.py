@@ -70,6 +70,13 @@ out["theta_loop_damp"] = {
     "zeta": [float(z) if np.isfinite(z) else None for z in np.asarray(zeta)[order]],
 }
 
+# p loop with positive feedback (physics.md 4.10: de = +1.5e6 (s+4.1)/((s+25.9)(s+2.63)) p), on
+# this A (Eq. 2 without gravity-gradient terms, so the slow poles differ from physics.md's).
+C_p = np.array([[1.0, 0, 0, 0, 0, 0]])
+Kp = ct.tf([1.5e6, 1.5e6 * 4.1], np.polymul([1, 25.9], [1, 2.63]))
+clp = ct.feedback(ct.ss(A, B[:, [0]], C_p, [[0.0]]), Kp, sign=+1)
+out["p_loop_poles"] = cplx(clp.poles())
+
 # Two-input closed loop: all six states measured (C = I), K from theta (output 4) to de (input 0);
 # de_ref and dn stay inputs. Frequency response of every channel at a few frequencies.
 plant2 = ct.ss(A, B, np.eye(6), np.zeros((6, 2)))

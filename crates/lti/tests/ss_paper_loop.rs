@@ -33,6 +33,7 @@ struct Oracle {
     obsv_rank_theta: usize,
     pbh_ctrb_de: Vec<[f64; 3]>,
     pbh_obsv_theta: Vec<[f64; 3]>,
+    p_loop_poles: Vec<[f64; 2]>,
 }
 
 fn oracle() -> Oracle {
@@ -308,4 +309,57 @@ fn positive_feedback_channel_equals_negative_with_negated_compensator() {
             .feedback_channel_tf(&k_theta(), DE, 6, FeedbackSign::Negative)
             .is_err()
     );
+}
+
+#[test]
+fn p_loop_with_positive_feedback() {
+    // physics.md §4.10: δe = +1.5e6 (s + 4.1)/((s + 25.9)(s + 2.63)) p damps nutation. With
+    // this A (no gravity-gradient terms) the slow poles differ from physics.md's; the fast ones
+    // match its printed −25.76, −2.242, −0.2618 ± 3.2513j.
+    let o = oracle();
+    let k = TransferFunction::zpk(
+        &[Complex64::new(-4.1, 0.0)],
+        &[Complex64::new(-25.9, 0.0), Complex64::new(-2.63, 0.0)],
+        1.5e6,
+    )
+    .unwrap();
+    let cl = plant_all_states(&o)
+        .feedback_channel_tf(&k, DE, 0, FeedbackSign::Positive)
+        .unwrap();
+    let poles = cl.poles().unwrap();
+    assert_close(&poles, &cx(&o.p_loop_poles), 1e-6, 1e-9);
+    for printed in [
+        Complex64::new(-25.76, 0.0),
+        Complex64::new(-2.242, 0.0),
+        Complex64::new(-0.2618, 3.2513),
+    ] {
+        assert!(
+            poles
+                .iter()
+                .any(|p| (p - printed).norm() < 2e-4 * printed.norm()),
+            "{printed} not in {poles:?}"
+        );
+    }
+}
+
+#[test]
+fn minreal_of_theta_channel_removes_the_unobservable_integrators() {
+    // θ/δe has zeros {0, 0, -1.19e-6 ± 3.860j} and poles {0, 0, 0, -9.67e-4,
+    // -2.67e-6 ± 3.869j}: the φ and ψ integrators cancel (the pencil gives the zeros as 0 and
+    // 1e-38, the poles as exact zeros, see linalg::isolate); the nutation
+    // pair does not (8.4e-3 apart, far above 1e-7 * 3.87).
+    let o = oracle();
+    let g = plant_all_states(&o).to_tf(DE, THETA).unwrap();
+    let (r, cancelled) = g.minreal(lti::MINREAL_DEFAULT_TOL).unwrap();
+    assert_eq!(cancelled.len(), 2);
+    assert!(
+        cancelled
+            .iter()
+            .all(|c| c.distance < 1e-30 && c.pole.norm() == 0.0)
+    );
+    assert_eq!((r.num().degree(), r.den().degree()), (2, 4));
+    for w in [0.1, 1.0, 10.0] {
+        let (a, b) = (g.freq_response(w), r.freq_response(w));
+        assert!((a - b).norm() <= 1e-9 * a.norm());
+    }
 }
