@@ -92,3 +92,60 @@ fn magnus_matches_dop853_over_ten_orbits() {
     eprintln!("10 orbits: magnus {magnus:.3e}, dop853(1e-10) {dop:.3e}");
     assert!(magnus <= dop, "magnus {magnus:e} vs dop853 {dop:e}");
 }
+
+/// The same model and run in scipy (tests/oracles/timeresp_orbit_scipy.py: DOP853, rtol 1e-10,
+/// atol 1e-14, one orbit). Against our DOP853 reference at rtol 1e-13, scipy's run is within
+/// its tolerance level (which also checks the model transcription), and Magnus 4 at h = 1 s
+/// is at least ten times more accurate than scipy's run: issue 4's "equal or better accuracy".
+#[test]
+fn orbit_like_model_matches_scipy() {
+    use orbit_like::*;
+    let o: serde_json::Value = serde_json::from_str(include_str!(
+        "../../../tests/oracles/timeresp_orbit_scipy.json"
+    ))
+    .unwrap();
+    let scipy: Vec<Vec<f64>> = serde_json::from_value(o["x"].clone()).unwrap();
+    let t_end = o["t_end_s"].as_f64().unwrap();
+    let mut reference = Vec::new();
+    let mut ode = LtvOde::new(model());
+    let mut x = x0();
+    AdaptiveRk::new(DOP853, N, AdaptiveConfig::new(1e-13, 1e-17))
+        .unwrap()
+        .integrate(
+            &mut ode,
+            0.0,
+            &mut x,
+            t_end,
+            Output::Uniform { step_s: 100.0 },
+            |_, x| reference.push(x.to_vec()),
+        )
+        .unwrap();
+    let scale = reference
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    let max_dev = |run: &[Vec<f64>]| {
+        run.iter()
+            .zip(&reference)
+            .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
+            .fold(0.0f64, f64::max)
+            / scale
+    };
+    let mut magnus = Vec::new();
+    let mut x = x0();
+    Magnus4::new(N)
+        .integrate(&mut model(), 0.0, &mut x, 1.0, 7200, |t, x| {
+            if (t % 100.0).abs() < 1e-9 {
+                magnus.push(x.to_vec());
+            }
+        })
+        .unwrap();
+    assert_eq!(magnus.len(), scipy.len());
+    let (e_scipy, e_magnus) = (max_dev(&scipy), max_dev(&magnus));
+    // Measured: scipy 5.3e-9, Magnus 1.3e-10 (relative to the largest state).
+    assert!(e_scipy < 2e-8, "scipy DOP853 vs reference: {e_scipy:e}");
+    assert!(
+        e_magnus < e_scipy / 10.0,
+        "Magnus {e_magnus:e} vs scipy {e_scipy:e}"
+    );
+}
