@@ -1,0 +1,161 @@
+//! The self-contained HTML page: inline SVG figures, inline CSS, one inline script and no
+//! external reference that a browser would fetch (links to the data files are plain anchors).
+//!
+//! The script runs at the end of `<body>` and checks that every `<svg>` has a nonzero bounding
+//! box; it writes `OK <count>` or `FAIL <ids>` into `#render-check` and sets its
+//! `data-status` to `ok` or `fail`, which the headless-browser check reads from the DOM.
+
+use super::{Block, Document, Figure, Table};
+use crate::figures::diagram::escape;
+use std::fmt::Write;
+
+const STYLE: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:1000px;\
+margin:0 auto;padding:1.5em;color:#222;line-height:1.45}\
+h1{font-size:1.7em}h2{border-bottom:2px solid #1f4e79;padding-bottom:.2em;margin-top:2em}\
+table{border-collapse:collapse;margin:1em 0;font-size:.9em}\
+th,td{border:1px solid #bbb;padding:.3em .5em;vertical-align:top;text-align:left}\
+th{background:#eef4fb}table.meta td:first-child{font-weight:600;white-space:nowrap}\
+figure{margin:1.5em 0;padding:.5em;border:1px solid #ddd;border-radius:4px;background:#fff}\
+figure svg{display:block;max-width:100%;height:auto;margin:0 auto}\
+figcaption{margin-top:.5em;font-size:.92em}figcaption .note{display:block;color:#444;margin-top:.3em}\
+.verdict-reproduced{background:#e6f4ea}.verdict-differs{background:#fff4e0}\
+.verdict-contradicted{background:#fde8e8}pre{background:#f6f6f6;padding:.6em;overflow-x:auto}\
+nav ol{columns:2}#render-check{color:#888;font-size:.8em}";
+
+const CHECK_SCRIPT: &str = "(function(){var s=document.querySelectorAll('svg'),bad=[];\
+for(var i=0;i<s.length;i++){var r=s[i].getBoundingClientRect();\
+if(!(r.width>0&&r.height>0)){var f=s[i].closest('figure');bad.push(f?f.id:String(i));}}\
+var m=document.getElementById('render-check');\
+m.setAttribute('data-status',bad.length?'fail':'ok');\
+m.textContent=bad.length?'FAIL '+bad.join(' '):'OK '+s.length;})();";
+
+/// Renders the document as one HTML page.
+pub fn render(doc: &Document) -> String {
+    let mut out = String::new();
+    let _ = write!(
+        out,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
+         <title>{}</title><style>{STYLE}</style></head><body>\n<h1>{}</h1>\n",
+        escape(&doc.title),
+        escape(&doc.title)
+    );
+    out += "<table class=\"meta\">";
+    for (k, v) in &doc.header {
+        let _ = write!(out, "<tr><td>{}</td><td>{}</td></tr>", escape(k), escape(v));
+    }
+    out += "</table>\n<nav><h2>Contents</h2><ol>";
+    for s in doc.sections.iter().filter(|s| s.level <= 2) {
+        let _ = write!(
+            out,
+            "<li><a href=\"#{}\">{}</a></li>",
+            escape(&s.id),
+            escape(&s.title)
+        );
+    }
+    out += "</ol></nav>\n";
+    for s in &doc.sections {
+        let level = s.level.clamp(2, 4);
+        let _ = writeln!(
+            out,
+            "<h{level} id=\"{}\">{}</h{level}>",
+            escape(&s.id),
+            escape(&s.title)
+        );
+        for b in &s.blocks {
+            block(&mut out, b);
+        }
+    }
+    let _ = write!(
+        out,
+        "<p id=\"render-check\" data-status=\"pending\">render check pending</p>\
+         <script>{CHECK_SCRIPT}</script>\n</body></html>\n"
+    );
+    out
+}
+
+fn block(out: &mut String, b: &Block) {
+    match b {
+        Block::Paragraph(p) => {
+            let _ = writeln!(out, "<p>{}</p>", escape(p));
+        }
+        Block::List(items) => {
+            out.push_str("<ul>");
+            for i in items {
+                let _ = write!(out, "<li>{}</li>", escape(i));
+            }
+            out.push_str("</ul>\n");
+        }
+        Block::Preformatted(t) => {
+            let _ = writeln!(out, "<pre>{}</pre>", escape(t));
+        }
+        Block::Table(t) => table(out, t),
+        Block::Figure(f) => figure(out, f),
+    }
+}
+
+fn table(out: &mut String, t: &Table) {
+    let verdict_col = t
+        .header
+        .iter()
+        .position(|h| h.eq_ignore_ascii_case("verdict"));
+    let _ = write!(
+        out,
+        "<table id=\"{}\"><caption>{} <a href=\"data/{}.csv\">(CSV)</a></caption><tr>",
+        escape(&t.id),
+        escape(&t.caption),
+        escape(&t.id)
+    );
+    for h in &t.header {
+        let _ = write!(out, "<th>{}</th>", escape(h));
+    }
+    out.push_str("</tr>");
+    for r in &t.rows {
+        let class = verdict_col
+            .and_then(|c| r.get(c))
+            .and_then(|v| v.split_whitespace().next())
+            .map(|v| format!(" class=\"verdict-{}\"", v.to_ascii_lowercase()))
+            .unwrap_or_default();
+        let _ = write!(out, "<tr{class}>");
+        for c in r {
+            let _ = write!(out, "<td>{}</td>", escape(c));
+        }
+        out.push_str("</tr>");
+    }
+    out.push_str("</table>\n");
+}
+
+fn figure(out: &mut String, f: &Figure) {
+    let _ = write!(
+        out,
+        "<figure id=\"{}\">{}<figcaption><b>{}</b> {}",
+        escape(&f.id),
+        strip_xml_prolog(&f.svg),
+        escape(&f.label),
+        escape(&f.caption)
+    );
+    if !f.note.is_empty() {
+        let _ = write!(out, "<span class=\"note\">{}", escape(&f.note));
+        if !f.data.is_empty() {
+            out.push_str(" Data:");
+            for d in &f.data {
+                let _ = write!(
+                    out,
+                    " <a href=\"data/{}\">{}</a>",
+                    escape(&d.name),
+                    escape(&d.name)
+                );
+            }
+        }
+        out.push_str("</span>");
+    }
+    out.push_str("</figcaption></figure>\n");
+}
+
+/// The SVG without an `<?xml …?>` prolog (not allowed inside HTML).
+fn strip_xml_prolog(svg: &str) -> &str {
+    match svg.find("<svg") {
+        Some(i) => &svg[i..],
+        None => svg,
+    }
+}

@@ -1,0 +1,72 @@
+//! The Markdown rendering: the same sections, figures as links to `figures/ID.svg`, tables as
+//! pipe tables.
+
+use super::{Block, Document, Table};
+use std::fmt::Write;
+
+/// Renders the document as Markdown.
+pub fn render(doc: &Document) -> String {
+    let mut out = format!("# {}\n\n", doc.title);
+    for (k, v) in &doc.header {
+        let _ = writeln!(out, "- **{k}:** {v}");
+    }
+    out.push('\n');
+    for s in &doc.sections {
+        let hashes = "#".repeat(usize::from(s.level.clamp(2, 4)));
+        let _ = writeln!(out, "{hashes} {}\n", s.title);
+        for b in &s.blocks {
+            match b {
+                Block::Paragraph(p) => {
+                    let _ = writeln!(out, "{p}\n");
+                }
+                Block::List(items) => {
+                    for i in items {
+                        let _ = writeln!(out, "- {i}");
+                    }
+                    out.push('\n');
+                }
+                Block::Preformatted(t) => {
+                    let _ = writeln!(out, "```text\n{t}\n```\n");
+                }
+                Block::Table(t) => table(&mut out, t),
+                Block::Figure(f) => {
+                    let _ = writeln!(
+                        out,
+                        "![{}: {}](figures/{}.svg)\n\n**{}** {}{}{}\n",
+                        f.label,
+                        f.caption,
+                        f.id,
+                        f.label,
+                        f.caption,
+                        if f.note.is_empty() { "" } else { " — " },
+                        f.note
+                    );
+                }
+            }
+        }
+    }
+    out
+}
+
+fn table(out: &mut String, t: &Table) {
+    let cell = |c: &str| c.replace('|', "\\|").replace('\n', " ");
+    let _ = writeln!(out, "*{}* ([CSV](data/{}.csv))\n", t.caption, t.id);
+    let _ = writeln!(
+        out,
+        "| {} |",
+        t.header
+            .iter()
+            .map(|h| cell(h))
+            .collect::<Vec<_>>()
+            .join(" | ")
+    );
+    let _ = writeln!(out, "|{}", "---|".repeat(t.header.len()));
+    for r in &t.rows {
+        let _ = writeln!(
+            out,
+            "| {} |",
+            r.iter().map(|c| cell(c)).collect::<Vec<_>>().join(" | ")
+        );
+    }
+    out.push('\n');
+}

@@ -1,0 +1,330 @@
+//! Block diagrams of the control and simulation loops: boxes, summing junctions and arrows,
+//! drawn directly as SVG (no plotting backend: the layout is given in diagram units).
+//!
+//! Coordinates are in abstract units with x to the right and y down; the renderer scales one
+//! unit to [`UNIT_PX`] pixels. An edge leaves its source's border towards its first waypoint
+//! (or its target) and ends with an arrowhead on its target's border; a sign (`+`/`−`) is
+//! written next to the arrowhead at a summing junction.
+
+use crate::ReportError;
+use serde::Serialize;
+use std::fmt::Write;
+
+/// Pixels per diagram unit.
+pub const UNIT_PX: f64 = 40.0;
+
+/// What a node is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NodeKind {
+    /// A rectangular block with centred text lines.
+    Block,
+    /// A summing junction (circle).
+    Sum,
+    /// A branch point (small filled dot).
+    Branch,
+    /// A signal name with no box (an input or output end).
+    Terminal,
+}
+
+/// A node of the diagram.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Node {
+    /// Identifier used by edges.
+    pub id: String,
+    /// The kind.
+    pub kind: NodeKind,
+    /// Text lines (blocks and terminals).
+    pub lines: Vec<String>,
+    /// Centre, diagram units.
+    pub centre: [f64; 2],
+    /// Width and height of a block, diagram units (ignored for other kinds).
+    pub size: [f64; 2],
+}
+
+/// A directed connection.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Edge {
+    /// Source node id.
+    pub from: String,
+    /// Target node id.
+    pub to: String,
+    /// Corner points between source and target, diagram units.
+    pub via: Vec<[f64; 2]>,
+    /// Signal name written at the middle of the first segment (empty for none).
+    pub label: String,
+    /// Sign at a summing junction: `+` or `−` (empty for none).
+    pub sign: String,
+}
+
+/// A block diagram.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BlockDiagram {
+    /// Title drawn at the top.
+    pub title: String,
+    /// Width and height, diagram units.
+    pub size: [f64; 2],
+    /// The nodes.
+    pub nodes: Vec<Node>,
+    /// The edges.
+    pub edges: Vec<Edge>,
+}
+
+/// Radius of a summing junction, diagram units.
+const SUM_RADIUS: f64 = 0.3;
+/// Radius of a branch point, diagram units.
+const DOT_RADIUS: f64 = 0.08;
+
+impl BlockDiagram {
+    /// The diagram as a standalone SVG document.
+    pub fn to_svg(&self) -> Result<String, ReportError> {
+        let bad = |problem: String| ReportError::BadFigureData {
+            figure: self.title.clone(),
+            problem,
+        };
+        let find = |id: &str| {
+            self.nodes
+                .iter()
+                .find(|n| n.id == id)
+                .ok_or_else(|| bad(format!("edge refers to unknown node {id}")))
+        };
+        let (w, h) = (self.size[0] * UNIT_PX, (self.size[1] + 1.0) * UNIT_PX);
+        let mut s = String::new();
+        let px = |v: f64| v * UNIT_PX;
+        let top = UNIT_PX; // room for the title
+        let marker = format!("arrow-{}", slug(&self.title));
+        let _ = write!(
+            s,
+            r##"<svg width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" xmlns="http://www.w3.org/2000/svg" font-family="sans-serif" font-size="14">"##
+        );
+        let _ = write!(
+            s,
+            r##"<defs><marker id="{marker}" viewBox="0 0 10 10" refX="10" refY="5" markerWidth="8" markerHeight="8" orient="auto-start-reverse"><path d="M0,0 L10,5 L0,10 z" fill="#000"/></marker></defs>"##
+        );
+        let _ = write!(
+            s,
+            r##"<rect width="100%" height="100%" fill="#fff"/><text x="{:.1}" y="{:.1}" text-anchor="middle" font-size="17">{}</text>"##,
+            w / 2.0,
+            0.6 * UNIT_PX,
+            escape(&self.title)
+        );
+        let _ = write!(s, r##"<g transform="translate(0,{top:.1})">"##);
+        for e in &self.edges {
+            let (a, b) = (find(&e.from)?, find(&e.to)?);
+            let mut pts = vec![a.centre];
+            pts.extend(&e.via);
+            pts.push(b.centre);
+            let n = pts.len();
+            pts[0] = border_point(a, pts[1]);
+            pts[n - 1] = border_point(b, pts[n - 2]);
+            let d: Vec<String> = pts
+                .iter()
+                .map(|p| format!("{:.1},{:.1}", px(p[0]), px(p[1])))
+                .collect();
+            let _ = write!(
+                s,
+                r##"<polyline points="{}" fill="none" stroke="#000" stroke-width="1.6" marker-end="url(#{marker})"/>"##,
+                d.join(" ")
+            );
+            if !e.label.is_empty() {
+                let (p, q) = (pts[0], pts[1]);
+                let mid = [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])];
+                let horizontal = (q[1] - p[1]).abs() < 1e-9;
+                let (x, y, anchor) = if horizontal {
+                    (mid[0], mid[1] - 0.18, "middle")
+                } else {
+                    (mid[0] + 0.15, mid[1], "start")
+                };
+                let _ = write!(
+                    s,
+                    r##"<text x="{:.1}" y="{:.1}" text-anchor="{anchor}" font-style="italic">{}</text>"##,
+                    px(x),
+                    px(y),
+                    escape(&e.label)
+                );
+            }
+            if !e.sign.is_empty() {
+                let end = pts[n - 1];
+                let prev = pts[n - 2];
+                let dir = [end[0] - prev[0], end[1] - prev[1]];
+                let len = (dir[0] * dir[0] + dir[1] * dir[1]).sqrt().max(1e-9);
+                // Beside the arrowhead, to the left of the incoming direction u: end − 0.3u + 0.25u⊥.
+                let (ux, uy) = (dir[0] / len, dir[1] / len);
+                let x = end[0] - 0.3 * ux + 0.25 * uy;
+                let y = end[1] - 0.3 * uy - 0.25 * ux + 0.12;
+                let _ = write!(
+                    s,
+                    r##"<text x="{:.1}" y="{:.1}" text-anchor="middle" font-size="15">{}</text>"##,
+                    px(x),
+                    px(y),
+                    escape(&e.sign)
+                );
+            }
+        }
+        for n in &self.nodes {
+            let (cx, cy) = (px(n.centre[0]), px(n.centre[1]));
+            match n.kind {
+                NodeKind::Block => {
+                    let (bw, bh) = (px(n.size[0]), px(n.size[1]));
+                    let _ = write!(
+                        s,
+                        r##"<rect x="{:.1}" y="{:.1}" width="{bw:.1}" height="{bh:.1}" rx="4" fill="#eef4fb" stroke="#1f4e79" stroke-width="1.6"/>"##,
+                        cx - bw / 2.0,
+                        cy - bh / 2.0
+                    );
+                    text_lines(&mut s, &n.lines, cx, cy);
+                }
+                NodeKind::Sum => {
+                    let _ = write!(
+                        s,
+                        r##"<circle cx="{cx:.1}" cy="{cy:.1}" r="{:.1}" fill="#fff" stroke="#000" stroke-width="1.6"/><text x="{cx:.1}" y="{:.1}" text-anchor="middle" font-size="16">Σ</text>"##,
+                        px(SUM_RADIUS),
+                        cy + 5.5
+                    );
+                }
+                NodeKind::Branch => {
+                    let _ = write!(
+                        s,
+                        r##"<circle cx="{cx:.1}" cy="{cy:.1}" r="{:.1}" fill="#000"/>"##,
+                        px(DOT_RADIUS)
+                    );
+                }
+                NodeKind::Terminal => text_lines(&mut s, &n.lines, cx, cy),
+            }
+        }
+        s += "</g></svg>";
+        Ok(s)
+    }
+}
+
+fn text_lines(s: &mut String, lines: &[String], cx: f64, cy: f64) {
+    let step = 17.0;
+    let y0 = cy - step * (lines.len() as f64 - 1.0) / 2.0 + 5.0;
+    for (i, line) in lines.iter().enumerate() {
+        let _ = write!(
+            s,
+            r##"<text x="{cx:.1}" y="{:.1}" text-anchor="middle">{}</text>"##,
+            y0 + step * i as f64,
+            escape(line)
+        );
+    }
+}
+
+/// Where the line from the node's centre towards `toward` leaves the node.
+fn border_point(n: &Node, toward: [f64; 2]) -> [f64; 2] {
+    let (c, d) = (n.centre, [toward[0] - n.centre[0], toward[1] - n.centre[1]]);
+    let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
+    if len == 0.0 {
+        return c;
+    }
+    let t = match n.kind {
+        NodeKind::Block => {
+            let tx = if d[0] != 0.0 {
+                0.5 * n.size[0] / d[0].abs()
+            } else {
+                f64::INFINITY
+            };
+            let ty = if d[1] != 0.0 {
+                0.5 * n.size[1] / d[1].abs()
+            } else {
+                f64::INFINITY
+            };
+            tx.min(ty).min(1.0)
+        }
+        NodeKind::Sum => (SUM_RADIUS / len).min(1.0),
+        NodeKind::Branch => 0.0,
+        // Terminal text: leave a short gap proportional to the text width.
+        NodeKind::Terminal => {
+            let chars = n.lines.iter().map(|l| l.chars().count()).max().unwrap_or(0);
+            let half_w = 0.1 * chars as f64 + 0.1;
+            let tx = if d[0] != 0.0 {
+                half_w / d[0].abs()
+            } else {
+                f64::INFINITY
+            };
+            let ty = if d[1] != 0.0 {
+                0.3 / d[1].abs()
+            } else {
+                f64::INFINITY
+            };
+            tx.min(ty).min(1.0)
+        }
+    };
+    [c[0] + t * d[0], c[1] + t * d[1]]
+}
+
+/// A string of ASCII letters, digits and `-` made from `text` (for SVG element ids).
+pub fn slug(text: &str) -> String {
+    let mut out = String::new();
+    for c in text.chars() {
+        if c.is_ascii_alphanumeric() {
+            out.push(c.to_ascii_lowercase());
+        } else if !out.ends_with('-') {
+            out.push('-');
+        }
+    }
+    out.trim_matches('-').to_string()
+}
+
+/// Escapes text for SVG/HTML.
+pub fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn node(id: &str, kind: NodeKind, x: f64, y: f64) -> Node {
+        Node {
+            id: id.into(),
+            kind,
+            lines: vec![id.into()],
+            centre: [x, y],
+            size: [2.0, 1.0],
+        }
+    }
+
+    #[test]
+    fn arrows_end_on_the_borders() {
+        let d = BlockDiagram {
+            title: "loop".into(),
+            size: [10.0, 4.0],
+            nodes: vec![
+                node("sum", NodeKind::Sum, 1.0, 1.0),
+                node("plant", NodeKind::Block, 5.0, 1.0),
+            ],
+            edges: vec![Edge {
+                from: "sum".into(),
+                to: "plant".into(),
+                via: vec![],
+                label: "δe".into(),
+                sign: String::new(),
+            }],
+        };
+        let svg = d.to_svg().unwrap();
+        // From the circle's right (1.3 units = 52 px) to the block's left (4 units = 160 px).
+        assert!(svg.contains(r#"points="52.0,40.0 160.0,40.0""#), "{svg}");
+        assert!(svg.contains("δe") && svg.contains("Σ"));
+    }
+
+    #[test]
+    fn unknown_nodes_are_refused() {
+        let d = BlockDiagram {
+            title: "x".into(),
+            size: [4.0, 4.0],
+            nodes: vec![],
+            edges: vec![Edge {
+                from: "a".into(),
+                to: "b".into(),
+                via: vec![],
+                label: String::new(),
+                sign: String::new(),
+            }],
+        };
+        assert!(d.to_svg().is_err());
+    }
+}

@@ -1,0 +1,402 @@
+//! Root-locus figures: a colour per branch, open-loop poles × and zeros ○, asymptotes,
+//! damping-ratio rays and natural-frequency circles, breakaway points and the closed-loop poles
+//! at chosen gains, in an s-plane window with axis labels in 1/s and rad/s.
+//!
+//! The builder only draws: branches, features and the window come from the caller (computed by
+//! `lti::rlocus`). Every line is clipped to the window ([`super::clip`]), so a zoom window is
+//! simply another figure of the same data with a smaller window. With `equal_aspect` the
+//! window is widened so that one unit has the same length on both axes: angles (departure,
+//! asymptotes, damping rays) and circles are then drawn true.
+
+use super::clip::{Window, clip_polyline};
+use super::style::{self, FONT, HEIGHT_PX, LABEL_PX, SMALL_PX, TITLE_PX, WIDTH_PX};
+use super::ticks::tick_label;
+use crate::ReportError;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use serde::Serialize;
+
+/// Plot-area size used for the equal-aspect correction: the figure minus the label areas and
+/// margins of [`LocusFigure::to_svg`] (approximate to a few pixels: the caption height varies).
+const PLOT_AREA_PX: (f64, f64) = (
+    WIDTH_PX as f64 - 84.0 - 24.0,
+    HEIGHT_PX as f64 - 48.0 - 24.0 - 30.0,
+);
+
+/// Asymptote lines from the centroid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AsymptoteLines {
+    /// Real-axis centroid, 1/s.
+    pub centroid: f64,
+    /// Angles, degrees.
+    pub angles_deg: Vec<f64>,
+}
+
+/// Closed-loop poles at one gain, drawn as filled markers.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GainMarker {
+    /// Legend entry, e.g. `design K = −29800`.
+    pub label: String,
+    /// The poles, `[re, im]`.
+    pub poles: Vec<[f64; 2]>,
+}
+
+/// A root-locus figure.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LocusFigure {
+    /// Title drawn above the plot.
+    pub title: String,
+    /// Branches as polylines `[re, im]`, in gain order.
+    pub branches: Vec<Vec<[f64; 2]>>,
+    /// Open-loop poles (×).
+    pub open_loop_poles: Vec<[f64; 2]>,
+    /// Open-loop zeros (○).
+    pub open_loop_zeros: Vec<[f64; 2]>,
+    /// Asymptotes, if any branch goes to infinity.
+    pub asymptotes: Option<AsymptoteLines>,
+    /// Breakaway and break-in points.
+    pub breakaway_points: Vec<[f64; 2]>,
+    /// Closed-loop poles at marked gains (the design gain first: drawn in red).
+    pub marked: Vec<GainMarker>,
+    /// Damping ratios of the rays to draw, each in `[0, 1]`.
+    pub damping_rays: Vec<f64>,
+    /// Natural frequencies of the circles to draw, rad/s.
+    pub wn_circles_rad_s: Vec<f64>,
+    /// The s-plane window: x real part (1/s), y imaginary part (rad/s).
+    pub window: Window,
+    /// Widen the window so both axes have the same scale.
+    pub equal_aspect: bool,
+}
+
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+impl LocusFigure {
+    /// The window actually drawn (after the equal-aspect correction).
+    pub fn drawn_window(&self) -> Window {
+        if self.equal_aspect {
+            self.window.equal_aspect(PLOT_AREA_PX.0, PLOT_AREA_PX.1)
+        } else {
+            self.window
+        }
+    }
+
+    /// The figure as a standalone SVG document.
+    pub fn to_svg(&self) -> Result<String, ReportError> {
+        self.check()?;
+        let w = self.drawn_window();
+        let err = |e: &dyn std::fmt::Display| ReportError::Draw {
+            figure: self.title.clone(),
+            reason: e.to_string(),
+        };
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (WIDTH_PX, HEIGHT_PX)).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| err(&e))?;
+            let mut chart = ChartBuilder::on(&root)
+                .caption(&self.title, (FONT, TITLE_PX))
+                .margin(12)
+                .x_label_area_size(48)
+                .y_label_area_size(84)
+                .build_cartesian_2d(w.x_min..w.x_max, w.y_min..w.y_max)
+                .map_err(|e| err(&e))?;
+            chart
+                .configure_mesh()
+                .x_desc("Re s (1/s)")
+                .y_desc("Im s (rad/s)")
+                .axis_desc_style((FONT, LABEL_PX))
+                .label_style((FONT, SMALL_PX))
+                .x_label_formatter(&|v| tick_label(*v))
+                .y_label_formatter(&|v| tick_label(*v))
+                .disable_mesh()
+                .draw()
+                .map_err(|e| err(&e))?;
+            self.draw_guides(&mut chart, &w).map_err(|e| err(&e))?;
+            for (i, b) in self.branches.iter().enumerate() {
+                let colour = style::colour(i);
+                for part in clip_polyline(b, &w) {
+                    chart
+                        .draw_series(std::iter::once(PathElement::new(
+                            part.iter().map(|p| (p[0], p[1])).collect::<Vec<_>>(),
+                            colour.stroke_width(2),
+                        )))
+                        .map_err(|e| err(&e))?;
+                }
+            }
+            self.draw_markers(&mut chart, &w).map_err(|e| err(&e))?;
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperLeft)
+                .background_style(WHITE.mix(0.85))
+                .border_style(RGBColor(120, 120, 120))
+                .label_font((FONT, SMALL_PX))
+                .draw()
+                .map_err(|e| err(&e))?;
+            root.present().map_err(|e| err(&e))?;
+        }
+        Ok(svg)
+    }
+
+    fn check(&self) -> Result<(), ReportError> {
+        let bad = |problem: String| ReportError::BadFigureData {
+            figure: self.title.clone(),
+            problem,
+        };
+        if let Some(z) = self.damping_rays.iter().find(|z| !(0.0..=1.0).contains(*z)) {
+            return Err(bad(format!("damping ratio {z} outside [0, 1]")));
+        }
+        if let Some(r) = self
+            .wn_circles_rad_s
+            .iter()
+            .find(|r| !(r.is_finite() && **r > 0.0))
+        {
+            return Err(bad(format!("natural frequency {r} is not positive")));
+        }
+        Ok(())
+    }
+
+    fn draw_guides(&self, chart: &mut Chart, w: &Window) -> Result<(), String> {
+        let guide = style::GUIDE.stroke_width(1);
+        let e = |x: DrawingAreaErrorKind<_>| x.to_string();
+        // The axes through the origin.
+        for line in [
+            vec![[w.x_min, 0.0], [w.x_max, 0.0]],
+            vec![[0.0, w.y_min], [0.0, w.y_max]],
+        ] {
+            for part in clip_polyline(&line, w) {
+                chart
+                    .draw_series(std::iter::once(PathElement::new(
+                        part.iter().map(|p| (p[0], p[1])).collect::<Vec<_>>(),
+                        RGBColor(120, 120, 120).stroke_width(1),
+                    )))
+                    .map_err(e)?;
+            }
+        }
+        // Rays and circles are long enough to leave any window that contains the origin side.
+        let reach = 4.0
+            * [w.x_min, w.x_max, w.y_min, w.y_max]
+                .iter()
+                .fold(0.0_f64, |m, v| m.max(v.abs()));
+        for &zeta in &self.damping_rays {
+            let dir = [-zeta, (1.0 - zeta * zeta).sqrt()];
+            for sign in [1.0, -1.0] {
+                let line = [[0.0, 0.0], [dir[0] * reach, sign * dir[1] * reach]];
+                let parts = clip_polyline(&line, w);
+                for part in &parts {
+                    chart
+                        .draw_series(DashedLineSeries::new(
+                            part.iter().map(|p| (p[0], p[1])),
+                            4,
+                            4,
+                            guide,
+                        ))
+                        .map_err(e)?;
+                }
+                if let (true, Some(end)) = (sign > 0.0, parts.last().and_then(|p| p.last())) {
+                    label(chart, *end, &format!("ζ={}", tick_label(zeta)), w)?;
+                }
+            }
+        }
+        for &wn in &self.wn_circles_rad_s {
+            let circle: Vec<[f64; 2]> = (0..=180)
+                .map(|k| {
+                    let a = std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / 180.0;
+                    [wn * a.cos(), wn * a.sin()]
+                })
+                .collect();
+            let parts = clip_polyline(&circle, w);
+            for part in &parts {
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        part.iter().map(|p| (p[0], p[1])),
+                        2,
+                        4,
+                        guide,
+                    ))
+                    .map_err(e)?;
+            }
+            if let Some(start) = parts.first().and_then(|p| p.first()) {
+                label(chart, *start, &format!("ωn={}", tick_label(wn)), w)?;
+            }
+        }
+        if let Some(a) = &self.asymptotes {
+            let mut first = true;
+            for angle in &a.angles_deg {
+                let t = angle.to_radians();
+                let line = [
+                    [a.centroid, 0.0],
+                    [a.centroid + reach * t.cos(), reach * t.sin()],
+                ];
+                for part in clip_polyline(&line, w) {
+                    let series = chart
+                        .draw_series(DashedLineSeries::new(
+                            part.iter().map(|p| (p[0], p[1])),
+                            8,
+                            5,
+                            RGBColor(100, 100, 100).stroke_width(1),
+                        ))
+                        .map_err(e)?;
+                    if first {
+                        series.label("asymptotes").legend(|(x, y)| {
+                            PathElement::new(
+                                vec![(x, y), (x + 22, y)],
+                                RGBColor(100, 100, 100).stroke_width(1),
+                            )
+                        });
+                        first = false;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn draw_markers(&self, chart: &mut Chart, w: &Window) -> Result<(), String> {
+        let e = |x: DrawingAreaErrorKind<_>| x.to_string();
+        let inside = |v: &[[f64; 2]]| -> Vec<(f64, f64)> {
+            v.iter()
+                .filter(|p| w.contains(**p))
+                .map(|p| (p[0], p[1]))
+                .collect()
+        };
+        let bp = inside(&self.breakaway_points);
+        if !bp.is_empty() {
+            chart
+                .draw_series(
+                    bp.iter()
+                        .map(|p| Circle::new(*p, 4, RGBColor(90, 90, 90).filled())),
+                )
+                .map_err(e)?
+                .label("breakaway / break-in")
+                .legend(|(x, y)| Circle::new((x + 11, y), 4, RGBColor(90, 90, 90).filled()));
+        }
+        for (i, m) in self.marked.iter().enumerate() {
+            let pts = inside(&m.poles);
+            if pts.is_empty() {
+                continue;
+            }
+            let colour = if i == 0 {
+                style::DESIGN
+            } else {
+                style::colour(i + 3)
+            };
+            chart
+                .draw_series(pts.iter().map(|p| {
+                    EmptyElement::at(*p) + Rectangle::new([(-5, -5), (5, 5)], colour.filled())
+                }))
+                .map_err(e)?
+                .label(&m.label)
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x + 6, y - 5), (x + 16, y + 5)], colour.filled())
+                });
+        }
+        let poles = inside(&self.open_loop_poles);
+        if !poles.is_empty() {
+            chart
+                .draw_series(
+                    poles
+                        .iter()
+                        .map(|p| Cross::new(*p, 6, style::MARKER.stroke_width(2))),
+                )
+                .map_err(e)?
+                .label("open-loop pole")
+                .legend(|(x, y)| Cross::new((x + 11, y), 6, style::MARKER.stroke_width(2)));
+        }
+        let zeros = inside(&self.open_loop_zeros);
+        if !zeros.is_empty() {
+            chart
+                .draw_series(
+                    zeros
+                        .iter()
+                        .map(|p| Circle::new(*p, 6, style::MARKER.stroke_width(2))),
+                )
+                .map_err(e)?
+                .label("open-loop zero")
+                .legend(|(x, y)| Circle::new((x + 11, y), 6, style::MARKER.stroke_width(2)));
+        }
+        Ok(())
+    }
+}
+
+/// A guide label just inside the window near `at`.
+fn label(chart: &mut Chart, at: [f64; 2], text: &str, w: &Window) -> Result<(), String> {
+    let (dx, dy) = (w.x_max - w.x_min, w.y_max - w.y_min);
+    let x = at[0].clamp(w.x_min + 0.01 * dx, w.x_max - 0.12 * dx);
+    let y = at[1].clamp(w.y_min + 0.06 * dy, w.y_max - 0.02 * dy);
+    chart
+        .draw_series(std::iter::once(Text::new(
+            text.to_string(),
+            (x, y),
+            (FONT, 11).into_font().color(&RGBColor(110, 110, 110)),
+        )))
+        .map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn figure() -> LocusFigure {
+        // 1/(s(s+1)(s+2)): the breakaway at -0.4226 and the j-omega crossing at sqrt(2).
+        LocusFigure {
+            title: "K/(s(s+1)(s+2))".into(),
+            branches: vec![
+                vec![[0.0, 0.0], [-0.4226, 0.0], [-0.4226, 1.0], [0.0, 1.414]],
+                vec![[-1.0, 0.0], [-0.4226, 0.0], [-0.4226, -1.0]],
+                vec![[-2.0, 0.0], [-3.0, 0.0]],
+            ],
+            open_loop_poles: vec![[0.0, 0.0], [-1.0, 0.0], [-2.0, 0.0]],
+            open_loop_zeros: vec![],
+            asymptotes: Some(AsymptoteLines {
+                centroid: -1.0,
+                angles_deg: vec![60.0, 180.0, 300.0],
+            }),
+            breakaway_points: vec![[-0.4226, 0.0]],
+            marked: vec![GainMarker {
+                label: "design K = 6".into(),
+                poles: vec![[0.0, 1.414], [0.0, -1.414], [-3.0, 0.0]],
+            }],
+            damping_rays: vec![0.5],
+            wn_circles_rad_s: vec![1.0],
+            window: Window::new(-3.5, 1.0, -2.0, 2.0).unwrap(),
+            equal_aspect: true,
+        }
+    }
+
+    #[test]
+    fn svg_draws_every_element_kind() {
+        let svg = figure().to_svg().unwrap();
+        for text in [
+            "Re s (1/s)",
+            "Im s (rad/s)",
+            "open-loop pole",
+            "design K = 6",
+            "breakaway / break-in",
+            "asymptotes",
+            "ζ=0.5",
+            "ωn=1",
+        ] {
+            assert!(svg.contains(text), "missing {text}");
+        }
+        // One polyline per branch part at least; none of the open-loop-zero legend (no zeros).
+        assert!(svg.matches("<polyline").count() >= 3);
+        assert!(!svg.contains("open-loop zero"));
+    }
+
+    #[test]
+    fn equal_aspect_keeps_the_requested_window_inside() {
+        let f = figure();
+        let d = f.drawn_window();
+        assert!(d.x_min <= f.window.x_min && d.x_max >= f.window.x_max);
+        assert!(d.y_min <= f.window.y_min && d.y_max >= f.window.y_max);
+        let ratio = (d.x_max - d.x_min) / (d.y_max - d.y_min);
+        assert!((ratio - PLOT_AREA_PX.0 / PLOT_AREA_PX.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn bad_damping_ratio_is_refused() {
+        let mut f = figure();
+        f.damping_rays = vec![1.5];
+        assert!(matches!(f.to_svg(), Err(ReportError::BadFigureData { .. })));
+    }
+}

@@ -1,0 +1,15 @@
+//! Figure builders: data in, SVG out. No builder computes anything about the satellite.
+
+pub mod clip;
+pub mod diagram;
+pub mod locus;
+pub mod polemap;
+pub mod style;
+pub mod ticks;
+pub mod timeseries;
+
+pub use clip::Window;
+pub use diagram::{BlockDiagram, Edge, Node, NodeKind};
+pub use locus::{AsymptoteLines, GainMarker, LocusFigure};
+pub use polemap::PoleMapFigure;
+pub use timeseries::{Series, TimeSeriesPlot};
