@@ -153,3 +153,83 @@ fn degenerate_and_invalid_cases() {
         Err(LtiError::IndexOutOfRange { index: 2, .. })
     ));
 }
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// `σ_min / σ_max` of the Rosenbrock pencil `[[A - zI, B], [C, D]]` (square).
+    fn pencil_rank_gap(sys: &StateSpace, z: Complex64) -> f64 {
+        let (n, m) = (sys.n_states(), sys.n_inputs());
+        let p = sys.n_outputs();
+        let mut pm = DMatrix::<Complex64>::zeros(n + p, n + m);
+        for i in 0..n {
+            for j in 0..n {
+                pm[(i, j)] = c(sys.a()[(i, j)], 0.0);
+            }
+            pm[(i, i)] -= z;
+            for j in 0..m {
+                pm[(i, n + j)] = c(sys.b()[(i, j)], 0.0);
+            }
+        }
+        for i in 0..p {
+            for j in 0..n {
+                pm[(n + i, j)] = c(sys.c()[(i, j)], 0.0);
+            }
+            for j in 0..m {
+                pm[(n + i, n + j)] = c(sys.d()[(i, j)], 0.0);
+            }
+        }
+        let s = pm.singular_values();
+        let max = s.max();
+        let min = s.min();
+        min / max
+    }
+
+    fn system() -> impl Strategy<Value = (StateSpace, bool)> {
+        (2usize..=6, 1usize..=2, any::<bool>()).prop_flat_map(|(n, m, with_d)| {
+            let len = n * n + 2 * n * m + m * m;
+            proptest::collection::vec(-1.0f64..1.0, len).prop_map(move |v| {
+                let a = DMatrix::from_row_slice(n, n, &v[..n * n]);
+                let b = DMatrix::from_row_slice(n, m, &v[n * n..n * n + n * m]);
+                let cm = DMatrix::from_row_slice(m, n, &v[n * n + n * m..n * n + 2 * n * m]);
+                let d = if with_d {
+                    // Diagonally dominant, hence invertible.
+                    DMatrix::from_row_slice(m, m, &v[n * n + 2 * n * m..])
+                        + DMatrix::identity(m, m) * 3.0
+                } else {
+                    DMatrix::zeros(m, m)
+                };
+                (StateSpace::new(a, b, cm, d).unwrap(), with_d)
+            })
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig {
+            cases: 300,
+            rng_seed: proptest::test_runner::RngSeed::Fixed(5),
+            failure_persistence: None,
+            ..ProptestConfig::default()
+        })]
+
+        /// Every computed zero makes the pencil rank deficient, and a generic system has the
+        /// generic number of zeros: n with invertible D, n - m with D = 0 (C B generically
+        /// invertible).
+        #[test]
+        fn zeros_are_pencil_rank_drops(sys_d in system()) {
+            let (sys, with_d) = sys_d;
+            let z = sys.zeros().unwrap();
+            let expected = if with_d { sys.n_states() } else { sys.n_states() - sys.n_inputs() };
+            prop_assume!(sys.n_states() >= sys.n_inputs());
+            let cb = sys.c() * sys.b();
+            prop_assume!(with_d || cb.determinant().abs() > 1e-3);
+            prop_assert_eq!(z.len(), expected);
+            for zi in &z {
+                // A generic zero is simple, so the gap is at the eps * cond level.
+                let gap = pencil_rank_gap(&sys, *zi);
+                prop_assert!(gap < 1e-10, "zero {} gap {:e}", zi, gap);
+            }
+        }
+    }
+}
