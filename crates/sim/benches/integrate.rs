@@ -118,6 +118,23 @@ fn bench(c: &mut Criterion) {
             black_box(x)
         })
     });
+    g.bench_function("lti_discretized_h10ms", |b| {
+        // The exact ZOH/FOH recurrence of lti::timeresp: 100,000 matrix-vector steps.
+        let sys = lti::StateSpace::new(
+            matrix(),
+            DMatrix::from_fn(N, 1, |i, _| if i == 6 { 1.0 } else { 0.0 }),
+            DMatrix::identity(N, N),
+            DMatrix::zeros(N, 1),
+        )
+        .unwrap();
+        let d = lti::timeresp::Discretized::new(&sys, 0.01).unwrap();
+        b.iter(|| {
+            let mut acc = 0.0;
+            d.run_sampled(&x0(), 100_001, |_, u| u[0] = 1.0, |_, x, _| acc += x[0])
+                .unwrap();
+            black_box(acc)
+        })
+    });
     g.finish();
 }
 
