@@ -6,6 +6,24 @@
 //! rounding of one matrix exponential. Responses ([`response`]) stream one sample at a time
 //! into a sink closure or collect into a [`Response`]; [`step_info`] computes the usual
 //! step-response characteristics.
+//!
+//! ```
+//! use lti::StateSpace;
+//! use lti::timeresp::{StepInfoOptions, TimeGrid, step_info, step_response};
+//! use nalgebra::DMatrix;
+//!
+//! // 4/(s² + 1.2 s + 4): ωn = 2 rad/s, ζ = 0.3.
+//! let sys = StateSpace::new(
+//!     DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -4.0, -1.2]),
+//!     DMatrix::from_row_slice(2, 1, &[0.0, 4.0]),
+//!     DMatrix::from_row_slice(1, 2, &[1.0, 0.0]),
+//!     DMatrix::zeros(1, 1),
+//! )?;
+//! let r = step_response(&sys, 0, &TimeGrid::until(20.0, 0.01)?)?;
+//! let info = step_info(&r.t_s, &r.output(0), &StepInfoOptions::default())?;
+//! assert!((info.overshoot_pct - 37.2).abs() < 0.1);
+//! # Ok::<(), lti::LtiError>(())
+//! ```
 
 pub mod discretize;
 pub mod response;

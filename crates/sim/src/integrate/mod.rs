@@ -19,6 +19,29 @@
 //! without restricting the step, so the engine is written once here, tableau-driven.
 //!
 //! Time runs forward only (`t_end > t0`).
+//!
+//! ```
+//! use sim::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, OdeSystem, Output};
+//!
+//! struct Oscillator; // x'' = -x
+//! impl OdeSystem for Oscillator {
+//!     fn dim(&self) -> usize { 2 }
+//!     fn rhs(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) {
+//!         dx[0] = x[1];
+//!         dx[1] = -x[0];
+//!     }
+//! }
+//!
+//! let mut rk = AdaptiveRk::new(DOP853, 2, AdaptiveConfig::new(1e-10, 1e-14))?;
+//! let mut x = [1.0, 0.0];
+//! let mut rows = Vec::new(); // or write CSV lines here
+//! let stats = rk.integrate(&mut Oscillator, 0.0, &mut x, 10.0, Output::Uniform { step_s: 0.5 },
+//!     |t, x| rows.push((t, x[0])))?;
+//! assert_eq!(rows.len(), 21);
+//! assert!((x[0] - 10f64.cos()).abs() < 1e-8);
+//! assert!(stats.n_accepted > 0);
+//! # Ok::<(), sim::SimError>(())
+//! ```
 
 pub mod adaptive;
 mod dense;
