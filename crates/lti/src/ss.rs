@@ -76,6 +76,34 @@ impl StateSpace {
         linalg::eigenvalues(&self.a)
     }
 
+    /// The transfer matrix `G(s) = C (sI - A)^-1 B + D` at a complex point, by one LU solve
+    /// (no transfer-function expansion). [`LtiError::InvalidArgument`] if `sI - A` is exactly
+    /// singular in the LU factorisation (e.g. `s = 0` with an integrator state); near a pole the
+    /// result is simply large.
+    pub fn eval(&self, s: Complex64) -> Result<DMatrix<Complex64>, LtiError> {
+        let n = self.n_states();
+        let to_c = |m: &DMatrix<f64>| m.map(|v| Complex64::new(v, 0.0));
+        let d = to_c(&self.d);
+        if n == 0 {
+            return Ok(d);
+        }
+        let si_a = DMatrix::from_diagonal_element(n, n, s) - to_c(&self.a);
+        let x = si_a
+            .lu()
+            .solve(&to_c(&self.b))
+            .ok_or_else(|| LtiError::InvalidArgument {
+                what: "eval: s",
+                expected: "a point that is not a pole",
+                found: format!("{s}"),
+            })?;
+        Ok(to_c(&self.c) * x + d)
+    }
+
+    /// Frequency response `G(j w)` at angular frequency `w_rad_s` (see [`Self::eval`]).
+    pub fn freq_response(&self, w_rad_s: f64) -> Result<DMatrix<Complex64>, LtiError> {
+        self.eval(Complex64::new(0.0, w_rad_s))
+    }
+
     /// The subsystem from the listed inputs to the listed outputs (in the order given; indices
     /// may repeat). The state is unchanged.
     pub fn subsystem(&self, inputs: &[usize], outputs: &[usize]) -> Result<Self, LtiError> {

@@ -188,6 +188,12 @@ fn two_input_closed_loop_frequency_response() {
                     (got - want).norm() <= 1e-6 * want.norm().max(1e-12),
                     "w={w} y{out}/u{inp}: {got} vs {want}"
                 );
+                // Directly from the state space, without going through a transfer function.
+                let direct = cl.freq_response(*w).unwrap()[(out, inp)];
+                assert!(
+                    (direct - want).norm() <= 1e-9 * want.norm().max(1e-12),
+                    "w={w} y{out}/u{inp}: {direct} vs {want}"
+                );
             }
         }
     }
