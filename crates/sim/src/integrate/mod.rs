@@ -13,10 +13,12 @@
 //! Systems implement [`OdeSystem`]; the state is a `&[f64]` of length [`OdeSystem::dim`] and
 //! the derivative is written into a caller-owned buffer, so nothing allocates per call.
 //!
-//! Why not a crate: `ode_solvers` 0.6 (DOP853, DOPRI5) takes `&self` systems, stores every
-//! output in vectors and ties the state to its own nalgebra version; `diffsol` targets stiff
-//! and sparse problems. Neither streams output samples to a callback at a fixed output step
-//! without restricting the step, so the engine is written once here, tableau-driven.
+//! Why not a crate (checked December 2026): `ode_solvers` 0.6.2 (DOP853, DOPRI5) takes `&self`
+//! systems, stores every output in vectors and ties the state to its own nalgebra types;
+//! `diffsol` 0.19 offers BDF, SDIRK and an explicit RK whose only tableau is Tsitouras 5(4)
+//! (no DOP853), with a heavy dependency tree (faer, diffsl). Neither streams samples to a
+//! callback at a fixed output step without restricting the step, nor has a Magnus method, so
+//! the engine is written once here, tableau-driven.
 //!
 //! Time runs forward only (`t_end > t0`).
 //!
