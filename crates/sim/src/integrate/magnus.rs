@@ -27,7 +27,13 @@
 //! 3.9 rad/s, a pole at −26 s⁻¹, gravity-gradient-size variation over a 7225.67 s orbit of
 //! eccentricity 0.2) the maximum error over one orbit, relative to the largest state, is
 //! 1.1e-11 at h = 0.5 s, 1.3e-10 at 1 s, 6.8e-9 at 2 s and 5e-8 at 10 s, against 1.9e-9 for
-//! DOP853 at rtol 1e-10, atol 1e-14. h = 1 s is the recommended step for such runs.
+//! DOP853 at rtol 1e-10, atol 1e-14 (and 5.3e-9 for scipy's DOP853 at those tolerances,
+//! `tests/oracles/timeresp_orbit_scipy.py`). h = 1 s is the recommended step for such runs;
+//! 10 orbits then take ~0.54 s (`benches/integrate_orbit.rs`).
+//!
+//! **Discontinuous forcing** (a doublet in `g`): the Gauss nodes never see the switch, so put
+//! each switch on a step boundary (run [`Magnus4::integrate`] once per segment, or choose `h`
+//! to divide the switching times).
 
 use super::{OdeSystem, Stats, expm::Expm};
 use crate::SimError;
