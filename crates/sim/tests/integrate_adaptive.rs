@@ -306,3 +306,56 @@ fn projection_hook_renormalises() {
     // The phase still follows the exact rotation to the tolerance level (1e-4 over 300 rad).
     assert!((x[0] - 300f64.cos()).abs() < 1e-4 && (x[1] - 300f64.sin()).abs() < 1e-4);
 }
+
+/// x' = A x for a 3×3 matrix, with the exact solution e^{At} x0 (nalgebra's exponential).
+struct Lin3(nalgebra::DMatrix<f64>);
+impl OdeSystem for Lin3 {
+    fn dim(&self) -> usize {
+        3
+    }
+    fn rhs(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) {
+        for (i, d) in dx.iter_mut().enumerate() {
+            *d = (0..3).map(|j| self.0[(i, j)] * x[j]).sum();
+        }
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: 48,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(11),
+        ..proptest::prelude::ProptestConfig::default()
+    })]
+
+    /// Random linear systems: both pairs track e^{At} x0 to their tolerance level, uniform
+    /// output yields floor(t_end/Δ) + 1 samples and leaves the step sequence (hence the final
+    /// state, bit for bit) unchanged.
+    #[test]
+    fn adaptive_tracks_matrix_exponential(
+        entries in proptest::collection::vec(-1.0f64..1.0, 9),
+        x0 in proptest::collection::vec(-1.0f64..1.0, 3),
+        t_end in 0.5f64..8.0,
+        dt in 0.05f64..1.0,
+    ) {
+        let a = nalgebra::DMatrix::from_row_slice(3, 3, &entries);
+        let exact = (&a * t_end).exp() * nalgebra::DVector::from_column_slice(&x0);
+        let scale = exact.norm().max(1.0);
+        // Global error bound: ~1e3 × rtol for ‖A‖ ≤ 3 over t ≤ 8 (error growth e^{‖A‖t}
+        // is shared with the scale), ample for rtol 1e-10 (DOP853) and 1e-8 (DP5).
+        for (tab, rtol) in [(DOP853, 1e-10), (DP54, 1e-8)] {
+            let mut rk = AdaptiveRk::new(tab, 3, AdaptiveConfig::new(rtol, rtol * 1e-3)).unwrap();
+            let mut x_steps = [x0[0], x0[1], x0[2]];
+            rk.integrate(&mut Lin3(a.clone()), 0.0, &mut x_steps, t_end, Output::Steps, |_, _| {}).unwrap();
+            let mut x_dense = [x0[0], x0[1], x0[2]];
+            let mut n = 0usize;
+            rk.integrate(&mut Lin3(a.clone()), 0.0, &mut x_dense, t_end, Output::Uniform { step_s: dt }, |_, _| n += 1).unwrap();
+            let expected_n = (t_end / dt * (1.0 + 1e-12)).floor() as usize + 1;
+            proptest::prop_assert_eq!(n, expected_n);
+            proptest::prop_assert_eq!(x_steps, x_dense);
+            for i in 0..3 {
+                proptest::prop_assert!((x_steps[i] - exact[i]).abs() < 1e3 * rtol * scale,
+                    "{} i={} {} vs {}", tab.name, i, x_steps[i], exact[i]);
+            }
+        }
+    }
+}
