@@ -18,7 +18,7 @@
 //!
 //! # Method
 //! 1. **Cancellations.** Exact common factors `s^k` are stripped (poles at the origin stay
-//!    exact); pole–zero pairs closer than `cancellation_rel_tol` (default `sqrt(eps)`) times the
+//!    exact); pole–zero pairs closer than `cancellation_rel_tol` (default `1e-7`) times the
 //!    largest pole/zero modulus are removed from the drawn locus and reported in
 //!    [`RootLocus::near_cancellations`] (see [`Cancellation`] for why that tolerance).
 //! 2. **Features**, analytic from the reduced `N`, `D`: asymptote centroid
@@ -28,7 +28,8 @@
 //!    `Im(D(jw) conj N(jw)) = 0`; departure and arrival angles from the angle condition.
 //!    Feature points are polished by Newton steps on `N`, `D` themselves.
 //! 3. **View**: the bounding box of the finite poles, zeros, breakaway points, j-omega crossings
-//!    (`+-j omega`) and the centroid; its size is `max(width, height)` (1 if all coincide).
+//!    (`+-j omega`) and the centroid; its size is `max(width, height, 0.25 max |point|)` (1 if
+//!    all points are at the origin).
 //! 4. **Adaptive gains**, no fixed grid and no fixed `K_max`: each sign is marched in `|K|` from
 //!    the open-loop poles. A step is accepted when every branch moves by at most
 //!    `step_fraction * view size` (within one view size of the view centre; beyond, the bound
@@ -48,6 +49,7 @@ mod cancel;
 mod features;
 mod polish;
 mod sweep;
+mod verified_roots;
 mod wire;
 
 pub use cancel::Cancellation;
@@ -100,7 +102,7 @@ pub struct RootLocusOptions {
     /// ... and it is at least this many view sizes from the centroid. Default `5`.
     pub far_factor: f64,
     /// Relative pole–zero distance (times the largest finite pole/zero modulus) below which a
-    /// pair is a near cancellation. Default `sqrt(eps) ~ 1.49e-8`, see [`Cancellation`].
+    /// pair is a near cancellation. Default `1e-7`, see [`Cancellation`].
     pub cancellation_rel_tol: f64,
     /// Upper bound on the points per gain sign (a safety net; the paper's loops need a few
     /// hundred). Default `20000`.
@@ -116,7 +118,7 @@ impl Default for RootLocusOptions {
             zero_fraction: 1e-3,
             asymptote_tol_deg: 1.0,
             far_factor: 5.0,
-            cancellation_rel_tol: f64::EPSILON.sqrt(),
+            cancellation_rel_tol: 1e-7,
             max_points: 20_000,
         }
     }
@@ -133,7 +135,8 @@ pub struct View {
     pub im_min: f64,
     /// Largest imaginary part.
     pub im_max: f64,
-    /// `max(width, height)`, or 1 when the box is a point.
+    /// `max(width, height, 0.25 * largest modulus of the points)`, or 1 when all points are at
+    /// the origin.
     pub size: f64,
 }
 
@@ -250,6 +253,11 @@ pub struct RootLocus {
     /// One polyline per open-loop pole of the drawn locus.
     #[serde(serialize_with = "wire::complex_vec_vec")]
     pub branches: Vec<Vec<Complex64>>,
+    /// Indices `k` such that a branch passes through infinity between `gains[k - 1]` and
+    /// `gains[k]`: biproper loops (`deg N = deg D`) at the escape gain
+    /// `K = -lead(D)/lead(N)`, where `D + K N` loses a degree. A drawing must not join those
+    /// two points.
+    pub breaks: Vec<usize>,
     /// Whether every swept sign reached its termination test (zeros and asymptotes) within
     /// `max_points`.
     pub complete: bool,
@@ -277,11 +285,16 @@ impl RootLocus {
         let red = cancel::reduce(num, den, options.cancellation_rel_tol)?;
         let (n, m) = (red.poles.len(), red.zeros.len());
         let q = n - m;
-        let centroid = (q > 0).then(|| {
-            (red.poles.iter().map(|p| p.re).sum::<f64>()
-                - red.zeros.iter().map(|z| z.re).sum::<f64>())
-                / q as f64
-        });
+        // Sums of roots by Vieta, `-c[deg-1]/c[deg]`: exact to rounding even for multiple
+        // roots, whose computed copies are only sqrt(eps)-accurate individually.
+        let root_sum = |p: &Polynomial| {
+            if p.degree() == 0 {
+                0.0
+            } else {
+                -p.coeff(p.degree() - 1) / p.leading_coefficient()
+            }
+        };
+        let centroid = (q > 0).then(|| (root_sum(&red.den) - root_sum(&red.num)) / q as f64);
         let angles = |offset: f64| -> Vec<f64> {
             (0..q)
                 .map(|k| (offset + 360.0 * k as f64) / q as f64)
@@ -329,7 +342,7 @@ impl RootLocus {
                     .chain(centroid.map(|c| Complex64::new(c, 0.0))),
             );
         // Poles/zeros closer than this are one multiple root for the angle formulas: the
-        // forward error of a computed double root is about sqrt(eps) relative.
+        // forward error of a computed double root is about sqrt(eps) relative, below this.
         let coincide = options.cancellation_rel_tol * view.size;
         let angles_at = |points: &[Complex64], at_zero: bool| -> Vec<BranchAngles> {
             points
@@ -401,7 +414,7 @@ impl RootLocus {
             halves.push((sigma, sweep::march(&params)?));
         }
         let complete = halves.iter().all(|(_, h)| h.complete);
-        let (gains, branches) = join(n, halves);
+        let (gains, branches, breaks) = join(n, halves);
         Ok(RootLocus {
             gain_sign: options.sign,
             poles: red.poles,
@@ -416,6 +429,7 @@ impl RootLocus {
             arrival_angles,
             gains,
             branches,
+            breaks,
             complete,
             num: num.clone(),
             den: den.clone(),
@@ -462,7 +476,7 @@ impl RootLocus {
         }
         let c = sweep::combine(&self.den_reduced, &self.num_reduced, k);
         let mut out = if c.len() > 1 {
-            Polynomial::new(c).roots()?
+            verified_roots::roots(&Polynomial::new(c))?
         } else {
             Vec::new()
         };
@@ -607,7 +621,9 @@ fn make_view(points: impl Iterator<Item = Complex64>) -> View {
         im_max: f64::NEG_INFINITY,
         size: 1.0,
     };
+    let mut max_modulus: f64 = 0.0;
     for p in points {
+        max_modulus = max_modulus.max(p.norm());
         v.re_min = v.re_min.min(p.re);
         v.re_max = v.re_max.max(p.re);
         v.im_min = v.im_min.min(p.im);
@@ -616,23 +632,42 @@ fn make_view(points: impl Iterator<Item = Complex64>) -> View {
     if !v.re_min.is_finite() {
         (v.re_min, v.re_max, v.im_min, v.im_max) = (0.0, 0.0, 0.0, 0.0);
     }
-    let size = (v.re_max - v.re_min).max(v.im_max - v.im_min);
+    let size = (v.re_max - v.re_min)
+        .max(v.im_max - v.im_min)
+        .max(VIEW_FLOOR_FRACTION * max_modulus);
     v.size = if size > 0.0 { size } else { 1.0 };
     v
 }
 
-/// Joins the halves into ascending gains, each branch through its pole at `K = 0`.
-fn join(n: usize, halves: Vec<(f64, sweep::Sweep)>) -> (Vec<f64>, Vec<Vec<Complex64>>) {
+/// The view is at least this fraction of the largest modulus among its points, so that a
+/// cluster (or the numerically split copies of a multiple pole, `eps^(1/m)` apart) cannot
+/// shrink it to rounding size.
+const VIEW_FLOOR_FRACTION: f64 = 0.25;
+
+/// Joins the halves into ascending gains, each branch through its pole at `K = 0`, and maps
+/// each half's jump through infinity to a break index of the joined samples.
+fn join(n: usize, halves: Vec<(f64, sweep::Sweep)>) -> (Vec<f64>, Vec<Vec<Complex64>>, Vec<usize>) {
     let mut gains = Vec::new();
     let mut branches = vec![Vec::new(); n];
+    let mut breaks = Vec::new();
     for (sigma, h) in halves {
+        let offset = gains.len();
+        let len = h.ts.len();
         let order: Vec<usize> = if sigma < 0.0 {
-            (0..h.ts.len()).rev().collect()
+            (0..len).rev().collect()
         } else {
             // Skip K = 0 when the negative half already supplied it.
-            let skip = usize::from(!gains.is_empty());
-            (skip..h.ts.len()).collect()
+            let skip = usize::from(offset > 0);
+            (skip..len).collect()
         };
+        if let Some(j) = h.jump {
+            // The jump lies between the half's samples j - 1 and j.
+            breaks.push(if sigma < 0.0 {
+                offset + len - j
+            } else {
+                offset + j - usize::from(offset > 0)
+            });
+        }
         for k in order {
             gains.push(sigma * h.ts[k]);
             for (i, b) in branches.iter_mut().enumerate() {
@@ -640,5 +675,6 @@ fn join(n: usize, halves: Vec<(f64, sweep::Sweep)>) -> (Vec<f64>, Vec<Vec<Comple
             }
         }
     }
-    (gains, branches)
+    breaks.sort_unstable();
+    (gains, branches, breaks)
 }

@@ -223,7 +223,7 @@ fn imaginary_axis_crossings_match_the_oracle() {
 #[test]
 fn near_cancellations_are_reported_not_drawn() {
     // Lateral: the common integrator s is exact; the pole at -3.18e-13 and the zero at 0 are a
-    // near cancellation (3.2e-13 < sqrt(eps) * 25.9).
+    // near cancellation (3.2e-13 < 1e-7 * 25.9).
     let rl = locus(&case("lateral"));
     assert_eq!(rl.near_cancellations.len(), 2);
     assert_eq!(rl.near_cancellations[0].distance, 0.0);

@@ -254,3 +254,54 @@ fn rejects_improper_and_zero() {
     assert!(RootLocus::compute(&s2, &one, &RootLocusOptions::default()).is_err());
     assert!(RootLocus::compute(&Polynomial::zero(), &s2, &RootLocusOptions::default()).is_err());
 }
+
+#[test]
+fn biproper_loop_passes_through_infinity_at_the_escape_gain() {
+    // (s + 1)/(s + 2): s = -(2 + K)/(1 + K). For -1 < K < 0 the root runs from -2 to -inf; at
+    // K = -1 = -lead(D)/lead(N) it passes through infinity and for K < -1 it returns from +inf
+    // to the zero at -1. For K > 0 it runs from -2 to -1.
+    let num = Polynomial::new(vec![1.0, 1.0]);
+    let den = Polynomial::new(vec![2.0, 1.0]);
+    let rl = RootLocus::compute(&num, &den, &RootLocusOptions::default()).expect("valid loop");
+    assert!(rl.complete);
+    assert_eq!(rl.breaks.len(), 1);
+    let kb = rl.breaks[0];
+    assert!(rl.gains[kb - 1] < -1.0 && rl.gains[kb] > -1.0 && rl.gains[kb] < 0.0);
+    let b = &rl.branches[0];
+    for (k, gain) in rl.gains.iter().enumerate() {
+        let exact = -(2.0 + gain) / (1.0 + gain);
+        assert!(
+            (b[k].re - exact).abs() <= 1e-12 * exact.abs().max(1.0),
+            "K = {gain}"
+        );
+        assert_eq!(b[k].im, 0.0);
+        if *gain < -1.0 {
+            assert!(b[k].re > -1.0);
+        } else if *gain < 0.0 {
+            assert!(b[k].re < -2.0);
+        } else {
+            assert!((-2.0..=-1.0).contains(&b[k].re));
+        }
+    }
+    // Both ends of the jump are far out: beyond the view on opposite sides.
+    let far = RootLocusOptions::default().far_factor * rl.view.size;
+    assert!(b[kb - 1].re > far * 0.5 && b[kb].re < -far * 0.5);
+}
+
+#[test]
+fn biproper_complex_loop_is_complete_and_on_the_locus() {
+    // (s^2 + 4 s + 5)/(s^2 + 2 s + 2): zeros -2 +- j, poles -1 +- j, escape gain K = -1.
+    let num = Polynomial::new(vec![5.0, 4.0, 1.0]);
+    let den = Polynomial::new(vec![2.0, 2.0, 1.0]);
+    let rl = RootLocus::compute(&num, &den, &RootLocusOptions::default()).expect("valid loop");
+    assert!(rl.complete);
+    assert_eq!(rl.breaks.len(), 1);
+    for (k, gain) in rl.gains.iter().enumerate() {
+        for b in &rl.branches {
+            let r = den.eval_complex(b[k]) + num.eval_complex(b[k]) * *gain;
+            let size = 1.0 + b[k].norm_sqr() * (1.0 + gain.abs()) + gain.abs() * 5.0;
+            assert!(r.norm() < 1e-12 * size, "K = {gain}, s = {}", b[k]);
+        }
+    }
+    assert_eq!(rl.asymptotes.centroid, None);
+}

@@ -9,11 +9,14 @@
 //!
 //! **Tolerance.** A pole and a zero closer than `rel_tol * scale`, with `scale` the largest
 //! modulus among the finite poles and zeros, are a near cancellation. The default
-//! `rel_tol = sqrt(eps) ~ 1.5e-8`: roots computed from double-precision coefficients are only
-//! determined to about `eps * scale` for well separated ones and `sqrt(eps) * scale` for a
-//! double root, so a pole and a zero closer than that cannot be told from an exact cancellation
-//! perturbed by rounding.
+//! `rel_tol = 1e-7`: roots computed from double-precision coefficients are only determined to
+//! about `eps * scale` when well separated and `sqrt(eps) * scale ~ 1.5e-8 * scale` for a double
+//! root, so a pole and a zero closer than a few times that cannot be told from an exact
+//! cancellation perturbed by rounding (a double pole on a zero, split by rounding, is then
+//! still recognised); the paper's pair (3e-13 apart at scale 26, 1.2e-14 relative) is far
+//! inside.
 
+use super::verified_roots;
 use crate::{LtiError, Polynomial};
 use num_complex::Complex64;
 
@@ -61,11 +64,11 @@ pub(super) fn reduce(
         };
         k0
     ];
-    let poles = den0.roots()?;
+    let poles = verified_roots::roots(&den0)?;
     let zeros = if num0.degree() == 0 {
         Vec::new()
     } else {
-        num0.roots()?
+        verified_roots::roots(&num0)?
     };
     let scale = poles
         .iter()

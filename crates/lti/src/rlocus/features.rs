@@ -20,6 +20,7 @@
 //!
 //! These rules are stated for `lead(N)/lead(D) > 0`; the caller swaps the signs otherwise.
 
+use super::verified_roots;
 use crate::{LtiError, Polynomial};
 use num_complex::Complex64;
 
@@ -39,14 +40,14 @@ pub(super) fn breakaway(
     num: &Polynomial,
     den: &Polynomial,
 ) -> Result<Vec<(Complex64, f64)>, LtiError> {
-    let b = num * den.derivative() - num.derivative() * den;
+    let b = difference_of_products(num, &den.derivative(), &num.derivative(), den);
     if b.is_zero() || b.degree() == 0 {
         return Ok(Vec::new());
     }
     let mut out = Vec::new();
     let (dn, dd) = (num.derivative(), den.derivative());
     let (ddn, ddd) = (dn.derivative(), dd.derivative());
-    for s0 in b.roots()? {
+    for s0 in verified_roots::roots(&b)? {
         // Newton on N D' - N' D evaluated from N and D directly, whose value is not spoilt by
         // the cancellation inside the expanded coefficients; B' = N D'' - N'' D.
         let eval = |s: Complex64| {
@@ -56,12 +57,110 @@ pub(super) fn breakaway(
             num.eval_complex(s) * ddd.eval_complex(s) - ddn.eval_complex(s) * den.eval_complex(s)
         };
         let s = newton(s0, eval, deriv, s0.im == 0.0);
+        // A multiple open-loop pole (or zero) is itself a root of N D' - N' D, with K = 0 (or
+        // infinite) up to rounding: not a breakaway of either sign. It shows as |D(s)| (or
+        // |N(s)|) at rounding level relative to the size of its terms; at a genuine breakaway
+        // both are O(1) relative (|D| = |K N|), even 1e-4 of the view away from a pole.
+        if relative_value(den, s) <= AT_ROOT_REL_TOL || relative_value(num, s) <= AT_ROOT_REL_TOL {
+            continue;
+        }
         if let Some(k) = real_gain(num, den, s) {
             out.push((s, k));
         }
     }
-    out.sort_by(|a, b| a.0.re.total_cmp(&b.0.re).then(a.0.im.total_cmp(&b.0.im)));
+    let out = merge_copies(out);
     Ok(out)
+}
+
+/// Where `m + 1` branches meet, `N D' - N' D` has an `m`-fold root, computed as `m` copies
+/// about `eps^(1/m)` apart with (nearly) the same gain. Copies within [`COPY_REL_DIST`] of their
+/// modulus scale and [`COPY_REL_GAIN`] in gain are merged into their mean (which, by symmetry of
+/// the split, is accurate to rounding).
+fn merge_copies(mut pts: Vec<(Complex64, f64)>) -> Vec<(Complex64, f64)> {
+    pts.sort_by(|a, b| a.0.re.total_cmp(&b.0.re).then(a.0.im.total_cmp(&b.0.im)));
+    let mut out: Vec<(Complex64, f64, usize)> = Vec::new();
+    for (s, k) in pts {
+        let near = out.iter_mut().find(|(c, g, n)| {
+            let centre = c / *n as f64;
+            (centre - s).norm() <= COPY_REL_DIST * (1.0 + s.norm())
+                && (g / *n as f64 - k).abs() <= COPY_REL_GAIN * k.abs()
+        });
+        match near {
+            Some((c, g, n)) => {
+                *c += s;
+                *g += k;
+                *n += 1;
+            }
+            None => out.push((s, k, 1)),
+        }
+    }
+    out.into_iter()
+        .map(|(c, g, n)| {
+            let mut s = c / n as f64;
+            if s.im.abs() <= 1e-30 * s.re.abs() {
+                s.im = 0.0;
+            }
+            (s, g / n as f64)
+        })
+        .collect()
+}
+
+/// Copies of a multiple root of `N D' - N' D` are `eps^(1/m)` apart: 1e-4 covers `m <= 3`
+/// (6e-6) with margin while distinct breakaway points are much farther apart.
+const COPY_REL_DIST: f64 = 1e-4;
+/// The copies' gains agree to ~`eps^(2/m)` relative; distinct points' gains differ at O(1).
+const COPY_REL_GAIN: f64 = 1e-6;
+
+/// Below this, `|p(s)| / sum |c_i| |s|^i` says `s` is a root of `p` to rounding (a computed
+/// m-fold root is `eps^(1/m)` off, which leaves `|p(s)|` at ~eps relative).
+const AT_ROOT_REL_TOL: f64 = 1e-10;
+
+/// `|p(s)| / sum_i |c_i| |s|^i` (1 for the constant polynomial).
+fn relative_value(p: &Polynomial, s: Complex64) -> f64 {
+    let r = s.norm();
+    let size = p
+        .coeffs()
+        .iter()
+        .rev()
+        .fold(0.0, |acc, c| acc * r + c.abs());
+    if p.degree() == 0 || size == 0.0 {
+        return 1.0;
+    }
+    p.eval_complex(s).norm() / size
+}
+
+/// `a b - c d`, with each coefficient that lies within its own rounding error (8 eps times the
+/// sum of the moduli of its terms) set to exactly 0. Without this, the leading coefficient of
+/// `N D' - N' D` for a biproper loop (exactly 0: `lead(N) lead(D) (n - m)`) would be rounding
+/// residue and create a spurious root near infinity; genuinely small coefficients are far above
+/// their own error bound and are kept.
+fn difference_of_products(
+    a: &Polynomial,
+    b: &Polynomial,
+    c: &Polynomial,
+    d: &Polynomial,
+) -> Polynomial {
+    let len = (a.coeffs().len() + b.coeffs().len()).max(c.coeffs().len() + d.coeffs().len());
+    let mut out = vec![0.0; len];
+    let mut size = vec![0.0; len];
+    for (i, x) in a.coeffs().iter().enumerate() {
+        for (j, y) in b.coeffs().iter().enumerate() {
+            out[i + j] += x * y;
+            size[i + j] += (x * y).abs();
+        }
+    }
+    for (i, x) in c.coeffs().iter().enumerate() {
+        for (j, y) in d.coeffs().iter().enumerate() {
+            out[i + j] -= x * y;
+            size[i + j] += (x * y).abs();
+        }
+    }
+    for (o, m) in out.iter_mut().zip(&size) {
+        if o.abs() <= 8.0 * f64::EPSILON * m {
+            *o = 0.0;
+        }
+    }
+    Polynomial::new(out)
 }
 
 /// `K = -D(s)/N(s)` when it is finite, nonzero and real within [`REAL_GAIN_REL_TOL`].
@@ -122,8 +221,7 @@ pub(super) fn line_crossings(
     if poly.is_zero() || poly.degree() == 0 {
         return Ok(Vec::new());
     }
-    let mut ts: Vec<f64> = poly
-        .roots()?
+    let mut ts: Vec<f64> = verified_roots::roots(&poly)?
         .into_iter()
         .filter(|t| t.im.abs() <= REAL_ROOT_REL_TOL * t.norm())
         .map(|t| t.re)

@@ -19,11 +19,16 @@ const MAX_SWEEPS: usize = 80;
 /// Polishes `z` in place towards the roots of `c` (ascending, `c.last() != 0`,
 /// `z.len() == c.len() - 1`). Returns whether every root met the backward-error criterion.
 pub(super) fn polish(c: &[f64], z: &mut [Complex64]) -> bool {
+    polish_with(c, z, MAX_SWEEPS)
+}
+
+/// [`polish`] with an explicit sweep cap (cold starts need more).
+pub(super) fn polish_with(c: &[f64], z: &mut [Complex64], max_sweeps: usize) -> bool {
     let n = z.len();
     debug_assert_eq!(c.len(), n + 1);
     let mut done = vec![false; n];
     // Squared moduli throughout: `hypot` (behind `norm()`) would dominate the cost.
-    for _ in 0..MAX_SWEEPS {
+    for _ in 0..max_sweeps {
         let mut all_done = true;
         for k in 0..n {
             if done[k] {
@@ -72,6 +77,16 @@ pub(super) fn polish(c: &[f64], z: &mut [Complex64]) -> bool {
         }
     }
     false
+}
+
+/// Forward-error estimate of a computed root: the backward-error bound over `|p'(z)|`. For a
+/// simple root that is `eps` times its condition number; inside a cluster of `m` roots (the
+/// computed copies of a multiple root, `eps^(1/m)` apart) `p'` is small and the estimate grows
+/// to that `eps^(1/m)` spread. Infinite where `p'(z) = 0`.
+pub(super) fn uncertainty(c: &[f64], z: Complex64) -> f64 {
+    let (_, dp, bound) = horner(c, z);
+    let d = dp.norm();
+    if d > 0.0 { bound / d } else { f64::INFINITY }
 }
 
 /// `p(z)`, `p'(z)` and the rounding-error bound `eps sum_i (4 i + 1) |c_i| |z|^i`.

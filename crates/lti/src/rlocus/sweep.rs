@@ -21,7 +21,8 @@
 //! an angle within `asymptote_tol` of an asymptote.
 
 use super::assign::assign;
-use super::polish::polish;
+use super::polish::{polish, uncertainty};
+use super::verified_roots;
 use crate::{LtiError, Polynomial};
 use num_complex::Complex64;
 
@@ -35,6 +36,9 @@ const RHO_MIN: f64 = 1e-12;
 const TARGET_USAGE: f64 = 0.7;
 /// Largest step beyond the view, relative to the distance from the view centre.
 const FAR_REL_STEP: f64 = 0.5;
+/// A segment must be this many times longer than its end points' forward-error estimates for
+/// its direction to count in the turn test (its direction is then known to ~0.6 degrees).
+const NOISE_FACTOR: f64 = 100.0;
 /// Segments shorter than this fraction of the view are treated as stationary for the turn test:
 /// their direction is rounding noise.
 pub(super) const STATIONARY_FRACTION: f64 = 1e-10;
@@ -65,25 +69,90 @@ pub(super) struct Sweep {
     pub ts: Vec<f64>,
     pub roots: Vec<Vec<Complex64>>,
     pub complete: bool,
+    /// `Some(k)`: one branch passes through infinity between samples `k - 1` and `k` (a
+    /// biproper loop at `t* = |lead(D)/lead(N)|`, where `D + K N` loses a degree).
+    pub jump: Option<usize>,
 }
 
+/// One march, possibly in two segments around the escape gain of a biproper loop: the first
+/// stops once the escaping branch is `far_factor` view sizes out, the second restarts at the
+/// mirrored gain `2 t* - t_end` (where that root is about as far out on the other side, since
+/// it grows like `1/(t - t*)`) with the roots computed cold and assigned to the branches.
 pub(super) fn march(p: &Params) -> Result<Sweep, LtiError> {
     let n = p.poles.len();
-    let mut ts = vec![0.0];
-    let mut roots = vec![p.poles.to_vec()];
     if n == 0 {
         return Ok(Sweep {
-            ts,
-            roots,
+            ts: vec![0.0],
+            roots: vec![Vec::new()],
             complete: true,
+            jump: None,
         });
     }
+    let escape = (p.num.degree() == p.den.degree())
+        .then(|| -p.den.leading_coefficient() / p.num.leading_coefficient())
+        .filter(|k| k * p.sigma > 0.0)
+        .map(f64::abs);
+    let first = segment(p, 0.0, p.poles.to_vec(), escape)?;
+    let Some(t_star) = escape else {
+        return Ok(first);
+    };
+    if !first.complete {
+        return Ok(first);
+    }
+    let (mut ts, mut roots) = (first.ts, first.roots);
+    let t_end = *ts.last().expect("a segment has samples");
+    let last = roots.last().expect("a segment has samples").clone();
+    let t_restart = 2.0 * t_star - t_end;
+    let new = verified_roots::roots(&Polynomial::new(combine(p.den, p.num, p.sigma * t_restart)))?;
+    // Predict the escaping branch (the one farthest out) on the other side of the view.
+    let c = p.view_centre;
+    let far_branch = (0..n)
+        .max_by(|&i, &j| (last[i] - c).norm().total_cmp(&(last[j] - c).norm()))
+        .expect("n > 0");
+    let mut pred = last.clone();
+    pred[far_branch] = c - (last[far_branch] - c);
+    let perm = assign(&pred, &new);
+    let start: Vec<Complex64> = perm.iter().map(|&j| new[j]).collect();
+    let second = segment(p, t_restart, start, None)?;
+    let jump = Some(ts.len());
+    ts.extend(second.ts);
+    roots.extend(second.roots);
+    Ok(Sweep {
+        ts,
+        roots,
+        complete: second.complete,
+        jump,
+    })
+}
+
+/// Marches from `(t0, r0)`; with `limit = Some(t*)` it stays below `t*` and ends once a branch
+/// is `far_factor` view sizes out, otherwise it ends with the zeros/asymptotes test.
+fn segment(p: &Params, t0: f64, r0: Vec<Complex64>, limit: Option<f64>) -> Result<Sweep, LtiError> {
+    let uncertainties = |t: f64, r: &[Complex64]| -> Vec<f64> {
+        let c = combine(p.den, p.num, p.sigma * t);
+        r.iter().map(|z| uncertainty(&c, *z)).collect()
+    };
+    let mut uncs = vec![uncertainties(t0, &r0)];
+    let mut ts = vec![t0];
+    let mut roots = vec![r0];
     let zero_tols = zero_tolerances(p);
-    let mut exact = p.exact.clone();
+    let upper = limit.unwrap_or(f64::INFINITY);
+    let mut exact: Vec<(f64, bool)> = p
+        .exact
+        .iter()
+        .copied()
+        .filter(|e| e.0 > t0 && e.0 < upper)
+        .collect();
     exact.sort_by(|a, b| a.0.total_cmp(&b.0));
     let t_last_feature = exact.last().map_or(0.0, |e| e.0);
     let mut t_first = first_gain(p);
-    let mut rho: f64 = 1.0;
+    // After a jump through infinity the branch there moves like 1/(t - t*): start with an
+    // increment well below the distance to t*.
+    let mut rho: f64 = if t0 > 0.0 {
+        (0.1 * (t0 - limit.unwrap_or(0.0)).abs() / t0).clamp(RHO_MIN, 1.0)
+    } else {
+        1.0
+    };
     let mut corner_at_a = false;
     let mut complete = false;
     while ts.len() < p.max_points {
@@ -94,6 +163,10 @@ pub(super) fn march(p: &Params) -> Result<Sweep, LtiError> {
         } else {
             t_a * (1.0 + rho)
         };
+        if let Some(l) = limit {
+            // Never beyond half-way to the escape gain.
+            t_b = t_b.min(t_a + 0.5 * (l - t_a));
+        }
         let next_exact = exact.iter().find(|e| e.0 > t_a * (1.0 + RHO_MIN));
         let mut hit = None;
         if let Some(&(e, corner)) = next_exact
@@ -117,12 +190,9 @@ pub(super) fn march(p: &Params) -> Result<Sweep, LtiError> {
         let perm = assign(&pred, &new);
         let s_b: Vec<Complex64> = perm.iter().map(|&j| new[j]).collect();
         let relative = if t_a == 0.0 { 1.0 } else { t_b / t_a - 1.0 };
-        let usage = step_usage(
-            p,
-            s_a,
-            &s_b,
-            (k >= 1 && !corner_at_a).then(|| &roots[k - 1]),
-        );
+        let u_b = uncertainties(t_b, &s_b);
+        let prev = (k >= 1 && !corner_at_a).then(|| (&roots[k - 1][..], &uncs[k - 1][..]));
+        let usage = step_usage(p, (s_a, &uncs[k]), (&s_b, &u_b), prev);
         // Step lengths and turns grow about linearly with the gain increment, so the next
         // increment is scaled by TARGET_USAGE / usage (within [1/8, 2] per step).
         let scale = (TARGET_USAGE / usage.max(1e-300)).clamp(0.125, 2.0);
@@ -143,7 +213,15 @@ pub(super) fn march(p: &Params) -> Result<Sweep, LtiError> {
         corner_at_a = hit == Some(true);
         ts.push(t_b);
         roots.push(s_b);
-        if t_b >= t_last_feature && finished(p, &zero_tols, roots.last().expect("just pushed")) {
+        uncs.push(u_b);
+        let s_new = roots.last().expect("just pushed");
+        let done = if limit.is_some() {
+            let far = p.far_factor * p.view_size;
+            s_new.iter().any(|s| (s - p.view_centre).norm() >= far)
+        } else {
+            finished(p, &zero_tols, s_new)
+        };
+        if t_b >= t_last_feature && done {
             complete = true;
             break;
         }
@@ -152,6 +230,7 @@ pub(super) fn march(p: &Params) -> Result<Sweep, LtiError> {
         ts,
         roots,
         complete,
+        jump: None,
     })
 }
 
@@ -162,7 +241,7 @@ fn solve(p: &Params, t: f64, guess: &[Complex64]) -> Result<Vec<Complex64>, LtiE
     if c.len() == z.len() + 1 && polish(&c, &mut z) {
         return Ok(z);
     }
-    let r = Polynomial::new(c).roots()?;
+    let r = verified_roots::roots(&Polynomial::new(c))?;
     if r.len() != guess.len() {
         return Err(LtiError::InvalidArgument {
             what: "gain",
@@ -193,20 +272,25 @@ fn bound(p: &Params, s: Complex64) -> f64 {
 }
 
 /// The largest of `step / bound` and `turn / max_turn` over the branches: `<= 1` accepts.
+/// Each argument is a sample's roots with their forward-error estimates. A segment whose length
+/// is below [`NOISE_FACTOR`] times its ends' uncertainty (or below [`STATIONARY_FRACTION`] of
+/// the view) has no meaningful direction and is left out of the turn test.
 fn step_usage(
     p: &Params,
-    s_a: &[Complex64],
-    s_b: &[Complex64],
-    s_prev: Option<&Vec<Complex64>>,
+    a: (&[Complex64], &[f64]),
+    b: (&[Complex64], &[f64]),
+    prev: Option<(&[Complex64], &[f64])>,
 ) -> f64 {
     let tiny = STATIONARY_FRACTION * p.view_size;
     let mut usage: f64 = 0.0;
-    for i in 0..s_a.len() {
-        let d = s_b[i] - s_a[i];
-        usage = usage.max(d.norm() / bound(p, s_a[i]).min(bound(p, s_b[i])));
-        if let Some(prev) = s_prev {
-            let d0 = s_a[i] - prev[i];
-            if d0.norm() > tiny && d.norm() > tiny {
+    for i in 0..a.0.len() {
+        let d = b.0[i] - a.0[i];
+        usage = usage.max(d.norm() / bound(p, a.0[i]).min(bound(p, b.0[i])));
+        if let Some(prev) = prev {
+            let d0 = a.0[i] - prev.0[i];
+            let meaningful =
+                |len: f64, u1: f64, u2: f64| len > tiny && len > NOISE_FACTOR * u1.max(u2);
+            if meaningful(d0.norm(), prev.1[i], a.1[i]) && meaningful(d.norm(), a.1[i], b.1[i]) {
                 usage = usage.max((d / d0).arg().abs() / p.max_turn_rad);
             }
         }
