@@ -12,9 +12,9 @@
 //! `K = +3e5`. Both signs are first class ([`GainSign`]); the combined result runs each branch
 //! from its `K -> -inf` end through its open-loop pole at `K = 0` to its `K -> +inf` end, gains
 //! ascending. The classical angle rules hold for the gain `K lead(N)/lead(D)`: when the leading
-//! coefficients have opposite signs (the paper's plants, whose `B21 < 0`) the `K > 0` locus
-//! obeys the 0-degree rules and the `K < 0` locus the 180-degree ones; every feature reported
-//! here already accounts for that.
+//! coefficients have opposite signs (the paper's longitudinal loop, since `theta/delta_e`
+//! starts with `B21 < 0`) the `K > 0` locus obeys the 0-degree rules and the `K < 0` locus the
+//! 180-degree ones; every feature reported here already accounts for that.
 //!
 //! # Method
 //! 1. **Cancellations.** Exact common factors `s^k` are stripped (poles at the origin stay
@@ -242,7 +242,8 @@ pub struct RootLocus {
     pub real_axis_segments: RealAxisSegments,
     /// Breakaway and break-in points of the swept sign(s).
     pub breakaway_points: Vec<LocusPoint>,
-    /// Imaginary-axis crossings of the swept sign(s), `omega >= 0`, ascending.
+    /// Imaginary-axis crossings of the swept sign(s), `omega >= 0`, ascending; `omega = 0` is a
+    /// real branch passing through the origin (a real pole changing half-plane).
     pub imaginary_axis_crossings: Vec<AxisCrossing>,
     /// Departure angles from complex poles.
     pub departure_angles: Vec<BranchAngles>,
@@ -301,8 +302,8 @@ impl RootLocus {
                 .collect()
         };
         // The classical rules hold for the gain `K lead(N)/lead(D)`: with leading coefficients
-        // of opposite signs (the paper's plants, B21 < 0) the K > 0 locus obeys the 0-degree
-        // rules and the K < 0 locus the 180-degree ones.
+        // of opposite signs the K > 0 locus obeys the 0-degree rules and the K < 0 locus the
+        // 180-degree ones.
         let flipped = red.num.leading_coefficient() / red.den.leading_coefficient() < 0.0;
         let (pos_offset, neg_offset) = if flipped { (0.0, 180.0) } else { (180.0, 0.0) };
         let asymptotes = Asymptotes {
@@ -342,8 +343,9 @@ impl RootLocus {
                     .chain(centroid.map(|c| Complex64::new(c, 0.0))),
             );
         // Poles/zeros closer than this are one multiple root for the angle formulas: the
-        // forward error of a computed double root is about sqrt(eps) relative, below this.
-        let coincide = options.cancellation_rel_tol * view.size;
+        // computed copies of an m-fold root are eps^(1/m) apart (1.5e-8 double, 6e-6 triple,
+        // relative), and points 1e-4 of the view apart are one point in any figure.
+        let coincide = COINCIDE_FRACTION * view.size;
         let angles_at = |points: &[Complex64], at_zero: bool| -> Vec<BranchAngles> {
             points
                 .iter()
@@ -638,6 +640,10 @@ fn make_view(points: impl Iterator<Item = Complex64>) -> View {
     v.size = if size > 0.0 { size } else { 1.0 };
     v
 }
+
+/// Open-loop poles (zeros) closer than this fraction of the view count as one multiple pole
+/// (zero) in the departure (arrival) angle formulas.
+const COINCIDE_FRACTION: f64 = 1e-4;
 
 /// The view is at least this fraction of the largest modulus among its points, so that a
 /// cluster (or the numerically split copies of a multiple pole, `eps^(1/m)` apart) cannot

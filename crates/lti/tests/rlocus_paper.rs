@@ -342,3 +342,71 @@ fn assert_branches_smooth(rl: &RootLocus, step_fraction: f64) {
         }
     }
 }
+
+#[test]
+fn asymptotes_of_the_paper_loops() {
+    // Centroid (sum p - sum z)/(n - m) from the oracle's 60-digit open-loop roots, without the
+    // exactly common origin factors (and, lateral, the near pair at the origin, which moves the
+    // centroid by 1e-13). When lead(N)/lead(D) < 0 (longitudinal: theta/delta_e starts with
+    // B21 < 0) the K > 0 locus follows the 0-degree rules, angles 2k 180/(n-m), and K < 0 the
+    // (2k+1) 180/(n-m) ones; otherwise (lateral, directional: B31 > 0) the other way round.
+    let all: Value = serde_json::from_str(ORACLE).expect("oracle JSON parses");
+    for (name, q) in [("longitudinal", 2), ("lateral", 3), ("directional", 1)] {
+        let c = case(name);
+        let rl = locus(&c);
+        let sum = |key: &str| -> f64 {
+            all[name][key]
+                .as_array()
+                .expect("roots")
+                .iter()
+                .map(|z| complex(z).re)
+                .sum()
+        };
+        let centroid = (sum("open_loop_poles") - sum("open_loop_zeros")) / q as f64;
+        let got = rl.asymptotes.centroid.expect("n > m");
+        assert!(
+            (got - centroid).abs() < 1e-9 * rl.view.size,
+            "{name}: {got} vs {centroid}"
+        );
+        let even: Vec<f64> = (0..q).map(|k| 360.0 * k as f64 / q as f64).collect();
+        let odd: Vec<f64> = (0..q)
+            .map(|k| (180.0 + 360.0 * k as f64) / q as f64)
+            .collect();
+        let flipped = c.num.leading_coefficient() / c.den.leading_coefficient() < 0.0;
+        assert_eq!(flipped, name == "longitudinal");
+        let (pos, neg) = if flipped { (even, odd) } else { (odd, even) };
+        assert_eq!(rl.asymptotes.angles_deg.positive, pos, "{name}");
+        assert_eq!(rl.asymptotes.angles_deg.negative, neg, "{name}");
+    }
+}
+
+#[test]
+fn departure_angles_match_the_sampled_branches() {
+    // The analytic departure angle from each complex pole against the direction of the first
+    // sampled step of its branch (K = 0 -> first gain of each sign), which the march takes
+    // within one step bound of the pole: agreement within 2 degrees.
+    for name in LOOPS {
+        let rl = locus(&case(name));
+        let k0 = rl
+            .gains
+            .iter()
+            .position(|k| *k == 0.0)
+            .expect("K = 0 sampled");
+        for dep in &rl.departure_angles {
+            let i = rl
+                .branches
+                .iter()
+                .position(|b| b[k0] == dep.at)
+                .expect("a branch starts at each pole");
+            for (neighbour, angles) in [(k0 + 1, &dep.positive_deg), (k0 - 1, &dep.negative_deg)] {
+                let step = rl.branches[i][neighbour] - dep.at;
+                let seen = step.arg().to_degrees();
+                let diff = angles
+                    .iter()
+                    .map(|a| ((seen - a + 540.0) % 360.0 - 180.0).abs())
+                    .fold(f64::INFINITY, f64::min);
+                assert!(diff < 2.0, "{name}: pole {}: {seen} vs {angles:?}", dep.at);
+            }
+        }
+    }
+}

@@ -305,3 +305,32 @@ fn biproper_complex_loop_is_complete_and_on_the_locus() {
     }
     assert_eq!(rl.asymptotes.centroid, None);
 }
+
+#[test]
+fn departure_from_a_double_complex_pole() {
+    // 1/(s^2 + 2 s + 2)^2: double poles at -1 +- j. From -1 + j (m = 2), the two copies of
+    // -1 - j contribute 2 * 90 deg, so 2 theta = 180 (2k + 1) - 180: theta = 0, 180 deg for
+    // K > 0, and 2 theta = 360 k - 180: theta = -90, 90 deg for K < 0.
+    let num = Polynomial::new(vec![1.0]);
+    let den = Polynomial::new(vec![4.0, 8.0, 8.0, 4.0, 1.0]);
+    let rl = RootLocus::compute(&num, &den, &RootLocusOptions::default()).expect("valid loop");
+    let dep = rl
+        .departure_angles
+        .iter()
+        .find(|d| d.at.im > 0.0)
+        .expect("upper pole");
+    let mut pos = dep.positive_deg.clone();
+    pos.sort_by(f64::total_cmp);
+    let mut neg = dep.negative_deg.clone();
+    neg.sort_by(f64::total_cmp);
+    // The computed double pole is split by ~sqrt(eps): angles good to ~1e-6 deg.
+    assert!(
+        (pos[0] - 0.0).abs() < 1e-5 && (pos[1] - 180.0).abs() < 1e-5,
+        "{pos:?}"
+    );
+    assert!(
+        (neg[0] + 90.0).abs() < 1e-5 && (neg[1] - 90.0).abs() < 1e-5,
+        "{neg:?}"
+    );
+    assert!(rl.complete);
+}
