@@ -9,17 +9,20 @@
 //! * [`frame`]: the stability frame (LVLH or equatorial) and the orbit sample of one time.
 //! * [`model`]: the equations of motion and outputs.
 //! * [`mod@linearize`]: Ridders finite-difference Jacobian about the circular nominal.
+//! * [`energy_sink`]: passive nutation damping against the energy-sink criterion, and DANDE.
 //!
 //! Time integration, orbit propagation and the closed loop live in the `sim` crate.
 
 pub mod attitude;
+pub mod energy_sink;
 pub mod frame;
 pub mod linearize;
 pub mod model;
 pub mod motor;
 
 pub use attitude::EulerSequence;
+pub use energy_sink::{EnergySink, EnergySinkMode, closed_loop_energy_sink, passive_energy_sink};
 pub use frame::{OrbitSample, StabilityFrame};
 pub use linearize::{Linearization, linearize};
-pub use model::{NONLINEAR_STATES, NonlinearModel, NonlinearOptions, NonlinearState};
+pub use model::{MotorDrive, NONLINEAR_STATES, NonlinearModel, NonlinearOptions, NonlinearState};
 pub use motor::split_motor;

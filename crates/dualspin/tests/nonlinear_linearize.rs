@@ -2,7 +2,8 @@
 //! and, reduced as the paper reduces it, against the paper-form model.
 
 use dualspin::nonlinear::{
-    EulerSequence, NonlinearModel, NonlinearOptions, OrbitSample, StabilityFrame, linearize,
+    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, OrbitSample, StabilityFrame,
+    linearize,
 };
 use dualspin::paper_form::PaperElements;
 use dualspin::{ConsistentModel, PaperGravityGradient, dimensional_example};
@@ -109,7 +110,7 @@ fn paper_reduction_gives_the_paper_form_rows() {
         .expect("k > 0")
         .with_options(NonlinearOptions {
             gravity_gradient: false,
-            motor_on: true,
+            motor: MotorDrive::Driven,
         });
     // n0 = 0: S is inertial; any orientation (identity) and no gravity gradient.
     let sample = OrbitSample {

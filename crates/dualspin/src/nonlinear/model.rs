@@ -55,20 +55,34 @@ pub const QUATERNION_NORM_GAIN_PER_S: f64 = 1.0;
 /// A nonlinear state as an array (indices [`QUAT`], [`RATE`], [`ROTOR`]).
 pub type NonlinearState = [f64; NONLINEAR_STATES];
 
+/// What the despin motor and bearing do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MotorDrive {
+    /// Armature voltage e0 + δe: T_m = b (e − K_V Ω) − c Ω.
+    #[default]
+    Driven,
+    /// Motor circuit open (no current), bearing friction only: T_m = −c Ω. The rotor spins down
+    /// and the platform spins up at c Ω / I rates; nutation is damped by c alone.
+    OpenCircuit,
+    /// No torque at all (T_m = 0): the torque-free gyrostat.
+    Off,
+}
+
 /// Which torques act.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct NonlinearOptions {
     /// Gravity-gradient torque of the point-mass Earth on (default true).
     pub gravity_gradient: bool,
-    /// Despin motor on (default true); off means T_m = 0 (open circuit, no friction).
-    pub motor_on: bool,
+    /// The motor (default [`MotorDrive::Driven`]).
+    pub motor: MotorDrive,
 }
 
 impl Default for NonlinearOptions {
     fn default() -> Self {
         Self {
             gravity_gradient: true,
-            motor_on: true,
+            motor: MotorDrive::Driven,
         }
     }
 }
@@ -154,14 +168,15 @@ impl NonlinearModel {
     }
 
     /// Motor torque on the rotor at armature-voltage deviation `delta_e_v` and relative rate
-    /// `rotor_rate_rad_s`, N·m (zero with the motor off).
+    /// `rotor_rate_rad_s`, N·m (per [`MotorDrive`]).
     #[inline]
     pub fn motor_torque_nm(&self, delta_e_v: f64, rotor_rate_rad_s: f64) -> f64 {
-        if self.options.motor_on {
-            self.motor
-                .torque_nm(self.nominal_voltage_v + delta_e_v, rotor_rate_rad_s)
-        } else {
-            0.0
+        match self.options.motor {
+            MotorDrive::Driven => self
+                .motor
+                .torque_nm(self.nominal_voltage_v + delta_e_v, rotor_rate_rad_s),
+            MotorDrive::OpenCircuit => -self.motor.friction_nms_per_rad * rotor_rate_rad_s,
+            MotorDrive::Off => 0.0,
         }
     }
 
@@ -318,4 +333,54 @@ impl NonlinearModel {
 #[inline]
 fn quat(x: &NonlinearState) -> [f64; 4] {
     [x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::identify::dimensional_example;
+
+    #[test]
+    fn motor_drives_give_their_torques() {
+        let p = dimensional_example().expect("identifies");
+        let motor = split_motor(&p, 0.03).expect("c < k");
+        let m = NonlinearModel::new(&p, motor, NonlinearOptions::default());
+        let om = p.rotor_rate_rel_platform_rad_s();
+        // Driven at e0: zero torque at Ω_R0; b δe − k δΩ nearby (rounding of ~1 N·m terms).
+        assert!(m.motor_torque_nm(0.0, om).abs() < 1e-13);
+        let t = m.motor_torque_nm(2.0, om + 0.1);
+        let want = p.motor_gain_nm_per_v() * 2.0 - p.motor_damping_nms_per_rad() * 0.1;
+        assert!((t - want).abs() < 1e-13);
+        let open = m.with_options(NonlinearOptions {
+            motor: MotorDrive::OpenCircuit,
+            ..NonlinearOptions::default()
+        });
+        assert_eq!(open.motor_torque_nm(5.0, om), -0.03 * om);
+        let off = m.with_options(NonlinearOptions {
+            motor: MotorDrive::Off,
+            ..NonlinearOptions::default()
+        });
+        assert_eq!(off.motor_torque_nm(5.0, om), 0.0);
+    }
+
+    #[test]
+    fn nominal_state_has_the_roll_bias_and_zero_nutation_momentum_but_i_yz() {
+        let p = dimensional_example().expect("identifies");
+        let m = NonlinearModel::from_params(&p).expect("k > 0");
+        let x = [
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            p.mean_motion_rad_s(),
+            0.0,
+            p.rotor_rate_rel_platform_rad_s(),
+        ];
+        // H = (0, J_y n0 + h, I_YZ n0): nutation angle atan(I_YZ n0 / (J_y n0 + h)).
+        let n0 = p.mean_motion_rad_s();
+        let want =
+            (p.iyz_platform_kgm2() * n0).atan2(p.jy_total_kgm2() * n0 + p.rotor_momentum_rel_nms());
+        assert!((m.nutation_angle_rad(&x) - want).abs() < 1e-18);
+    }
 }
