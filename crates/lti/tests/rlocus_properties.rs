@@ -76,6 +76,18 @@ proptest! {
                     let step = (s - b[k - 1]).norm();
                     prop_assert!(step <= h(s).max(h(b[k - 1])) * (1.0 + 1e-9), "step {} at K = {}", step, gain);
                 }
+                // Turns of at most max_turn_deg, except at K = 0, breakaway gains (corners), the
+                // jump of a biproper loop, and segments below 1e-4 of the view (where the
+                // computed copies of a triple pole, eps^(1/3) ~ 6e-6 apart, are noise).
+                let corner = rl.breakaway_points.iter().any(|p| p.gain == rl.gains[k.saturating_sub(1)]);
+                if k >= 2 && rl.gains[k - 1] != 0.0 && !corner && !rl.breaks.contains(&k) && !rl.breaks.contains(&(k - 1)) {
+                    let d0 = b[k - 1] - b[k - 2];
+                    let d1 = s - b[k - 1];
+                    if d0.norm() > 1e-4 * size && d1.norm() > 1e-4 * size {
+                        let turn = (d1 / d0).arg().abs().to_degrees();
+                        prop_assert!(turn <= opts.max_turn_deg + 1e-9, "turn {} deg at K = {}", turn, rl.gains[k - 1]);
+                    }
+                }
             }
         }
     }

@@ -79,14 +79,34 @@ pub(super) fn polish_with(c: &[f64], z: &mut [Complex64], max_sweeps: usize) -> 
     false
 }
 
-/// Forward-error estimate of a computed root: the backward-error bound over `|p'(z)|`. For a
-/// simple root that is `eps` times its condition number; inside a cluster of `m` roots (the
-/// computed copies of a multiple root, `eps^(1/m)` apart) `p'` is small and the estimate grows
-/// to that `eps^(1/m)` spread. Infinite where `p'(z) = 0`.
+/// Forward-error estimate of a computed root: the radius within which `p` cannot be told from
+/// zero, `min_m (bound / |p^(m)(z)/m!|)^(1/m)` for `m = 1, 2, 3`, with `bound` the
+/// backward-error bound. For a simple root the `m = 1` term, `eps` times its condition number,
+/// is the smallest; at a double root (a breakaway gain) `p'` vanishes and the `m = 2` term gives
+/// the true `sqrt(eps)`-sized spread; `m = 3` covers triple roots.
 pub(super) fn uncertainty(c: &[f64], z: Complex64) -> f64 {
-    let (_, dp, bound) = horner(c, z);
-    let d = dp.norm();
-    if d > 0.0 { bound / d } else { f64::INFINITY }
+    // Taylor coefficients at z: p, p', p''/2, p'''/6.
+    let mut d = [Complex64::new(0.0, 0.0); 4];
+    let mut bound = 0.0;
+    let r = z.norm_sqr().sqrt();
+    for (i, ci) in c.iter().enumerate().rev() {
+        d[3] = d[3] * z + d[2];
+        d[2] = d[2] * z + d[1];
+        d[1] = d[1] * z + d[0];
+        d[0] = d[0] * z + ci;
+        bound = bound * r + (4 * i + 1) as f64 * ci.abs();
+    }
+    let bound = f64::EPSILON * bound;
+    (1..4)
+        .map(|m| {
+            let t = d[m].norm();
+            if t > 0.0 {
+                (bound / t).powf(1.0 / m as f64)
+            } else {
+                f64::INFINITY
+            }
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// `p(z)`, `p'(z)` and the rounding-error bound `eps sum_i (4 i + 1) |c_i| |z|^i`.

@@ -36,6 +36,9 @@ const RHO_MIN: f64 = 1e-12;
 const TARGET_USAGE: f64 = 0.7;
 /// Largest step beyond the view, relative to the distance from the view centre.
 const FAR_REL_STEP: f64 = 0.5;
+/// Safety net on the marching loop: trial steps (accepted, rejected or backed up) per allowed
+/// point.
+const ATTEMPTS_PER_POINT: usize = 50;
 /// A segment must be this many times longer than its end points' forward-error estimates for
 /// its direction to count in the turn test (its direction is then known to ~0.6 degrees).
 const NOISE_FACTOR: f64 = 100.0;
@@ -153,11 +156,14 @@ fn segment(p: &Params, t0: f64, r0: Vec<Complex64>, limit: Option<f64>) -> Resul
     } else {
         1.0
     };
-    let mut corner_at_a = false;
+    let mut corners = vec![false];
     let mut complete = false;
-    while ts.len() < p.max_points {
+    let mut attempts = 0usize;
+    while ts.len() < p.max_points && attempts < ATTEMPTS_PER_POINT * p.max_points {
+        attempts += 1;
         let k = ts.len() - 1;
         let t_a = ts[k];
+        let corner_at_a = corners[k];
         let mut t_b = if t_a == 0.0 {
             t_first
         } else {
@@ -192,11 +198,12 @@ fn segment(p: &Params, t0: f64, r0: Vec<Complex64>, limit: Option<f64>) -> Resul
         let relative = if t_a == 0.0 { 1.0 } else { t_b / t_a - 1.0 };
         let u_b = uncertainties(t_b, &s_b);
         let prev = (k >= 1 && !corner_at_a).then(|| (&roots[k - 1][..], &uncs[k - 1][..]));
-        let usage = step_usage(p, (s_a, &uncs[k]), (&s_b, &u_b), prev);
+        let (length_usage, turn_usage) = step_usage(p, (s_a, &uncs[k]), (&s_b, &u_b), prev);
+        let usage = length_usage.max(turn_usage);
         // Step lengths and turns grow about linearly with the gain increment, so the next
         // increment is scaled by TARGET_USAGE / usage (within [1/8, 2] per step).
         let scale = (TARGET_USAGE / usage.max(1e-300)).clamp(0.125, 2.0);
-        if usage > 1.0 && relative > RHO_MIN {
+        if length_usage > 1.0 && relative > RHO_MIN {
             if t_a == 0.0 {
                 t_first *= scale;
             } else {
@@ -204,16 +211,36 @@ fn segment(p: &Params, t0: f64, r0: Vec<Complex64>, limit: Option<f64>) -> Resul
             }
             continue;
         }
+        if turn_usage > 1.0 {
+            // The turn at `a` is too sharp: the step into `a` was too long (shortening only the
+            // step out of `a` cannot fix it). Back up to the previous sample and retry with a
+            // shorter step, unless that step is already at the gain-resolution floor.
+            let t_p = ts[k - 1];
+            let rel_prev = if t_p == 0.0 { 1.0 } else { t_a / t_p - 1.0 };
+            if rel_prev > RHO_MIN {
+                let shrink = (TARGET_USAGE / turn_usage).clamp(0.125, 0.5);
+                ts.pop();
+                roots.pop();
+                uncs.pop();
+                corners.pop();
+                if t_p == 0.0 {
+                    t_first = t_a * shrink;
+                } else {
+                    rho = rel_prev * shrink;
+                }
+                continue;
+            }
+        }
         if t_a > 0.0 && hit.is_none() {
             rho = (relative * scale).clamp(RHO_MIN, RHO_MAX);
         } else if t_a == 0.0 {
             // Continue from the accepted first step with the increment it suggests.
             rho = scale.clamp(RHO_MIN, RHO_MAX);
         }
-        corner_at_a = hit == Some(true);
         ts.push(t_b);
         roots.push(s_b);
         uncs.push(u_b);
+        corners.push(hit == Some(true));
         let s_new = roots.last().expect("just pushed");
         let done = if limit.is_some() {
             let far = p.far_factor * p.view_size;
@@ -271,31 +298,32 @@ fn bound(p: &Params, s: Complex64) -> f64 {
     h.min((FAR_REL_STEP * r * p.view_size).max(p.step_fraction * p.view_size))
 }
 
-/// The largest of `step / bound` and `turn / max_turn` over the branches: `<= 1` accepts.
-/// Each argument is a sample's roots with their forward-error estimates. A segment whose length
-/// is below [`NOISE_FACTOR`] times its ends' uncertainty (or below [`STATIONARY_FRACTION`] of
-/// the view) has no meaningful direction and is left out of the turn test.
+/// The largest `step / bound` (for the step `a -> b`) and the largest `turn / max_turn` (at
+/// `a`, between `prev -> a` and `a -> b`) over the branches; each must be `<= 1`. Each argument
+/// is a sample's roots with their forward-error estimates. A segment whose length is below
+/// [`NOISE_FACTOR`] times its ends' uncertainty (or below [`STATIONARY_FRACTION`] of the view)
+/// has no meaningful direction and is left out of the turn test.
 fn step_usage(
     p: &Params,
     a: (&[Complex64], &[f64]),
     b: (&[Complex64], &[f64]),
     prev: Option<(&[Complex64], &[f64])>,
-) -> f64 {
+) -> (f64, f64) {
     let tiny = STATIONARY_FRACTION * p.view_size;
-    let mut usage: f64 = 0.0;
+    let (mut length, mut turn): (f64, f64) = (0.0, 0.0);
     for i in 0..a.0.len() {
         let d = b.0[i] - a.0[i];
-        usage = usage.max(d.norm() / bound(p, a.0[i]).min(bound(p, b.0[i])));
+        length = length.max(d.norm() / bound(p, a.0[i]).min(bound(p, b.0[i])));
         if let Some(prev) = prev {
             let d0 = a.0[i] - prev.0[i];
             let meaningful =
                 |len: f64, u1: f64, u2: f64| len > tiny && len > NOISE_FACTOR * u1.max(u2);
             if meaningful(d0.norm(), prev.1[i], a.1[i]) && meaningful(d.norm(), a.1[i], b.1[i]) {
-                usage = usage.max((d / d0).arg().abs() / p.max_turn_rad);
+                turn = turn.max((d / d0).arg().abs() / p.max_turn_rad);
             }
         }
     }
-    usage
+    (length, turn)
 }
 
 /// Gain of the first trial step: `|D/N|` at one view size from the view centre, times 1e-6.
