@@ -37,7 +37,11 @@
 //!    `max_turn_deg` (except at a breakaway, a genuine corner). The gain increment is adapted
 //!    to the measured step, breakaway and crossing gains are stepped onto exactly, and the march
 //!    ends once every branch is at its zero (within `zero_fraction` of the local scale) or beyond
-//!    `far_factor` view sizes within `asymptote_tol_deg` of an asymptote.
+//!    `far_factor` view sizes within `asymptote_tol_deg` of an asymptote. A turn that is too
+//!    sharp discards the sample before it and re-approaches it with a shorter step, so the
+//!    branches leaving a breakaway point are smooth too. Biproper loops (`deg N = deg D`) pass
+//!    through infinity at `K = -lead(D)/lead(N)`: the march stops on one side once the escaping
+//!    branch is far out, restarts on the other and records a [`RootLocus::breaks`] index.
 //! 5. **Tracking**: the roots at each new gain come from Aberth sweeps warm-started at the
 //!    secant prediction and are assigned to branches by the Hungarian algorithm on distances,
 //!    so branches never swap or jump.

@@ -410,3 +410,14 @@ fn departure_angles_match_the_sampled_branches() {
         }
     }
 }
+
+#[test]
+fn refinement_stays_bounded() {
+    // Regression guard against runaway refinement (python-control #310: 12,549 points for a
+    // 2-state system): each complete paper locus, both signs, all scales from 1e-4 to 26 rad/s,
+    // needs well under 2000 gains (about 600-850 today).
+    for name in LOOPS {
+        let rl = locus(&case(name));
+        assert!(rl.gains.len() < 2000, "{name}: {} gains", rl.gains.len());
+    }
+}

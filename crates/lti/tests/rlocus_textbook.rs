@@ -334,3 +334,64 @@ fn departure_from_a_double_complex_pole() {
     );
     assert!(rl.complete);
 }
+
+#[test]
+fn triple_integrator_leaves_along_the_cube_roots() {
+    // 1/s^3: s^3 = -K. For K > 0 the branches leave the origin at 60, 180, 300 deg and stay on
+    // those rays; for K < 0 at 0, 120, 240 deg. All poles at the origin: the view is the unit
+    // box by convention.
+    let num = Polynomial::new(vec![1.0]);
+    let den = Polynomial::new(vec![0.0, 0.0, 0.0, 1.0]);
+    let rl = RootLocus::compute(&num, &den, &RootLocusOptions::default()).expect("valid loop");
+    assert!(rl.complete);
+    assert_eq!(rl.view.size, 1.0);
+    for (k, gain) in rl.gains.iter().enumerate() {
+        for b in &rl.branches {
+            let s = b[k];
+            if *gain == 0.0 {
+                assert_eq!(s, Complex64::new(0.0, 0.0));
+                continue;
+            }
+            // |s| = |K|^(1/3) and arg(s^3) = arg(-K).
+            assert!((s.norm() - gain.abs().cbrt()).abs() < 1e-12 * (1.0 + s.norm()));
+            let r = s.powi(3) + gain;
+            assert!(r.norm() < 1e-12 * (1.0 + gain.abs()), "K = {gain}, s = {s}");
+        }
+    }
+}
+
+#[test]
+fn degenerate_loops_do_not_panic() {
+    let one = Polynomial::new(vec![1.0]);
+    // No poles at all: nothing to draw, trivially complete.
+    let rl = RootLocus::compute(
+        &one,
+        &Polynomial::new(vec![2.0]),
+        &RootLocusOptions::default(),
+    )
+    .expect("valid loop");
+    assert!(rl.branches.is_empty() && rl.complete);
+    // A single pole: 1/(s + 1), s = -1 - K on the whole real axis.
+    let rl = RootLocus::compute(
+        &one,
+        &Polynomial::new(vec![1.0, 1.0]),
+        &RootLocusOptions::default(),
+    )
+    .expect("valid loop");
+    assert!(rl.complete);
+    for (k, gain) in rl.gains.iter().enumerate() {
+        assert!(
+            (rl.branches[0][k] - Complex64::new(-1.0 - gain, 0.0)).norm()
+                < 1e-12 * (1.0 + gain.abs())
+        );
+    }
+    // Invalid options are errors, not panics.
+    let bad = RootLocusOptions {
+        step_fraction: 0.0,
+        ..RootLocusOptions::default()
+    };
+    assert!(RootLocus::compute(&one, &Polynomial::new(vec![1.0, 1.0]), &bad).is_err());
+    assert!(rl.damping_ray_crossings(1.5).is_err());
+    assert!(rl.settling_line_crossings(-1.0).is_err());
+    assert!(rl.closed_loop_poles(f64::NAN).is_err());
+}

@@ -6,19 +6,23 @@
 //! * the point moved by at most `h(s)`: `step_fraction * view_size` within one view size of the
 //!   view centre `c`, growing as `|s - c|^2` beyond (capped at half of `|s - c|`), so a branch
 //!   running out along its asymptote needs a bounded number of points per decade of `|s|`;
-//! * the polyline turns by at most `max_turn` at the previous point (not checked at an exactly
-//!   inserted breakaway gain, where the branches have a genuine corner, nor for segments shorter
-//!   than [`STATIONARY_FRACTION`] of the view).
+//! * the polyline turns by at most `max_turn` at the previous point `a` (not checked at an
+//!   exactly inserted breakaway gain, where the branches have a genuine corner, nor for segments
+//!   shorter than [`NOISE_FACTOR`] times their ends' forward-error estimate, whose direction is
+//!   rounding noise, e.g. among the computed copies of a multiple pole).
 //!
-//! The controller scales `rho` by `0.7 / usage` (within `[1/8, 2]`), where `usage` is the
-//! largest ratio of step to bound or turn to `max_turn`; a step with `usage > 1` is retried. Feature
-//! gains (breakaway points, axis crossings) are stepped onto exactly. New roots come from
-//! Aberth sweeps warm-started at the secant prediction `S_a + (S_a - S_prev) dt_b / dt_a`, and
-//! are assigned to branches by the Hungarian algorithm on distances to that prediction.
+//! A step that is too long is retried with `rho` scaled by `0.7 / usage` (within `[1/8, 2]`),
+//! `usage` being the largest ratio of step to bound; a turn that is too sharp at `a` means the
+//! step *into* `a` was too long, so `a` is discarded and re-approached with a shorter step.
+//! Accepted steps rescale `rho` the same way, so few steps are rejected. Feature gains
+//! (breakaway points, axis crossings) are stepped onto exactly. New roots come from Aberth
+//! sweeps warm-started at the secant prediction `S_a + (S_a - S_prev) dt_b / dt_a`, and are
+//! assigned to branches by the Hungarian algorithm on distances to that prediction.
 //! The march stops, after the largest feature gain, when `m` branches sit (one each) within
 //! `zero_fraction * min(view_size, distance to the nearest other pole or zero)` of the `m`
 //! zeros and the other `n - m` are farther than `far_factor * view_size` from the centroid with
-//! an angle within `asymptote_tol` of an asymptote.
+//! an angle within `asymptote_tol` of an asymptote. A biproper loop is marched in two segments
+//! around its escape gain (see [`march`]).
 
 use super::assign::assign;
 use super::polish::{polish, uncertainty};
