@@ -50,180 +50,24 @@
 
 mod assign;
 mod cancel;
+mod data;
 mod features;
+mod options;
 mod polish;
 mod sweep;
 mod verified_roots;
 mod wire;
 
 pub use cancel::Cancellation;
+pub use data::{
+    AsymptoteAngles, Asymptotes, AxisCrossing, BranchAngles, GainAtPoint, LocusPoint,
+    RealAxisSegments, RealSegment, View,
+};
+pub use options::{GainSign, RootLocusOptions};
 
 use crate::{LtiError, Polynomial};
 use num_complex::Complex64;
 use serde::Serialize;
-
-/// Which gains to sweep.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum GainSign {
-    /// `K >= 0`.
-    Positive,
-    /// `K <= 0`.
-    Negative,
-    /// Both halves, joined at the open-loop poles.
-    Both,
-}
-
-impl GainSign {
-    fn includes(self, sigma: f64) -> bool {
-        match self {
-            GainSign::Positive => sigma > 0.0,
-            GainSign::Negative => sigma < 0.0,
-            GainSign::Both => true,
-        }
-    }
-}
-
-/// Resolution and termination settings; every length is relative to the view size.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
-pub struct RootLocusOptions {
-    /// Which gain sign(s) to sweep.
-    pub sign: GainSign,
-    /// Largest distance between consecutive points of a branch, as a fraction of the view size
-    /// (beyond the view, of the distance to its centre). Default `0.01`: 100 steps across the
-    /// view, under 1 % of a figure's width per segment.
-    pub step_fraction: f64,
-    /// Largest turn between consecutive segments of a branch, degrees. Default `5`: visually
-    /// smooth (a circle drawn with 5 degree turns deviates from the true arc by 0.1 % of its
-    /// radius).
-    pub max_turn_deg: f64,
-    /// A branch has reached a zero when within this fraction of `min(view size, distance from
-    /// the zero to its nearest other pole or zero)`. Default `1e-3`: invisible at that scale.
-    pub zero_fraction: f64,
-    /// A branch follows its asymptote when its angle seen from the centroid is within this many
-    /// degrees of an asymptote angle. Default `1`.
-    pub asymptote_tol_deg: f64,
-    /// ... and it is at least this many view sizes from the centroid. Default `5`.
-    pub far_factor: f64,
-    /// Relative pole–zero distance (times the largest finite pole/zero modulus) below which a
-    /// pair is a near cancellation. Default `1e-7`, see [`Cancellation`].
-    pub cancellation_rel_tol: f64,
-    /// Upper bound on the points per gain sign (a safety net; the paper's loops need a few
-    /// hundred). Default `20000`.
-    pub max_points: usize,
-}
-
-impl Default for RootLocusOptions {
-    fn default() -> Self {
-        Self {
-            sign: GainSign::Both,
-            step_fraction: 0.01,
-            max_turn_deg: 5.0,
-            zero_fraction: 1e-3,
-            asymptote_tol_deg: 1.0,
-            far_factor: 5.0,
-            cancellation_rel_tol: 1e-7,
-            max_points: 20_000,
-        }
-    }
-}
-
-/// The bounding box that sets the locus' resolution.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct View {
-    /// Smallest real part.
-    pub re_min: f64,
-    /// Largest real part.
-    pub re_max: f64,
-    /// Smallest imaginary part.
-    pub im_min: f64,
-    /// Largest imaginary part.
-    pub im_max: f64,
-    /// `max(width, height, 0.25 * largest modulus of the points)`, or 1 when all points are at
-    /// the origin.
-    pub size: f64,
-}
-
-impl View {
-    /// The box centre.
-    pub fn centre(&self) -> Complex64 {
-        Complex64::new(
-            0.5 * (self.re_min + self.re_max),
-            0.5 * (self.im_min + self.im_max),
-        )
-    }
-}
-
-/// Asymptote angles for each gain sign, degrees in `[0, 360)`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct AsymptoteAngles {
-    /// `(2k+1) 180 / (n-m)`.
-    pub positive: Vec<f64>,
-    /// `2k 180 / (n-m)`.
-    pub negative: Vec<f64>,
-}
-
-/// Asymptotes of the `n - m` branches that go to infinity.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Asymptotes {
-    /// `(sum p - sum z)/(n - m)`; `None` when `n = m`.
-    pub centroid: Option<f64>,
-    /// Angles per sign.
-    pub angles_deg: AsymptoteAngles,
-}
-
-/// A point of the locus with its (real) gain.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct LocusPoint {
-    /// The point, serialised `[re, im]`.
-    #[serde(serialize_with = "wire::complex")]
-    pub s: Complex64,
-    /// `K` with `D(s) + K N(s) = 0`.
-    pub gain: f64,
-}
-
-/// A crossing of the imaginary axis at `s = +-j omega`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct AxisCrossing {
-    /// Crossing frequency, rad/s (`>= 0`; the conjugate crossing is implied).
-    pub omega: f64,
-    /// The gain there.
-    pub gain: f64,
-}
-
-/// Angles (degrees in `(-180, 180]`) with which branches leave a complex pole or reach a complex
-/// zero, per gain sign (one per multiplicity).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct BranchAngles {
-    /// The pole or zero, `[re, im]`.
-    #[serde(serialize_with = "wire::complex")]
-    pub at: Complex64,
-    /// For `K > 0`.
-    pub positive_deg: Vec<f64>,
-    /// For `K < 0`.
-    pub negative_deg: Vec<f64>,
-}
-
-/// A real-axis interval of the locus, `[left, right]`; `None` is unbounded.
-pub type RealSegment = (Option<f64>, Option<f64>);
-
-/// Real-axis segments per gain sign.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct RealAxisSegments {
-    /// On the `K > 0` locus.
-    pub positive: Vec<RealSegment>,
-    /// On the `K < 0` locus.
-    pub negative: Vec<RealSegment>,
-}
-
-/// The gain at a point (rlocfind), `K = -D(s)/N(s)`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct GainAtPoint {
-    /// `Re K`.
-    pub gain: f64,
-    /// `Im K`: zero on the locus; its size says how far off the locus `s` is.
-    pub imaginary_residual: f64,
-}
 
 /// A computed root locus: features and sampled branches.
 #[derive(Debug, Clone, Serialize)]
@@ -286,7 +130,7 @@ impl RootLocus {
         den: &Polynomial,
         options: &RootLocusOptions,
     ) -> Result<RootLocus, LtiError> {
-        validate(num, den, options)?;
+        options::validate(num, den, options)?;
         let red = cancel::reduce(num, den, options.cancellation_rel_tol)?;
         let (n, m) = (red.poles.len(), red.zeros.len());
         let q = n - m;
@@ -335,7 +179,7 @@ impl RootLocus {
         .map(|(omega, _, gain)| AxisCrossing { omega, gain })
         .collect();
         let view =
-            make_view(
+            data::make_view(
                 red.poles
                     .iter()
                     .chain(&red.zeros)
@@ -577,82 +421,9 @@ impl RootLocus {
     }
 }
 
-fn validate(num: &Polynomial, den: &Polynomial, o: &RootLocusOptions) -> Result<(), LtiError> {
-    for (what, p) in [("numerator", num), ("denominator", den)] {
-        if p.is_zero() {
-            return Err(LtiError::ZeroPolynomial { what });
-        }
-        if let Some(v) = p.coeffs().iter().find(|v| !v.is_finite()) {
-            return Err(LtiError::NotFinite { what, value: *v });
-        }
-    }
-    if num.degree() > den.degree() {
-        return Err(LtiError::NotProper {
-            num_degree: num.degree(),
-            den_degree: den.degree(),
-        });
-    }
-    let positive = [
-        ("step_fraction", o.step_fraction),
-        ("max_turn_deg", o.max_turn_deg),
-        ("zero_fraction", o.zero_fraction),
-        ("asymptote_tol_deg", o.asymptote_tol_deg),
-        ("far_factor", o.far_factor),
-        ("cancellation_rel_tol", o.cancellation_rel_tol),
-    ];
-    for (what, v) in positive {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(LtiError::InvalidArgument {
-                what,
-                expected: "a positive finite number",
-                found: format!("{v}"),
-            });
-        }
-    }
-    if o.max_points < 2 {
-        return Err(LtiError::InvalidArgument {
-            what: "max_points",
-            expected: "at least 2",
-            found: format!("{}", o.max_points),
-        });
-    }
-    Ok(())
-}
-
-fn make_view(points: impl Iterator<Item = Complex64>) -> View {
-    let mut v = View {
-        re_min: f64::INFINITY,
-        re_max: f64::NEG_INFINITY,
-        im_min: f64::INFINITY,
-        im_max: f64::NEG_INFINITY,
-        size: 1.0,
-    };
-    let mut max_modulus: f64 = 0.0;
-    for p in points {
-        max_modulus = max_modulus.max(p.norm());
-        v.re_min = v.re_min.min(p.re);
-        v.re_max = v.re_max.max(p.re);
-        v.im_min = v.im_min.min(p.im);
-        v.im_max = v.im_max.max(p.im);
-    }
-    if !v.re_min.is_finite() {
-        (v.re_min, v.re_max, v.im_min, v.im_max) = (0.0, 0.0, 0.0, 0.0);
-    }
-    let size = (v.re_max - v.re_min)
-        .max(v.im_max - v.im_min)
-        .max(VIEW_FLOOR_FRACTION * max_modulus);
-    v.size = if size > 0.0 { size } else { 1.0 };
-    v
-}
-
 /// Open-loop poles (zeros) closer than this fraction of the view count as one multiple pole
 /// (zero) in the departure (arrival) angle formulas.
 const COINCIDE_FRACTION: f64 = 1e-4;
-
-/// The view is at least this fraction of the largest modulus among its points, so that a
-/// cluster (or the numerically split copies of a multiple pole, `eps^(1/m)` apart) cannot
-/// shrink it to rounding size.
-const VIEW_FLOOR_FRACTION: f64 = 0.25;
 
 /// Joins the halves into ascending gains, each branch through its pole at `K = 0`, and maps
 /// each half's jump through infinity to a break index of the joined samples.
