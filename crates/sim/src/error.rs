@@ -45,6 +45,33 @@ pub enum SimError {
         /// The budget.
         max_steps: u64,
     },
+    /// A file could not be read or written.
+    #[error("{path}: {reason}")]
+    Io {
+        /// The file.
+        path: String,
+        /// What went wrong.
+        reason: String,
+    },
+    /// A line of an input file could not be parsed.
+    #[error("{path}, line {line}: {reason}")]
+    InputFile {
+        /// The file.
+        path: String,
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// An error of the orbit crate.
+    #[error(transparent)]
+    Orbit(#[from] orbit::OrbitError),
+    /// An error of the satellite-model crate.
+    #[error(transparent)]
+    Dualspin(#[from] dualspin::DualspinError),
+    /// An error of the design crate.
+    #[error(transparent)]
+    Design(#[from] design::DesignError),
     /// An error of the linear-systems crate.
     #[error(transparent)]
     Lti(#[from] lti::LtiError),

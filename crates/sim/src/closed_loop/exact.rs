@@ -1,0 +1,297 @@
+//! Time-invariant runs by exact discretisation on the output grid (no truncation error).
+//!
+//! The constant bias of the consistent model is folded in by augmenting the state with a
+//! constant 1 (`ż_(n) = 0`, bias in column n of A), so the whole run is
+//! `z_(k+1) = Φ z_k + Γ0 u_k + Γ1 (u_(k+1) − u_k)` with `(Φ, Γ0, Γ1)` the exact hold matrices
+//! of [`lti::timeresp::Discretized`] for the step h (Van Loan's block exponential). δn ≡ 0 in a circular
+//! orbit, so the only input is δe_ref:
+//! * piecewise-constant inputs (step, doublet) are exact: zero-order hold, and a breakpoint
+//!   strictly inside a step splits it into exact sub-steps (breakpoints within 1e-9 h of a grid
+//!   point are taken on it);
+//! * sampled inputs use the first-order hold, exact for an input linear between grid points
+//!   (file samples off the grid are represented by their values at the grid points);
+//! * the impulse is the jump `z(0+) = z(0) + b_ref·area`.
+//!
+//! The recurrence runs on fixed-size arrays (the dimension dispatched at compile time for up to
+//! [`MAX_FIXED`] states), so a step is one small dense matrix–vector product.
+
+use super::ClosedLoop;
+use crate::SimError;
+use crate::input::ReferenceInput;
+use lti::StateSpace;
+use lti::timeresp::Discretized;
+use nalgebra::DMatrix;
+
+/// Largest augmented dimension with a compile-time specialised loop; larger ones use the
+/// general loop.
+pub const MAX_FIXED: usize = 12;
+
+/// Breakpoints within this fraction of a step from a grid point are on it (as in lti).
+const GRID_SNAP: f64 = 1e-9;
+
+/// Work counters of an exact run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ExactStats {
+    /// Steps taken on the grid.
+    pub steps: u64,
+    /// Steps split at an interior breakpoint.
+    pub split_steps: u64,
+}
+
+/// The augmented nominal closed loop `(A, b_ref)` and whether a bias state was added.
+fn augmented(cl: &ClosedLoop) -> (DMatrix<f64>, DMatrix<f64>, bool) {
+    let n = cl.n_states();
+    let bias = cl.nominal_bias();
+    let with_bias = bias.iter().any(|v| *v != 0.0);
+    let na = if with_bias { n + 1 } else { n };
+    let mut a = DMatrix::zeros(na, na);
+    a.view_mut((0, 0), (n, n))
+        .copy_from(&DMatrix::from_column_slice(n, n, &cl.a0));
+    if with_bias {
+        for (i, b) in bias.iter().enumerate() {
+            a[(i, n)] = *b;
+        }
+    }
+    let mut b = DMatrix::zeros(na, 1);
+    for (i, v) in cl.b_ref.iter().enumerate() {
+        b[(i, 0)] = *v;
+    }
+    (a, b, with_bias)
+}
+
+fn hold(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Result<Discretized, SimError> {
+    let n = a.nrows();
+    let sys = StateSpace::new(
+        a.clone(),
+        b.clone(),
+        DMatrix::zeros(1, n),
+        DMatrix::zeros(1, 1),
+    )?;
+    Ok(Discretized::new(&sys, h)?)
+}
+
+/// Runs `n_samples` samples at spacing `dt_s` from `z0` (closed-loop state, length n), calling
+/// `sink(k, t, z, δe_ref)` per sample. Requires a nominal (time-invariant) run.
+pub fn run_exact<S: FnMut(u64, f64, &[f64], f64)>(
+    cl: &ClosedLoop,
+    z0: &[f64],
+    dt_s: f64,
+    n_samples: u64,
+    input: &ReferenceInput,
+    mut sink: S,
+) -> Result<ExactStats, SimError> {
+    let n = cl.n_states();
+    let (a, b, with_bias) = augmented(cl);
+    let d = hold(&a, &b, dt_s)?;
+    let na = a.nrows();
+    let mut z = vec![0.0; na];
+    z[..n].copy_from_slice(z0);
+    if with_bias {
+        z[n] = 1.0;
+    }
+    let area = input.impulse_area_v_s();
+    for (zi, bi) in z.iter_mut().zip(b.column(0).iter()) {
+        *zi += bi * area;
+    }
+    let breaks = input.breakpoints();
+    let pc = input.is_piecewise_constant();
+    // Steps containing an interior breakpoint, as (step index, breakpoints inside).
+    let mut interior: Vec<(u64, Vec<f64>)> = Vec::new();
+    if pc {
+        for &bp in &breaks {
+            let g = bp / dt_s;
+            let r = g.round();
+            if (g - r).abs() >= GRID_SNAP {
+                let k = g.floor() as u64;
+                if k + 1 < n_samples {
+                    match interior.last_mut() {
+                        Some((kk, v)) if *kk == k => v.push(bp),
+                        _ => interior.push((k, vec![bp])),
+                    }
+                }
+            }
+        }
+    }
+    let phi = d.phi().clone();
+    let g0: Vec<f64> = d.gamma0().column(0).iter().copied().collect();
+    let g1: Vec<f64> = if pc {
+        vec![0.0; na]
+    } else {
+        d.gamma1().column(0).iter().copied().collect()
+    };
+    let u_at = |k: u64| -> f64 {
+        let t = k as f64 * dt_s;
+        if pc {
+            input.value_at(t + GRID_SNAP * dt_s)
+        } else {
+            input.value_at(t)
+        }
+    };
+    let mut stats = ExactStats::default();
+    let mut split = |k: u64, z: &mut [f64], bps: &[f64]| -> Result<(), SimError> {
+        let t0 = k as f64 * dt_s;
+        let mut ta = t0;
+        for tb in bps.iter().copied().chain(std::iter::once(t0 + dt_s)) {
+            let sub = hold(&a, &b, tb - ta)?;
+            let u = input.value_at(ta + GRID_SNAP * dt_s);
+            let mut next = sub.phi() * nalgebra::DVector::from_column_slice(z);
+            next += sub.gamma0().column(0) * u;
+            z.copy_from_slice(next.as_slice());
+            ta = tb;
+        }
+        Ok(())
+    };
+    macro_rules! fixed {
+        ($($m:literal)*) => {
+            match na {
+                $($m => run_fixed::<$m, _, _, _>(&phi, &g0, &g1, &mut z, n, dt_s, n_samples, &u_at,
+                        &interior, &mut split, &mut sink, &mut stats)?,)*
+                _ => run_general(&phi, &g0, &g1, &mut z, n, dt_s, n_samples, &u_at,
+                        &interior, &mut split, &mut sink, &mut stats)?,
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8 9 10 11 12);
+    Ok(stats)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run_fixed<const N: usize, U, P, S>(
+    phi: &DMatrix<f64>,
+    g0: &[f64],
+    g1: &[f64],
+    z: &mut [f64],
+    n: usize,
+    dt_s: f64,
+    n_samples: u64,
+    u_at: &U,
+    interior: &[(u64, Vec<f64>)],
+    split: &mut P,
+    sink: &mut S,
+    stats: &mut ExactStats,
+) -> Result<(), SimError>
+where
+    U: Fn(u64) -> f64,
+    P: FnMut(u64, &mut [f64], &[f64]) -> Result<(), SimError>,
+    S: FnMut(u64, f64, &[f64], f64),
+{
+    let mut p = [[0.0; N]; N];
+    for (j, col) in p.iter_mut().enumerate() {
+        for (i, v) in col.iter_mut().enumerate() {
+            *v = phi[(i, j)];
+        }
+    }
+    let mut a0 = [0.0; N];
+    let mut a1 = [0.0; N];
+    a0.copy_from_slice(g0);
+    a1.copy_from_slice(g1);
+    let mut x = [0.0; N];
+    x.copy_from_slice(z);
+    let mut next_split = interior.iter().peekable();
+    let mut u = u_at(0);
+    for k in 0..n_samples {
+        sink(k, k as f64 * dt_s, &x[..n], u);
+        if k + 1 == n_samples {
+            break;
+        }
+        let u_next = u_at(k + 1);
+        if let Some((ks, bps)) = next_split.peek()
+            && *ks == k
+        {
+            split(k, &mut x, bps)?;
+            next_split.next();
+            stats.split_steps += 1;
+        } else {
+            let du = u_next - u;
+            // Four partial sums over the columns break the FMA dependency chain (the step is
+            // latency-bound otherwise: one chain of N multiply-adds per component).
+            let mut y = [[0.0; N]; 4];
+            if u != 0.0 || du != 0.0 {
+                for i in 0..N {
+                    y[0][i] = a0[i] * u + a1[i] * du;
+                }
+            }
+            let mut j = 0;
+            while j + 4 <= N {
+                let (x0, x1, x2, x3) = (x[j], x[j + 1], x[j + 2], x[j + 3]);
+                let (c0, c1, c2, c3) = (&p[j], &p[j + 1], &p[j + 2], &p[j + 3]);
+                for i in 0..N {
+                    y[0][i] += c0[i] * x0;
+                    y[1][i] += c1[i] * x1;
+                    y[2][i] += c2[i] * x2;
+                    y[3][i] += c3[i] * x3;
+                }
+                j += 4;
+            }
+            while j < N {
+                let xj = x[j];
+                for i in 0..N {
+                    y[0][i] += p[j][i] * xj;
+                }
+                j += 1;
+            }
+            for i in 0..N {
+                x[i] = (y[0][i] + y[1][i]) + (y[2][i] + y[3][i]);
+            }
+        }
+        stats.steps += 1;
+        u = u_next;
+    }
+    z.copy_from_slice(&x);
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run_general<U, P, S>(
+    phi: &DMatrix<f64>,
+    g0: &[f64],
+    g1: &[f64],
+    z: &mut [f64],
+    n: usize,
+    dt_s: f64,
+    n_samples: u64,
+    u_at: &U,
+    interior: &[(u64, Vec<f64>)],
+    split: &mut P,
+    sink: &mut S,
+    stats: &mut ExactStats,
+) -> Result<(), SimError>
+where
+    U: Fn(u64) -> f64,
+    P: FnMut(u64, &mut [f64], &[f64]) -> Result<(), SimError>,
+    S: FnMut(u64, f64, &[f64], f64),
+{
+    let na = z.len();
+    let mut y = vec![0.0; na];
+    let mut next_split = interior.iter().peekable();
+    let mut u = u_at(0);
+    for k in 0..n_samples {
+        sink(k, k as f64 * dt_s, &z[..n], u);
+        if k + 1 == n_samples {
+            break;
+        }
+        let u_next = u_at(k + 1);
+        if let Some((ks, bps)) = next_split.peek()
+            && *ks == k
+        {
+            split(k, z, bps)?;
+            next_split.next();
+            stats.split_steps += 1;
+        } else {
+            let du = u_next - u;
+            for (i, yi) in y.iter_mut().enumerate() {
+                *yi = g0[i] * u + g1[i] * du;
+            }
+            for (j, zj) in z.iter().enumerate() {
+                let col = &phi.as_slice()[j * na..(j + 1) * na];
+                for (yi, c) in y.iter_mut().zip(col) {
+                    *yi += c * zj;
+                }
+            }
+            z.copy_from_slice(&y);
+        }
+        stats.steps += 1;
+        u = u_next;
+    }
+    Ok(())
+}

@@ -1,0 +1,223 @@
+//! Closed-loop attitude simulation as in the paper's diagrams (Figs 28, 33, 38).
+//!
+//! # The loop
+//! ```text
+//!   δe_ref ──(+)──▶ [ plant A(t), B ] ──▶ x ──▶ y = x[sensed]
+//!             ▲ σ        ▲ δn(t), bias(t)          │
+//!             └──────── C(s) ◀─────────────────────┘      σ = −1 negative, +1 positive feedback
+//! ```
+//! The plant is a [`TimeVaryingModel`] (paper fidelity or physically consistent,
+//! [`dualspin::timevarying`]); the compensator `C(s) = K ∏(s − z)/∏(s − p)` is realised in the
+//! controllable canonical form of [`lti::StateSpace::from_tf`] (states x_C, output
+//! `v = C_C x_C + D_C y`), and `δe = δe_ref + σ v` ([`design::Loop`]'s convention). The closed
+//! loop's state is `z = [x, x_C]`:
+//! ```text
+//! ż = (A_cl0 + P ΔA(t) Pᵀ) z + b_ref δe_ref(t) + b_δn δn(t) + P bias(t)
+//! ```
+//! with `A_cl0`, `[b_ref b_δn]` the nominal closed loop of [`design::Loop::closed_loop`] (circular
+//! equatorial orbit) and `P` the embedding of the plant's states. Only the plant block varies,
+//! so each right-hand side costs one `n × n` product plus the few varying entries.
+//!
+//! # Integrators ([`run`])
+//! * time-invariant runs (the coefficients do not vary: e = 0, and i = 0 or an LVLH frame):
+//!   exact zero-/first-order-hold discretisation on the output grid ([`exact`]);
+//! * time-varying runs: adaptive DOP853 with dense output at the output step, or the 4th-order
+//!   Magnus method with an exact exponential ([`varying`]); [`Integrator::Auto`] chooses
+//!   (see [`run`]).
+
+pub mod exact;
+pub mod report;
+pub mod run;
+pub mod varying;
+
+pub use run::{InitialState, Integrator, IntegratorInfo, RunConfig, RunInfo, Sample, simulate};
+
+use crate::SimError;
+use design::{Compensator, Loop, SensedState};
+use dualspin::timevarying::{
+    MAX_STATES, PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame, TimeVaryingModel, Variation,
+};
+use lti::{FeedbackSign, StateSpace};
+use nalgebra::DMatrix;
+use orbit::OrbitRates;
+
+/// The plant models a simulation can use.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AttitudeModel {
+    /// Paper fidelity (6 states, LVLH).
+    Paper(PaperTimeVarying),
+    /// Physically consistent (7 states), LVLH or equatorial frame (boxed: it is the larger).
+    Physical(Box<PhysicalTimeVarying>),
+}
+
+impl TimeVaryingModel for AttitudeModel {
+    fn name(&self) -> &'static str {
+        match self {
+            AttitudeModel::Paper(m) => m.name(),
+            AttitudeModel::Physical(m) => m.name(),
+        }
+    }
+    fn frame(&self) -> ReferenceFrame {
+        match self {
+            AttitudeModel::Paper(m) => m.frame(),
+            AttitudeModel::Physical(m) => m.frame(),
+        }
+    }
+    fn n_states(&self) -> usize {
+        match self {
+            AttitudeModel::Paper(m) => m.n_states(),
+            AttitudeModel::Physical(m) => m.n_states(),
+        }
+    }
+    fn nominal(&self) -> Result<StateSpace, dualspin::DualspinError> {
+        match self {
+            AttitudeModel::Paper(m) => m.nominal(),
+            AttitudeModel::Physical(m) => m.nominal(),
+        }
+    }
+    fn nominal_bias(&self) -> [f64; MAX_STATES] {
+        match self {
+            AttitudeModel::Paper(m) => m.nominal_bias(),
+            AttitudeModel::Physical(m) => m.nominal_bias(),
+        }
+    }
+    fn varying_entries(&self) -> &[(usize, usize)] {
+        match self {
+            AttitudeModel::Paper(m) => m.varying_entries(),
+            AttitudeModel::Physical(m) => m.varying_entries(),
+        }
+    }
+    #[inline]
+    fn eval(&self, rates: &OrbitRates, out: &mut Variation) {
+        match self {
+            AttitudeModel::Paper(m) => m.eval(rates, out),
+            AttitudeModel::Physical(m) => m.eval(rates, out),
+        }
+    }
+}
+
+/// A loop closed around a time-varying plant (module docs).
+#[derive(Debug, Clone)]
+pub struct ClosedLoop {
+    name: String,
+    model: AttitudeModel,
+    sensed: SensedState,
+    compensator: Compensator,
+    feedback: FeedbackSign,
+    nominal: StateSpace,
+    n_plant: usize,
+    /// A_cl0, column-major n × n.
+    pub(crate) a0: Vec<f64>,
+    pub(crate) b_ref: Vec<f64>,
+    pub(crate) b_dn: Vec<f64>,
+    pub(crate) entries: Vec<(usize, usize)>,
+    comp_c: Vec<f64>,
+    comp_d: f64,
+}
+
+impl ClosedLoop {
+    /// Closes the loop `δe = δe_ref + σ C(s) y` around `model`.
+    pub fn new(
+        name: &str,
+        model: AttitudeModel,
+        sensed: SensedState,
+        compensator: Compensator,
+        feedback: FeedbackSign,
+    ) -> Result<Self, SimError> {
+        let plant = model.nominal()?;
+        let lp = Loop::new(
+            name,
+            model.name(),
+            plant,
+            sensed,
+            compensator.clone(),
+            feedback,
+        )?;
+        let nominal = lp.closed_loop()?;
+        let n = nominal.n_states();
+        let n_plant = model.n_states();
+        let a0 = nominal.a().as_slice().to_vec();
+        let b_ref = nominal.b().column(0).iter().copied().collect();
+        let b_dn = nominal.b().column(1).iter().copied().collect();
+        let comp = StateSpace::from_tf(&compensator.tf()?)?;
+        let comp_c = comp.c().row(0).iter().copied().collect();
+        let comp_d = comp.d()[(0, 0)];
+        debug_assert_eq!(n, n_plant + comp.n_states());
+        Ok(Self {
+            name: name.to_string(),
+            entries: model.varying_entries().to_vec(),
+            model,
+            sensed,
+            compensator,
+            feedback,
+            nominal,
+            n_plant,
+            a0,
+            b_ref,
+            b_dn,
+            comp_c,
+            comp_d,
+        })
+    }
+
+    /// The loop's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The plant model.
+    pub fn model(&self) -> &AttitudeModel {
+        &self.model
+    }
+    /// The sensed state.
+    pub fn sensed(&self) -> SensedState {
+        self.sensed
+    }
+    /// The compensator.
+    pub fn compensator(&self) -> &Compensator {
+        &self.compensator
+    }
+    /// The feedback sign.
+    pub fn feedback(&self) -> FeedbackSign {
+        self.feedback
+    }
+    /// The nominal (circular equatorial) closed loop: inputs [δe_ref, δn], states [x, x_C].
+    pub fn nominal(&self) -> &StateSpace {
+        &self.nominal
+    }
+    /// Number of closed-loop states.
+    pub fn n_states(&self) -> usize {
+        self.a0.len().isqrt()
+    }
+    /// Number of plant states (the first ones of z).
+    pub fn n_plant_states(&self) -> usize {
+        self.n_plant
+    }
+
+    /// The armature voltage δe = δe_ref + σ (C_C x_C + D_C y) at closed-loop state `z`.
+    pub fn delta_e_v(&self, z: &[f64], delta_e_ref_v: f64) -> f64 {
+        let xc = &z[self.n_plant..];
+        let v: f64 = self.comp_c.iter().zip(xc).map(|(c, x)| c * x).sum::<f64>()
+            + self.comp_d * z[self.sensed.index()];
+        delta_e_ref_v + self.feedback.factor() * v
+    }
+
+    /// The nominal bias embedded in the closed-loop state (zero in the compensator rows).
+    pub fn nominal_bias(&self) -> Vec<f64> {
+        let mut b = vec![0.0; self.n_states()];
+        b[..self.n_plant].copy_from_slice(&self.model.nominal_bias()[..self.n_plant]);
+        b
+    }
+
+    /// The steady state of the nominal closed loop with no inputs, A_cl0 z = −bias, or `None`
+    /// if A_cl0 is singular.
+    pub fn equilibrium(&self) -> Option<Vec<f64>> {
+        let bias = self.nominal_bias();
+        if bias.iter().all(|v| *v == 0.0) {
+            return Some(vec![0.0; bias.len()]);
+        }
+        let n = self.n_states();
+        let a = DMatrix::from_column_slice(n, n, &self.a0);
+        let rhs = nalgebra::DVector::from_iterator(n, bias.iter().map(|v| -v));
+        a.lu().solve(&rhs).map(|z| z.iter().copied().collect())
+    }
+}

@@ -1,0 +1,223 @@
+//! A run with its metrics and optional CSV output: what `dualspin simulate` and `sweep` do.
+//!
+//! The metrics are taken on the loop's attitude angle, chosen by the sensed state: p or φ
+//! feedback → φ_S (lateral), q or θ → θ_S (longitudinal), r or ψ → ψ_S (directional). All three
+//! angles are tracked, so the pointing errors (roll → N–S, pitch → E–W; yaw is not one) come
+//! from every run.
+
+use super::{ClosedLoop, RunConfig, RunInfo, simulate};
+use crate::SimError;
+use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig, Pointing};
+use crate::output::CsvWriter;
+use design::SensedState;
+use dualspin::states::{PHI, PSI, THETA};
+use dualspin::timevarying::TimeVaryingModel;
+use orbit::Orbit;
+use serde::Serialize;
+
+/// What a run was (recorded in every output).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunHeader {
+    /// Plant model name.
+    pub model: &'static str,
+    /// Reference frame of the angles.
+    pub frame: dualspin::timevarying::ReferenceFrame,
+    /// Loop name.
+    pub loop_name: String,
+    /// Sensed state.
+    pub sensed: &'static str,
+    /// Feedback sign.
+    pub feedback: &'static str,
+    /// Compensator gain.
+    pub gain: f64,
+    /// The angle the metrics are taken on.
+    pub angle: &'static str,
+    /// Eccentricity.
+    pub e: f64,
+    /// Inclination, deg.
+    pub i_deg: f64,
+    /// Orbital period, s.
+    pub period_s: f64,
+    /// Input.
+    pub input: String,
+    /// Duration, s.
+    pub duration_s: f64,
+    /// Output step, s.
+    pub dt_s: f64,
+}
+
+/// Metrics of every angle.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AllAngles {
+    /// Roll φ.
+    pub phi: AngleMetrics,
+    /// Pitch θ.
+    pub theta: AngleMetrics,
+    /// Yaw ψ.
+    pub psi: AngleMetrics,
+}
+
+/// A finished run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunReport {
+    /// What was run.
+    pub header: RunHeader,
+    /// Metrics of the loop's angle.
+    pub metrics: AngleMetrics,
+    /// Whether the run diverged (the loop's angle or the integration).
+    pub diverged: bool,
+    /// Samples emitted.
+    pub samples: u64,
+    /// The integrator and its work.
+    pub integrator: super::IntegratorInfo,
+    /// Why the run ended early, if it did.
+    pub failure: Option<String>,
+    /// Pointing errors.
+    pub pointing: Pointing,
+    /// Metrics of all three angles.
+    pub angles: AllAngles,
+}
+
+/// The state index and name of the angle a loop's metrics use.
+pub fn loop_angle(sensed: SensedState) -> (usize, &'static str) {
+    match sensed {
+        SensedState::P | SensedState::Phi => (PHI, "phi_S"),
+        SensedState::Q | SensedState::Theta => (THETA, "theta_S"),
+        SensedState::R | SensedState::Psi => (PSI, "psi_S"),
+    }
+}
+
+/// CSV column names for `cl`.
+pub fn csv_columns(cl: &ClosedLoop) -> Vec<String> {
+    let mut c: Vec<String> = [
+        "t_s",
+        "p_rad_s",
+        "q_rad_s",
+        "r_rad_s",
+        "phi_deg",
+        "theta_deg",
+        "psi_deg",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    if cl.n_plant_states() > 6 {
+        c.push("delta_omega_rad_s".into());
+    }
+    for k in 0..cl.n_states() - cl.n_plant_states() {
+        c.push(format!("x_c{}", k + 1));
+    }
+    c.extend(["delta_e_v", "delta_e_ref_v", "delta_n_rad_s"].map(String::from));
+    c
+}
+
+/// The header of a run.
+pub fn header(cl: &ClosedLoop, orbit: &Orbit, cfg: &RunConfig) -> RunHeader {
+    RunHeader {
+        model: cl.model().name(),
+        frame: cl.model().frame(),
+        loop_name: cl.name().to_string(),
+        sensed: cl.sensed().name(),
+        feedback: match cl.feedback().factor() < 0.0 {
+            true => "negative",
+            false => "positive",
+        },
+        gain: cl.compensator().gain(),
+        angle: loop_angle(cl.sensed()).1,
+        e: orbit.eccentricity(),
+        i_deg: orbit.inclination_rad().to_degrees(),
+        period_s: orbit.period_s(),
+        input: cfg.input.describe(),
+        duration_s: cfg.duration_s,
+        dt_s: cfg.dt_s,
+    }
+}
+
+/// Header lines for a CSV file.
+pub fn header_lines(h: &RunHeader, integrator: &super::Integrator) -> Vec<String> {
+    vec![
+        "dualspin closed-loop simulation".into(),
+        format!(
+            "model {} (frame {:?}), loop {} ({}-feedback, {} sign, gain {})",
+            h.model, h.frame, h.loop_name, h.sensed, h.feedback, h.gain
+        ),
+        format!(
+            "orbit e = {}, i = {} deg, period {} s",
+            h.e, h.i_deg, h.period_s
+        ),
+        format!(
+            "input {}; duration {} s, dt {} s",
+            h.input, h.duration_s, h.dt_s
+        ),
+        format!("integrator {integrator:?}"),
+    ]
+}
+
+/// Runs `cl` with metrics on all angles, writing every sample to `csv` if given, and calling
+/// `progress(k)` every 2^16 samples.
+pub fn run_with_metrics(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+    mut csv: Option<&mut CsvWriter>,
+    progress: &dyn Fn(u64),
+) -> Result<RunReport, SimError> {
+    let mc = MetricsConfig::new(cfg.duration_s);
+    let mut trackers = [
+        AngleTracker::new(mc),
+        AngleTracker::new(mc),
+        AngleTracker::new(mc),
+    ];
+    let np = cl.n_plant_states();
+    let mut row = vec![0.0; csv_columns(cl).len()];
+    let mut csv_error: Option<SimError> = None;
+    let info: RunInfo = simulate(cl, orbit, cfg, |s| {
+        let deg = |i: usize| s.z[i].to_degrees();
+        trackers[0].push(s.t_s, deg(PHI));
+        trackers[1].push(s.t_s, deg(THETA));
+        trackers[2].push(s.t_s, deg(PSI));
+        if let Some(w) = csv.as_deref_mut()
+            && csv_error.is_none()
+        {
+            row[0] = s.t_s;
+            for i in 0..s.z.len() {
+                row[1 + i] = if (PHI..=PSI).contains(&i) {
+                    deg(i)
+                } else {
+                    s.z[i]
+                };
+            }
+            let m = 1 + s.z.len();
+            row[m] = cl.delta_e_v(s.z, s.delta_e_ref_v);
+            row[m + 1] = s.delta_e_ref_v;
+            row[m + 2] = s.delta_n_rad_s;
+            if let Err(e) = w.row(&row) {
+                csv_error = Some(e);
+            }
+        }
+        if s.index & 0xffff == 0 {
+            progress(s.index);
+        }
+    })?;
+    debug_assert!(np <= cl.n_states());
+    if let Some(e) = csv_error {
+        return Err(e);
+    }
+    let [phi, theta, psi] = trackers.map(|t| t.finish());
+    let which = match loop_angle(cl.sensed()).0 {
+        PHI => &phi,
+        THETA => &theta,
+        _ => &psi,
+    };
+    let metrics = which.clone();
+    Ok(RunReport {
+        header: header(cl, orbit, cfg),
+        diverged: metrics.diverged || info.failure.is_some(),
+        metrics,
+        samples: info.samples,
+        integrator: info.integrator,
+        failure: info.failure,
+        pointing: Pointing::from_metrics(&phi, &theta),
+        angles: AllAngles { phi, theta, psi },
+    })
+}

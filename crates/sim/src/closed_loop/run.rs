@@ -1,0 +1,433 @@
+//! Running a closed loop over an orbit: settings, integrator choice, streamed samples.
+//!
+//! Samples are emitted at `t_k = k·dt` for `k = 0..n`, `n = ⌊duration/dt⌋ + 1`, to a sink that
+//! keeps what it wants (metrics, a CSV row); nothing is collected here.
+//!
+//! # Integrator choice ([`Integrator::Auto`])
+//! * coefficients constant (e = 0, and i = 0 or an LVLH frame): [`Integrator::Exact`];
+//! * otherwise, an output step of at least [`MAGNUS_STEP_S`]: [`Integrator::Magnus4`] with
+//!   steps of at most [`MAGNUS_STEP_S`] (on the closed loop's time scales its error at 1 s is
+//!   ~1e-10 of the largest state per orbit, below DOP853's at scipy's tolerances, see
+//!   `benches/closed_loop.rs` and `crates/sim/src/integrate/magnus.rs`);
+//! * otherwise (dense output needed between steps): [`Integrator::Dop853`] at
+//!   [`DEFAULT_RTOL`], [`DEFAULT_ATOL`] with dense output at the output step.
+//!
+//! Piecewise-constant inputs switch at segment boundaries: DOP853 restarts there, Magnus splits
+//! the step there. An integration that fails (non-finite state, step-size underflow, step
+//! budget) ends the run early and is reported in [`RunInfo::failure`], not as an error: a
+//! diverging closed loop is a result.
+
+use super::ClosedLoop;
+use super::exact::run_exact;
+use super::varying::VaryingClosedLoop;
+use crate::SimError;
+use crate::input::ReferenceInput;
+use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, Magnus4, Output, Stats};
+use dualspin::timevarying::{ReferenceFrame, TimeVaryingModel, Variation};
+use orbit::{Orbit, Propagator};
+use serde::Serialize;
+
+/// Relative tolerance of DOP853 runs by default (the peer comparison's scipy setting).
+pub const DEFAULT_RTOL: f64 = 1e-10;
+/// Absolute tolerance of DOP853 runs by default: 1e-14 rad(/s) is far below the smallest
+/// attitude deviation of interest (the paper's 1e-12 deg ≈ 2e-14 rad is the rounding level).
+pub const DEFAULT_ATOL: f64 = 1e-14;
+/// Magnus 4's default largest step, s (module docs).
+pub const MAGNUS_STEP_S: f64 = 1.0;
+
+/// Breakpoints within this fraction of a step of a grid point are on it.
+const GRID_SNAP: f64 = 1e-9;
+
+/// Which integrator to use.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum Integrator {
+    /// Chosen by the run (module docs).
+    Auto,
+    /// Exact discretisation (time-invariant runs only).
+    Exact,
+    /// Adaptive Dormand–Prince 8(5,3) with dense output.
+    Dop853 {
+        /// Relative tolerance.
+        rtol: f64,
+        /// Absolute tolerance.
+        atol: f64,
+    },
+    /// 4th-order Magnus with steps of at most `step_s` (aligned with the output grid).
+    Magnus4 {
+        /// Largest step, s.
+        step_s: f64,
+    },
+}
+
+/// The initial closed-loop state.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InitialState {
+    /// z = 0.
+    Zero,
+    /// The nominal closed loop's steady state with no input (balances the consistent model's
+    /// roll torque bias; zero for the paper model), or 0 if A_cl0 is singular.
+    Equilibrium,
+    /// A given closed-loop state [x, x_C].
+    Given(Vec<f64>),
+}
+
+/// Settings of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunConfig {
+    /// Duration, s (> 0).
+    pub duration_s: f64,
+    /// Output step, s (> 0, ≤ duration).
+    pub dt_s: f64,
+    /// δe_ref(t).
+    pub input: ReferenceInput,
+    /// The integrator.
+    pub integrator: Integrator,
+    /// Initial state.
+    pub initial: InitialState,
+}
+
+/// One output sample.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample<'a> {
+    /// Index k.
+    pub index: u64,
+    /// Time t_k = k·dt, s.
+    pub t_s: f64,
+    /// Closed-loop state [x, x_C].
+    pub z: &'a [f64],
+    /// δe_ref(t_k+), V.
+    pub delta_e_ref_v: f64,
+    /// The drift rate driving the δn input at t_k, rad/s.
+    pub delta_n_rad_s: f64,
+}
+
+/// What an integrator did.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct IntegratorInfo {
+    /// `exact_hold`, `dop853` or `magnus4`.
+    pub method: &'static str,
+    /// Whether the run's coefficients were constant.
+    pub time_invariant: bool,
+    /// DOP853 relative tolerance.
+    pub rtol: Option<f64>,
+    /// DOP853 absolute tolerance.
+    pub atol: Option<f64>,
+    /// Magnus step (or the exact method's step), s.
+    pub step_s: Option<f64>,
+    /// Output step, s.
+    pub output_step_s: f64,
+    /// Right-hand-side (or A(t)) evaluations.
+    pub n_rhs: u64,
+    /// Steps taken (accepted).
+    pub n_steps: u64,
+    /// Rejected steps.
+    pub n_rejected: u64,
+}
+
+/// The outcome of a run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunInfo {
+    /// Samples emitted.
+    pub samples: u64,
+    /// Samples a complete run emits.
+    pub samples_planned: u64,
+    /// The integrator and its work.
+    pub integrator: IntegratorInfo,
+    /// Why the run ended early, if it did.
+    pub failure: Option<String>,
+}
+
+/// Whether the loop's coefficients are constant in `orbit`.
+pub fn is_time_invariant(cl: &ClosedLoop, orbit: &Orbit) -> bool {
+    orbit.eccentricity() == 0.0
+        && (cl.model().frame() == ReferenceFrame::Lvlh || orbit.inclination_rad() == 0.0)
+}
+
+fn invalid(what: &'static str, expected: &'static str, found: f64) -> SimError {
+    SimError::InvalidArgument {
+        what,
+        expected,
+        found: found.to_string(),
+    }
+}
+
+/// Validates `cfg` and returns the number of samples.
+pub fn sample_count(cfg: &RunConfig) -> Result<u64, SimError> {
+    if !(cfg.duration_s.is_finite() && cfg.duration_s > 0.0) {
+        return Err(invalid(
+            "duration_s",
+            "a finite duration > 0 s",
+            cfg.duration_s,
+        ));
+    }
+    if !(cfg.dt_s.is_finite() && cfg.dt_s > 0.0 && cfg.dt_s <= cfg.duration_s) {
+        return Err(invalid(
+            "dt_s",
+            "a finite step > 0 s, at most the duration",
+            cfg.dt_s,
+        ));
+    }
+    cfg.input.validate()?;
+    let n = (cfg.duration_s / cfg.dt_s + GRID_SNAP).floor() + 1.0;
+    if n > 1e12 {
+        return Err(invalid("dt_s", "at most 1e12 samples per run", cfg.dt_s));
+    }
+    Ok(n as u64)
+}
+
+/// Runs `cl` in `orbit` with `cfg`, calling `sink` once per sample (module docs).
+pub fn simulate<F: FnMut(&Sample<'_>)>(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+    mut sink: F,
+) -> Result<RunInfo, SimError> {
+    let n_samples = sample_count(cfg)?;
+    let n = cl.n_states();
+    let mut z = match &cfg.initial {
+        InitialState::Zero => vec![0.0; n],
+        InitialState::Equilibrium => cl.equilibrium().unwrap_or_else(|| vec![0.0; n]),
+        InitialState::Given(v) => {
+            if v.len() != n {
+                return Err(SimError::Dimension {
+                    what: "initial state",
+                    expected: n,
+                    found: v.len(),
+                });
+            }
+            v.clone()
+        }
+    };
+    let ti = is_time_invariant(cl, orbit);
+    let integrator = match cfg.integrator {
+        Integrator::Auto if ti => Integrator::Exact,
+        Integrator::Auto if cfg.dt_s >= MAGNUS_STEP_S => Integrator::Magnus4 {
+            step_s: MAGNUS_STEP_S,
+        },
+        Integrator::Auto => Integrator::Dop853 {
+            rtol: DEFAULT_RTOL,
+            atol: DEFAULT_ATOL,
+        },
+        Integrator::Exact if !ti => {
+            return Err(SimError::InvalidArgument {
+                what: "integrator",
+                expected: "a time-invariant run (e = 0, and i = 0 or an LVLH frame) for `exact`",
+                found: format!(
+                    "e = {}, i = {} deg",
+                    orbit.eccentricity(),
+                    orbit.inclination_rad().to_degrees()
+                ),
+            });
+        }
+        other => other,
+    };
+    let mut info = RunInfo {
+        samples: 0,
+        samples_planned: n_samples,
+        integrator: IntegratorInfo {
+            method: "exact_hold",
+            time_invariant: ti,
+            rtol: None,
+            atol: None,
+            step_s: None,
+            output_step_s: cfg.dt_s,
+            n_rhs: 0,
+            n_steps: 0,
+            n_rejected: 0,
+        },
+        failure: None,
+    };
+    if integrator == Integrator::Exact {
+        let mut count = 0;
+        let stats = run_exact(cl, &z, cfg.dt_s, n_samples, &cfg.input, |k, t, z, u| {
+            count += 1;
+            sink(&Sample {
+                index: k,
+                t_s: t,
+                z,
+                delta_e_ref_v: u,
+                delta_n_rad_s: 0.0,
+            });
+        })?;
+        info.samples = count;
+        info.integrator.step_s = Some(cfg.dt_s);
+        info.integrator.n_steps = stats.steps;
+        return Ok(info);
+    }
+    let area = cfg.input.impulse_area_v_s();
+    for (zi, bi) in z.iter_mut().zip(&cl.b_ref) {
+        *zi += bi * area;
+    }
+    let mut out_prop = Propagator::new(*orbit);
+    let mut out_var = Variation::default();
+    let mut emit = |k: u64, z: &[f64], count: &mut u64| {
+        let t = k as f64 * cfg.dt_s;
+        cl.model().eval(&out_prop.rates_at(t), &mut out_var);
+        *count += 1;
+        sink(&Sample {
+            index: k,
+            t_s: t,
+            z,
+            delta_e_ref_v: cfg.input.value_at(t + GRID_SNAP * cfg.dt_s),
+            delta_n_rad_s: out_var.delta_n_rad_s,
+        });
+    };
+    let mut count = 0;
+    emit(0, &z, &mut count);
+    let t_end = (n_samples - 1) as f64 * cfg.dt_s;
+    let mut sys = VaryingClosedLoop::new(cl, *orbit, &cfg.input);
+    let result = match integrator {
+        Integrator::Dop853 { rtol, atol } => {
+            info.integrator.method = "dop853";
+            info.integrator.rtol = Some(rtol);
+            info.integrator.atol = Some(atol);
+            let mut rk = AdaptiveRk::new(DOP853, n, AdaptiveConfig::new(rtol, atol))?;
+            let mut bounds: Vec<f64> = cfg
+                .input
+                .breakpoints()
+                .into_iter()
+                .filter(|b| *b > 0.0 && *b < t_end)
+                .collect();
+            bounds.dedup();
+            bounds.push(t_end);
+            let mut t = 0.0;
+            let mut stats = Stats::default();
+            let mut res = Ok(());
+            for b in bounds {
+                sys.start_segment(t);
+                let r = dop853_segment(&mut rk, &mut sys, &mut z, t, b, cfg.dt_s, &mut |k, z| {
+                    emit(k, z, &mut count)
+                });
+                match r {
+                    Ok(s) => add(&mut stats, &s),
+                    Err(e) => {
+                        res = Err(e);
+                        break;
+                    }
+                }
+                t = b;
+            }
+            info.integrator.n_rhs = stats.n_rhs;
+            info.integrator.n_steps = stats.n_accepted;
+            info.integrator.n_rejected = stats.n_rejected;
+            res
+        }
+        Integrator::Magnus4 { step_s } => {
+            if !(step_s.is_finite() && step_s > 0.0) {
+                return Err(invalid("magnus step_s", "a finite step > 0 s", step_s));
+            }
+            info.integrator.method = "magnus4";
+            let m = (cfg.dt_s / step_s - GRID_SNAP).ceil().max(1.0);
+            let h = cfg.dt_s / m;
+            info.integrator.step_s = Some(h);
+            let mut mag = Magnus4::new(n);
+            let breaks = cfg.input.breakpoints();
+            let mut res = Ok(());
+            let mut cuts: Vec<f64> = Vec::new();
+            'outer: for k in 0..n_samples - 1 {
+                let t0 = k as f64 * cfg.dt_s;
+                let t1 = (k + 1) as f64 * cfg.dt_s;
+                cuts.clear();
+                for j in 1..m as u64 {
+                    cuts.push(t0 + j as f64 * h);
+                }
+                let snap = GRID_SNAP * h;
+                cuts.extend(
+                    breaks
+                        .iter()
+                        .copied()
+                        .filter(|b| *b > t0 + snap && *b < t1 - snap),
+                );
+                cuts.sort_by(f64::total_cmp);
+                cuts.push(t1);
+                let mut ta = t0;
+                for &tb in &cuts {
+                    if tb - ta <= snap {
+                        continue;
+                    }
+                    sys.start_segment(ta + snap);
+                    mag.step(&mut sys, ta, &mut z, tb - ta);
+                    info.integrator.n_steps += 1;
+                    info.integrator.n_rhs += 2;
+                    ta = tb;
+                }
+                if z.iter().any(|v| !v.is_finite()) {
+                    res = Err(SimError::NonFiniteState { t_s: t1 });
+                    break 'outer;
+                }
+                emit(k + 1, &z, &mut count);
+            }
+            res
+        }
+        Integrator::Auto | Integrator::Exact => unreachable!("resolved above"),
+    };
+    info.samples = count;
+    match result {
+        Ok(()) => Ok(info),
+        Err(
+            e @ (SimError::NonFiniteState { .. }
+            | SimError::StepSizeTooSmall { .. }
+            | SimError::MaxStepsExceeded { .. }),
+        ) => {
+            info.failure = Some(e.to_string());
+            Ok(info)
+        }
+        Err(e) => Err(e),
+    }
+}
+
+fn add(total: &mut Stats, s: &Stats) {
+    total.n_rhs += s.n_rhs;
+    total.n_accepted += s.n_accepted;
+    total.n_rejected += s.n_rejected;
+}
+
+fn on_grid(t: f64, dt: f64) -> Option<u64> {
+    let g = t / dt;
+    let r = g.round();
+    ((g - r).abs() < GRID_SNAP).then_some(r as u64)
+}
+
+/// Integrates from `t` to `b` with DOP853, emitting the grid samples in (t, b].
+fn dop853_segment(
+    rk: &mut AdaptiveRk,
+    sys: &mut VaryingClosedLoop<'_>,
+    z: &mut [f64],
+    t: f64,
+    b: f64,
+    dt: f64,
+    emit: &mut dyn FnMut(u64, &[f64]),
+) -> Result<Stats, SimError> {
+    let mut stats = Stats::default();
+    let mut start = t;
+    let k0 = match on_grid(t, dt) {
+        Some(k) => k,
+        None => {
+            let k = (t / dt).ceil() as u64;
+            let tg = k as f64 * dt;
+            if tg >= b {
+                let s = rk.integrate(sys, t, z, b, Output::Ends, |_, _| {})?;
+                return Ok(s);
+            }
+            let s = rk.integrate(sys, t, z, tg, Output::Ends, |_, _| {})?;
+            add(&mut stats, &s);
+            emit(k, z);
+            start = tg;
+            k
+        }
+    };
+    if b - start <= GRID_SNAP * dt {
+        return Ok(stats);
+    }
+    let mut j: u64 = 0;
+    let s = rk.integrate(sys, start, z, b, Output::Uniform { step_s: dt }, |_, x| {
+        if j > 0 {
+            emit(k0 + j, x);
+        }
+        j += 1;
+    })?;
+    add(&mut stats, &s);
+    Ok(stats)
+}

@@ -1,0 +1,112 @@
+//! The time-varying closed loop as an ODE: `ż = (A_cl0 + P ΔA(t) Pᵀ) z + b_ref δe_ref(t) +
+//! b_δn δn(t) + P bias(t)` (see [`super`]).
+//!
+//! One evaluation: the orbit's cheap rates at t from a warm-started Kepler solve
+//! ([`orbit::Propagator`]), the model's few varying entries ([`TimeVaryingModel::eval`]), one
+//! dense `n × n` product and the sparse corrections. It implements both [`OdeSystem`] (for the
+//! adaptive Runge–Kutta engine) and [`LinearTimeVarying`] (for Magnus 4).
+
+use super::ClosedLoop;
+use crate::input::ReferenceInput;
+use crate::integrate::{LinearTimeVarying, OdeSystem};
+use dualspin::timevarying::{TimeVaryingModel, Variation};
+use nalgebra::DMatrix;
+use orbit::{Orbit, Propagator};
+
+/// The closed loop with its orbit and input, ready to integrate.
+#[derive(Debug, Clone)]
+pub struct VaryingClosedLoop<'a> {
+    cl: &'a ClosedLoop,
+    input: &'a ReferenceInput,
+    prop: Propagator,
+    var: Variation,
+    /// δe_ref inside the current segment, for piecewise-constant inputs.
+    segment_value_v: f64,
+    n: usize,
+}
+
+impl<'a> VaryingClosedLoop<'a> {
+    /// The system for loop `cl` in `orbit` driven by `input`.
+    pub fn new(cl: &'a ClosedLoop, orbit: Orbit, input: &'a ReferenceInput) -> Self {
+        Self {
+            cl,
+            input,
+            prop: Propagator::new(orbit),
+            var: Variation::default(),
+            segment_value_v: 0.0,
+            n: cl.n_states(),
+        }
+    }
+
+    /// Sets δe_ref for the segment starting at `t_s` (piecewise-constant inputs switch only at
+    /// segment boundaries, so the integrators never step across a discontinuity).
+    pub fn start_segment(&mut self, t_s: f64) {
+        self.segment_value_v = self.input.value_at(t_s);
+    }
+
+    #[inline]
+    fn u_ref(&self, t: f64) -> f64 {
+        if self.input.is_piecewise_constant() {
+            self.segment_value_v
+        } else {
+            self.input.value_at(t)
+        }
+    }
+
+    #[inline]
+    fn update(&mut self, t: f64) {
+        let rates = self.prop.rates_at(t);
+        self.cl.model().eval(&rates, &mut self.var);
+    }
+
+    /// Writes the forcing g(t) = b_ref δe_ref + b_δn δn + P bias into `g` (after
+    /// [`Self::update`]).
+    #[inline]
+    fn forcing(&self, t: f64, g: &mut [f64]) {
+        let u = self.u_ref(t);
+        let dn = self.var.delta_n_rad_s;
+        let np = self.cl.n_plant_states();
+        for (i, gi) in g.iter_mut().enumerate() {
+            let bias = if i < np { self.var.bias[i] } else { 0.0 };
+            *gi = self.cl.b_ref[i] * u + self.cl.b_dn[i] * dn + bias;
+        }
+    }
+}
+
+impl OdeSystem for VaryingClosedLoop<'_> {
+    fn dim(&self) -> usize {
+        self.n
+    }
+
+    #[inline]
+    fn rhs(&mut self, t: f64, z: &[f64], dz: &mut [f64]) {
+        self.update(t);
+        self.forcing(t, dz);
+        let n = self.n;
+        let a = &self.cl.a0;
+        for (j, zj) in z.iter().enumerate() {
+            let col = &a[j * n..(j + 1) * n];
+            for (d, aij) in dz.iter_mut().zip(col) {
+                *d += aij * zj;
+            }
+        }
+        for (e, &(i, j)) in self.cl.entries.iter().enumerate() {
+            dz[i] += self.var.delta_a[e] * z[j];
+        }
+    }
+}
+
+impl LinearTimeVarying for VaryingClosedLoop<'_> {
+    fn dim(&self) -> usize {
+        self.n
+    }
+
+    fn eval(&mut self, t: f64, a: &mut DMatrix<f64>, g: &mut [f64]) {
+        self.update(t);
+        a.as_mut_slice().copy_from_slice(&self.cl.a0);
+        for (e, &(i, j)) in self.cl.entries.iter().enumerate() {
+            a[(i, j)] += self.var.delta_a[e];
+        }
+        self.forcing(t, g);
+    }
+}

@@ -1,0 +1,278 @@
+//! The reference input δe_ref(t) of a closed-loop run (volts on the despin motor's armature).
+//!
+//! * [`ReferenceInput::None`]: δe_ref ≡ 0.
+//! * [`ReferenceInput::Impulse`]: `area·δ(t)`, applied as the state jump `z(0+) = z(0) + b·area`
+//!   (b the closed loop's δe_ref column), after which the input is zero.
+//! * [`ReferenceInput::Step`]: `A` for t ≥ 0.
+//! * [`ReferenceInput::Doublet`]: `+A` on `[0, w)`, `−A` on `[w, 2w)`, then 0 (the paper's Section 6
+//!   runs; Fig. 28, 33, 38 drive δe_ref with a doublet).
+//! * [`ReferenceInput::Samples`]: samples `(t, value)` read from a CSV file
+//!   ([`ReferenceInput::from_csv_file`]), linear between samples (first-order hold), held at the
+//!   first value before the first sample and at the last value after the last.
+//!
+//! Piecewise-constant inputs switch exactly at their [`ReferenceInput::breakpoints`]; the
+//! integrators restart there instead of stepping across a discontinuity.
+
+use crate::SimError;
+use std::path::Path;
+
+/// δe_ref(t), V.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ReferenceInput {
+    /// No reference input.
+    None,
+    /// An impulse of area `area_v_s`, V·s, at t = 0.
+    Impulse {
+        /// Area, V·s.
+        area_v_s: f64,
+    },
+    /// A step of `amplitude_v` at t = 0.
+    Step {
+        /// Amplitude, V.
+        amplitude_v: f64,
+    },
+    /// A doublet: +A on [0, w), −A on [w, 2w).
+    Doublet {
+        /// Amplitude A, V.
+        amplitude_v: f64,
+        /// Width w of each half, s.
+        width_s: f64,
+    },
+    /// Samples (t_s, value_v), strictly increasing in time, at least one.
+    Samples(Vec<(f64, f64)>),
+}
+
+impl ReferenceInput {
+    /// Checks the parameters: finite amplitudes, a positive doublet width, sorted finite samples.
+    pub fn validate(&self) -> Result<(), SimError> {
+        let bad = |what: &'static str, expected: &'static str, found: String| {
+            Err(SimError::InvalidArgument {
+                what,
+                expected,
+                found,
+            })
+        };
+        match self {
+            ReferenceInput::None => Ok(()),
+            ReferenceInput::Impulse { area_v_s: a } | ReferenceInput::Step { amplitude_v: a } => {
+                if a.is_finite() {
+                    Ok(())
+                } else {
+                    bad("input amplitude", "a finite number", a.to_string())
+                }
+            }
+            ReferenceInput::Doublet {
+                amplitude_v,
+                width_s,
+            } => {
+                if !amplitude_v.is_finite() {
+                    bad(
+                        "input amplitude",
+                        "a finite number",
+                        amplitude_v.to_string(),
+                    )
+                } else if !(width_s.is_finite() && *width_s > 0.0) {
+                    bad("input width", "a finite width > 0 s", width_s.to_string())
+                } else {
+                    Ok(())
+                }
+            }
+            ReferenceInput::Samples(s) => {
+                if s.is_empty() {
+                    return bad("input samples", "at least one sample", "none".into());
+                }
+                if s.iter().any(|(t, v)| !(t.is_finite() && v.is_finite())) {
+                    return bad("input samples", "finite times and values", "NaN/inf".into());
+                }
+                if s.windows(2).any(|w| w[1].0 <= w[0].0) {
+                    return bad(
+                        "input samples",
+                        "strictly increasing times",
+                        "unsorted".into(),
+                    );
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// Reads `t,value` samples from a CSV file: one sample per line, blank lines and lines
+    /// starting with `#` skipped, and a first line that does not parse as numbers taken as a
+    /// header.
+    pub fn from_csv_file(path: &Path) -> Result<Self, SimError> {
+        let text = std::fs::read_to_string(path).map_err(|e| SimError::Io {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        let p = path.display().to_string();
+        let mut samples = Vec::new();
+        for (i, line) in text.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            let parsed = if fields.len() == 2 {
+                fields[0]
+                    .parse::<f64>()
+                    .ok()
+                    .zip(fields[1].parse::<f64>().ok())
+            } else {
+                None
+            };
+            match parsed {
+                Some(s) => samples.push(s),
+                None if samples.is_empty() && i == 0 => continue,
+                None => {
+                    return Err(SimError::InputFile {
+                        path: p,
+                        line: i + 1,
+                        reason: format!("expected `t,value` (two numbers), found `{line}`"),
+                    });
+                }
+            }
+        }
+        let input = ReferenceInput::Samples(samples);
+        input.validate().map_err(|e| SimError::InputFile {
+            path: p,
+            line: 0,
+            reason: e.to_string(),
+        })?;
+        Ok(input)
+    }
+
+    /// A short description for output headers.
+    pub fn describe(&self) -> String {
+        match self {
+            ReferenceInput::None => "none".into(),
+            ReferenceInput::Impulse { area_v_s } => format!("impulse area {area_v_s} V s"),
+            ReferenceInput::Step { amplitude_v } => format!("step {amplitude_v} V"),
+            ReferenceInput::Doublet {
+                amplitude_v,
+                width_s,
+            } => format!("doublet {amplitude_v} V, {width_s} s per half"),
+            ReferenceInput::Samples(s) => format!("{} samples from file", s.len()),
+        }
+    }
+
+    /// The impulse area (V·s) applied as a state jump at t = 0, or 0.
+    pub fn impulse_area_v_s(&self) -> f64 {
+        match self {
+            ReferenceInput::Impulse { area_v_s } => *area_v_s,
+            _ => 0.0,
+        }
+    }
+
+    /// Times in (0, ∞) where the input (or, for samples, its slope) is discontinuous.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        match self {
+            ReferenceInput::Doublet { width_s, .. } => vec![*width_s, 2.0 * width_s],
+            ReferenceInput::Samples(s) => s.iter().map(|(t, _)| *t).filter(|t| *t > 0.0).collect(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// Whether the input is constant between breakpoints (everything but samples).
+    pub fn is_piecewise_constant(&self) -> bool {
+        !matches!(self, ReferenceInput::Samples(_))
+    }
+
+    /// δe_ref at `t_s` (for t ≥ 0; the right limit at a breakpoint). The impulse's Dirac part is
+    /// not a value: it is 0 here (see [`ReferenceInput::impulse_area_v_s`]).
+    pub fn value_at(&self, t_s: f64) -> f64 {
+        match self {
+            ReferenceInput::None | ReferenceInput::Impulse { .. } => 0.0,
+            ReferenceInput::Step { amplitude_v } => {
+                if t_s >= 0.0 {
+                    *amplitude_v
+                } else {
+                    0.0
+                }
+            }
+            ReferenceInput::Doublet {
+                amplitude_v,
+                width_s,
+            } => {
+                if t_s < 0.0 || t_s >= 2.0 * width_s {
+                    0.0
+                } else if t_s < *width_s {
+                    *amplitude_v
+                } else {
+                    -amplitude_v
+                }
+            }
+            ReferenceInput::Samples(s) => interpolate(s, t_s),
+        }
+    }
+
+    /// δe_ref just before `t_s` (the left limit), for inputs evaluated inside a segment that
+    /// ends at a breakpoint.
+    pub fn value_before(&self, t_s: f64) -> f64 {
+        match self {
+            ReferenceInput::Samples(s) => interpolate(s, t_s),
+            _ => self.value_at(t_s - 1e-9 * t_s.abs().max(1.0)),
+        }
+    }
+}
+
+/// Linear interpolation, held constant outside the samples (non-empty, sorted).
+fn interpolate(s: &[(f64, f64)], t: f64) -> f64 {
+    let (t0, v0) = s[0];
+    if t <= t0 {
+        return v0;
+    }
+    let (tn, vn) = s[s.len() - 1];
+    if t >= tn {
+        return vn;
+    }
+    let k = s.partition_point(|(ti, _)| *ti <= t);
+    let (ta, va) = s[k - 1];
+    let (tb, vb) = s[k];
+    va + (vb - va) * (t - ta) / (tb - ta)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn doublet_switches_at_its_breakpoints() {
+        let d = ReferenceInput::Doublet {
+            amplitude_v: 2.0,
+            width_s: 1.5,
+        };
+        assert_eq!(d.value_at(0.0), 2.0);
+        assert_eq!(d.value_at(1.4999), 2.0);
+        assert_eq!(d.value_at(1.5), -2.0);
+        assert_eq!(d.value_before(1.5), 2.0);
+        assert_eq!(d.value_at(3.0), 0.0);
+        assert_eq!(d.breakpoints(), vec![1.5, 3.0]);
+    }
+
+    #[test]
+    fn samples_interpolate_and_hold() {
+        let s = ReferenceInput::Samples(vec![(1.0, 2.0), (3.0, 6.0)]);
+        assert_eq!(s.value_at(0.0), 2.0);
+        assert_eq!(s.value_at(2.0), 4.0);
+        assert_eq!(s.value_at(10.0), 6.0);
+    }
+
+    #[test]
+    fn bad_inputs_are_refused() {
+        assert!(
+            ReferenceInput::Doublet {
+                amplitude_v: 1.0,
+                width_s: 0.0
+            }
+            .validate()
+            .is_err()
+        );
+        assert!(
+            ReferenceInput::Samples(vec![(1.0, 0.0), (1.0, 1.0)])
+                .validate()
+                .is_err()
+        );
+        let missing = ReferenceInput::from_csv_file(Path::new("/nonexistent/input.csv"));
+        assert!(matches!(missing, Err(SimError::Io { .. })));
+    }
+}
