@@ -60,8 +60,8 @@ mod wire;
 
 pub use cancel::Cancellation;
 pub use data::{
-    AsymptoteAngles, Asymptotes, AxisCrossing, BranchAngles, GainAtPoint, LocusPoint,
-    RealAxisSegments, RealSegment, View,
+    AsymptoteAngles, Asymptotes, AxisCrossing, BranchAngles, BranchEnd, BranchEnds, GainAtPoint,
+    LocusPoint, RealAxisSegments, RealSegment, View,
 };
 pub use options::{GainSign, RootLocusOptions};
 
@@ -102,6 +102,8 @@ pub struct RootLocus {
     /// One polyline per open-loop pole of the drawn locus.
     #[serde(serialize_with = "wire::complex_vec_vec")]
     pub branches: Vec<Vec<Complex64>>,
+    /// Where each branch ends for each swept sign (same order as `branches`).
+    pub branch_ends: Vec<BranchEnds>,
     /// Indices `k` such that a branch passes through infinity between `gains[k - 1]` and
     /// `gains[k]`: biproper loops (`deg N = deg D`) at the escape gain
     /// `K = -lead(D)/lead(N)`, where `D + K N` loses a degree. A drawing must not join those
@@ -264,6 +266,33 @@ impl RootLocus {
             halves.push((sigma, sweep::march(&params)?));
         }
         let complete = halves.iter().all(|(_, h)| h.complete);
+        let mut branch_ends = vec![
+            BranchEnds {
+                negative: None,
+                positive: None,
+            };
+            n
+        ];
+        for (sigma, h) in &halves {
+            for (slot, end) in branch_ends.iter_mut().zip(&h.ends) {
+                let end = match *end {
+                    sweep::End::Zero(j) => BranchEnd::Zero { at: red.zeros[j] },
+                    sweep::End::Asymptote(idx) => BranchEnd::Asymptote {
+                        angle_deg: if *sigma < 0.0 {
+                            asymptotes.angles_deg.negative[idx]
+                        } else {
+                            asymptotes.angles_deg.positive[idx]
+                        },
+                    },
+                    sweep::End::Open => BranchEnd::Open,
+                };
+                if *sigma < 0.0 {
+                    slot.negative = Some(end);
+                } else {
+                    slot.positive = Some(end);
+                }
+            }
+        }
         let (gains, branches, breaks) = join(n, halves);
         Ok(RootLocus {
             gain_sign: options.sign,
@@ -279,6 +308,7 @@ impl RootLocus {
             arrival_angles,
             gains,
             branches,
+            branch_ends,
             breaks,
             complete,
             num: num.clone(),

@@ -1,7 +1,7 @@
 //! Root locus of the paper's three loops against tests/oracles/rlocus_paper.json (exact
 //! rational polynomials and 60-digit roots, see tests/oracles/rlocus_paper.py).
 
-use lti::rlocus::{RootLocus, RootLocusOptions};
+use lti::rlocus::{BranchEnd, RootLocus, RootLocusOptions};
 use lti::{Complex64, Polynomial};
 use serde_json::Value;
 
@@ -248,6 +248,28 @@ fn paper_loci_are_complete_smooth_and_on_the_locus() {
         let rl = locus(&c);
         assert!(rl.complete, "{name}");
         assert_branches_smooth(&rl, RootLocusOptions::default().step_fraction);
+        // Each sign: every zero claimed by one branch, the other n - m on asymptotes.
+        for ends in [
+            rl.branch_ends
+                .iter()
+                .map(|e| e.positive)
+                .collect::<Vec<_>>(),
+            rl.branch_ends
+                .iter()
+                .map(|e| e.negative)
+                .collect::<Vec<_>>(),
+        ] {
+            let zeros = ends
+                .iter()
+                .filter(|e| matches!(e, Some(BranchEnd::Zero { .. })))
+                .count();
+            let asymptotes = ends
+                .iter()
+                .filter(|e| matches!(e, Some(BranchEnd::Asymptote { .. })))
+                .count();
+            assert_eq!(zeros, rl.zeros.len(), "{name}");
+            assert_eq!(asymptotes, rl.poles.len() - rl.zeros.len(), "{name}");
+        }
         // Every sample satisfies D(s) + K N(s) = 0 (the drawn locus' polynomials) to rounding,
         // relative to the size of the terms (the root finder's backward-error stopping rule
         // gives ~25 eps).

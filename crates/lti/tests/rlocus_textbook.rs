@@ -1,6 +1,6 @@
 //! Root locus against closed forms and textbook examples.
 
-use lti::rlocus::{GainSign, RootLocus, RootLocusOptions};
+use lti::rlocus::{BranchEnd, GainSign, RootLocus, RootLocusOptions};
 use lti::{Complex64, Polynomial};
 
 fn textbook() -> RootLocus {
@@ -394,4 +394,30 @@ fn degenerate_loops_do_not_panic() {
     assert!(rl.damping_ray_crossings(1.5).is_err());
     assert!(rl.settling_line_crossings(-1.0).is_err());
     assert!(rl.closed_loop_poles(f64::NAN).is_err());
+}
+
+#[test]
+fn branch_ends_are_zeros_and_asymptotes() {
+    // (s + 2)/(s (s + 1)(s + 3)): n - m = 2, centroid (0 - 1 - 3 + 2)/2 = -1. For K > 0 one
+    // branch ends at the zero -2, the others along 90 and 270 deg; for K < 0 along 0 and 180.
+    let num = Polynomial::new(vec![2.0, 1.0]);
+    let den = Polynomial::new(vec![0.0, 3.0, 4.0, 1.0]);
+    let rl = RootLocus::compute(&num, &den, &RootLocusOptions::default()).expect("valid loop");
+    assert!(rl.complete);
+    assert_eq!(rl.asymptotes.centroid, Some(-1.0));
+    let count = |f: &dyn Fn(&lti::rlocus::BranchEnds) -> Option<BranchEnd>, want: BranchEnd| {
+        rl.branch_ends.iter().filter(|e| f(e) == Some(want)).count()
+    };
+    let zero = BranchEnd::Zero {
+        at: Complex64::new(-2.0, 0.0),
+    };
+    let asym = |angle_deg| BranchEnd::Asymptote { angle_deg };
+    let pos = |e: &lti::rlocus::BranchEnds| e.positive;
+    let neg = |e: &lti::rlocus::BranchEnds| e.negative;
+    assert_eq!(count(&pos, zero), 1);
+    assert_eq!(count(&pos, asym(90.0)), 1);
+    assert_eq!(count(&pos, asym(270.0)), 1);
+    assert_eq!(count(&neg, zero), 1);
+    assert_eq!(count(&neg, asym(0.0)), 1);
+    assert_eq!(count(&neg, asym(180.0)), 1);
 }

@@ -132,3 +132,31 @@ pub(super) fn make_view(points: impl Iterator<Item = Complex64>) -> View {
 /// cluster (or the numerically split copies of a multiple pole, `eps^(1/m)` apart) cannot
 /// shrink it to rounding size.
 const VIEW_FLOOR_FRACTION: f64 = 0.25;
+
+/// Where a branch ends as `|K| -> inf` for one gain sign.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BranchEnd {
+    /// At this open-loop zero.
+    Zero {
+        /// The zero, `[re, im]`.
+        #[serde(serialize_with = "wire::complex")]
+        at: Complex64,
+    },
+    /// Along the asymptote with this angle (degrees, from the centroid).
+    Asymptote {
+        /// The asymptote angle.
+        angle_deg: f64,
+    },
+    /// Neither: the march stopped early (`max_points`).
+    Open,
+}
+
+/// The two ends of one branch; `None` for a sign that was not swept.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BranchEnds {
+    /// As `K -> -inf`.
+    pub negative: Option<BranchEnd>,
+    /// As `K -> +inf`.
+    pub positive: Option<BranchEnd>,
+}

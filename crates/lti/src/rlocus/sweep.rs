@@ -79,6 +79,8 @@ pub(super) struct Sweep {
     /// `Some(k)`: one branch passes through infinity between samples `k - 1` and `k` (a
     /// biproper loop at `t* = |lead(D)/lead(N)|`, where `D + K N` loses a degree).
     pub jump: Option<usize>,
+    /// Where each branch ends (at the last sample).
+    pub ends: Vec<End>,
 }
 
 /// One march, possibly in two segments around the escape gain of a biproper loop: the first
@@ -86,6 +88,13 @@ pub(super) struct Sweep {
 /// mirrored gain `2 t* - t_end` (where that root is about as far out on the other side, since
 /// it grows like `1/(t - t*)`) with the roots computed cold and assigned to the branches.
 pub(super) fn march(p: &Params) -> Result<Sweep, LtiError> {
+    let mut sweep = march_segments(p)?;
+    let last = sweep.roots.last().expect("a sweep has samples");
+    sweep.ends = classify(p, &zero_tolerances(p), last);
+    Ok(sweep)
+}
+
+fn march_segments(p: &Params) -> Result<Sweep, LtiError> {
     let n = p.poles.len();
     if n == 0 {
         return Ok(Sweep {
@@ -93,6 +102,7 @@ pub(super) fn march(p: &Params) -> Result<Sweep, LtiError> {
             roots: vec![Vec::new()],
             complete: true,
             jump: None,
+            ends: Vec::new(),
         });
     }
     let escape = (p.num.degree() == p.den.degree())
@@ -129,6 +139,7 @@ pub(super) fn march(p: &Params) -> Result<Sweep, LtiError> {
         roots,
         complete: second.complete,
         jump,
+        ends: Vec::new(),
     })
 }
 
@@ -262,6 +273,7 @@ fn segment(p: &Params, t0: f64, r0: Vec<Complex64>, limit: Option<f64>) -> Resul
         roots,
         complete,
         jump: None,
+        ends: Vec::new(),
     })
 }
 
@@ -339,7 +351,7 @@ fn first_gain(p: &Params) -> f64 {
     if k.is_finite() && k > 0.0 { k } else { 1e-6 }
 }
 
-fn zero_tolerances(p: &Params) -> Vec<f64> {
+pub(super) fn zero_tolerances(p: &Params) -> Vec<f64> {
     p.zeros
         .iter()
         .enumerate()
@@ -362,8 +374,20 @@ fn zero_tolerances(p: &Params) -> Vec<f64> {
         .collect()
 }
 
-fn finished(p: &Params, zero_tols: &[f64], s: &[Complex64]) -> bool {
-    // Greedy unique matching of branches to zeros within tolerance.
+/// Where each branch has got to at the end of a march.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum End {
+    /// Within tolerance of the zero with this index (each zero claimed once).
+    Zero(usize),
+    /// Far out within tolerance of the asymptote with this index in `asymptote_angles_rad`.
+    Asymptote(usize),
+    /// Neither (an incomplete march, or the escaping branch before a jump).
+    Open,
+}
+
+/// Classifies every branch of the sample `s` (greedy unique matching of branches to zeros, by
+/// distance, within their tolerances; the rest against the asymptotes).
+pub(super) fn classify(p: &Params, zero_tols: &[f64], s: &[Complex64]) -> Vec<End> {
     let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
     for (i, si) in s.iter().enumerate() {
         for (j, z) in p.zeros.iter().enumerate() {
@@ -374,32 +398,35 @@ fn finished(p: &Params, zero_tols: &[f64], s: &[Complex64]) -> bool {
         }
     }
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut branch_done = vec![false; s.len()];
+    let mut ends = vec![End::Open; s.len()];
     let mut zero_used = vec![false; p.zeros.len()];
-    let mut matched = 0;
     for (_, i, j) in pairs {
-        if !branch_done[i] && !zero_used[j] {
-            branch_done[i] = true;
+        if ends[i] == End::Open && !zero_used[j] {
+            ends[i] = End::Zero(j);
             zero_used[j] = true;
-            matched += 1;
         }
     }
-    if matched != p.zeros.len() {
-        return false;
-    }
-    let Some(c) = p.centroid else {
-        return branch_done.iter().all(|d| *d);
-    };
-    let far = p.far_factor * p.view_size;
-    s.iter()
-        .zip(&branch_done)
-        .filter(|(_, d)| !**d)
-        .all(|(si, _)| {
+    if let Some(c) = p.centroid {
+        let far = p.far_factor * p.view_size;
+        for (si, end) in s.iter().zip(ends.iter_mut()) {
+            if *end != End::Open {
+                continue;
+            }
             let v = si - Complex64::new(c, 0.0);
-            v.norm() >= far
-                && p.asymptote_angles_rad.iter().any(|phi| {
-                    let diff = (v / Complex64::from_polar(1.0, *phi)).arg().abs();
-                    diff <= p.asymptote_tol_rad
-                })
-        })
+            if v.norm() < far {
+                continue;
+            }
+            if let Some(idx) = p.asymptote_angles_rad.iter().position(|phi| {
+                (v / Complex64::from_polar(1.0, *phi)).arg().abs() <= p.asymptote_tol_rad
+            }) {
+                *end = End::Asymptote(idx);
+            }
+        }
+    }
+    ends
+}
+
+/// Every branch at a zero or on an asymptote.
+fn finished(p: &Params, zero_tols: &[f64], s: &[Complex64]) -> bool {
+    classify(p, zero_tols, s).iter().all(|e| *e != End::Open)
 }
