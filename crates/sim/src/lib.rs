@@ -5,6 +5,7 @@ pub mod error;
 pub mod input;
 pub mod integrate;
 pub mod metrics;
+pub mod nonlinear;
 pub mod output;
 pub mod sweep;
 

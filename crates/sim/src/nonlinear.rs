@@ -1,0 +1,21 @@
+//! Nonlinear closed-loop simulation of the dual-spin satellite and its comparison with the
+//! linear runs.
+//!
+//! * [`controller`]: a [`design::Loop`]'s compensator realised as a state space.
+//! * [`plant`]: the nonlinear plant, the analytic orbit and the compensator as one ODE system.
+//! * [`run`]: integrator choice and sampled trajectories.
+//! * [`compare`]: nutation frequency, decay rate and long-period motion of nonlinear and linear
+//!   runs side by side.
+//!
+//! The plant is [`dualspin::nonlinear::NonlinearModel`] (platform quaternion, platform rate,
+//! relative rotor rate; despin motor; full gravity gradient of the Keplerian orbit).
+
+pub mod compare;
+pub mod controller;
+pub mod plant;
+pub mod run;
+
+pub use compare::{ModelComparison, OscillationFit, compare_models, fit_oscillation};
+pub use controller::RealisedCompensator;
+pub use plant::{NonlinearClosedLoop, NonlinearSetup};
+pub use run::{NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear};

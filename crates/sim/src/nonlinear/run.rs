@@ -1,0 +1,184 @@
+//! Running the nonlinear closed loop: integrator choice, output sampling, trajectory.
+//!
+//! Integrators ([`crate::integrate`]):
+//! * [`NonlinearIntegrator::Rk4`]: fixed step (physics.md §6 suggests 5–10 ms; the paper's
+//!   Simulink runs and Basilisk use fixed steps). Output every `output_step_s` (rounded to a
+//!   multiple of the step).
+//! * [`NonlinearIntegrator::Dop853`]: Hairer's 8(5,3) pair with error control and dense output
+//!   at `output_step_s`; the default (rtol 1e-12, atol 1e-14, see [`NonlinearIntegrator::default`]).
+//!
+//! Outputs per sample: time, the linear models' state [p q r φ θ ψ δΩ] of the plant
+//! ([`dualspin::nonlinear::NonlinearModel::linear_state`]), the nutation angle, δe, and the
+//! compensator states are not reported.
+
+use super::controller::RealisedCompensator;
+use super::plant::{NonlinearClosedLoop, NonlinearSetup, OrbitCache, plant_state};
+use crate::SimError;
+use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, FixedRk, OdeSystem, Output, Stats};
+use design::Loop;
+use dualspin::nonlinear::NONLINEAR_STATES;
+use dualspin::states::CONSISTENT_STATES;
+use nalgebra::SVector;
+use serde::Serialize;
+
+/// Which integrator a nonlinear run uses.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "method")]
+pub enum NonlinearIntegrator {
+    /// Classical RK4 at a fixed step.
+    Rk4 {
+        /// Step, s.
+        step_s: f64,
+    },
+    /// DOP853 with error control.
+    Dop853 {
+        /// Relative tolerance.
+        rtol: f64,
+        /// Absolute tolerance.
+        atol: f64,
+    },
+}
+
+impl Default for NonlinearIntegrator {
+    /// DOP853 at rtol 1e-12, atol 1e-14. The attitude lives in the quaternion, whose components
+    /// are O(1), so rtol is in effect an *absolute* attitude tolerance per step: at physics.md's
+    /// rtol 1e-10 the attitude error of a 200 s run reaches 1e-8 rad (1 % of a 1e-6 rad pitch
+    /// response, against 3e-12 rad at 1e-12), too much for the 1e-8 rad long-period motions the
+    /// paper reports. 8th order makes the 100× tighter tolerance cost only ~1.8× the steps.
+    fn default() -> Self {
+        NonlinearIntegrator::Dop853 {
+            rtol: 1e-12,
+            atol: 1e-14,
+        }
+    }
+}
+
+/// Duration, integrator and output spacing of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct NonlinearRun {
+    /// End time, s (start at t = 0).
+    pub duration_s: f64,
+    /// The integrator.
+    pub integrator: NonlinearIntegrator,
+    /// Output spacing, s.
+    pub output_step_s: f64,
+}
+
+/// A sampled nonlinear trajectory.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NonlinearTrajectory {
+    /// Sample times, s.
+    pub t_s: Vec<f64>,
+    /// [p q r φ θ ψ δΩ] per sample (rad/s, rad).
+    pub states: Vec<[f64; CONSISTENT_STATES]>,
+    /// Nutation angle atan(|H_⊥|/H_y) per sample, rad.
+    pub nutation_rad: Vec<f64>,
+    /// Armature-voltage deviation δe per sample, V.
+    pub delta_e_v: Vec<f64>,
+    /// Work counters.
+    #[serde(skip)]
+    pub stats: Stats,
+}
+
+impl NonlinearTrajectory {
+    /// The time series of state `index` ([`dualspin::states`]).
+    pub fn series(&self, index: usize) -> Vec<f64> {
+        self.states.iter().map(|s| s[index]).collect()
+    }
+}
+
+/// Simulates `setup` closed by `lp` (`None`: open loop) under reference δe_ref(t) = `reference`,
+/// from the linear-model state `x0` ([p q r φ θ ψ δΩ] at t = 0; compensator states 0).
+pub fn simulate_nonlinear<F: Fn(f64) -> f64 + Clone>(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    reference: F,
+    x0: &SVector<f64, CONSISTENT_STATES>,
+    run: &NonlinearRun,
+) -> Result<NonlinearTrajectory, SimError> {
+    if !(run.duration_s.is_finite() && run.duration_s > 0.0) {
+        return Err(SimError::InvalidArgument {
+            what: "duration_s",
+            expected: "a finite duration > 0",
+            found: run.duration_s.to_string(),
+        });
+    }
+    if !(run.output_step_s.is_finite() && run.output_step_s > 0.0) {
+        return Err(SimError::InvalidArgument {
+            what: "output_step_s",
+            expected: "a finite output step > 0",
+            found: run.output_step_s.to_string(),
+        });
+    }
+    let controller = lp.map(RealisedCompensator::new).transpose()?;
+    let mut sys = NonlinearClosedLoop::new(setup, controller, reference.clone());
+    let mut x = vec![0.0; sys.dim()];
+    let mut cache0 = OrbitCache::new(setup.orbit, setup.frame);
+    let plant0 = setup
+        .model
+        .state_from_linear(x0, cache0.at(0.0), setup.sequence);
+    x[..NONLINEAR_STATES].copy_from_slice(&plant0);
+
+    // The sink evaluates outputs with its own copy of the loop (own orbit cache).
+    let mut probe = NonlinearClosedLoop::new(
+        setup,
+        lp.map(RealisedCompensator::new).transpose()?,
+        reference,
+    );
+    let mut traj = NonlinearTrajectory {
+        t_s: Vec::new(),
+        states: Vec::new(),
+        nutation_rad: Vec::new(),
+        delta_e_v: Vec::new(),
+        stats: Stats::default(),
+    };
+    let mut out_cache = OrbitCache::new(setup.orbit, setup.frame);
+    let mut record = |t: f64, x: &[f64]| {
+        let plant = plant_state(x);
+        let orbit = *out_cache.at(t);
+        let lin = setup.model.linear_state(&plant, &orbit, setup.sequence);
+        let mut s = [0.0; CONSISTENT_STATES];
+        s.copy_from_slice(lin.as_slice());
+        traj.t_s.push(t);
+        traj.states.push(s);
+        traj.nutation_rad
+            .push(setup.model.nutation_angle_rad(&plant));
+        traj.delta_e_v.push(probe.delta_e_v(t, x));
+    };
+    let stats = match run.integrator {
+        NonlinearIntegrator::Rk4 { step_s } => {
+            if !(step_s.is_finite() && step_s > 0.0) {
+                return Err(SimError::InvalidArgument {
+                    what: "step_s",
+                    expected: "a finite step > 0",
+                    found: step_s.to_string(),
+                });
+            }
+            let n_steps = (run.duration_s / step_s).round() as u64;
+            let every = ((run.output_step_s / step_s).round() as u64).max(1);
+            let mut count = 0u64;
+            let mut rk = FixedRk::rk4(sys.dim());
+            rk.integrate(&mut sys, 0.0, &mut x, step_s, n_steps, |t, x| {
+                if count.is_multiple_of(every) || count == n_steps {
+                    record(t, x);
+                }
+                count += 1;
+            })?
+        }
+        NonlinearIntegrator::Dop853 { rtol, atol } => {
+            let mut rk = AdaptiveRk::new(DOP853, sys.dim(), AdaptiveConfig::new(rtol, atol))?;
+            rk.integrate(
+                &mut sys,
+                0.0,
+                &mut x,
+                run.duration_s,
+                Output::Uniform {
+                    step_s: run.output_step_s,
+                },
+                record,
+            )?
+        }
+    };
+    traj.stats = stats;
+    Ok(traj)
+}
