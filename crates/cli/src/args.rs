@@ -25,6 +25,16 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The nonlinear model's finite-difference Jacobian at the circular nominal: A, B, the roll
+    /// bias and the eigenvalues (x = [p q r φ θ ψ δΩ], u = [δe δn]).
+    Linearize {
+        /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// Print one JSON document instead of tables.
+        #[arg(long)]
+        json: bool,
+    },
     /// Scenario files.
     Scenario {
         /// What to do with scenarios.

@@ -1,6 +1,7 @@
 //! Dispatch of the subcommands.
 
 mod analyze;
+mod linearize;
 
 use crate::args::{Cli, Command, ScenarioAction};
 use anyhow::{Context, Result};
@@ -11,6 +12,7 @@ use std::path::Path;
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Analyze { scenario, json } => analyze::run(&load(scenario.as_deref())?, json),
+        Command::Linearize { scenario, json } => linearize::run(&load(scenario.as_deref())?, json),
         Command::Scenario { action } => match action {
             ScenarioAction::Show => {
                 print!("{}", scenario::DEFAULT_TOML);
