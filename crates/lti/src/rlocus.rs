@@ -47,6 +47,29 @@
 //!    so branches never swap or jump.
 //!
 //! Compute takes no axis limits, colours or paths: figures are drawn from this data elsewhere.
+//!
+//! # Example
+//! ```
+//! use lti::Polynomial;
+//! use lti::rlocus::{RootLocus, RootLocusOptions};
+//!
+//! // 1/(s (s + 1)(s + 2)): breakaway at -0.4226 (K = 0.3849), j-omega crossing at sqrt(2) (K = 6).
+//! let num = Polynomial::new(vec![1.0]);
+//! let den = Polynomial::new(vec![0.0, 2.0, 3.0, 1.0]);
+//! let rl = RootLocus::compute(&num, &den, &RootLocusOptions::default())?;
+//! let crossing = rl.imaginary_axis_crossings[0];
+//! assert!((crossing.omega - 2f64.sqrt()).abs() < 1e-12 && (crossing.gain - 6.0).abs() < 1e-9);
+//! let b = rl.breakaway_points.iter().find(|b| b.gain > 0.0).expect("K > 0 breakaway");
+//! assert!((b.s.re + 0.4226497).abs() < 1e-6 && (b.gain - 0.3849002).abs() < 1e-6);
+//! // Closed-loop poles at a gain, and the gain that puts a pole at a point (rlocfind).
+//! let poles = rl.closed_loop_poles(6.0)?;
+//! assert!(poles.iter().any(|p| (p.re + 3.0).abs() < 1e-9));
+//! let k = rl.gain_at(lti::Complex64::new(0.0, 2f64.sqrt()))?;
+//! assert!((k.gain - 6.0).abs() < 1e-9 && k.imaginary_residual.abs() < 1e-9);
+//! // Branch i at gains[k] is branches[i][k]; serialise for a figure.
+//! assert_eq!(rl.branches[0].len(), rl.gains.len());
+//! # Ok::<(), lti::LtiError>(())
+//! ```
 
 mod assign;
 mod cancel;

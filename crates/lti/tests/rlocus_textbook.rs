@@ -421,3 +421,13 @@ fn branch_ends_are_zeros_and_asymptotes() {
     assert_eq!(count(&neg, asym(0.0)), 1);
     assert_eq!(count(&neg, asym(180.0)), 1);
 }
+
+#[test]
+fn options_deserialise_with_defaults() {
+    let o: RootLocusOptions = serde_json::from_str(r#"{"sign": "negative", "max_turn_deg": 2.0}"#)
+        .expect("valid options");
+    assert_eq!(o.sign, GainSign::Negative);
+    assert_eq!(o.max_turn_deg, 2.0);
+    assert_eq!(o.step_fraction, RootLocusOptions::default().step_fraction);
+    assert!(serde_json::from_str::<RootLocusOptions>(r#"{"max_turn": 2.0}"#).is_err());
+}

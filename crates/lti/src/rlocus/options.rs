@@ -25,8 +25,10 @@ impl GainSign {
     }
 }
 
-/// Resolution and termination settings; every length is relative to the view size.
+/// Resolution and termination settings; every length is relative to the view size. When
+/// deserialised, missing fields take their defaults.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct RootLocusOptions {
     /// Which gain sign(s) to sweep.
     pub sign: GainSign,
