@@ -25,6 +25,12 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Closed-loop simulation of one loop in an (inclined, elliptical) orbit: metrics of the
+    /// loop's attitude angle, optionally the full time series as CSV.
+    Simulate(SimulateArgs),
+    /// A grid of closed-loop runs over eccentricity and inclination, in parallel: one CSV row of
+    /// metrics per case.
+    Sweep(SweepArgs),
     /// The nonlinear model's finite-difference Jacobian at the circular nominal: A, B, the roll
     /// bias and the eigenvalues (x = [p q r φ θ ψ δΩ], u = [δe δn]).
     Linearize {
@@ -53,4 +59,92 @@ pub enum ScenarioAction {
         /// The scenario file.
         file: PathBuf,
     },
+}
+
+/// Settings shared by `simulate` and `sweep`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct RunArgs {
+    /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback).
+    #[arg(long = "loop")]
+    pub loop_name: String,
+    /// Plant model: paper (Eq. 6, time-varying), paper_eq2 (no gravity gradient), physical
+    /// (consistent 7-state model).
+    #[arg(long, default_value = "paper")]
+    pub model: String,
+    /// Reference frame of the physical model: equatorial (spin axis parallel to the pole) or lvlh.
+    #[arg(long, default_value = "equatorial")]
+    pub frame: String,
+    /// Duration, s (default: the scenario's).
+    #[arg(long, conflicts_with = "orbits", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Duration in orbital periods.
+    #[arg(long, allow_negative_numbers = true)]
+    pub orbits: Option<f64>,
+    /// Output step, s (default: the scenario's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+    /// δe_ref: doublet, impulse, step, none, or a CSV file of `t,value` samples.
+    #[arg(long)]
+    pub input: Option<String>,
+    /// Input amplitude, V (area in V·s for an impulse; default: the scenario's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub amplitude: Option<f64>,
+    /// Width of each half of the doublet, s (default: the scenario's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub width: Option<f64>,
+    /// Integrator: auto, exact, dop853 or magnus4.
+    #[arg(long, default_value = "auto")]
+    pub integrator: String,
+    /// DOP853 relative tolerance.
+    #[arg(long, allow_negative_numbers = true, default_value_t = sim::closed_loop::run::DEFAULT_RTOL)]
+    pub rtol: f64,
+    /// DOP853 absolute tolerance.
+    #[arg(long, allow_negative_numbers = true, default_value_t = sim::closed_loop::run::DEFAULT_ATOL)]
+    pub atol: f64,
+    /// Largest Magnus 4 step, s.
+    #[arg(long, allow_negative_numbers = true, default_value_t = sim::closed_loop::run::MAGNUS_STEP_S)]
+    pub magnus_step: f64,
+    /// Initial state: equilibrium (balances the physical model's roll bias) or zero.
+    #[arg(long, default_value = "equilibrium")]
+    pub initial: String,
+    /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+}
+
+/// `dualspin simulate`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SimulateArgs {
+    /// Shared run settings.
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// Eccentricity, 0 <= e < 1 (default: the scenario's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub e: Option<f64>,
+    /// Inclination, deg (default: the scenario's).
+    #[arg(long = "i-deg", allow_negative_numbers = true)]
+    pub i_deg: Option<f64>,
+    /// Write the time series to this CSV file (streamed; renamed into place at the end).
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+    /// Print one JSON document instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `dualspin sweep`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SweepArgs {
+    /// Shared run settings.
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// Eccentricities: a value or start:stop:step (default: the scenario's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub e: Option<String>,
+    /// Inclinations, deg: a value or start:stop:step (default: the scenario's).
+    #[arg(long = "i-deg", allow_hyphen_values = true)]
+    pub i_deg: Option<String>,
+    /// Write the metrics CSV to this file instead of stdout.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }

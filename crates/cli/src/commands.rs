@@ -2,6 +2,8 @@
 
 mod analyze;
 mod linearize;
+mod simulate;
+mod sweep;
 
 use crate::args::{Cli, Command, ScenarioAction};
 use anyhow::{Context, Result};
@@ -12,6 +14,8 @@ use std::path::Path;
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Analyze { scenario, json } => analyze::run(&load(scenario.as_deref())?, json),
+        Command::Simulate(args) => simulate::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
         Command::Linearize { scenario, json } => linearize::run(&load(scenario.as_deref())?, json),
         Command::Scenario { action } => match action {
             ScenarioAction::Show => {

@@ -31,7 +31,7 @@ fn physical_loop(name: &str, frame: ReferenceFrame) -> ClosedLoop {
     let m = PhysicalTimeVarying::new(&s.spacecraft.physical, frame).expect("valid");
     ClosedLoop::new(
         name,
-        AttitudeModel::Physical(Box::new(m)),
+        AttitudeModel::Physical(m),
         spec.sensed,
         spec.compensator.clone(),
         spec.feedback,

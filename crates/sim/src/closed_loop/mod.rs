@@ -41,13 +41,15 @@ use lti::{FeedbackSign, StateSpace};
 use nalgebra::DMatrix;
 use orbit::OrbitRates;
 
-/// The plant models a simulation can use.
+/// The plant models a simulation can use. (One value per run, so the size difference of the
+/// variants does not matter; not boxed, to keep matching on it plain.)
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum AttitudeModel {
     /// Paper fidelity (6 states, LVLH).
     Paper(PaperTimeVarying),
-    /// Physically consistent (7 states), LVLH or equatorial frame (boxed: it is the larger).
-    Physical(Box<PhysicalTimeVarying>),
+    /// Physically consistent (7 states), LVLH or equatorial frame.
+    Physical(PhysicalTimeVarying),
 }
 
 impl TimeVaryingModel for AttitudeModel {
