@@ -46,27 +46,49 @@ fn oracle_poles(name: &str) -> Vec<Complex64> {
 
 #[test]
 fn paper_loops_from_state_space() {
-    // (name, Eq. 6?, output index, C0 numerator, C0 denominator (ascending), design gain K)
-    let loops: [(&str, bool, usize, Vec<f64>, Vec<f64>, f64); 3] = [
-        (
-            "longitudinal",
-            false,
-            4,
-            vec![0.498, 1.0],
-            vec![1.0, 1.0],
-            -29800.0,
-        ),
-        (
-            "lateral",
-            true,
-            0,
-            vec![4.1, 1.0],
-            vec![25.9 * 2.63, 25.9 + 2.63, 1.0],
-            -1.5e6,
-        ),
-        ("directional", true, 2, vec![1.0], vec![1.0], 3e5),
+    struct Loop {
+        name: &'static str,
+        eq6: bool,
+        output: usize,
+        c0_num: Vec<f64>,
+        c0_den: Vec<f64>,
+        gain: f64,
+    }
+    let loops = [
+        Loop {
+            name: "longitudinal",
+            eq6: false,
+            output: 4,
+            c0_num: vec![0.498, 1.0],
+            c0_den: vec![1.0, 1.0],
+            gain: -29800.0,
+        },
+        Loop {
+            name: "lateral",
+            eq6: true,
+            output: 0,
+            c0_num: vec![4.1, 1.0],
+            c0_den: vec![25.9 * 2.63, 25.9 + 2.63, 1.0],
+            gain: -1.5e6,
+        },
+        Loop {
+            name: "directional",
+            eq6: true,
+            output: 2,
+            c0_num: vec![1.0],
+            c0_den: vec![1.0],
+            gain: 3e5,
+        },
     ];
-    for (name, gg, out, c0n, c0d, k) in loops {
+    for Loop {
+        name,
+        eq6: gg,
+        output: out,
+        c0_num: c0n,
+        c0_den: c0d,
+        gain: k,
+    } in loops
+    {
         let g = plant(gg).to_tf(0, out).expect("valid channel");
         let num = Polynomial::new(c0n) * g.num();
         let den = Polynomial::new(c0d) * g.den();
