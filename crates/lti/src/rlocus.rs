@@ -406,7 +406,9 @@ impl RootLocus {
 
     /// Where the swept branches cross the damping-ratio ray `s = w(-zeta + j sqrt(1 - zeta^2))`,
     /// `w > 0` (upper half plane; the lower crossings are the conjugates), with their gains,
-    /// ordered by increasing `w`. `zeta` must lie in `[0, 1]`.
+    /// ordered by increasing `w`. `zeta` must lie in `[0, 1]`. At `zeta = 1` the ray is the
+    /// negative real axis, where every point has a real gain: no discrete crossings are
+    /// returned; the locus there is [`real_axis_segments`](Self::real_axis_segments).
     pub fn damping_ray_crossings(&self, zeta: f64) -> Result<Vec<LocusPoint>, LtiError> {
         if !(0.0..=1.0).contains(&zeta) {
             return Err(LtiError::InvalidArgument {

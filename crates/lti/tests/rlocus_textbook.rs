@@ -431,3 +431,17 @@ fn options_deserialise_with_defaults() {
     assert_eq!(o.step_fraction, RootLocusOptions::default().step_fraction);
     assert!(serde_json::from_str::<RootLocusOptions>(r#"{"max_turn": 2.0}"#).is_err());
 }
+
+#[test]
+fn damping_ray_on_the_real_axis_has_no_discrete_crossings() {
+    let rl = textbook();
+    assert!(
+        rl.damping_ray_crossings(1.0)
+            .expect("valid zeta")
+            .is_empty()
+    );
+    // zeta = 0 is the j-omega axis: the same crossing as imaginary_axis_crossings.
+    let on_axis = rl.damping_ray_crossings(0.0).expect("valid zeta");
+    assert_eq!(on_axis.len(), 1);
+    assert!((on_axis[0].s.im - 2f64.sqrt()).abs() < 1e-12 && (on_axis[0].gain - 6.0).abs() < 1e-9);
+}
