@@ -52,6 +52,10 @@ proptest! {
         // conditioning as 1/cos, hence 1e-10 at |middle| ≤ 1.5 (cos ≥ 0.07).
         let back = seq.angles_from_dcm(&c);
         prop_assert!((back - a).norm() < 1e-10, "{:?}: {} vs {}", seq, back, a);
+        // The single-angle extraction is the same computation.
+        for n in 0..3 {
+            prop_assert_eq!(seq.angle_from_dcm(&c, n), back[n]);
+        }
     }
 
     #[test]

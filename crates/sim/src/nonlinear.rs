@@ -2,6 +2,7 @@
 //! linear runs.
 //!
 //! * [`controller`]: a [`design::Loop`]'s compensator realised as a state space.
+//! * [`orbit_table`]: the orbit at stage times by Hermite interpolation of exact Kepler nodes.
 //! * [`plant`]: the nonlinear plant, the analytic orbit and the compensator as one ODE system.
 //! * [`run`]: integrator choice and sampled trajectories.
 //! * [`compare`]: nutation frequency, decay rate and long-period motion of nonlinear and linear
@@ -12,6 +13,7 @@
 
 pub mod compare;
 pub mod controller;
+pub mod orbit_table;
 pub mod plant;
 pub mod run;
 

@@ -103,6 +103,21 @@ impl EulerSequence {
         out
     }
 
+    /// One angle of [`Self::angles_from_dcm`] (`index` 0 = φ, 1 = θ, 2 = ψ), rad, computing only
+    /// that one (one asin or atan2).
+    pub fn angle_from_dcm(self, c: &Matrix3<f64>, index: usize) -> f64 {
+        let (ax, which) = self.layout();
+        let (i, j, k) = (ax[0], ax[1], ax[2]);
+        let eps = cyclic_sign(ax);
+        if which[1] == index {
+            (-eps * c[(i, k)]).clamp(-1.0, 1.0).asin()
+        } else if which[0] == index {
+            (eps * c[(j, k)]).atan2(c[(k, k)])
+        } else {
+            (eps * c[(i, j)]).atan2(c[(i, i)])
+        }
+    }
+
     /// Angle rates (φ̇, θ̇, ψ̇), rad/s, from the body-axis rate of B relative to S, ω_B/S
     /// (module docs); `None` at gimbal lock.
     pub fn angle_rates(

@@ -225,13 +225,26 @@ impl NonlinearModel {
     /// allocation.
     #[inline]
     pub fn rhs(&self, x: &NonlinearState, orbit: &OrbitSample, delta_e_v: f64) -> NonlinearState {
+        let c_bi = inertial_from_body(&quat(x)).transpose();
+        self.rhs_with_attitude(x, &c_bi, orbit, delta_e_v)
+    }
+
+    /// [`Self::rhs`] with C_BI = `body_from_inertial` of `x`'s quaternion already computed
+    /// (callers that also need the attitude for sensing compute it once).
+    #[inline]
+    pub fn rhs_with_attitude(
+        &self,
+        x: &NonlinearState,
+        body_from_inertial: &Matrix3<f64>,
+        orbit: &OrbitSample,
+        delta_e_v: f64,
+    ) -> NonlinearState {
         let q = quat(x);
         let w = Vector3::new(x[RATE], x[RATE + 1], x[RATE + 2]);
         let tm = self.motor_torque_nm(delta_e_v, x[ROTOR]);
         let mut torque = -w.cross(&self.angular_momentum_body(x));
         if self.options.gravity_gradient {
-            let c_bi = inertial_from_body(&q).transpose();
-            torque += self.gravity_gradient_nm(&c_bi, orbit);
+            torque += self.gravity_gradient_nm(body_from_inertial, orbit);
         }
         torque.y -= tm;
         let wdot = self.platform_inertia_inv * torque;

@@ -2,9 +2,8 @@
 //! realised compensator feeding δe from the sensed state.
 //!
 //! State: [q0 q1 q2 q3 ω_x ω_y ω_z Ω | x_C] ([`dualspin::nonlinear::model`] for the first
-//! eight). The orbit is propagated analytically (warm-started Kepler solve,
-//! [`orbit::Propagator`]); the last orbit sample is cached, so RK4's two mid-step stages and the
-//! shared step ends cost one solve each.
+//! eight). The orbit comes from exact Kepler nodes interpolated to the stage times
+//! ([`super::orbit_table`]).
 //!
 //! Sensed values follow the linear models' state ([`dualspin::states`]): p = ω_x, q = ω_y − n0,
 //! r = ω_z, and (φ, θ, ψ) the Euler angles of the body relative to the stability frame.
@@ -12,11 +11,15 @@
 use super::controller::RealisedCompensator;
 use crate::integrate::OdeSystem;
 use design::SensedState;
-use dualspin::nonlinear::model::RATE;
+use dualspin::nonlinear::attitude::inertial_from_body;
+use dualspin::nonlinear::model::{QUAT, RATE};
 use dualspin::nonlinear::{
     EulerSequence, NONLINEAR_STATES, NonlinearModel, NonlinearState, OrbitSample, StabilityFrame,
 };
-use orbit::{Orbit, Propagator};
+use nalgebra::Matrix3;
+use orbit::Orbit;
+
+pub use super::orbit_table::OrbitCache;
 
 /// What the nonlinear closed loop is made of, apart from the loop.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,55 +34,25 @@ pub struct NonlinearSetup {
     pub sequence: EulerSequence,
 }
 
-/// An orbit evaluator with a one-entry cache.
-#[derive(Debug, Clone)]
-pub struct OrbitCache {
-    propagator: Propagator,
-    frame: StabilityFrame,
-    t_s: f64,
-    sample: OrbitSample,
-}
-
-impl OrbitCache {
-    /// A cache for `orbit` in `frame`.
-    pub fn new(orbit: Orbit, frame: StabilityFrame) -> Self {
-        let mut propagator = Propagator::new(orbit);
-        let sample = OrbitSample::new(&propagator.state_at(0.0), frame);
-        Self {
-            propagator,
-            frame,
-            t_s: 0.0,
-            sample,
-        }
-    }
-
-    /// The sample at `t_s`.
-    #[inline]
-    pub fn at(&mut self, t_s: f64) -> &OrbitSample {
-        if t_s != self.t_s {
-            self.sample = OrbitSample::new(&self.propagator.state_at(t_s), self.frame);
-            self.t_s = t_s;
-        }
-        &self.sample
-    }
-}
-
-/// The sensed value of `which` at plant state `x` (module docs).
+/// The sensed value of `which` at plant state `x` with attitude C_BI = `body_from_inertial`
+/// (module docs).
 #[inline]
 pub fn sensed_value(
     which: SensedState,
     model: &NonlinearModel,
     x: &NonlinearState,
+    body_from_inertial: &Matrix3<f64>,
     orbit: &OrbitSample,
     seq: EulerSequence,
 ) -> f64 {
+    let angle = |index| seq.angle_from_dcm(&(body_from_inertial * orbit.eci_from_stability), index);
     match which {
         SensedState::P => x[RATE],
         SensedState::Q => x[RATE + 1] - model.params().mean_motion_rad_s(),
         SensedState::R => x[RATE + 2],
-        SensedState::Phi => NonlinearModel::euler_angles_rad(x, orbit, seq)[0],
-        SensedState::Theta => NonlinearModel::euler_angles_rad(x, orbit, seq)[1],
-        SensedState::Psi => NonlinearModel::euler_angles_rad(x, orbit, seq)[2],
+        SensedState::Phi => angle(0),
+        SensedState::Theta => angle(1),
+        SensedState::Psi => angle(2),
     }
 }
 
@@ -126,15 +99,16 @@ impl<F: Fn(f64) -> f64> NonlinearClosedLoop<F> {
 
     #[inline]
     fn delta_e_at(&self, t_s: f64, plant: &NonlinearState, xc: &[f64], orbit: &OrbitSample) -> f64 {
-        let y = self.sensed(plant, orbit);
+        let c_bi = inertial_from_body(&quaternion(plant)).transpose();
+        let y = self.sensed(plant, &c_bi, orbit);
         self.delta_e_from(t_s, xc, y)
     }
 
     /// The sensed value, or 0 in open loop.
     #[inline]
-    fn sensed(&self, plant: &NonlinearState, orbit: &OrbitSample) -> f64 {
+    fn sensed(&self, plant: &NonlinearState, c_bi: &Matrix3<f64>, orbit: &OrbitSample) -> f64 {
         self.controller.as_ref().map_or(0.0, |c| {
-            sensed_value(c.sensed(), &self.model, plant, orbit, self.sequence)
+            sensed_value(c.sensed(), &self.model, plant, c_bi, orbit, self.sequence)
         })
     }
 
@@ -145,6 +119,11 @@ impl<F: Fn(f64) -> f64> NonlinearClosedLoop<F> {
             .as_ref()
             .map_or(r, |c| r + c.feedback_v(xc, y))
     }
+}
+
+#[inline]
+fn quaternion(x: &NonlinearState) -> [f64; 4] {
+    [x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]
 }
 
 /// The first eight entries of a closed-loop state as a plant state.
@@ -165,9 +144,10 @@ impl<F: Fn(f64) -> f64> OdeSystem for NonlinearClosedLoop<F> {
         let plant = plant_state(x);
         let orbit = *self.orbit.at(t);
         let xc = &x[NONLINEAR_STATES..];
-        let y = self.sensed(&plant, &orbit);
+        let c_bi = inertial_from_body(&quaternion(&plant)).transpose();
+        let y = self.sensed(&plant, &c_bi, &orbit);
         let de = self.delta_e_from(t, xc, y);
-        let f = self.model.rhs(&plant, &orbit, de);
+        let f = self.model.rhs_with_attitude(&plant, &c_bi, &orbit, de);
         dx[..NONLINEAR_STATES].copy_from_slice(&f);
         if let Some(c) = &self.controller {
             c.state_rate(xc, y, &mut dx[NONLINEAR_STATES..]);
