@@ -78,7 +78,6 @@ mod features;
 mod options;
 mod polish;
 mod sweep;
-mod verified_roots;
 mod wire;
 
 pub use cancel::Cancellation;
@@ -379,7 +378,7 @@ impl RootLocus {
         }
         let c = sweep::combine(&self.den_reduced, &self.num_reduced, k);
         let mut out = if c.len() > 1 {
-            verified_roots::roots(&Polynomial::new(c))?
+            Polynomial::new(c).roots()?
         } else {
             Vec::new()
         };

@@ -219,6 +219,11 @@ fn newton_polygon_starts(c: &[f64]) -> Vec<Complex64> {
 }
 
 /// Pairs each root with the remaining root nearest its conjugate, or makes it real.
+/// Largest relative imaginary part of a pair that may be a split multiple real root: a root of
+/// multiplicity m is recovered to about eps^(1/m) relative (1.5e-8 for m = 2, 6e-6 for m = 3);
+/// 1e-4 covers m <= 4 and stays far below any pair the paper's loops have (ζ < 0.9999).
+const MULTIPLE_ROOT_SPLIT: f64 = 1e-4;
+
 fn conjugate_symmetrise(c: &[f64], mut z: Vec<Complex64>) -> Vec<Complex64> {
     let rev: Vec<f64> = c.iter().rev().copied().collect();
     let n = z.len();
@@ -243,9 +248,13 @@ fn conjugate_symmetrise(c: &[f64], mut z: Vec<Complex64>) -> Vec<Complex64> {
                 let upper = Complex64::new(mean.re, mean.im.abs());
                 // A pair whose real part passes the stopping test itself is a double real root
                 // of a polynomial within the backward-error bound: report it real.
+                // Only a pair split by less than a multiple root's rounding (eps^(1/m) relative,
+                // 6e-6 for m = 3) qualifies: a clearly complex pair whose real part happens to be
+                // another root, as in (s + 3)(s^2 + 6 s + 10), must stay complex.
                 let real = Complex64::new(mean.re, 0.0);
                 let (_, residual) = newton_ratio(c, &rev, real);
-                let upper = if residual <= f64::EPSILON {
+                let split_like_multiple_root = mean.im.abs() <= MULTIPLE_ROOT_SPLIT * mean.norm();
+                let upper = if split_like_multiple_root && residual <= f64::EPSILON {
                     real
                 } else {
                     upper
@@ -271,6 +280,20 @@ mod tests {
         r.sort_by(f64::total_cmp);
         assert!((r[0] / 1e-6 - 1.0).abs() < 1e-9);
         assert!((r[1] / 1e6 - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn keeps_a_pair_whose_real_part_is_also_a_root() {
+        // Regression: 0.7 (s + 3)(s^2 + 6 s + 10) came back as -3 three times. Roots: -3, -3 +- j.
+        let p = crate::Polynomial::new(vec![21.0, 19.6, 6.3, 0.7]);
+        let r = p.roots().expect("finite polynomial");
+        for w in [
+            Complex64::new(-3.0, -1.0),
+            Complex64::new(-3.0, 0.0),
+            Complex64::new(-3.0, 1.0),
+        ] {
+            assert!(r.iter().any(|z| (z - w).norm() < 1e-10), "{w} not in {r:?}");
+        }
     }
 
     #[test]

@@ -16,7 +16,6 @@
 //! still recognised); the paper's pair (3e-13 apart at scale 26, 1.2e-14 relative) is far
 //! inside.
 
-use super::verified_roots;
 use crate::{LtiError, Polynomial};
 use num_complex::Complex64;
 
@@ -64,11 +63,11 @@ pub(super) fn reduce(
         };
         k0
     ];
-    let poles = verified_roots::roots(&den0)?;
+    let poles = den0.roots()?;
     let zeros = if num0.degree() == 0 {
         Vec::new()
     } else {
-        verified_roots::roots(&num0)?
+        num0.roots()?
     };
     let scale = poles
         .iter()

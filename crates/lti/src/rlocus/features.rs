@@ -20,7 +20,6 @@
 //!
 //! These rules are stated for `lead(N)/lead(D) > 0`; the caller swaps the signs otherwise.
 
-use super::verified_roots;
 use crate::{LtiError, Polynomial};
 use num_complex::Complex64;
 
@@ -47,7 +46,7 @@ pub(super) fn breakaway(
     let mut out = Vec::new();
     let (dn, dd) = (num.derivative(), den.derivative());
     let (ddn, ddd) = (dn.derivative(), dd.derivative());
-    for s0 in verified_roots::roots(&b)? {
+    for s0 in b.roots()? {
         // Newton on N D' - N' D evaluated from N and D directly, whose value is not spoilt by
         // the cancellation inside the expanded coefficients; B' = N D'' - N'' D.
         let eval = |s: Complex64| {
@@ -221,7 +220,8 @@ pub(super) fn line_crossings(
     if poly.is_zero() || poly.degree() == 0 {
         return Ok(Vec::new());
     }
-    let mut ts: Vec<f64> = verified_roots::roots(&poly)?
+    let mut ts: Vec<f64> = poly
+        .roots()?
         .into_iter()
         .filter(|t| t.im.abs() <= REAL_ROOT_REL_TOL * t.norm())
         .map(|t| t.re)

@@ -26,7 +26,6 @@
 
 use super::assign::assign;
 use super::polish::{polish, uncertainty};
-use super::verified_roots;
 use crate::{LtiError, Polynomial};
 use num_complex::Complex64;
 
@@ -120,7 +119,7 @@ fn march_segments(p: &Params) -> Result<Sweep, LtiError> {
     let t_end = *ts.last().expect("a segment has samples");
     let last = roots.last().expect("a segment has samples").clone();
     let t_restart = 2.0 * t_star - t_end;
-    let new = verified_roots::roots(&Polynomial::new(combine(p.den, p.num, p.sigma * t_restart)))?;
+    let new = Polynomial::new(combine(p.den, p.num, p.sigma * t_restart)).roots()?;
     // Predict the escaping branch (the one farthest out) on the other side of the view.
     let c = p.view_centre;
     let far_branch = (0..n)
@@ -284,7 +283,7 @@ fn solve(p: &Params, t: f64, guess: &[Complex64]) -> Result<Vec<Complex64>, LtiE
     if c.len() == z.len() + 1 && polish(&c, &mut z) {
         return Ok(z);
     }
-    let r = verified_roots::roots(&Polynomial::new(c))?;
+    let r = Polynomial::new(c).roots()?;
     if r.len() != guess.len() {
         return Err(LtiError::InvalidArgument {
             what: "gain",
