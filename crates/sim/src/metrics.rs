@@ -2,7 +2,7 @@
 //!
 //! [`AngleTracker::push`] takes one sample at a time (uniform spacing) and keeps only the
 //! signal's turning points ("zigzag" extrema with a hysteresis of [`HYSTERESIS_REL`] of the
-//! signal's range so far, so rounding noise on a flat signal creates none), each refined to
+//! largest magnitude so far, so rounding noise on a flat signal creates none), each refined to
 //! sub-sample accuracy by the parabola through the sample and its two neighbours. At the end,
 //! [`AngleTracker::finish`] computes:
 //!
@@ -29,7 +29,7 @@
 use serde::Serialize;
 use std::collections::VecDeque;
 
-/// Hysteresis of the turning-point detector, relative to the range of the signal so far: far
+/// Hysteresis of the turning-point detector, relative to the largest magnitude so far: far
 /// above rounding (1e-16) and far below any physical oscillation of interest (the paper's
 /// long-period amplitudes are 1e-6 of its peaks).
 pub const HYSTERESIS_REL: f64 = 1e-12;
@@ -96,14 +96,15 @@ pub struct AngleTracker {
     n_turning: u64,
     trend: i8,
     cand: (f64, f64),
-    cand_prev: Option<f64>,
-    cand_next: Option<f64>,
+    /// Neighbours of the candidate (NaN: not known).
+    cand_prev: f64,
+    cand_next: f64,
     cand_is_last: bool,
-    prev: Option<(f64, f64)>,
+    prev_t: f64,
+    prev_y: f64,
     dt: f64,
+    half_s: f64,
     first: Option<(f64, f64)>,
-    run_min: f64,
-    run_max: f64,
     max_abs: f64,
     max_abs_first_half: f64,
     nonfinite: bool,
@@ -118,16 +119,16 @@ impl AngleTracker {
             head: Vec::new(),
             tail: VecDeque::new(),
             n_turning: 0,
-            trend: 0,
+            trend: 2,
             cand: (0.0, 0.0),
-            cand_prev: None,
-            cand_next: None,
+            cand_prev: f64::NAN,
+            cand_next: f64::NAN,
             cand_is_last: false,
-            prev: None,
+            prev_t: 0.0,
+            prev_y: 0.0,
             dt: 0.0,
+            half_s: 0.5 * config.duration_s,
             first: None,
-            run_min: f64::INFINITY,
-            run_max: f64::NEG_INFINITY,
             max_abs: 0.0,
             max_abs_first_half: 0.0,
             nonfinite: false,
@@ -155,7 +156,8 @@ impl AngleTracker {
     /// The candidate turning point, refined by the parabola through its neighbours.
     fn refined_candidate(&self) -> (f64, f64) {
         let (t0, y0) = self.cand;
-        if let (Some(ym), Some(yp)) = (self.cand_prev, self.cand_next) {
+        let (ym, yp) = (self.cand_prev, self.cand_next);
+        if !ym.is_nan() && !yp.is_nan() {
             let den = ym - 2.0 * y0 + yp;
             if den != 0.0 {
                 let d = (0.5 * (ym - yp) / den).clamp(-0.5, 0.5);
@@ -165,98 +167,107 @@ impl AngleTracker {
         (t0, y0)
     }
 
-    /// Adds the sample `y_deg` at `t_s` (uniformly spaced, increasing).
+    /// Adds the sample `y_deg` at `t_s` (uniformly spaced, increasing). The common case (a
+    /// sample that extends the current trend) costs a few comparisons.
     #[inline]
     pub fn push(&mut self, t_s: f64, y_deg: f64) {
         self.samples += 1;
-        if !y_deg.is_finite() {
+        let a = y_deg.abs();
+        // NaN and ±∞ fail this test.
+        if a.partial_cmp(&f64::MAX) != Some(std::cmp::Ordering::Less) {
             self.nonfinite = true;
             return;
         }
-        let a = y_deg.abs();
         if a > self.max_abs {
             self.max_abs = a;
         }
-        if t_s <= 0.5 * self.config.duration_s && a > self.max_abs_first_half {
-            self.max_abs_first_half = a;
-        }
-        if y_deg < self.run_min {
-            self.run_min = y_deg;
-        }
-        if y_deg > self.run_max {
-            self.run_max = y_deg;
-        }
-        let Some((tp, yp)) = self.prev else {
-            self.first = Some((t_s, y_deg));
-            self.prev = Some((t_s, y_deg));
-            self.cand = (t_s, y_deg);
-            self.cand_is_last = true;
-            return;
-        };
-        if self.dt == 0.0 {
-            self.dt = t_s - tp;
+        if t_s <= self.half_s {
+            self.max_abs_first_half = self.max_abs;
         }
         if self.cand_is_last {
-            self.cand_next = Some(y_deg);
+            self.cand_next = y_deg;
+            self.cand_is_last = false;
         }
-        self.cand_is_last = false;
-        let h = (HYSTERESIS_REL * (self.run_max - self.run_min)).max(4.0 * f64::EPSILON * a);
-        let dir: i8 = if self.trend == 0 {
-            if y_deg > self.cand.1 + h {
-                1
-            } else if y_deg < self.cand.1 - h {
-                -1
-            } else {
-                0
-            }
-        } else {
-            self.trend
-        };
-        match (self.trend, dir) {
-            (0, 0) => {}
-            (0, d) => {
-                // The first sample was a turning point (a boundary one: no refinement).
-                self.record(self.cand);
-                self.trend = d;
-                self.set_candidate(t_s, y_deg, yp);
-            }
-            (t, _) => {
-                let beyond = if t > 0 {
-                    y_deg >= self.cand.1
-                } else {
-                    y_deg <= self.cand.1
-                };
-                let reversed = if t > 0 {
-                    y_deg < self.cand.1 - h
-                } else {
-                    y_deg > self.cand.1 + h
-                };
-                if beyond {
-                    self.set_candidate(t_s, y_deg, yp);
-                } else if reversed {
-                    let p = self.refined_candidate();
-                    self.record(p);
-                    self.trend = -t;
-                    self.set_candidate(t_s, y_deg, yp);
+        match self.trend {
+            1 => {
+                if y_deg >= self.cand.1 {
+                    self.set_candidate(t_s, y_deg, self.prev_y);
+                } else if y_deg < self.cand.1 - self.hysteresis(a) {
+                    self.reverse(t_s, y_deg);
                 }
             }
+            -1 => {
+                if y_deg <= self.cand.1 {
+                    self.set_candidate(t_s, y_deg, self.prev_y);
+                } else if y_deg > self.cand.1 + self.hysteresis(a) {
+                    self.reverse(t_s, y_deg);
+                }
+            }
+            0 => {
+                let h = self.hysteresis(a);
+                let d: i8 = if y_deg > self.cand.1 + h {
+                    1
+                } else if y_deg < self.cand.1 - h {
+                    -1
+                } else {
+                    0
+                };
+                if d != 0 {
+                    // The first sample was a turning point (a boundary one: no refinement).
+                    self.record(self.cand);
+                    self.trend = d;
+                    self.set_candidate(t_s, y_deg, self.prev_y);
+                }
+            }
+            _ => {
+                // The first sample.
+                self.first = Some((t_s, y_deg));
+                self.cand = (t_s, y_deg);
+                self.cand_is_last = true;
+                self.trend = 0;
+                self.prev_y = y_deg;
+                self.prev_t = t_s;
+                return;
+            }
         }
-        self.prev = Some((t_s, y_deg));
+        if self.dt == 0.0 {
+            self.dt = t_s - self.prev_t;
+        }
+        self.prev_y = y_deg;
+        self.prev_t = t_s;
+    }
+
+    #[inline]
+    fn hysteresis(&self, a: f64) -> f64 {
+        (HYSTERESIS_REL * self.max_abs).max(4.0 * f64::EPSILON * a)
+    }
+
+    #[inline(never)]
+    fn reverse(&mut self, t_s: f64, y_deg: f64) {
+        let p = self.refined_candidate();
+        self.record(p);
+        self.trend = -self.trend;
+        self.set_candidate(t_s, y_deg, self.prev_y);
     }
 
     fn set_candidate(&mut self, t_s: f64, y: f64, y_prev: f64) {
         self.cand = (t_s, y);
-        self.cand_prev = Some(y_prev);
-        self.cand_next = None;
+        self.cand_prev = y_prev;
+        self.cand_next = f64::NAN;
         self.cand_is_last = true;
     }
 
     /// The metrics of everything pushed so far.
     pub fn finish(&self) -> AngleMetrics {
-        let (t_last, y_last) = self.prev.unwrap_or((0.0, 0.0));
+        let started = self.first.is_some();
+        let (t_last, y_last) = if started {
+            (self.prev_t, self.prev_y)
+        } else {
+            (0.0, 0.0)
+        };
         let mut pts: Vec<(f64, f64)> = self.head.iter().chain(self.tail.iter()).copied().collect();
         // The running candidate is a turning point unless it is the last sample.
-        if self.prev.is_some() && !self.cand_is_last && self.trend != 0 {
+        if started && !self.cand_is_last && (self.trend == 1 || self.trend == -1) {
             pts.push(self.refined_candidate());
         }
         // Peak: largest |y| among turning points, the first and the last sample.

@@ -26,6 +26,21 @@ use nalgebra::DMatrix;
 /// general loop.
 pub const MAX_FIXED: usize = 12;
 
+/// Steps per block of the constant-input fast path.
+const BLOCK: usize = 4;
+
+/// `Φ v` for a column-major `[[f64; N]; N]`.
+#[inline]
+fn matvec<const N: usize>(p: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
+    let mut y = [0.0; N];
+    for (c, vc) in v.iter().enumerate() {
+        for i in 0..N {
+            y[i] += p[c][i] * vc;
+        }
+    }
+    y
+}
+
 /// Breakpoints within this fraction of a step from a grid point are on it (as in lti).
 const GRID_SNAP: f64 = 1e-9;
 
@@ -175,6 +190,11 @@ where
     P: FnMut(u64, &mut [f64], &[f64]) -> Result<(), SimError>,
     S: FnMut(u64, f64, &[f64], f64),
 {
+    // A block needs the input constant over its steps: u_(k+1..k+B−1) = u_k for a
+    // piecewise-constant input (zero-order hold), and also u_(k+B) for a sampled one (the
+    // first-order-hold term of the block's last step vanishes only then).
+    let foh = g1.iter().any(|v| *v != 0.0);
+    let need = if foh { BLOCK as u64 } else { BLOCK as u64 - 1 };
     let mut p = [[0.0; N]; N];
     for (j, col) in p.iter_mut().enumerate() {
         for (i, v) in col.iter_mut().enumerate() {
@@ -185,26 +205,69 @@ where
     let mut a1 = [0.0; N];
     a0.copy_from_slice(g0);
     a1.copy_from_slice(g1);
+    // Powers Φ^j and forcing sums F_j = Σ_{i<j} Φ^i Γ0 for blocks of BLOCK steps with a
+    // constant input: x_(k+j) = Φ^j x_k + F_j u are independent products, so the block runs at
+    // the machine's multiply-add throughput instead of the latency of one dependent chain.
+    let mut pw = [[[0.0; N]; N]; BLOCK];
+    let mut fw = [[0.0; N]; BLOCK];
+    pw[0] = p;
+    fw[0] = a0;
+    for b in 1..BLOCK {
+        for c in 0..N {
+            pw[b][c] = matvec(&p, &pw[b - 1][c]);
+        }
+        let pf = matvec(&p, &fw[b - 1]);
+        for i in 0..N {
+            fw[b][i] = pf[i] + a0[i];
+        }
+    }
     let mut x = [0.0; N];
     x.copy_from_slice(z);
     let mut next_split = interior.iter().peekable();
+    let mut k: u64 = 0;
     let mut u = u_at(0);
-    for k in 0..n_samples {
-        sink(k, k as f64 * dt_s, &x[..n], u);
-        if k + 1 == n_samples {
-            break;
+    sink(0, 0.0, &x[..n], u);
+    while k + 1 < n_samples {
+        let split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
+        if k + BLOCK as u64 <= n_samples - 1
+            && split_at >= k + BLOCK as u64
+            && (1..=need).all(|j| u_at(k + j) == u)
+        {
+            let mut ys = [[0.0; N]; BLOCK];
+            if u != 0.0 {
+                for b in 0..BLOCK {
+                    for i in 0..N {
+                        ys[b][i] = fw[b][i] * u;
+                    }
+                }
+            }
+            for (c, xc) in x.iter().enumerate() {
+                for b in 0..BLOCK {
+                    let col = &pw[b][c];
+                    for i in 0..N {
+                        ys[b][i] += col[i] * xc;
+                    }
+                }
+            }
+            for (b, y) in ys.iter().enumerate() {
+                let kb = k + 1 + b as u64;
+                let ub = if b + 1 == BLOCK { u_at(kb) } else { u };
+                sink(kb, kb as f64 * dt_s, &y[..n], ub);
+            }
+            x = ys[BLOCK - 1];
+            k += BLOCK as u64;
+            stats.steps += BLOCK as u64;
+            u = u_at(k);
+            continue;
         }
         let u_next = u_at(k + 1);
-        if let Some((ks, bps)) = next_split.peek()
-            && *ks == k
-        {
+        if split_at == k {
+            let bps = &next_split.next().expect("peeked").1;
             split(k, &mut x, bps)?;
-            next_split.next();
             stats.split_steps += 1;
         } else {
             let du = u_next - u;
-            // Four partial sums over the columns break the FMA dependency chain (the step is
-            // latency-bound otherwise: one chain of N multiply-adds per component).
+            // Four partial sums over the columns break the FMA dependency chain.
             let mut y = [[0.0; N]; 4];
             if u != 0.0 || du != 0.0 {
                 for i in 0..N {
@@ -235,7 +298,9 @@ where
             }
         }
         stats.steps += 1;
+        k += 1;
         u = u_next;
+        sink(k, k as f64 * dt_s, &x[..n], u);
     }
     z.copy_from_slice(&x);
     Ok(())
