@@ -19,7 +19,7 @@
 
 use crate::{DesignError, Loop};
 use dualspin::states::DELTA_E;
-use lti::{Complex64, FeedbackSign, MINREAL_DEFAULT_TOL, ModeInfo, PBH_DEFAULT_TOL};
+use lti::{Cancellation, Complex64, FeedbackSign, MINREAL_DEFAULT_TOL, ModeInfo, PBH_DEFAULT_TOL};
 use serde::Serialize;
 
 /// Poles with `|Re λ|` at most this (1/s) are marginal (module docs).
@@ -52,19 +52,6 @@ pub struct FlaggedPole {
     pub visible_to_sensor: bool,
     /// A sentence naming the cause.
     pub cause: String,
-}
-
-/// A pole–zero pair of the plant `y/δe` closer than [`MINREAL_DEFAULT_TOL`] (scale-aware).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct NearCancellation {
-    /// The zero, `[re, im]`.
-    #[serde(serialize_with = "lti::serde_complex::one")]
-    pub zero: Complex64,
-    /// The pole, `[re, im]`.
-    #[serde(serialize_with = "lti::serde_complex::one")]
-    pub pole: Complex64,
-    /// `|pole − zero|`.
-    pub distance: f64,
 }
 
 /// The closed loop at one feedback sign.
@@ -102,8 +89,8 @@ pub struct LoopAnalysis {
     /// Transmission zeros of the plant channel `y/δe`.
     #[serde(serialize_with = "lti::serde_complex::list")]
     pub plant_zeros: Vec<Complex64>,
-    /// Near pole–zero cancellations of `y/δe`.
-    pub near_cancellations: Vec<NearCancellation>,
+    /// Near pole–zero cancellations of `y/δe` (`|p − z| <= MINREAL_DEFAULT_TOL·max(1, |p|)`).
+    pub near_cancellations: Vec<Cancellation>,
     /// The closed loop with the loop's sign (its `feedback` field is the loop's sign).
     #[serde(flatten)]
     pub closed: ClosedLoop,
@@ -131,14 +118,7 @@ impl Loop {
             root_locus_gain: self.root_locus_gain(),
             plant_poles: self.plant().poles()?,
             plant_zeros: channel.zeros()?,
-            near_cancellations: cancellations
-                .iter()
-                .map(|c| NearCancellation {
-                    zero: c.zero,
-                    pole: c.pole,
-                    distance: c.distance,
-                })
-                .collect(),
+            near_cancellations: cancellations,
             nutation_damping_sign: nutation_damping_sign(&closed, &other),
             closed,
             other_sign: other,

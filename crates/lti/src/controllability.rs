@@ -30,16 +30,12 @@ pub const PBH_DEFAULT_TOL: f64 = 1e-10;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ModeTest {
     /// The eigenvalue `λ`, as `[re, im]`.
-    #[serde(serialize_with = "ser_complex")]
+    #[serde(serialize_with = "crate::serde_complex::one")]
     pub eigenvalue: Complex64,
     /// `σ_min / σ_max` of `[A - λI, B]` (controllability) or `[A - λI; C]` (observability).
     pub sigma_normalized: f64,
     /// Whether `sigma_normalized <= tol`: the mode is uncontrollable (unobservable).
     pub deficient: bool,
-}
-
-fn ser_complex<S: serde::Serializer>(z: &Complex64, s: S) -> Result<S::Ok, S::Error> {
-    [z.re, z.im].serialize(s)
 }
 
 impl StateSpace {

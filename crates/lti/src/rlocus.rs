@@ -20,7 +20,7 @@
 //! 1. **Cancellations.** Exact common factors `s^k` are stripped (poles at the origin stay
 //!    exact); pole–zero pairs closer than `cancellation_rel_tol` (default `1e-7`) times the
 //!    largest pole/zero modulus are removed from the drawn locus and reported in
-//!    [`RootLocus::near_cancellations`] (see [`Cancellation`] for why that tolerance).
+//!    [`RootLocus::near_cancellations`] (see the `cancel` module docs for why that tolerance).
 //! 2. **Features**, analytic from the reduced `N`, `D`: asymptote centroid
 //!    `(sum p - sum z)/(n - m)` and angles `(2k+1) 180/(n-m)` (`K > 0`), `2k 180/(n-m)` (`K < 0`);
 //!    real-axis segments; breakaway/break-in points, the roots of `N D' - N' D` where
@@ -78,9 +78,8 @@ mod features;
 mod options;
 mod polish;
 mod sweep;
-mod wire;
 
-pub use cancel::Cancellation;
+pub use crate::Cancellation;
 pub use data::{
     AsymptoteAngles, Asymptotes, AxisCrossing, BranchAngles, BranchEnd, BranchEnds, GainAtPoint,
     LocusPoint, RealAxisSegments, RealSegment, View,
@@ -97,10 +96,10 @@ pub struct RootLocus {
     /// The swept sign(s).
     pub gain_sign: GainSign,
     /// Open-loop poles of the drawn locus (after cancellations), `[re, im]`.
-    #[serde(serialize_with = "wire::complex_vec")]
+    #[serde(serialize_with = "crate::serde_complex::list")]
     pub poles: Vec<Complex64>,
     /// Open-loop zeros of the drawn locus (after cancellations).
-    #[serde(serialize_with = "wire::complex_vec")]
+    #[serde(serialize_with = "crate::serde_complex::list")]
     pub zeros: Vec<Complex64>,
     /// Removed pole–zero pairs (exact origin factors have distance 0).
     pub near_cancellations: Vec<Cancellation>,
@@ -122,7 +121,7 @@ pub struct RootLocus {
     /// Gains of the samples, ascending; `branches[i][k]` is branch `i` at `gains[k]`.
     pub gains: Vec<f64>,
     /// One polyline per open-loop pole of the drawn locus.
-    #[serde(serialize_with = "wire::complex_vec_vec")]
+    #[serde(serialize_with = "crate::serde_complex::nested")]
     pub branches: Vec<Vec<Complex64>>,
     /// Where each branch ends for each swept sign (same order as `branches`).
     pub branch_ends: Vec<BranchEnds>,

@@ -9,7 +9,7 @@
 //! - Zero-pole-gain form `G(s) = k prod (s - z_i) / prod (s - p_j)`; `k` is the ratio of the
 //!   leading coefficients ([`TransferFunction::zpk_gain`]).
 
-mod minreal;
+pub(crate) mod minreal;
 
 pub use minreal::{Cancellation, MINREAL_DEFAULT_TOL};
 

@@ -16,21 +16,9 @@
 //! still recognised); the paper's pair (3e-13 apart at scale 26, 1.2e-14 relative) is far
 //! inside.
 
-use crate::{LtiError, Polynomial};
+use crate::tf::minreal::{pair_closest, unused};
+use crate::{Cancellation, LtiError, Polynomial};
 use num_complex::Complex64;
-
-/// An open-loop pole and zero that (nearly) cancel; removed from the drawn locus.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Cancellation {
-    /// The open-loop pole, `[re, im]`.
-    #[serde(serialize_with = "super::wire::complex")]
-    pub pole: Complex64,
-    /// The open-loop zero, `[re, im]`.
-    #[serde(serialize_with = "super::wire::complex")]
-    pub zero: Complex64,
-    /// `|pole - zero|`; exactly 0 for a common factor `s` (exactly zero low-order coefficients).
-    pub distance: f64,
-}
 
 /// Open-loop data after removing cancellations.
 #[derive(Debug, Clone)]
@@ -76,29 +64,8 @@ pub(super) fn reduce(
         .fold(0.0, f64::max)
         .max(f64::MIN_POSITIVE);
     let tol = rel_tol * scale;
-    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
-    for (i, p) in poles.iter().enumerate() {
-        for (j, z) in zeros.iter().enumerate() {
-            let d = (p - z).norm();
-            if d <= tol {
-                pairs.push((d, i, j));
-            }
-        }
-    }
-    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut pole_used = vec![false; poles.len()];
-    let mut zero_used = vec![false; zeros.len()];
-    for (d, i, j) in pairs {
-        if !pole_used[i] && !zero_used[j] {
-            pole_used[i] = true;
-            zero_used[j] = true;
-            cancellations.push(Cancellation {
-                pole: poles[i],
-                zero: zeros[j],
-                distance: d,
-            });
-        }
-    }
+    let (near, pole_used, zero_used) = pair_closest(&poles, &zeros, |_, d| d <= tol);
+    cancellations.extend(near);
     if cancellations.len() == k0 {
         return Ok(Reduced {
             num: num0,
@@ -108,16 +75,8 @@ pub(super) fn reduce(
             cancellations,
         });
     }
-    let keep = |roots: &[Complex64], used: &[bool]| -> Vec<Complex64> {
-        roots
-            .iter()
-            .zip(used)
-            .filter(|(_, u)| !**u)
-            .map(|(r, _)| *r)
-            .collect()
-    };
-    let poles = keep(&poles, &pole_used);
-    let zeros = keep(&zeros, &zero_used);
+    let poles = unused(&poles, &pole_used);
+    let zeros = unused(&zeros, &zero_used);
     // Rebuilt from the remaining roots with the original leading coefficients. The roots of a
     // real polynomial come back conjugate-symmetric from `roots()`, and a complex pair cancels
     // as a pair (equal distances), so the product is real up to rounding.

@@ -1,7 +1,6 @@
 //! The feature data of a root locus: plain values, serialised with complex numbers as
 //! `[re, im]`.
 
-use super::wire;
 use num_complex::Complex64;
 use serde::Serialize;
 
@@ -53,7 +52,7 @@ pub struct Asymptotes {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LocusPoint {
     /// The point, serialised `[re, im]`.
-    #[serde(serialize_with = "wire::complex")]
+    #[serde(serialize_with = "crate::serde_complex::one")]
     pub s: Complex64,
     /// `K` with `D(s) + K N(s) = 0`.
     pub gain: f64,
@@ -73,7 +72,7 @@ pub struct AxisCrossing {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BranchAngles {
     /// The pole or zero, `[re, im]`.
-    #[serde(serialize_with = "wire::complex")]
+    #[serde(serialize_with = "crate::serde_complex::one")]
     pub at: Complex64,
     /// For `K > 0`.
     pub positive_deg: Vec<f64>,
@@ -140,7 +139,7 @@ pub enum BranchEnd {
     /// At this open-loop zero.
     Zero {
         /// The zero, `[re, im]`.
-        #[serde(serialize_with = "wire::complex")]
+        #[serde(serialize_with = "crate::serde_complex::one")]
         at: Complex64,
     },
     /// Along the asymptote with this angle (degrees, from the centroid).

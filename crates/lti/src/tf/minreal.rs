@@ -15,15 +15,62 @@ use crate::{Complex64, LtiError, Polynomial};
 /// pass a smaller `tol` for such data.
 pub const MINREAL_DEFAULT_TOL: f64 = 1e-7;
 
-/// One cancelled pole–zero pair.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// One cancelled (or nearly cancelling) pole–zero pair.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Cancellation {
-    /// The zero that was removed.
+    /// The zero, `[re, im]`.
+    #[serde(serialize_with = "crate::serde_complex::one")]
     pub zero: Complex64,
-    /// The pole that was removed.
+    /// The pole, `[re, im]`.
+    #[serde(serialize_with = "crate::serde_complex::one")]
     pub pole: Complex64,
-    /// `|pole - zero|`.
+    /// `|pole - zero|`; exactly 0 for an exact common factor.
     pub distance: f64,
+}
+
+/// Pairs poles with zeros closest first, each root used at most once, keeping the pairs that
+/// `close(pole, distance)` accepts. Returns the pairs and which poles and zeros they used.
+pub(crate) fn pair_closest(
+    poles: &[Complex64],
+    zeros: &[Complex64],
+    close: impl Fn(Complex64, f64) -> bool,
+) -> (Vec<Cancellation>, Vec<bool>, Vec<bool>) {
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    for (i, p) in poles.iter().enumerate() {
+        for (j, z) in zeros.iter().enumerate() {
+            let d = (p - z).norm();
+            if close(*p, d) {
+                pairs.push((d, i, j));
+            }
+        }
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut pole_used = vec![false; poles.len()];
+    let mut zero_used = vec![false; zeros.len()];
+    let mut cancelled = Vec::new();
+    for (d, i, j) in pairs {
+        if pole_used[i] || zero_used[j] {
+            continue;
+        }
+        pole_used[i] = true;
+        zero_used[j] = true;
+        cancelled.push(Cancellation {
+            zero: zeros[j],
+            pole: poles[i],
+            distance: d,
+        });
+    }
+    (cancelled, pole_used, zero_used)
+}
+
+/// The roots not marked used.
+pub(crate) fn unused(roots: &[Complex64], used: &[bool]) -> Vec<Complex64> {
+    roots
+        .iter()
+        .zip(used)
+        .filter(|(_, u)| !**u)
+        .map(|(r, _)| *r)
+        .collect()
 }
 
 impl TransferFunction {
@@ -48,44 +95,13 @@ impl TransferFunction {
         }
         let zeros = self.zeros()?;
         let poles = self.poles()?;
-        let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
-        for (i, z) in zeros.iter().enumerate() {
-            for (j, p) in poles.iter().enumerate() {
-                let d = (p - z).norm();
-                if d <= tol * p.norm().max(1.0) {
-                    pairs.push((d, i, j));
-                }
-            }
-        }
-        if pairs.is_empty() {
+        let (cancelled, pole_used, zero_used) =
+            pair_closest(&poles, &zeros, |p, d| d <= tol * p.norm().max(1.0));
+        if cancelled.is_empty() {
             return Ok((self.clone(), Vec::new()));
         }
-        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut zero_used = vec![false; zeros.len()];
-        let mut pole_used = vec![false; poles.len()];
-        let mut cancelled = Vec::new();
-        for (d, i, j) in pairs {
-            if zero_used[i] || pole_used[j] {
-                continue;
-            }
-            zero_used[i] = true;
-            pole_used[j] = true;
-            cancelled.push(Cancellation {
-                zero: zeros[i],
-                pole: poles[j],
-                distance: d,
-            });
-        }
-        let keep = |roots: &[Complex64], used: &[bool]| -> Vec<Complex64> {
-            roots
-                .iter()
-                .zip(used)
-                .filter(|(_, u)| !**u)
-                .map(|(r, _)| *r)
-                .collect()
-        };
-        let num = Polynomial::from_roots(&keep(&zeros, &zero_used)).scale(self.zpk_gain());
-        let den = Polynomial::from_roots(&keep(&poles, &pole_used));
+        let num = Polynomial::from_roots(&unused(&zeros, &zero_used)).scale(self.zpk_gain());
+        let den = Polynomial::from_roots(&unused(&poles, &pole_used));
         Ok((TransferFunction::new(num, den)?, cancelled))
     }
 }
