@@ -213,8 +213,9 @@ where
     pw[0] = p;
     fw[0] = a0;
     for b in 1..BLOCK {
-        for c in 0..N {
-            pw[b][c] = matvec(&p, &pw[b - 1][c]);
+        let prev = pw[b - 1];
+        for (col, prev_col) in pw[b].iter_mut().zip(&prev) {
+            *col = matvec(&p, prev_col);
         }
         let pf = matvec(&p, &fw[b - 1]);
         for i in 0..N {
@@ -229,7 +230,7 @@ where
     sink(0, 0.0, &x[..n], u);
     while k + 1 < n_samples {
         let split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
-        if k + BLOCK as u64 <= n_samples - 1
+        if k + (BLOCK as u64) < n_samples
             && split_at >= k + BLOCK as u64
             && (1..=need).all(|j| u_at(k + j) == u)
         {
