@@ -13,7 +13,10 @@ pub mod analysis;
 pub mod compensator;
 pub mod error;
 pub mod loops;
+pub mod paper_designs;
 pub mod sensed;
+pub mod sweep;
+pub mod tune;
 
 pub use compensator::Compensator;
 pub use error::DesignError;

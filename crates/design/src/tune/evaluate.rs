@@ -1,0 +1,329 @@
+//! Scoring a design: the closed-loop poles split into the **structural** modes no compensator
+//! on this channel can move and the **movable** rest, and the three criteria computed on them.
+//!
+//! # Structural modes
+//! The modes no compensator on the loop's channel can move ([`structure`](super::structure):
+//! exact, from the plant's sparsity) are the structural limit of the loop: listed in every
+//! result, counted in the verdict, and left out of the criteria, which are computed on the
+//! closed-loop poles of the reduced loop (the movable modes) — no matching of poles is involved.
+//! On the paper's plants they are the integrators the loop cannot see (the yaw angle in every
+//! loop, the roll angle in the θ-loop on Eq. 2).
+//!
+//! # Criteria (what a design maximises)
+//! - [`Criterion::NutationDamping`] — the paper's: the smallest damping ratio
+//!   `ζ = −Re λ/|λ|` among the movable oscillatory poles (`Im λ ≠ 0`: the nutation modes) and
+//!   the movable **fast** real poles (`|λ| ≥ SLOW_MODE_RATE`; stable ones count `ζ = 1`, an
+//!   unstable one `ζ = −1`). The paper read both off its root loci, so a design with a
+//!   diverging fast real pole does not satisfy it however damped its nutation; the **slow** real
+//!   modes, which the paper did not look at, are left out (they are reported in every result).
+//! - [`Criterion::AllModesDamping`] — the smallest `ζ` among **all** movable poles: a stable real
+//!   pole counts `ζ = 1` however slow, an unstable one `ζ = −1`, a marginal one
+//!   (`|Re λ| ≤ MARGINAL_TOL`) `ζ = 0`. How slow the slowest mode is, is the decay rate's job.
+//! - [`Criterion::DecayRate`] — the slowest decay rate `−max Re λ` over all movable poles, 1/s
+//!   (negative when a movable pole is unstable).
+//!
+//! # Search score
+//! [`score`] is the criterion, except that for the two damping criteria a design with an
+//! unstable pole among the measured ones scores `−1 − σ/(1 + σ)` with `σ = max Re λ` (1/s) of
+//! those poles: in `(−2, −1)`, below every design without such a pole, and rising as the pole
+//! moves left. A search therefore first stabilises, then damps, instead of stalling on the flat
+//! `ζ = −1` of an unstable real pole. Reported values are always the plain criteria.
+
+use super::structure::ChannelSplit;
+use crate::analysis::{ClosedLoop, MARGINAL_TOL};
+use crate::{Compensator, DesignError, Loop};
+use lti::{Complex64, ModeInfo};
+use serde::Serialize;
+
+/// Poles slower than this (`|λ|`, 1/s) are the **slow modes**: the orbit-scale motion (orbital
+/// rate 8.7e-4 rad/s, the gravity-gradient pitch divergence 4.9e-4 1/s, the motor lag 9.7e-4
+/// 1/s) and the integrators, as opposed to the nutation (3.87 rad/s) and the compensator's own
+/// poles (0.1–30 1/s). `1e-2` sits a decade above the first and two below the second.
+pub const SLOW_MODE_RATE: f64 = 1e-2;
+
+/// What a design search maximises (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Criterion {
+    /// The paper's: smallest damping ratio of the movable oscillatory (nutation) modes, the fast
+    /// real modes required stable.
+    NutationDamping,
+    /// Smallest damping ratio over every movable closed-loop mode.
+    AllModesDamping,
+    /// Slowest decay rate `−max Re λ` over every movable mode, 1/s.
+    DecayRate,
+}
+
+impl Criterion {
+    /// Every criterion, in report order.
+    pub const ALL: [Criterion; 3] = [
+        Criterion::NutationDamping,
+        Criterion::AllModesDamping,
+        Criterion::DecayRate,
+    ];
+    /// Names used on the command line and in JSON.
+    pub const NAMES: [&'static str; 3] = ["nutation_damping", "all_modes_damping", "decay_rate"];
+
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+
+    /// Parses a name; `None` if unknown.
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::NAMES
+            .iter()
+            .position(|n| *n == s)
+            .map(|i| Self::ALL[i])
+    }
+}
+
+/// Where a pole sits relative to the imaginary axis ([`MARGINAL_TOL`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stability {
+    /// `Re λ < −MARGINAL_TOL`.
+    Stable,
+    /// `|Re λ| ≤ MARGINAL_TOL`.
+    Marginal,
+    /// `Re λ > MARGINAL_TOL`.
+    Unstable,
+}
+
+impl Stability {
+    /// The class of one pole.
+    pub fn of(pole: Complex64) -> Self {
+        if pole.re > MARGINAL_TOL {
+            Stability::Unstable
+        } else if pole.re.abs() <= MARGINAL_TOL {
+            Stability::Marginal
+        } else {
+            Stability::Stable
+        }
+    }
+}
+
+/// One closed-loop mode with its modal data and role.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModeReport {
+    /// Pole, natural frequency, damping ratio, time constant or time to double, period.
+    #[serde(flatten)]
+    pub info: ModeInfo,
+    /// Stable, marginal or unstable.
+    pub stability: Stability,
+    /// Whether `Im λ ≠ 0`.
+    pub oscillatory: bool,
+    /// Whether the mode is structural: no compensator on this channel moves it.
+    pub structural: bool,
+    /// Whether `|λ| < SLOW_MODE_RATE`.
+    pub slow: bool,
+}
+
+/// The verdict on a closed loop: never `Stable` while a pole is on or right of the axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum Verdict {
+    /// Every pole has `Re λ < −MARGINAL_TOL`.
+    Stable,
+    /// No pole right of the axis, but some on it (integrators, undamped oscillations).
+    Marginal {
+        /// How many poles are marginal.
+        marginal: usize,
+        /// How many of them are structural.
+        structural: usize,
+    },
+    /// Some pole has `Re λ > MARGINAL_TOL`.
+    Unstable {
+        /// How many poles are unstable.
+        unstable: usize,
+        /// How many of them are structural.
+        structural: usize,
+    },
+}
+
+/// A design evaluated on its loop: every closed-loop mode and every criterion.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignEvaluation {
+    /// The compensator, `C(s) = K ∏(s − z)/∏(s − p)`.
+    pub compensator: Compensator,
+    /// The root-locus parameter `k` of `1 + k C0 G = 0` (crate docs).
+    pub root_locus_gain: f64,
+    /// Closed-loop poles, `[re, im]`.
+    #[serde(serialize_with = "lti::serde_complex::list")]
+    pub closed_loop_poles: Vec<Complex64>,
+    /// Every closed-loop mode, in the order of `closed_loop_poles`.
+    pub modes: Vec<ModeReport>,
+    /// Smallest damping ratio of the movable oscillatory modes alone.
+    pub oscillatory_damping: Option<f64>,
+    /// The paper's criterion ([`Criterion::NutationDamping`]).
+    pub nutation_damping: Option<f64>,
+    /// Smallest damping ratio over all movable modes.
+    pub all_modes_damping: Option<f64>,
+    /// Slowest decay rate over all movable modes, 1/s.
+    pub decay_rate_per_s: Option<f64>,
+    /// Whether every movable mode is strictly stable (the structural ones aside).
+    pub movable_modes_stable: bool,
+    /// The verdict over **all** poles, structural ones included.
+    pub verdict: Verdict,
+    /// The analysis' flagged poles with their causes (PBH tests, [`crate::analysis`]).
+    pub flagged: Vec<crate::analysis::FlaggedPole>,
+}
+
+impl DesignEvaluation {
+    /// The value of one criterion (`None` when it has no mode to measure).
+    pub fn criterion(&self, c: Criterion) -> Option<f64> {
+        match c {
+            Criterion::NutationDamping => self.nutation_damping,
+            Criterion::AllModesDamping => self.all_modes_damping,
+            Criterion::DecayRate => self.decay_rate_per_s,
+        }
+    }
+
+    /// The slow modes (`|λ| < SLOW_MODE_RATE`), structural ones included.
+    pub fn slow_modes(&self) -> impl Iterator<Item = &ModeReport> {
+        self.modes.iter().filter(|m| m.slow)
+    }
+}
+
+/// The criteria measured on a set of movable poles (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Measures {
+    /// Smallest `ζ` of the movable oscillatory poles.
+    pub oscillatory: Option<f64>,
+    /// [`Criterion::NutationDamping`].
+    pub nutation: Option<f64>,
+    /// Largest `Re λ` among the poles `nutation` measures, 1/s.
+    pub nutation_max_re: Option<f64>,
+    /// [`Criterion::AllModesDamping`].
+    pub all_modes: Option<f64>,
+    /// [`Criterion::DecayRate`], 1/s.
+    pub decay_rate: Option<f64>,
+}
+
+fn min_opt(a: Option<f64>, v: f64) -> Option<f64> {
+    Some(a.map_or(v, |a| a.min(v)))
+}
+
+/// The criteria of a set of movable poles.
+pub fn measures(movable: &[Complex64]) -> Measures {
+    let mut m = Measures::default();
+    for p in movable {
+        let zeta = damping(*p);
+        if p.im != 0.0 {
+            m.oscillatory = min_opt(m.oscillatory, zeta);
+        }
+        if p.im != 0.0 || p.norm() >= SLOW_MODE_RATE {
+            m.nutation = min_opt(m.nutation, zeta);
+            m.nutation_max_re = Some(m.nutation_max_re.map_or(p.re, |v| v.max(p.re)));
+        }
+        m.all_modes = min_opt(m.all_modes, zeta);
+        m.decay_rate = min_opt(m.decay_rate, -p.re);
+    }
+    m
+}
+
+/// The value a search maximises (module docs, "Search score"); `−∞` when the criterion has no
+/// mode to measure.
+pub fn score(movable: &[Complex64], criterion: Criterion) -> f64 {
+    let m = measures(movable);
+    let penalised = |value: Option<f64>, max_re: Option<f64>| match (value, max_re) {
+        (Some(_), Some(s)) if s > MARGINAL_TOL => -1.0 - s / (1.0 + s),
+        (Some(v), _) => v,
+        (None, _) => f64::NEG_INFINITY,
+    };
+    match criterion {
+        Criterion::NutationDamping => penalised(m.nutation, m.nutation_max_re),
+        Criterion::AllModesDamping => penalised(m.all_modes, m.decay_rate.map(|d| -d)),
+        Criterion::DecayRate => m.decay_rate.unwrap_or(f64::NEG_INFINITY),
+    }
+}
+
+/// `ζ = −Re λ/|λ|`, and 0 for a marginal pole (`|Re λ| ≤ MARGINAL_TOL`: it neither decays nor
+/// grows, whatever the rounding of its real part).
+fn damping(p: Complex64) -> f64 {
+    if p.re.abs() <= MARGINAL_TOL {
+        0.0
+    } else {
+        -p.re / p.norm()
+    }
+}
+
+/// The closed-loop poles of `lp` with compensator `c` (eigenvalues of the closed-loop `A`).
+pub fn closed_loop_poles(lp: &Loop, c: &Compensator) -> Result<Vec<Complex64>, DesignError> {
+    Ok(lp.with_compensator(c.clone()).closed_loop()?.poles()?)
+}
+
+/// Evaluates a design completely: the full closed loop's poles, the verdict and the analysis'
+/// flagged poles ([`Loop::closed_loop_analysis`]), and the criteria on the movable poles (the
+/// reduced loop of `split`).
+pub fn evaluate(
+    lp: &Loop,
+    c: &Compensator,
+    split: &ChannelSplit,
+) -> Result<DesignEvaluation, DesignError> {
+    let designed = lp.with_compensator(c.clone());
+    let closed: ClosedLoop = designed.closed_loop_analysis()?;
+    let movable = closed_loop_poles(&split.reduced, c)?;
+    let m = measures(&movable);
+    let report = |p: Complex64, structural: bool| ModeReport {
+        info: ModeInfo::of(p),
+        stability: Stability::of(p),
+        oscillatory: p.im != 0.0,
+        structural,
+        slow: p.norm() < SLOW_MODE_RATE,
+    };
+    let mut modes: Vec<ModeReport> = movable
+        .iter()
+        .map(|&p| report(p, false))
+        .chain(split.structural.iter().map(|&p| report(p, true)))
+        .collect();
+    modes.sort_by(|a, b| {
+        a.info
+            .pole_re
+            .total_cmp(&b.info.pole_re)
+            .then(a.info.pole_im.total_cmp(&b.info.pole_im))
+    });
+    let count = |st: Stability, structural_only: bool| {
+        modes
+            .iter()
+            .filter(|m| m.stability == st && (!structural_only || m.structural))
+            .count()
+    };
+    // The verdict is taken from the full closed loop's poles (the analysis), the structural
+    // counts from the split; both sets are the same eigenvalues up to rounding.
+    let full = |st: Stability| {
+        closed
+            .closed_loop_poles
+            .iter()
+            .filter(|p| Stability::of(**p) == st)
+            .count()
+    };
+    let verdict = if full(Stability::Unstable) > 0 {
+        Verdict::Unstable {
+            unstable: full(Stability::Unstable),
+            structural: count(Stability::Unstable, true),
+        }
+    } else if full(Stability::Marginal) > 0 {
+        Verdict::Marginal {
+            marginal: full(Stability::Marginal),
+            structural: count(Stability::Marginal, true),
+        }
+    } else {
+        Verdict::Stable
+    };
+    Ok(DesignEvaluation {
+        compensator: c.clone(),
+        root_locus_gain: designed.root_locus_gain(),
+        movable_modes_stable: movable
+            .iter()
+            .all(|p| Stability::of(*p) == Stability::Stable),
+        closed_loop_poles: closed.closed_loop_poles,
+        modes,
+        oscillatory_damping: m.oscillatory,
+        nutation_damping: m.nutation,
+        all_modes_damping: m.all_modes,
+        decay_rate_per_s: m.decay_rate,
+        verdict,
+        flagged: closed.flagged,
+    })
+}
