@@ -41,6 +41,15 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The whole report: the paper's figures reproduced and its claims checked, the model
+    /// audited, a corrected design; DIR/index.html (self-contained), DIR/report.md and the data.
+    Report(ReportArgs),
+    /// Root locus of one loop (features as a table or JSON, the locus as SVG), or the paper's
+    /// whole root-locus figure set with --all.
+    Rlocus(RlocusArgs),
+    /// The paper's classical design of one loop reproduced (criterion, every closed-loop mode,
+    /// best gain, the longitudinal zero sweep) and, with --tune, the automatic tuner's design.
+    Design(DesignArgs),
     /// Scenario files.
     Scenario {
         /// What to do with scenarios.
@@ -147,4 +156,80 @@ pub struct SweepArgs {
     /// Write the metrics CSV to this file instead of stdout.
     #[arg(long)]
     pub out: Option<PathBuf>,
+}
+
+/// `dualspin report`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ReportArgs {
+    /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Output directory (replaced atomically).
+    #[arg(long, default_value = "report")]
+    pub out: PathBuf,
+    /// A short smoke version: every figure, short simulation runs.
+    #[arg(long)]
+    pub quick: bool,
+}
+
+/// `dualspin rlocus`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct RlocusArgs {
+    /// The loop: longitudinal, lateral or directional.
+    #[arg(long = "loop", required_unless_present = "all")]
+    pub loop_name: Option<String>,
+    /// Gains to sweep: pos (k >= 0), neg (k <= 0) or both.
+    #[arg(long, default_value = "both")]
+    pub gain_sign: String,
+    /// Print one JSON document instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the locus as SVG to this file.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Zoom window of the SVG: RE_MIN,RE_MAX,IM_MIN,IM_MAX.
+    #[arg(long, allow_hyphen_values = true)]
+    pub zoom: Option<String>,
+    /// Draw the paper's whole root-locus figure set (Figs 5–12, 17–21, 24–26) into --out.
+    #[arg(long, conflicts_with = "loop_name")]
+    pub all: bool,
+    /// Output directory for --all.
+    #[arg(long, requires = "all")]
+    pub out: Option<PathBuf>,
+    /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+}
+
+/// `dualspin design`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct DesignArgs {
+    /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback).
+    #[arg(long = "loop")]
+    pub loop_name: String,
+    /// Run the automatic tuner (seeded with the paper's design, both gain signs).
+    #[arg(long)]
+    pub tune: bool,
+    /// Plant model: paper_eq2, paper_eq6 or physical (default: the loop's own).
+    #[arg(long)]
+    pub model: Option<String>,
+    /// Tuner criterion: nutation_damping (the paper's), all_modes_damping or decay_rate
+    /// (default: the first two).
+    #[arg(long)]
+    pub criterion: Option<String>,
+    /// Number of real compensator zeros to tune (default: the paper's).
+    #[arg(long)]
+    pub zeros: Option<usize>,
+    /// Number of real compensator poles to tune (default: the paper's).
+    #[arg(long)]
+    pub poles: Option<usize>,
+    /// Largest |K| the tuner may use (default 1e9).
+    #[arg(long)]
+    pub max_gain: Option<f64>,
+    /// Print one JSON document instead of tables.
+    #[arg(long)]
+    pub json: bool,
+    /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
 }

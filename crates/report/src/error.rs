@@ -78,6 +78,24 @@ pub enum ReportError {
         #[source]
         source: dualspin::DualspinError,
     },
+    /// A simulation failed to start (bad settings or model).
+    #[error("{what}: {source}")]
+    Sim {
+        /// Which run.
+        what: String,
+        /// The cause.
+        #[source]
+        source: sim::SimError,
+    },
+    /// An orbit could not be built.
+    #[error("{what}: {source}")]
+    Orbit {
+        /// Which orbit.
+        what: String,
+        /// The cause.
+        #[source]
+        source: orbit::OrbitError,
+    },
     /// JSON serialisation of a figure's data failed.
     #[error("serialising {what}: {reason}")]
     Serialize {

@@ -2,7 +2,8 @@
 //! external reference that a browser would fetch (links to the data files are plain anchors).
 //!
 //! The script runs at the end of `<body>` and checks that every `<svg>` has a nonzero bounding
-//! box; it writes `OK <count>` or `FAIL <ids>` into `#render-check` and sets its
+//! box and that no error event fired (a hook in `<head>` records them); it writes `OK <count>`
+//! or `FAIL <ids and errors>` into `#render-check` and sets its
 //! `data-status` to `ok` or `fail`, which the headless-browser check reads from the DOM.
 
 use super::{Block, Document, Figure, Table};
@@ -22,10 +23,14 @@ figcaption{margin-top:.5em;font-size:.92em}figcaption .note{display:block;color:
 .verdict-contradicted{background:#fde8e8}pre{background:#f6f6f6;padding:.6em;overflow-x:auto}\
 nav ol{columns:2}#render-check{color:#888;font-size:.8em}";
 
+/// Records every error event (script errors, failed resources) for the render check.
+const ERROR_HOOK: &str = "window.__renderErrors=[];window.addEventListener('error',function(e){\
+window.__renderErrors.push(String(e.message||(e.target&&e.target.tagName)||'error'));},true);";
+
 const CHECK_SCRIPT: &str = "(function(){var s=document.querySelectorAll('svg'),bad=[];\
 for(var i=0;i<s.length;i++){var r=s[i].getBoundingClientRect();\
 if(!(r.width>0&&r.height>0)){var f=s[i].closest('figure');bad.push(f?f.id:String(i));}}\
-var m=document.getElementById('render-check');\
+bad=bad.concat(window.__renderErrors||[]);var m=document.getElementById('render-check');\
 m.setAttribute('data-status',bad.length?'fail':'ok');\
 m.textContent=bad.length?'FAIL '+bad.join(' '):'OK '+s.length;})();";
 
@@ -36,7 +41,7 @@ pub fn render(doc: &Document) -> String {
         out,
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
-         <title>{}</title><style>{STYLE}</style></head><body>\n<h1>{}</h1>\n",
+         <title>{}</title><style>{STYLE}</style><script>{ERROR_HOOK}</script></head><body>\n<h1>{}</h1>\n",
         escape(&doc.title),
         escape(&doc.title)
     );

@@ -10,7 +10,7 @@
 
 use super::clip::{Window, clip_polyline};
 use super::style::{self, FONT, HEIGHT_PX, LABEL_PX, SMALL_PX, TITLE_PX, WIDTH_PX};
-use super::ticks::tick_label;
+use super::ticks::{snap, tick_label};
 use crate::ReportError;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -105,8 +105,8 @@ impl LocusFigure {
                 .y_desc("Im s (rad/s)")
                 .axis_desc_style((FONT, LABEL_PX))
                 .label_style((FONT, SMALL_PX))
-                .x_label_formatter(&|v| tick_label(*v))
-                .y_label_formatter(&|v| tick_label(*v))
+                .x_label_formatter(&|v| tick_label(snap(*v, w.x_max - w.x_min)))
+                .y_label_formatter(&|v| tick_label(snap(*v, w.y_max - w.y_min)))
                 .disable_mesh()
                 .draw()
                 .map_err(|e| err(&e))?;
@@ -214,8 +214,10 @@ impl LocusFigure {
                     ))
                     .map_err(e)?;
             }
-            if let Some(start) = parts.first().and_then(|p| p.first()) {
-                label(chart, *start, &format!("ωn={}", tick_label(wn)), w)?;
+            // Circles are labelled where they cross the negative real axis, rays at the top
+            // edge, so the two sets of labels do not collide.
+            if w.contains([-wn, 0.0]) {
+                label(chart, [-wn, 0.0], &format!("ωn={}", tick_label(wn)), w)?;
             }
         }
         if let Some(a) = &self.asymptotes {

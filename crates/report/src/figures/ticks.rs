@@ -23,6 +23,12 @@ pub fn tick_label(v: f64) -> String {
     }
 }
 
+/// `v`, or exactly 0 when it is rounding noise of a tick at zero: `|v| < 1e-9·span` (a tick
+/// generator's arithmetic leaves about `eps·span`, far below 1e-9 of the axis span).
+pub fn snap(v: f64, span: f64) -> f64 {
+    if v.abs() < 1e-9 * span.abs() { 0.0 } else { v }
+}
+
 fn trim(s: &str) -> String {
     if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -33,7 +39,7 @@ fn trim(s: &str) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::tick_label;
+    use super::{snap, tick_label};
 
     #[test]
     fn labels_are_short_and_exact_enough() {
@@ -43,5 +49,7 @@ mod tests {
         assert_eq!(tick_label(300000.0), "3e5");
         assert_eq!(tick_label(2.5e-7), "2.5e-7");
         assert_eq!(tick_label(100.0), "100");
+        assert_eq!(tick_label(snap(-2.78e-17, 0.3)), "0");
+        assert_eq!(snap(1e-4, 0.3), 1e-4);
     }
 }

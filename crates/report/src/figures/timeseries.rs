@@ -7,7 +7,7 @@
 
 use super::clip::Window;
 use super::style::{self, FONT, HEIGHT_PX, LABEL_PX, SMALL_PX, TITLE_PX, WIDTH_PX};
-use super::ticks::tick_label;
+use super::ticks::{snap, tick_label};
 use crate::ReportError;
 use plotters::prelude::*;
 use serde::Serialize;
@@ -66,8 +66,8 @@ impl TimeSeriesPlot {
                 .y_desc(&self.y_label)
                 .axis_desc_style((FONT, LABEL_PX))
                 .label_style((FONT, SMALL_PX))
-                .x_label_formatter(&|v| tick_label(*v))
-                .y_label_formatter(&|v| tick_label(*v))
+                .x_label_formatter(&|v| tick_label(snap(*v, window.x_max - window.x_min)))
+                .y_label_formatter(&|v| tick_label(snap(*v, window.y_max - window.y_min)))
                 .light_line_style(RGBColor(235, 235, 235))
                 .bold_line_style(RGBColor(210, 210, 210))
                 .draw()

@@ -1,0 +1,55 @@
+//! `dualspin report`: the paper reproduced, audited and corrected, written to a directory.
+//!
+//! The report is built in memory ([`report::content::build::build_report`]) and written
+//! atomically ([`report::document::writer::write`]): a failed run leaves the previous report
+//! (or nothing) in place. A progress bar is drawn on stderr when stderr is a terminal.
+
+use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use report::content::build::{ReportOptions, build_report};
+use scenario::Scenario;
+use std::io::IsTerminal;
+use std::path::Path;
+
+/// Builds and writes the report of `scenario` to `out`.
+pub fn run(scenario: &Scenario, out: &Path, quick: bool) -> Result<()> {
+    let started = std::time::Instant::now();
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = ProgressBar::new(report::content::build::STEPS.len() as u64);
+        b.set_style(
+            ProgressStyle::with_template("{spinner} [{bar:30}] {pos}/{len} {msg}")
+                .expect("the template is valid")
+                .progress_chars("=> "),
+        );
+        b
+    });
+    let doc = build_report(
+        scenario,
+        &ReportOptions { quick },
+        &mut |done, _total, next| {
+            if let Some(b) = &bar {
+                b.set_position(done as u64);
+                b.set_message(next.to_string());
+            }
+        },
+    )
+    .context("building the report")?;
+    if let Some(b) = &bar {
+        b.set_message("writing");
+    }
+    let written = report::document::writer::write(&doc, out)
+        .with_context(|| format!("writing the report to {}", out.display()))?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let figures = doc.figures().count();
+    println!(
+        "wrote {} ({} figures, {} files) in {:.1} s: open {}",
+        written.dir.display(),
+        figures,
+        written.files.len(),
+        started.elapsed().as_secs_f64(),
+        written.dir.join("index.html").display()
+    );
+    Ok(())
+}

@@ -1,0 +1,230 @@
+//! `dualspin rlocus`: the root locus of one loop (features as JSON or a table, the locus as
+//! SVG, optionally zoomed), or the paper's whole root-locus figure set with `--all`.
+//!
+//! Convention (lti::rlocus, design): the locus of `1 + k·C0(s)·G(s) = 0`, `C0` the loop's
+//! compensator in unit-gain zero–pole form and `G = y/δe`; a negative-feedback design sits at
+//! `k = K`, a positive-feedback one at `k = −K`.
+
+use crate::output::{complex, num};
+use anyhow::{Context, Result, bail};
+use lti::rlocus::{GainSign, RootLocus};
+use report::content::locus_view::{LocusView, locus_figure, locus_of};
+use report::figures::Window;
+use scenario::Scenario;
+use std::path::Path;
+
+/// What `dualspin rlocus` was asked to do.
+pub struct Request<'a> {
+    /// The loop's name.
+    pub loop_name: Option<&'a str>,
+    /// `pos`, `neg` or `both`.
+    pub gain_sign: &'a str,
+    /// Print JSON.
+    pub json: bool,
+    /// Write the locus as SVG here.
+    pub svg: Option<&'a Path>,
+    /// `RE_MIN,RE_MAX,IM_MIN,IM_MAX`.
+    pub zoom: Option<&'a str>,
+    /// Draw the paper's whole figure set.
+    pub all: bool,
+    /// Directory for `--all`.
+    pub out: Option<&'a Path>,
+}
+
+/// Parses `--gain-sign`.
+pub fn parse_sign(s: &str) -> Result<GainSign> {
+    Ok(match s {
+        "pos" | "positive" => GainSign::Positive,
+        "neg" | "negative" => GainSign::Negative,
+        "both" => GainSign::Both,
+        other => bail!("--gain-sign: unknown sign `{other}` (valid: pos, neg, both)"),
+    })
+}
+
+/// Parses `--zoom RE_MIN,RE_MAX,IM_MIN,IM_MAX`.
+pub fn parse_zoom(s: &str) -> Result<Window> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .with_context(|| {
+            format!("--zoom: expected four numbers RE_MIN,RE_MAX,IM_MIN,IM_MAX, found `{s}`")
+        })?;
+    if v.len() != 4 {
+        bail!(
+            "--zoom: expected four numbers RE_MIN,RE_MAX,IM_MIN,IM_MAX, found {}",
+            v.len()
+        );
+    }
+    Window::new(v[0], v[1], v[2], v[3]).with_context(|| {
+        format!("--zoom: need finite bounds with RE_MIN < RE_MAX and IM_MIN < IM_MAX, found `{s}`")
+    })
+}
+
+/// Runs the command.
+pub fn run(scenario: &Scenario, req: &Request<'_>) -> Result<()> {
+    if req.all {
+        let dir = req.out.unwrap_or(Path::new("rlocus"));
+        return all(scenario, dir);
+    }
+    let Some(name) = req.loop_name else {
+        bail!(
+            "--loop: give a loop (longitudinal, lateral, directional), or --all for the paper's figure set"
+        );
+    };
+    let sign = parse_sign(req.gain_sign)?;
+    let window = req.zoom.map(parse_zoom).transpose()?;
+    let lp = scenario
+        .loop_named(name)
+        .map_err(|e| anyhow::anyhow!("--loop: {e}"))?;
+    let locus = locus_of(&lp, sign)?;
+    let kd = lp.root_locus_gain();
+    if let Some(path) = req.svg {
+        let mut marked = Vec::new();
+        if in_sign(sign, kd) {
+            marked.push((format!("design k = {}", num(kd)), kd));
+        }
+        let fig = locus_figure(
+            &locus,
+            &LocusView {
+                title: format!(
+                    "Root locus, {} loop ({}-feedback on {})",
+                    lp.name(),
+                    lp.sensed().name(),
+                    lp.model()
+                ),
+                sign,
+                marked,
+                window,
+            },
+        )?;
+        write_atomic(path, &fig.to_svg()?)?;
+    }
+    if req.json {
+        println!("{}", serde_json::to_string_pretty(&json(&locus, kd)?)?);
+    } else {
+        print!("{}", table(&lp, &locus, kd)?);
+    }
+    Ok(())
+}
+
+fn in_sign(sign: GainSign, k: f64) -> bool {
+    match sign {
+        GainSign::Positive => k >= 0.0,
+        GainSign::Negative => k <= 0.0,
+        GainSign::Both => true,
+    }
+}
+
+/// The JSON document: the engine's data plus the design gain and its closed-loop poles.
+fn json(locus: &RootLocus, kd: f64) -> Result<serde_json::Value> {
+    let mut v = serde_json::to_value(locus)?;
+    let poles: Vec<[f64; 2]> = locus
+        .closed_loop_poles(kd)?
+        .iter()
+        .map(|z| [z.re, z.im])
+        .collect();
+    v["design"] = serde_json::json!({ "gain": kd, "closed_loop_poles": poles });
+    v["convention"] = serde_json::json!(
+        "1 + k C0(s) G(s) = 0 with C0 the unit-gain compensator and G = y/δe; negative feedback sits at k = K, positive at k = -K"
+    );
+    Ok(v)
+}
+
+fn table(lp: &design::Loop, l: &RootLocus, kd: f64) -> Result<String> {
+    let mut out = format!(
+        "root locus of the {} loop: {}-feedback on {}, 1 + k·C0·G = 0, design at k = {}\n",
+        lp.name(),
+        lp.sensed().name(),
+        lp.model(),
+        num(kd)
+    );
+    let list = |v: &[lti::Complex64]| {
+        v.iter()
+            .map(|z| complex(z.re, z.im))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    out += &format!(
+        "open-loop poles: {}\nopen-loop zeros: {}\n",
+        list(&l.poles),
+        list(&l.zeros)
+    );
+    for c in &l.near_cancellations {
+        out += &format!(
+            "near cancellation: pole {} / zero {} ({} apart), left out of the drawn locus\n",
+            complex(c.pole.re, c.pole.im),
+            complex(c.zero.re, c.zero.im),
+            num(c.distance)
+        );
+    }
+    if let Some(c) = l.asymptotes.centroid {
+        out += &format!(
+            "asymptotes: centroid {}, angles k>0 {:?} deg, k<0 {:?} deg\n",
+            num(c),
+            l.asymptotes.angles_deg.positive,
+            l.asymptotes.angles_deg.negative
+        );
+    }
+    for b in &l.breakaway_points {
+        out += &format!(
+            "breakaway/break-in: s = {}, k = {}\n",
+            complex(b.s.re, b.s.im),
+            num(b.gain)
+        );
+    }
+    for c in &l.imaginary_axis_crossings {
+        out += &format!(
+            "jω crossing: ω = {} rad/s, k = {}\n",
+            num(c.omega),
+            num(c.gain)
+        );
+    }
+    out += &format!(
+        "closed-loop poles at the design gain: {}\n{} gains sampled, {}\n",
+        list(&l.closed_loop_poles(kd)?),
+        l.gains.len(),
+        if l.complete {
+            "complete"
+        } else {
+            "INCOMPLETE (point budget reached)"
+        }
+    );
+    Ok(out)
+}
+
+/// Writes `text` to `path` through a temporary file renamed into place.
+fn write_atomic(path: &Path, text: &str) -> Result<()> {
+    let tmp = path.with_extension(format!("tmp-{}", std::process::id()));
+    std::fs::write(&tmp, text).with_context(|| format!("--svg: writing {}", tmp.display()))?;
+    std::fs::rename(&tmp, path)
+        .with_context(|| format!("--svg: renaming to {}", path.display()))?;
+    Ok(())
+}
+
+/// The paper's root-locus figure set as `DIR/figNN.svg` plus `DIR/figNN.json` and an index.
+fn all(scenario: &Scenario, dir: &Path) -> Result<()> {
+    let set = report::content::rlocus_set::root_locus_figures(scenario)?;
+    let mut sec = report::Section::new(2, "root-loci", "The paper's root-locus figures");
+    for f in &set.figures {
+        sec.figure(f.clone());
+    }
+    let doc = report::Document {
+        title: format!(
+            "dualspin root-locus figure set, scenario \"{}\"",
+            scenario.name
+        ),
+        header: vec![(
+            "dualspin".into(),
+            format!("version {}", env!("CARGO_PKG_VERSION")),
+        )],
+        sections: vec![sec],
+    };
+    let w = report::document::writer::write(&doc, dir)
+        .with_context(|| format!("--out: writing {}", dir.display()))?;
+    for f in &set.figures {
+        println!("{}: {} — {}", f.label, f.caption, f.note);
+    }
+    println!("wrote {} figures to {}", set.figures.len(), w.dir.display());
+    Ok(())
+}

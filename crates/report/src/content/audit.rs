@@ -1,0 +1,236 @@
+//! Part 2, the audit: the model's internal consistency (the findings, each computed by
+//! `dualspin::findings`), the loops' sign conventions, every unstable or marginal mode of each
+//! published design, and the three loops closed together on the single actuator δe.
+
+use super::fmt::{complex, duration, num, poles};
+use crate::ReportError;
+use crate::document::{DataFile, Figure, Section, Table};
+use crate::figures::{GainMarker, PoleMapFigure, Window};
+use design::analysis::PoleIssue;
+use dualspin::states::DELTA_E;
+use lti::{Complex64, FeedbackSign};
+use scenario::analysis::ScenarioAnalysis;
+use scenario::{ModelId, Scenario};
+
+/// The closed loop with all three loops of the scenario on the single actuator δe of `model`
+/// (each loop added by `StateSpace::feedback_channel_tf`, its own sign), and its poles.
+pub fn shared_actuator_poles(sc: &Scenario, model: ModelId) -> Result<Vec<Complex64>, ReportError> {
+    let mut sys = sc.plant(model)?;
+    for (name, spec) in sc.loops.iter() {
+        let c = spec
+            .compensator
+            .tf()
+            .map_err(ReportError::design(format!("compensator of {name}")))?;
+        sys = sys
+            .feedback_channel_tf(&c, DELTA_E, spec.sensed.index(), spec.feedback)
+            .map_err(ReportError::lti(format!(
+                "closing {name} on {}",
+                model.name()
+            )))?;
+    }
+    let mut p = sys
+        .poles()
+        .map_err(ReportError::lti("poles of the shared-actuator loop"))?;
+    p.sort_by(|a, b| b.re.total_cmp(&a.re).then(a.im.total_cmp(&b.im)));
+    Ok(p)
+}
+
+fn sign_name(s: FeedbackSign) -> &'static str {
+    match s {
+        FeedbackSign::Negative => "negative",
+        FeedbackSign::Positive => "positive",
+    }
+}
+
+/// The audit section.
+pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, ReportError> {
+    let mut s = Section::new(2, "part-2", "Part 2 — Audit");
+    s.paragraph(
+        "Conventions (dualspin everywhere): stability axes Z_S to nadir, Y_S the orbit normal and spin axis, X_S = Y_S × Z_S; states x = [p q r φ θ ψ] (rad/s, rad), inputs [δe (V), δn (rad/s)]. A loop feeds one sensed state y back into the armature voltage: negative feedback δe = δe_ref − C(s)·y, positive δe = δe_ref + C(s)·y; its root locus 1 + k·C0(s)·G(s) = 0 sits at k = K (negative) or k = −K (positive). A closed-loop pole is unstable when Re λ > 1e-12 1/s and marginal when |Re λ| ≤ 1e-12 1/s (design::analysis::MARGINAL_TOL).",
+    );
+    let mut rows = Vec::new();
+    for f in &a.findings {
+        rows.push(vec![
+            f.id.to_string(),
+            f.title.to_string(),
+            f.quantity.to_string(),
+            num(f.paper_value),
+            num(f.our_value),
+            format!("{:.3}", f.relative_difference),
+            f.explanation.to_string(),
+        ]);
+    }
+    s.paragraph("Internal consistency of the printed model: every value below is computed from the printed matrices, the parameters identified from them and our derivations (dualspin::findings); none is typed in.");
+    s.table(Table {
+        id: "findings".into(),
+        caption:
+            "Findings: where the printed numbers contradict the printed formulas or the physics"
+                .into(),
+        header: [
+            "id",
+            "finding",
+            "quantity",
+            "paper",
+            "ours",
+            "relative difference",
+            "why",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+    });
+
+    let mut rows = Vec::new();
+    for (name, l) in &a.loops {
+        rows.push(vec![
+            name.to_string(),
+            format!("{}-feedback on {}", l.sensed.name(), l.model),
+            super::fmt::num(l.compensator.gain()),
+            sign_name(l.closed.feedback).into(),
+            num(l.root_locus_gain),
+            l.closed
+                .min_oscillatory_damping
+                .map_or("-".into(), |z| format!("{z:.4}")),
+            if l.closed.stable {
+                "stable"
+            } else {
+                "NOT stable"
+            }
+            .into(),
+            l.other_sign
+                .min_oscillatory_damping
+                .map_or("-".into(), |z| format!("{z:.4}")),
+            if l.other_sign.stable {
+                "stable"
+            } else {
+                "NOT stable"
+            }
+            .into(),
+            sign_name(l.nutation_damping_sign).into(),
+        ]);
+    }
+    s.paragraph("Sign conventions: the paper prints its gains without one consistent feedback convention. For each loop the sign that damps nutation (the larger smallest oscillatory damping ratio of the two signs) is the one the scenario uses; the other sign is shown for comparison.");
+    s.table(Table {
+        id: "loop-signs".into(),
+        caption: "Feedback sign of each printed design".into(),
+        header: [
+            "loop",
+            "sensor and model",
+            "printed gain K",
+            "sign used",
+            "root-locus k",
+            "min ζ (sign used)",
+            "verdict (sign used)",
+            "min ζ (other sign)",
+            "verdict (other sign)",
+            "sign that damps nutation",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+    });
+
+    let mut rows = Vec::new();
+    for (name, l) in &a.loops {
+        for f in &l.closed.flagged {
+            let (kind, t2) = match f.issue {
+                PoleIssue::Unstable { time_to_double_s } => {
+                    ("unstable", duration(time_to_double_s))
+                }
+                PoleIssue::Marginal => ("marginal", "-".into()),
+            };
+            rows.push(vec![
+                name.to_string(),
+                complex(f.pole),
+                kind.into(),
+                t2,
+                if f.reachable_from_input { "yes" } else { "no" }.into(),
+                if f.visible_to_sensor { "yes" } else { "no" }.into(),
+                f.cause.clone(),
+            ]);
+        }
+    }
+    s.paragraph("Every unstable or marginal closed-loop mode of each published design, with the loop's own sign. Reachability and visibility are PBH tests of the closed loop against δe_ref and the sensed state (tolerance 1e-10).");
+    s.table(Table {
+        id: "flagged-modes".into(),
+        caption: "Unstable and marginal modes of the published designs".into(),
+        header: [
+            "loop",
+            "pole (1/s)",
+            "kind",
+            "time to double",
+            "reachable from δe_ref",
+            "visible to the sensor",
+            "cause",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+    });
+
+    // The three loops on one actuator.
+    let eq6 = shared_actuator_poles(sc, ModelId::PaperEq6)?;
+    let eq2 = shared_actuator_poles(sc, ModelId::PaperEq2)?;
+    let phys = shared_actuator_poles(sc, ModelId::Physical)?;
+    let worst = |p: &[Complex64]| p.first().copied().unwrap_or_default();
+    s.paragraph(format!(
+        "The paper designs and simulates each loop alone, but the three controllers drive the same armature voltage δe. Closing all three at once (θ-, p- and r-feedback with the scenario's compensators and signs, each added with StateSpace::feedback_channel_tf) gives, on Eq. 6, the rightmost pole {} ({}); on Eq. 2 {}; on the consistent model {}. The combined loop is {} on the paper's own model.",
+        complex(worst(&eq6)),
+        if worst(&eq6).re > 0.0 {
+            format!("doubling every {}", duration(std::f64::consts::LN_2 / worst(&eq6).re))
+        } else {
+            "stable".into()
+        },
+        complex(worst(&eq2)),
+        complex(worst(&phys)),
+        if worst(&eq6).re > design::analysis::MARGINAL_TOL { "unstable" } else { "not unstable" }
+    ));
+    s.table(Table {
+        id: "shared-actuator".into(),
+        caption: "Poles of the three loops closed together on δe".into(),
+        header: ["model", "closed-loop poles (1/s), rightmost first"]
+            .map(String::from)
+            .to_vec(),
+        rows: vec![
+            vec!["paper Eq. 6".into(), poles(&eq6)],
+            vec!["paper Eq. 2".into(), poles(&eq2)],
+            vec!["consistent 7-state model".into(), poles(&phys)],
+        ],
+    });
+    let xy = |v: &[Complex64]| v.iter().map(|z| [z.re, z.im]).collect::<Vec<_>>();
+    let mut sets = vec![GainMarker {
+        label: "all three loops on δe (Eq. 6)".into(),
+        poles: xy(&eq6),
+    }];
+    for (name, l) in &a.loops {
+        sets.push(GainMarker {
+            label: format!("{name} loop alone"),
+            poles: xy(&l.closed.closed_loop_poles),
+        });
+    }
+    let window = Window::new(-3.5, 1.5, -5.0, 5.0).expect("finite, ordered bounds");
+    let map = PoleMapFigure {
+        title: "Closed-loop poles: each loop alone and all three on δe".into(),
+        sets,
+        open_loop_poles: Vec::new(),
+        damping_rays: vec![0.05, 0.1, 0.2, 0.4, 0.7],
+        wn_circles_rad_s: vec![1.0, 2.0, 4.0],
+        window,
+    };
+    let data = serde_json::to_string(&map).map_err(|e| ReportError::Serialize {
+        what: "shared-actuator pole map".into(),
+        reason: e.to_string(),
+    })?;
+    s.figure(Figure {
+        id: "audit-shared-actuator".into(),
+        label: "Figure A1".into(),
+        caption: "Closed-loop poles of each published loop alone and of the three loops sharing δe (window −3.5…1.5 1/s, ±5 rad/s; the compensator pole at −25.8 and the slow modes are in the table).".into(),
+        note: "Computed with the scenario's compensators and signs on the paper's Eq. 6 (the lateral and directional loops' own model; the longitudinal loop was designed on Eq. 2).".into(),
+        svg: map.to_svg()?,
+        data: vec![DataFile {
+            name: "audit-shared-actuator.json".into(),
+            contents: data,
+        }],
+    });
+    Ok(s)
+}

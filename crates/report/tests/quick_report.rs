@@ -1,0 +1,189 @@
+//! The `--quick` report end to end through the library: every figure the issue lists, each
+//! with the paper's label and caption; every claim with a verdict; values checked against
+//! independent numbers (the paper's printed design, physics.md's eigenvalues).
+
+use report::content::build::{ReportOptions, build_report};
+use report::content::claims::Verdict;
+use report::{Block, Document};
+use scenario::Scenario;
+
+/// The figures of the paper the report must regenerate (issue 6: Figs 2–3, 5–12, 14–15,
+/// 17–21, 24–26, 29–32, 34–37, 39–42 computed; Figs 4, 13, 16, 22, 23, 27, 28, 33, 38
+/// diagrams), typed from the issue, not from the report's own catalogue.
+const LISTED: [std::ops::RangeInclusive<u32>; 9] = [
+    2..=3,
+    4..=4,
+    5..=13,
+    14..=15,
+    16..=16,
+    17..=22,
+    23..=27,
+    28..=33,
+    34..=42,
+];
+
+/// A few captions as the paper prints them (subscripts written `_S`).
+const CAPTIONS: [(u32, &str); 5] = [
+    (5, "Root-Locus for θ_S-feedback with K_θ < 0"),
+    (12, "Zoom for coalescent/breakaway point"),
+    (21, "Root-Locus for p-feedback compensated gain margin"),
+    (
+        28,
+        "Attitude Dynamics Simulation Diagram in Longitudinal Mode",
+    ),
+    (42, "Plot of ψ_S; input δe_ref; e = 0.2; 10 Periode"),
+];
+
+fn quick() -> Document {
+    let mut steps = Vec::new();
+    let doc = build_report(
+        &Scenario::paper_default(),
+        &ReportOptions { quick: true },
+        &mut |done, total, _| steps.push((done, total)),
+    )
+    .expect("the quick report builds");
+    let total = report::content::build::STEPS.len();
+    assert_eq!(
+        steps.last(),
+        Some(&(total, total)),
+        "progress reaches the end"
+    );
+    assert!(
+        steps.windows(2).all(|w| w[0].0 < w[1].0),
+        "progress is monotonic"
+    );
+    doc
+}
+
+#[test]
+fn every_listed_figure_is_present_captioned_and_drawn() {
+    let doc = quick();
+    let figures: Vec<_> = doc.figures().collect();
+    for n in LISTED.iter().cloned().flatten() {
+        let id = format!("fig{n:02}");
+        let f = figures
+            .iter()
+            .find(|f| f.id == id)
+            .unwrap_or_else(|| panic!("Fig. {n} missing"));
+        assert_eq!(f.label, format!("Fig. {n}"));
+        assert!(!f.caption.is_empty() && !f.note.is_empty(), "Fig. {n}");
+        assert!(
+            f.svg.starts_with("<svg") && f.svg.ends_with("</svg>\n") || f.svg.ends_with("</svg>"),
+            "Fig. {n}"
+        );
+        assert!(!f.data.is_empty(), "Fig. {n} has its data");
+    }
+    for (n, caption) in CAPTIONS {
+        let f = figures
+            .iter()
+            .find(|f| f.id == format!("fig{n:02}"))
+            .unwrap();
+        assert_eq!(f.caption, caption);
+    }
+    let html = report::document::html::render(&doc);
+    assert!(
+        !html.contains("http://")
+            || html.matches("http://").count()
+                == html.matches("xmlns=\"http://www.w3.org/2000/svg\"").count(),
+        "no network reference besides SVG namespaces"
+    );
+}
+
+#[test]
+fn every_claim_has_a_verdict_backed_by_a_number() {
+    let doc = quick();
+    let claims = doc
+        .tables()
+        .find(|t| t.id == "claims")
+        .expect("claims table");
+    assert!(claims.rows.len() >= 20, "{} claims", claims.rows.len());
+    let verdict = claims.header.iter().position(|h| h == "verdict").unwrap();
+    let measured = claims.header.iter().position(|h| h == "measured").unwrap();
+    for r in &claims.rows {
+        let v = &r[verdict];
+        assert!(
+            ["reproduced", "differs:", "contradicted:", "not-measured:"]
+                .iter()
+                .any(|p| v.starts_with(p)),
+            "{v}"
+        );
+        assert!(
+            r[measured].chars().any(|c| c.is_ascii_digit()),
+            "no number in {:?}",
+            r
+        );
+    }
+    // The lateral design leaves the slow divergence +1.17e-3 1/s (physics.md §4.10).
+    let lateral = claims
+        .rows
+        .iter()
+        .find(|r| r[0].starts_with("5.2 (Eq. 8"))
+        .expect("lateral design claim");
+    assert!(lateral[verdict].starts_with("contradicted") && lateral[verdict].contains("0.001172"));
+}
+
+#[test]
+fn the_three_loops_on_one_actuator_match_physics_md() {
+    // physics.md §4.10: closing all three loops at once on δe is unstable, +0.76 ± 2.51j.
+    let p = report::content::audit::shared_actuator_poles(
+        &Scenario::paper_default(),
+        scenario::ModelId::PaperEq6,
+    )
+    .unwrap();
+    let worst = p[0];
+    assert!(
+        (worst.re - 0.76).abs() < 0.005 && (worst.im.abs() - 2.51).abs() < 0.005,
+        "{worst}"
+    );
+}
+
+#[test]
+fn the_zero_sweep_finds_the_papers_gain() {
+    // Eq. 5 prints −29800 for the zero −0.498; the gain that maximises the smallest fast-mode
+    // damping ratio on Fig. 10's locus lies within 1 % of it, and its ζ is at least the
+    // design's: physics.md's design poles −0.1208 ± 3.8977j have ζ = 0.1208/3.8996 = 0.03098.
+    let set = report::content::rlocus_set::root_locus_figures(&Scenario::paper_default()).unwrap();
+    let p = set.sweep.iter().find(|p| p.zero == -0.498).unwrap();
+    assert!((p.best_k / -29800.0 - 1.0).abs() < 0.01, "{}", p.best_k);
+    assert!(p.best_zeta >= 0.03098 - 1e-5, "{}", p.best_zeta);
+    assert_eq!(set.sweep.len(), 5);
+    let numbers: Vec<String> = set.figures.iter().map(|f| f.id.clone()).collect();
+    assert_eq!(
+        numbers,
+        [
+            "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12", "fig17",
+            "fig18", "fig19", "fig20", "fig21", "fig24", "fig25", "fig26"
+        ]
+    );
+}
+
+#[test]
+fn verdicts_follow_the_stated_threshold() {
+    use report::content::claims::compare;
+    assert_eq!(compare(60.0, 57.0, "s"), Verdict::Reproduced);
+    assert!(matches!(compare(25.0, 15.3, "s"), Verdict::Differs(w) if w.contains("-39 %")));
+}
+
+#[test]
+fn the_document_has_the_three_parts_and_a_header() {
+    let doc = quick();
+    let ids: Vec<&str> = doc.sections.iter().map(|s| s.id.as_str()).collect();
+    for id in ["part-1", "claims", "part-2", "part-3"] {
+        assert!(ids.contains(&id), "{id}");
+    }
+    let keys: Vec<&str> = doc.header.iter().map(|(k, _)| k.as_str()).collect();
+    for k in [
+        "dualspin",
+        "scenario",
+        "physical parameters",
+        "integrators",
+        "tolerances",
+    ] {
+        assert!(keys.contains(&k), "{k}");
+    }
+    assert!(doc.sections.iter().any(|s| {
+        s.blocks
+            .iter()
+            .any(|b| matches!(b, Block::Table(t) if t.id == "shared-actuator"))
+    }));
+}
