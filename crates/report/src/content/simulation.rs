@@ -22,7 +22,7 @@ use super::claims::{Claim, Verdict, compare};
 use super::fmt::num;
 use crate::ReportError;
 use crate::document::{DataFile, Figure};
-use crate::figures::{Series, TimeSeriesPlot};
+use crate::figures::{Series, TimeSeriesPlot, Window};
 use design::Compensator;
 use dualspin::states::{PHI, PSI, THETA};
 use dualspin::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
@@ -322,6 +322,23 @@ fn figure(number: u32, plot: &TimeSeriesPlot, note: String) -> Result<Figure, Re
     })
 }
 
+/// The y window of a long-run figure: the long-period ranges of its runs with 25 % margins,
+/// so the orbit-driven oscillation is visible under the start-up transient (which the window
+/// cuts; its peak is in the note). `None` when a run diverged or the ranges are degenerate.
+fn long_window(runs: &[&RunResult], angle: usize, t_end_s: f64) -> Option<Window> {
+    if runs.iter().any(|r| r.metrics[angle].diverged) {
+        return None;
+    }
+    let (lo, hi) = runs
+        .iter()
+        .map(|r| r.long_range(angle))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (l, h)| {
+            (a.min(l), b.max(h))
+        });
+    let pad = 0.25 * (hi - lo);
+    Window::new(0.0, t_end_s, lo - pad, hi + pad)
+}
+
 fn metrics_text(m: &AngleMetrics) -> String {
     format!(
         "peak {} deg at {:.1} s, 2 % damping time {}, long-period range [{}, {}] deg{}",
@@ -470,14 +487,14 @@ fn loop_figures(
             .iter()
             .map(|r| r.series(a, format!("e = {}", r.spec.e)))
             .collect(),
-        window: None,
+        window: long_window(&long_e, a, st.long_s),
     };
     let ml = &long_e[2].metrics[a];
     out.figures.push(figure(
         lf.numbers[1],
         &plot,
         format!(
-            "No reference input: only δn(t) and the time-varying gravity gradient drive the loop. e = 0.2: {}.",
+            "No reference input: only δn(t) and the time-varying gravity gradient drive the loop; the vertical axis frames the long-period oscillation (the start-up transient is cut when the runs stay bounded). e = 0.2: {}.",
             metrics_text(ml)
         ),
     )?);
@@ -525,7 +542,7 @@ fn loop_figures(
             .iter()
             .map(|r| r.series(a, format!("i = {}°", r.spec.i_deg)))
             .collect(),
-        window: None,
+        window: long_window(&long_i, a, st.long_s),
     };
     out.figures.push(figure(
         lf.numbers[3],
@@ -558,7 +575,18 @@ fn range_verdict(paper: (f64, f64), r: &RunResult, angle: usize, why_div: &str) 
         return Verdict::Contradicted(why_div.to_string());
     }
     let (lo, hi) = r.long_range(angle);
-    compare(paper.1 - paper.0, hi - lo, "deg peak to peak")
+    match compare(paper.1 - paper.0, hi - lo, "deg peak to peak") {
+        // A range mirrored about zero (the paper's larger excursion on the other side) points
+        // to an opposite sign convention of the angle or of δn.
+        Verdict::Differs(w) if (paper.0 + paper.1) * (lo + hi) < 0.0 => {
+            Verdict::Differs(format!("{w}; our range is mirrored about zero"))
+        }
+        Verdict::Reproduced if (paper.0 + paper.1) * (lo + hi) < 0.0 => Verdict::Differs(
+            "same peak to peak within 10 %, but mirrored about zero (opposite sign convention)"
+                .into(),
+        ),
+        v => v,
+    }
 }
 
 #[allow(clippy::too_many_arguments)]

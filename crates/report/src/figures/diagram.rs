@@ -121,9 +121,15 @@ impl BlockDiagram {
                 .iter()
                 .map(|p| format!("{:.1},{:.1}", px(p[0]), px(p[1])))
                 .collect();
+            // A line into a branch point joins it; every other line ends in an arrowhead.
+            let head = if b.kind == NodeKind::Branch {
+                String::new()
+            } else {
+                format!(r##" marker-end="url(#{marker})""##)
+            };
             let _ = write!(
                 s,
-                r##"<polyline points="{}" fill="none" stroke="#000" stroke-width="1.6" marker-end="url(#{marker})"/>"##,
+                r##"<polyline points="{}" fill="none" stroke="#000" stroke-width="1.6"{head}/>"##,
                 d.join(" ")
             );
             if !e.label.is_empty() {

@@ -125,7 +125,7 @@ impl LocusFigure {
             self.draw_markers(&mut chart, &w).map_err(|e| err(&e))?;
             chart
                 .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
+                .position(SeriesLabelPosition::UpperRight)
                 .background_style(WHITE.mix(0.85))
                 .border_style(RGBColor(120, 120, 120))
                 .label_font((FONT, SMALL_PX))

@@ -5,7 +5,7 @@
 //! their original order, so the drawn envelope is exact to one bucket (a fraction of a pixel at
 //! the figure's width) however many samples there are. The CSV keeps every sample.
 
-use super::clip::Window;
+use super::clip::{Window, clip_polyline};
 use super::style::{self, FONT, HEIGHT_PX, LABEL_PX, SMALL_PX, TITLE_PX, WIDTH_PX};
 use super::ticks::{snap, tick_label};
 use crate::ReportError;
@@ -74,9 +74,26 @@ impl TimeSeriesPlot {
                 .map_err(|e| err(&e))?;
             for (i, s) in self.series.iter().enumerate() {
                 let colour = style::colour(i);
-                let points = decimate(&s.x, &s.y, window.x_min, window.x_max, DRAW_BUCKETS);
+                let points: Vec<[f64; 2]> =
+                    decimate(&s.x, &s.y, window.x_min, window.x_max, DRAW_BUCKETS)
+                        .into_iter()
+                        .map(|(x, y)| [x, y])
+                        .collect();
+                // Only what lies inside the window is drawn (a given window may cut a
+                // transient); the legend entry is drawn once, even if nothing is visible.
+                for part in clip_polyline(&points, &window) {
+                    chart
+                        .draw_series(LineSeries::new(
+                            part.into_iter().map(|p| (p[0], p[1])),
+                            colour.stroke_width(2),
+                        ))
+                        .map_err(|e| err(&e))?;
+                }
                 chart
-                    .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+                    .draw_series(LineSeries::new(
+                        Vec::<(f64, f64)>::new(),
+                        colour.stroke_width(2),
+                    ))
                     .map_err(|e| err(&e))?
                     .label(&s.name)
                     .legend(move |(x, y)| {
