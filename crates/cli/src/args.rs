@@ -77,7 +77,8 @@ pub struct RunArgs {
     #[arg(long = "loop")]
     pub loop_name: String,
     /// Plant model: paper (Eq. 6, time-varying), paper_eq2 (no gravity gradient), physical
-    /// (consistent 7-state model).
+    /// (consistent 7-state model), nonlinear (`simulate` only: quaternion platform–rotor model,
+    /// shown side by side with physical).
     #[arg(long, default_value = "paper")]
     pub model: String,
     /// Reference frame of the physical model: equatorial (spin axis parallel to the pole) or lvlh.

@@ -6,6 +6,7 @@ mod linearize;
 mod report;
 mod rlocus;
 mod simulate;
+mod simulate_nonlinear;
 mod sweep;
 
 use crate::args::{Cli, Command, ScenarioAction};

@@ -8,10 +8,19 @@
 //! * `dop853_default`: DOP853 at rtol 1e-12, atol 1e-14 (the default; more accurate than RK4 at
 //!   0.01 s, see bench/nonlinear_basilisk.py's accuracy table).
 //! * `rk4_dt0.01`: the peer's method and step, for a steps-per-second comparison.
+//!
+//! Open loop, the case bench/nonlinear_basilisk.py runs in Basilisk: the same plant and orbit,
+//! motor off (a free rotor, as Basilisk's reaction wheel at zero torque), 1e-3 rad/s initial
+//! roll rate, group `nonlinear_open_loop_10_orbits`.
+//!
+//! Before timing, the accuracy of each method over 1000 s of the closed loop is printed against
+//! DOP853 at rtol 1e-14 (max |Δθ|, |Δp|).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use design::{Compensator, Loop, SensedState};
-use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
+use dualspin::nonlinear::{
+    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
+};
 use dualspin::{ConsistentModel, dimensional_example};
 use lti::FeedbackSign;
 use nalgebra::SVector;
@@ -55,8 +64,71 @@ fn doublet(t: f64) -> f64 {
     }
 }
 
+/// Max |Δθ| and |Δp| of `integrator` against DOP853 at rtol 1e-14 over 1000 s.
+fn accuracy(s: &NonlinearSetup, lp: &Loop, integrator: NonlinearIntegrator) -> (f64, f64) {
+    let run = |integrator| NonlinearRun {
+        duration_s: 1000.0,
+        integrator,
+        output_step_s: 1.0,
+    };
+    let reference = NonlinearIntegrator::Dop853 {
+        rtol: 1e-14,
+        atol: 1e-16,
+    };
+    let a =
+        simulate_nonlinear(s, Some(lp), doublet, &SVector::zeros(), &run(reference)).expect("runs");
+    let b = simulate_nonlinear(s, Some(lp), doublet, &SVector::zeros(), &run(integrator))
+        .expect("runs");
+    a.states
+        .iter()
+        .zip(&b.states)
+        .fold((0.0, 0.0), |(t, p), (x, y)| {
+            (
+                f64::max(t, (x[4] - y[4]).abs()),
+                f64::max(p, (x[0] - y[0]).abs()),
+            )
+        })
+}
+
 fn bench(c: &mut Criterion) {
     let (s, lp) = setup();
+    for (name, integrator) in [
+        ("dop853_default", NonlinearIntegrator::default()),
+        ("rk4_dt0.01", NonlinearIntegrator::Rk4 { step_s: 0.01 }),
+    ] {
+        let (dt, dp) = accuracy(&s, &lp, integrator);
+        println!(
+            "accuracy over 1000 s, {name}: max |dtheta| = {dt:.2e} rad, max |dp| = {dp:.2e} rad/s"
+        );
+    }
+    let open = NonlinearSetup {
+        model: s.model.with_options(NonlinearOptions {
+            gravity_gradient: true,
+            motor: MotorDrive::Off,
+        }),
+        ..s.clone()
+    };
+    let mut x0 = SVector::zeros();
+    x0[0] = 1e-3;
+    let mut g = c.benchmark_group("nonlinear_open_loop_10_orbits");
+    g.sample_size(10);
+    for (name, integrator) in [
+        ("dop853_default", NonlinearIntegrator::default()),
+        ("rk4_dt0.01", NonlinearIntegrator::Rk4 { step_s: 0.01 }),
+    ] {
+        let run = NonlinearRun {
+            duration_s: TEN_ORBITS_S,
+            integrator,
+            output_step_s: 10.0,
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let traj = simulate_nonlinear(&open, None, |_| 0.0, &x0, &run).expect("runs");
+                black_box(traj.stats)
+            })
+        });
+    }
+    g.finish();
     let mut g = c.benchmark_group("nonlinear_closed_loop_10_orbits");
     g.sample_size(10);
     for (name, integrator) in [

@@ -4,6 +4,7 @@
 //! * [`controller`]: a [`design::Loop`]'s compensator realised as a state space.
 //! * [`orbit_table`]: the orbit at stage times by Hermite interpolation of exact Kepler nodes.
 //! * [`plant`]: the nonlinear plant, the analytic orbit and the compensator as one ODE system.
+//! * [`report`]: a run measured with the linear runs' metrics (`dualspin simulate --model nonlinear`).
 //! * [`run`]: integrator choice and sampled trajectories.
 //! * [`compare`]: nutation frequency, decay rate and long-period motion of nonlinear and linear
 //!   runs side by side.
@@ -15,6 +16,7 @@ pub mod compare;
 pub mod controller;
 pub mod orbit_table;
 pub mod plant;
+pub mod report;
 pub mod run;
 
 pub use compare::{ModelComparison, OscillationFit, compare_models, fit_oscillation};

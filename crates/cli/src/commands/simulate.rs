@@ -193,6 +193,9 @@ pub fn progress_bar(samples: u64) -> Option<ProgressBar> {
 /// Runs `dualspin simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let scenario = load(args.run.scenario.as_deref())?;
+    if args.run.model == "nonlinear" {
+        return super::simulate_nonlinear::run(args, &scenario);
+    }
     let e = args.e.unwrap_or(scenario.orbit.e);
     let i_deg = args.i_deg.unwrap_or(scenario.orbit.i_deg);
     let case = build_case(&args.run, &scenario, e, i_deg)?;

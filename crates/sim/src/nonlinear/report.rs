@@ -1,0 +1,116 @@
+//! A nonlinear run with the same metrics as the linear runs ([`crate::metrics`]): what
+//! `dualspin simulate --model nonlinear` reports.
+//!
+//! The reference input is a [`ReferenceInput`]; an impulse of area A (V·s) is applied as the
+//! state jump it causes at t = 0⁺, the rates changed by B_δe·A with B_δe the consistent model's
+//! δe column (the motor's torque impulse b·A on the rotor and −b·A on the platform, exact for
+//! the nonlinear model too: an impulse leaves the attitude unchanged). Discontinuities of the
+//! doublet are stepped over by DOP853's error control (rejections), not hit exactly.
+
+use super::compare::{OscillationFit, fit_oscillation};
+use super::plant::NonlinearSetup;
+use super::run::{NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear};
+use crate::SimError;
+use crate::closed_loop::report::AllAngles;
+use crate::input::ReferenceInput;
+use crate::metrics::{AngleTracker, MetricsConfig, Pointing};
+use design::Loop;
+use dualspin::ConsistentModel;
+use dualspin::states::{CONSISTENT_STATES, DELTA_E, P, PHI, PSI, THETA};
+use nalgebra::SVector;
+use serde::Serialize;
+
+/// A finished nonlinear run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NonlinearReport {
+    /// "nonlinear".
+    pub model: &'static str,
+    /// Loop name ("open loop" without one).
+    pub loop_name: String,
+    /// Eccentricity.
+    pub e: f64,
+    /// Inclination, deg.
+    pub i_deg: f64,
+    /// Input description.
+    pub input: String,
+    /// Duration, s.
+    pub duration_s: f64,
+    /// Output step, s.
+    pub dt_s: f64,
+    /// The integrator.
+    pub integrator: NonlinearIntegrator,
+    /// Accepted steps.
+    pub n_steps: u64,
+    /// Right-hand-side evaluations.
+    pub n_rhs: u64,
+    /// Metrics of all three angles (deg).
+    pub angles: AllAngles,
+    /// Pointing errors (roll → N–S, pitch → E–W).
+    pub pointing: Pointing,
+    /// Nutation fitted to the roll rate p (frequency, decay rate).
+    pub nutation: Option<OscillationFit>,
+    /// Largest nutation angle atan(|H_⊥|/H_y), deg.
+    pub nutation_angle_max_deg: f64,
+    /// Final nutation angle, deg.
+    pub nutation_angle_final_deg: f64,
+    /// Whether any angle diverged (|angle| beyond the metrics' limit).
+    pub diverged: bool,
+}
+
+/// Runs `setup` closed by `lp` from the linear-model state `x0` under `input`, and measures it.
+pub fn run_nonlinear_report(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    input: &ReferenceInput,
+    x0: &SVector<f64, CONSISTENT_STATES>,
+    run: &NonlinearRun,
+) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
+    input.validate()?;
+    let b = ConsistentModel::with_angles(setup.model.params(), setup.sequence.angles()).b();
+    let area = input.impulse_area_v_s();
+    let mut start = *x0;
+    for i in 0..CONSISTENT_STATES {
+        start[i] += b[(i, DELTA_E)] * area;
+    }
+    let traj = simulate_nonlinear(setup, lp, |t| input.value_at(t), &start, run)?;
+    let cfg = MetricsConfig::new(run.duration_s);
+    let mut trackers = [
+        AngleTracker::new(cfg),
+        AngleTracker::new(cfg),
+        AngleTracker::new(cfg),
+    ];
+    for (t, s) in traj.t_s.iter().zip(&traj.states) {
+        for (tr, idx) in trackers.iter_mut().zip([PHI, THETA, PSI]) {
+            tr.push(*t, s[idx].to_degrees());
+        }
+    }
+    let [phi, theta, psi] = trackers.map(|t| t.finish());
+    let pointing = Pointing::from_metrics(&phi, &theta);
+    let diverged = phi.diverged || theta.diverged || psi.diverged;
+    let orbit = &setup.orbit;
+    let nut_max = traj.nutation_rad.iter().fold(0.0f64, |a, v| a.max(*v));
+    let report = NonlinearReport {
+        model: "nonlinear",
+        loop_name: lp.map_or("open loop".to_string(), |l| l.name().to_string()),
+        e: orbit.eccentricity(),
+        i_deg: orbit.inclination_rad().to_degrees(),
+        input: input.describe(),
+        duration_s: run.duration_s,
+        dt_s: run.output_step_s,
+        integrator: run.integrator,
+        n_steps: traj.stats.n_accepted,
+        n_rhs: traj.stats.n_rhs,
+        nutation: fit_oscillation(&traj.t_s, &traj.series(P)),
+        nutation_angle_max_deg: nut_max.to_degrees(),
+        nutation_angle_final_deg: traj
+            .nutation_rad
+            .last()
+            .copied()
+            .unwrap_or(0.0)
+            .to_degrees(),
+        angles: AllAngles { phi, theta, psi },
+        pointing,
+        diverged,
+    };
+    Ok((report, traj))
+}
