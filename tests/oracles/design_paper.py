@@ -7,9 +7,9 @@ independently of dualspin by dense gain grids with numpy eigenvalues.
   (`tf2ss`); closed loops built by an explicit block formula and cross-checked against
   `control.feedback` at the printed gains.
 - The criterion ("nutation damping", the paper's): the smallest damping ratio -Re/|l| over the
-  oscillatory closed-loop poles (Im != 0) and the fast real poles (|l| >= 1e-2 1/s; an unstable
-  one counts -1). The structural poles of these loops are slow real integrators, so none of them
-  enters this criterion.
+  fast closed-loop poles (|l| >= 1e-2 1/s: nutation and compensator; an unstable real one
+  counts -1). The structural poles of these loops are slow integrators, so none of them enters
+  this criterion.
 - Best gains: a log grid of |K| over [1e2, 1e8] (400 per decade), then a linear grid of 40001
   points over +-0.5 % around the log grid's best. Written with the largest change of the
   criterion between neighbouring fine points, which bounds how far a continuous optimum can lie
@@ -70,7 +70,7 @@ def poles_of(a, sensed, gain, zeros, poles, sign):
 
 
 def nutation_damping(p):
-    vals = [-l.real / abs(l) for l in p if l.imag != 0.0 or abs(l) >= SLOW]
+    vals = [-l.real / abs(l) for l in p if abs(l) >= SLOW]
     return min(vals)
 
 

@@ -214,8 +214,8 @@ pub struct DesignArgs {
     /// Plant model: paper_eq2, paper_eq6 or physical (default: the loop's own).
     #[arg(long)]
     pub model: Option<String>,
-    /// Tuner criterion: nutation_damping (the paper's), all_modes_damping or decay_rate
-    /// (default: the first two).
+    /// Tuner criterion: nutation_damping (the paper's), stable_nutation_damping (the paper's
+    /// with no slow mode diverging), all_modes_damping or decay_rate (default: the first two).
     #[arg(long)]
     pub criterion: Option<String>,
     /// Number of real compensator zeros to tune (default: the paper's).

@@ -178,6 +178,7 @@ fn check_recomputed(lp: &Loop, t: &TunedDesign) {
     let m = evaluate::measures(&movable);
     let recomputed = match t.criterion {
         Criterion::NutationDamping => m.nutation,
+        Criterion::StableNutationDamping => m.stable_nutation,
         Criterion::AllModesDamping => m.all_modes,
         Criterion::DecayRate => m.decay_rate,
     };
@@ -329,6 +330,36 @@ fn physical_model_designs_recompute_and_beat_the_paper_gains() {
                 .iter()
                 .any(|m| (m.info.pole_im.abs() - 8.6956e-4).abs() < 1e-7 && !m.structural)
         );
+    }
+}
+
+#[test]
+fn corrected_designs_on_the_physical_model_have_no_divergence() {
+    // Part 3: the paper's criterion with no slow mode diverging, on the consistent model. The
+    // paper's own lateral and directional designs diverge there (physics.md §5: the consistent
+    // model has no divergence of its own, the loops create it); the tuned ones do not.
+    for name in ["longitudinal", "lateral", "directional"] {
+        let lp = on_model(name, ModelId::Physical);
+        let mut structure = LoopStructure::like(lp.compensator());
+        structure.gain_sign = GainSign::Either;
+        structure.gain_abs[1] = 1e7;
+        let t = tune(
+            &lp,
+            &structure,
+            Criterion::StableNutationDamping,
+            &seeded(&lp),
+        )
+        .unwrap();
+        check_recomputed(&lp, &t);
+        assert!(
+            !matches!(t.evaluation.verdict, Verdict::Unstable { .. }),
+            "{name}: {:?}",
+            t.evaluation.closed_loop_poles
+        );
+        assert!(t.value.unwrap() > 0.03, "{name}: {:?}", t.value);
+        let paper =
+            evaluate::evaluate(&lp, lp.compensator(), &structure::split(&lp).unwrap()).unwrap();
+        assert!(t.value.unwrap() >= paper.stable_nutation_damping.unwrap());
     }
 }
 

@@ -6,7 +6,8 @@
 //! `C(s) = K ∏(s − z)/∏(s − p)` with the paper's printed `K`. `--model` closes the paper's
 //! compensator around another plant (e.g. the consistent model, `physical`). With `--tune` and
 //! no `--criterion`, the tuner runs for the paper's criterion (nutation damping) and for the
-//! all-modes damping; the gain sign is searched both ways.
+//! corrected one (nutation damping with no slow mode diverging); the gain sign is searched both
+//! ways.
 
 use crate::output::{complex, num};
 use anyhow::{Context, Result, bail};
@@ -70,7 +71,7 @@ pub fn run(scenario: &Scenario, r: &Request) -> Result<()> {
         },
     )?;
     let criteria: Vec<Criterion> = match r.criterion {
-        None => vec![Criterion::NutationDamping, Criterion::AllModesDamping],
+        None => vec![Criterion::NutationDamping, Criterion::StableNutationDamping],
         Some(c) => vec![Criterion::parse(c).with_context(|| {
             format!(
                 "--criterion: unknown criterion `{c}` (valid: {})",
@@ -161,8 +162,9 @@ fn compensator(e: &DesignEvaluation) -> String {
 fn design_block(title: &str, e: &DesignEvaluation) -> String {
     let mut s = format!("\n-- {title}: {}\n", compensator(e));
     s += &format!(
-        "   nutation damping (paper's criterion) {}   all-modes damping {}   decay rate {} 1/s\n",
+        "   nutation damping (paper's criterion) {}   with no slow divergence {}   all-modes damping {}   decay rate {} 1/s\n",
         opt(e.nutation_damping),
+        opt(e.stable_nutation_damping),
         opt(e.all_modes_damping),
         opt(e.decay_rate_per_s)
     );

@@ -11,11 +11,14 @@
 //!
 //! # Criteria (what a design maximises)
 //! - [`Criterion::NutationDamping`] — the paper's: the smallest damping ratio
-//!   `ζ = −Re λ/|λ|` among the movable oscillatory poles (`Im λ ≠ 0`: the nutation modes) and
-//!   the movable **fast** real poles (`|λ| ≥ SLOW_MODE_RATE`; stable ones count `ζ = 1`, an
-//!   unstable one `ζ = −1`). The paper read both off its root loci, so a design with a
-//!   diverging fast real pole does not satisfy it however damped its nutation; the **slow** real
-//!   modes, which the paper did not look at, are left out (they are reported in every result).
+//!   `ζ = −Re λ/|λ|` among the movable **fast** poles (`|λ| ≥ SLOW_MODE_RATE`): the nutation
+//!   pairs and the compensator's poles (a stable real pole counts `ζ = 1`, an unstable one
+//!   `ζ = −1`). The paper read these off its root loci, so a design with a diverging fast real
+//!   pole does not satisfy it however damped its nutation; the **slow** modes (orbit-scale, the
+//!   integrators), which the paper did not look at, are left out — and reported in every result.
+//! - [`Criterion::StableNutationDamping`] — the corrected criterion: the paper's, with every
+//!   movable slow mode also required not to diverge: the smallest `ζ` among the fast poles and
+//!   the unstable slow ones (a slow mode that is stable or marginal does not count).
 //! - [`Criterion::AllModesDamping`] — the smallest `ζ` among **all** movable poles: a stable real
 //!   pole counts `ζ = 1` however slow, an unstable one `ζ = −1`, a marginal one
 //!   (`|Re λ| ≤ MARGINAL_TOL`) `ζ = 0`. How slow the slowest mode is, is the decay rate's job.
@@ -45,9 +48,10 @@ pub const SLOW_MODE_RATE: f64 = 1e-2;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Criterion {
-    /// The paper's: smallest damping ratio of the movable oscillatory (nutation) modes, the fast
-    /// real modes required stable.
+    /// The paper's: smallest damping ratio of the movable fast modes (nutation, compensator).
     NutationDamping,
+    /// The paper's, with no movable slow mode diverging.
+    StableNutationDamping,
     /// Smallest damping ratio over every movable closed-loop mode.
     AllModesDamping,
     /// Slowest decay rate `−max Re λ` over every movable mode, 1/s.
@@ -56,13 +60,19 @@ pub enum Criterion {
 
 impl Criterion {
     /// Every criterion, in report order.
-    pub const ALL: [Criterion; 3] = [
+    pub const ALL: [Criterion; 4] = [
         Criterion::NutationDamping,
+        Criterion::StableNutationDamping,
         Criterion::AllModesDamping,
         Criterion::DecayRate,
     ];
     /// Names used on the command line and in JSON.
-    pub const NAMES: [&'static str; 3] = ["nutation_damping", "all_modes_damping", "decay_rate"];
+    pub const NAMES: [&'static str; 4] = [
+        "nutation_damping",
+        "stable_nutation_damping",
+        "all_modes_damping",
+        "decay_rate",
+    ];
 
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
@@ -157,6 +167,8 @@ pub struct DesignEvaluation {
     pub oscillatory_damping: Option<f64>,
     /// The paper's criterion ([`Criterion::NutationDamping`]).
     pub nutation_damping: Option<f64>,
+    /// The corrected criterion ([`Criterion::StableNutationDamping`]).
+    pub stable_nutation_damping: Option<f64>,
     /// Smallest damping ratio over all movable modes.
     pub all_modes_damping: Option<f64>,
     /// Slowest decay rate over all movable modes, 1/s.
@@ -174,6 +186,7 @@ impl DesignEvaluation {
     pub fn criterion(&self, c: Criterion) -> Option<f64> {
         match c {
             Criterion::NutationDamping => self.nutation_damping,
+            Criterion::StableNutationDamping => self.stable_nutation_damping,
             Criterion::AllModesDamping => self.all_modes_damping,
             Criterion::DecayRate => self.decay_rate_per_s,
         }
@@ -194,6 +207,10 @@ pub struct Measures {
     pub nutation: Option<f64>,
     /// Largest `Re λ` among the poles `nutation` measures, 1/s.
     pub nutation_max_re: Option<f64>,
+    /// [`Criterion::StableNutationDamping`].
+    pub stable_nutation: Option<f64>,
+    /// Largest `Re λ` among the poles `stable_nutation` measures, 1/s.
+    pub stable_nutation_max_re: Option<f64>,
     /// [`Criterion::AllModesDamping`].
     pub all_modes: Option<f64>,
     /// [`Criterion::DecayRate`], 1/s.
@@ -212,9 +229,15 @@ pub fn measures(movable: &[Complex64]) -> Measures {
         if p.im != 0.0 {
             m.oscillatory = min_opt(m.oscillatory, zeta);
         }
-        if p.im != 0.0 || p.norm() >= SLOW_MODE_RATE {
+        let max = |v: Option<f64>| Some(v.map_or(p.re, |v| v.max(p.re)));
+        let fast = p.norm() >= SLOW_MODE_RATE;
+        if fast {
             m.nutation = min_opt(m.nutation, zeta);
-            m.nutation_max_re = Some(m.nutation_max_re.map_or(p.re, |v| v.max(p.re)));
+            m.nutation_max_re = max(m.nutation_max_re);
+        }
+        if fast || Stability::of(*p) == Stability::Unstable {
+            m.stable_nutation = min_opt(m.stable_nutation, zeta);
+            m.stable_nutation_max_re = max(m.stable_nutation_max_re);
         }
         m.all_modes = min_opt(m.all_modes, zeta);
         m.decay_rate = min_opt(m.decay_rate, -p.re);
@@ -233,6 +256,7 @@ pub fn score(movable: &[Complex64], criterion: Criterion) -> f64 {
     };
     match criterion {
         Criterion::NutationDamping => penalised(m.nutation, m.nutation_max_re),
+        Criterion::StableNutationDamping => penalised(m.stable_nutation, m.stable_nutation_max_re),
         Criterion::AllModesDamping => penalised(m.all_modes, m.decay_rate.map(|d| -d)),
         Criterion::DecayRate => m.decay_rate.unwrap_or(f64::NEG_INFINITY),
     }
@@ -321,6 +345,7 @@ pub fn evaluate(
         modes,
         oscillatory_damping: m.oscillatory,
         nutation_damping: m.nutation,
+        stable_nutation_damping: m.stable_nutation,
         all_modes_damping: m.all_modes,
         decay_rate_per_s: m.decay_rate,
         verdict,
