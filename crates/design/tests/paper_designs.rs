@@ -117,6 +117,40 @@ fn longitudinal_sweep_best_gains_match_the_dense_grid() {
 }
 
 #[test]
+fn sweep_optima_lie_on_the_damping_ray_of_their_ratio() {
+    // At the best gain K*, the least damped nutation pole has ζ* = the criterion: so a branch of
+    // the root locus of (s − z)/(s + 1)·G crosses the ζ* ray exactly at K* (the root-locus
+    // engine's analytic ray crossings, an independent computation).
+    let s = Scenario::paper_default();
+    let lp = s.loop_named("longitudinal").unwrap();
+    let d = paper_design(&lp, sweep_zeros_for("longitudinal")).unwrap();
+    let g = lp.plant_tf().unwrap();
+    for c in &d.zero_sweep {
+        let (num, den) = c.at_best.compensator.unit_polynomials();
+        let options = RootLocusOptions {
+            sign: GainSign::Negative,
+            ..RootLocusOptions::default()
+        };
+        let locus = RootLocus::compute(&num.mul(g.num()), &den.mul(g.den()), &options).unwrap();
+        let crossings = locus.damping_ray_crossings(c.best.value).unwrap();
+        let nearest = crossings
+            .iter()
+            .map(|p| p.gain)
+            .min_by(|a, b| (a - c.best.gain).abs().total_cmp(&(b - c.best.gain).abs()))
+            .unwrap();
+        // Measured: 1e-15 relative at the kinked optima (zeros −0.4819, −0.521, −0.498), 1e-8
+        // at the smooth ones (−0.2, −0.46), whose argmax is fixed only to ~sqrt(eps) of the
+        // value's flatness; 1e-6 leaves margin while three other crossings lie 1 % or more away.
+        assert!(
+            (nearest / c.best.gain - 1.0).abs() < 1e-6,
+            "zero {}: crossing at {nearest}, best {}",
+            c.zero,
+            c.best.gain
+        );
+    }
+}
+
+#[test]
 fn lateral_best_gain_matches_the_dense_grid() {
     let s = Scenario::paper_default();
     let d = paper_design(&s.loop_named("lateral").unwrap(), &[]).unwrap();
