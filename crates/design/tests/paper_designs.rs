@@ -140,7 +140,8 @@ fn sweep_optima_lie_on_the_damping_ray_of_their_ratio() {
             .unwrap();
         // Measured: 1e-15 relative at the kinked optima (zeros −0.4819, −0.521, −0.498), 1e-8
         // at the smooth ones (−0.2, −0.46), whose argmax is fixed only to ~sqrt(eps) of the
-        // value's flatness; 1e-6 leaves margin while three other crossings lie 1 % or more away.
+        // value's flatness (there the ray is tangent to the branch: two crossings 1e-8 apart); 1e-6
+        // leaves margin, and every other crossing is a factor 4 or more away in gain.
         assert!(
             (nearest / c.best.gain - 1.0).abs() < 1e-6,
             "zero {}: crossing at {nearest}, best {}",
