@@ -17,6 +17,14 @@
 //!    mutually distinct points (at least 5 % of the box apart in some coordinate) and from every
 //!    seed, in parallel; the best result wins.
 //!
+//! **Ties.** A damping criterion is often flat — `ζ = 1` once every measured pole is real — and a
+//! simplex on a plateau stops anywhere on it (on the consistent model's lateral loop, at
+//! `|K| = 2e8`). The damping searches therefore maximise the score minus
+//! [`GAIN_TIE_BREAK_PER_DECADE`]` · log10 |K|`: at most 1e-8 over the whole box, far below any
+//! difference in a damping ratio that matters, and enough to slide along a plateau to its
+//! smallest gain. Reported values are the plain criteria. The decay-rate search has no tie-break
+//! (its values, down to 1e-7 1/s, are not dimensionless).
+//!
 //! A seed's local search only ever improves on the seed, so the tuner always matches or beats a
 //! seeded design on the criterion it maximises.
 //!
@@ -37,6 +45,9 @@ use lti::Complex64;
 use nelder_mead::{LocalOptions, halton_box, maximise};
 use rayon::prelude::*;
 use serde::Serialize;
+
+/// Damping-criterion search scores lose this much per decade of `|K|` (module docs).
+pub const GAIN_TIE_BREAK_PER_DECADE: f64 = 1e-9;
 
 /// The sign of the compensator gain `K` in the loop's own feedback convention.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -249,6 +260,10 @@ pub fn tune(
 ) -> Result<TunedDesign, DesignError> {
     structure.validate()?;
     let split = self::structure::split(lp)?;
+    let tie_break = match criterion {
+        Criterion::DecayRate => 0.0,
+        _ => GAIN_TIE_BREAK_PER_DECADE,
+    };
     let (lo, hi) = structure.bounds();
     let mut best: Option<(Vec<f64>, f64, f64)> = None;
     let mut evaluations = 0;
@@ -259,7 +274,7 @@ pub fn tune(
                 .compensator(x, sign)
                 .and_then(|c| evaluate::closed_loop_poles(&split.reduced, &c))
                 .map_or(f64::NEG_INFINITY, |poles| {
-                    evaluate::score(&poles, criterion)
+                    evaluate::score(&poles, criterion) - tie_break * x[0]
                 })
         };
         let seeds: Vec<Vec<f64>> = options

@@ -150,14 +150,28 @@ fn check_recomputed(lp: &Loop, t: &TunedDesign) {
     // origin (confirmed against 50-digit mpmath eigenvalues of one such design).
     assert_matched(&mine, &theirs, |b| 1e-9 + 1e-8 * b.norm());
     // The fast poles once more, as roots of the characteristic polynomial (whose clusters near
-    // the origin are too ill-conditioned to compare): 1e-7 relative.
+    // the origin are too ill-conditioned to compare): 1e-7 relative for a simple root; an m-fold
+    // cluster (the tuner likes breakaway points, where real poles meet) is only determined to
+    // ~eps^(1/m) relative, 1e-4 for m = 4, so poles with a neighbour within 5 % get 1e-4.
     let fast = |v: Vec<Complex64>| -> Vec<Complex64> {
         v.into_iter()
             .filter(|p| p.norm() >= evaluate::SLOW_MODE_RATE)
             .collect()
     };
     let (mf, pf) = (fast(mine), fast(sorted(polynomial_poles(lp, c))));
-    assert_matched(&mf, &pf, |b| 1e-7 * b.norm());
+    let clustered = |b: Complex64| {
+        pf.iter()
+            .filter(|q| (*q - b).norm() < 0.05 * b.norm())
+            .count()
+            > 1
+    };
+    assert_matched(&mf, &pf, |b| {
+        if clustered(b) {
+            1e-4 * b.norm()
+        } else {
+            1e-7 * b.norm()
+        }
+    });
     // The movable poles: the recomputed ones without the structural modes (each removes its
     // nearest pole; the structural modes are exact eigenvalues of zero blocks here or of the
     // consistent model's fixed sub-block, so the nearest pole is that mode to rounding).
