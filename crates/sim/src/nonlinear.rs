@@ -22,4 +22,7 @@ pub mod run;
 pub use compare::{ModelComparison, OscillationFit, compare_models, fit_oscillation};
 pub use controller::RealisedCompensator;
 pub use plant::{NonlinearClosedLoop, NonlinearSetup};
-pub use run::{NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear};
+pub use run::{
+    NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear,
+    simulate_nonlinear_from,
+};

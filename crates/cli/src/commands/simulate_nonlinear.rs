@@ -4,8 +4,8 @@
 //!
 //! Settings shared with the linear runs: `--loop`, `--e`, `--i-deg`, `--frame`, `--duration` /
 //! `--orbits`, `--dt` (output step), `--input`, `--amplitude`, `--width`, `--initial`
-//! (equilibrium: the consistent model's circular equilibrium, which balances the roll bias;
-//! zero: the nominal), `--scenario`. `--integrator`: auto (DOP853 at rtol 1e-12, atol 1e-14),
+//! (equilibrium: the linear twin's closed-loop equilibrium [x, x_C], which balances the roll
+//! bias; zero: the nominal), `--scenario`. `--integrator`: auto (DOP853 at rtol 1e-12, atol 1e-14),
 //! dop853 (with `--rtol`, `--atol`) or rk4 (fixed step min(`--dt`, 0.01 s)).
 //! `--csv` writes the nonlinear time series.
 
@@ -13,7 +13,6 @@ use super::simulate::{build_case, reference_input};
 use crate::args::{RunArgs, SimulateArgs};
 use crate::output::num;
 use anyhow::{Context, Result, anyhow, bail};
-use dualspin::ConsistentModel;
 use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
 use orbit::{AnomalyAtEpoch, Orbit};
 use scenario::Scenario;
@@ -73,21 +72,25 @@ pub fn run(args: &SimulateArgs, scenario: &Scenario) -> Result<()> {
             "--integrator: `{other}` is not available with --model nonlinear (valid: auto, dop853, rk4)"
         ),
     };
-    let x0 = match r.initial.as_str() {
-        "zero" => dualspin::consistent::ConsistentVector::zeros(),
-        _ => ConsistentModel::new(params)
-            .circular_equilibrium()
-            .ok_or_else(|| {
-                anyhow!("--initial equilibrium: the circular model is singular (n0 = 0)")
-            })?,
+    // The same initial state as the linear twin: its closed-loop equilibrium [x, x_C] (which
+    // balances the roll bias) or zero.
+    let z0 = match r.initial.as_str() {
+        "zero" => Vec::new(),
+        _ => case.closed_loop.equilibrium().unwrap_or_default(),
     };
+    let n = dualspin::states::CONSISTENT_STATES;
+    let mut x0 = dualspin::consistent::ConsistentVector::zeros();
+    for (k, v) in z0.iter().take(n).enumerate() {
+        x0[k] = *v;
+    }
+    let xc0 = z0.get(n..).unwrap_or(&[]);
     let run = NonlinearRun {
         duration_s: case.config.duration_s,
         integrator,
         output_step_s: case.config.dt_s,
     };
     let input = reference_input(r, scenario)?;
-    let (nl, traj) = run_nonlinear_report(&setup, Some(&lp), &input, &x0, &run)?;
+    let (nl, traj) = run_nonlinear_report(&setup, Some(&lp), &input, &x0, xc0, &run)?;
     let linear = run_with_metrics(&case.closed_loop, &case.orbit, &case.config, None, &|_| {})?;
     if let Some(path) = &args.csv {
         let mut f = std::io::BufWriter::new(

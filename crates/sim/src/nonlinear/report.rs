@@ -9,7 +9,7 @@
 
 use super::compare::{OscillationFit, fit_oscillation};
 use super::plant::NonlinearSetup;
-use super::run::{NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear};
+use super::run::{NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear_from};
 use crate::SimError;
 use crate::closed_loop::report::AllAngles;
 use crate::input::ReferenceInput;
@@ -57,12 +57,14 @@ pub struct NonlinearReport {
     pub diverged: bool,
 }
 
-/// Runs `setup` closed by `lp` from the linear-model state `x0` under `input`, and measures it.
+/// Runs `setup` closed by `lp` from the linear-model state `x0` and compensator state `xc0`
+/// ([`simulate_nonlinear_from`]) under `input`, and measures it.
 pub fn run_nonlinear_report(
     setup: &NonlinearSetup,
     lp: Option<&Loop>,
     input: &ReferenceInput,
     x0: &SVector<f64, CONSISTENT_STATES>,
+    xc0: &[f64],
     run: &NonlinearRun,
 ) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
     input.validate()?;
@@ -72,7 +74,7 @@ pub fn run_nonlinear_report(
     for i in 0..CONSISTENT_STATES {
         start[i] += b[(i, DELTA_E)] * area;
     }
-    let traj = simulate_nonlinear(setup, lp, |t| input.value_at(t), &start, run)?;
+    let traj = simulate_nonlinear_from(setup, lp, |t| input.value_at(t), &start, xc0, run)?;
     let cfg = MetricsConfig::new(run.duration_s);
     let mut trackers = [
         AngleTracker::new(cfg),

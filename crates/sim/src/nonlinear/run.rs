@@ -96,6 +96,20 @@ pub fn simulate_nonlinear<F: Fn(f64) -> f64 + Clone>(
     x0: &SVector<f64, CONSISTENT_STATES>,
     run: &NonlinearRun,
 ) -> Result<NonlinearTrajectory, SimError> {
+    simulate_nonlinear_from(setup, lp, reference, x0, &[], run)
+}
+
+/// [`simulate_nonlinear`] with initial compensator states `xc0` (the controllable-canonical
+/// realisation of [`RealisedCompensator`], as in the linear closed loops' [x, x_C]; missing
+/// entries are 0).
+pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    reference: F,
+    x0: &SVector<f64, CONSISTENT_STATES>,
+    xc0: &[f64],
+    run: &NonlinearRun,
+) -> Result<NonlinearTrajectory, SimError> {
     if !(run.duration_s.is_finite() && run.duration_s > 0.0) {
         return Err(SimError::InvalidArgument {
             what: "duration_s",
@@ -118,6 +132,14 @@ pub fn simulate_nonlinear<F: Fn(f64) -> f64 + Clone>(
         .model
         .state_from_linear(x0, cache0.at(0.0), setup.sequence);
     x[..NONLINEAR_STATES].copy_from_slice(&plant0);
+    if xc0.len() > x.len() - NONLINEAR_STATES {
+        return Err(SimError::Dimension {
+            what: "initial compensator state",
+            expected: x.len() - NONLINEAR_STATES,
+            found: xc0.len(),
+        });
+    }
+    x[NONLINEAR_STATES..NONLINEAR_STATES + xc0.len()].copy_from_slice(xc0);
 
     // The sink evaluates outputs with its own copy of the loop (own orbit cache).
     let mut probe = NonlinearClosedLoop::new(
