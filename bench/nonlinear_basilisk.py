@@ -9,8 +9,9 @@ Usage:  python3 bench/nonlinear_basilisk.py [--orbits N] [--skip-rust] [--skip-b
 2. Times dualspin: `cargo bench -p sim --bench nonlinear` (criterion; release build). The
    open-loop group is the comparable case; the closed-loop group is issue 5's target workload.
 3. Times Basilisk on the comparable open-loop case, in a subprocess inside the venv: a rigid hub
-   with the platform inertia J_p = [[J_x,0,0],[0,I_Y,I_YZ],[0,I_YZ,J_z]] (physics.md section 3
-   dimensional example) and one balanced reaction wheel as the rotor (spin axis +Y,
+   with the total inertia J = [[J_x,0,0],[0,I_Y+I_S,I_YZ],[0,I_YZ,J_z]] (physics.md section 3
+   dimensional example; Basilisk's balanced wheels expect the hub inertia to include the wheel's
+   spin inertia) and one balanced reaction wheel as the rotor (spin axis +Y,
    J_s = I_S = 353.16 kg m^2, 55.0 rpm relative to the hub, zero motor torque: a free rotor),
    point-mass Earth gravity and the gravity-gradient effector, the paper's orbit (period
    7225.67 s, e = 0.2, i = 30 deg, starting at perigee), the body on the LVLH axes with
@@ -101,7 +102,11 @@ def basilisk_worker(orbits, duration_s=None, record=False):
     sc.ModelTag = "palapa"
     sc.hub.mHub = 690.0
     sc.hub.r_BcB_B = [[0.0], [0.0], [0.0]]
-    sc.hub.IHubPntBc_B = [[JX, 0.0, 0.0], [0.0, IY, IYZ], [0.0, IYZ, JZ]]
+    # Basilisk's balanced-wheel model takes the hub inertia *with* the wheels' spin inertia J_s
+    # (its hub equations use I_hub - J_s g g^T), so the spin-axis entry is the total J_y = I_Y + I_S.
+    # With the platform-only I_Y here instead, the nutation check gives 3.8540 rad/s, the value of
+    # a platform with I_Y - I_S; with I_YZ = 0 (no coupling of the spin-axis inertia) both agree.
+    sc.hub.IHubPntBc_B = [[JX, 0.0, 0.0], [0.0, IY + IS, IYZ], [0.0, IYZ, JZ]]
 
     grav = simIncludeGravBody.gravBodyFactory()
     earth = grav.createEarth()
