@@ -34,25 +34,29 @@ const CAPTIONS: [(u32, &str); 5] = [
     (42, "Plot of ψ_S; input δe_ref; e = 0.2; 10 Periode"),
 ];
 
-fn quick() -> Document {
-    let mut steps = Vec::new();
-    let doc = build_report(
-        &Scenario::paper_default(),
-        &ReportOptions { quick: true },
-        &mut |done, total, _| steps.push((done, total)),
-    )
-    .expect("the quick report builds");
-    let total = report::content::build::STEPS.len();
-    assert_eq!(
-        steps.last(),
-        Some(&(total, total)),
-        "progress reaches the end"
-    );
-    assert!(
-        steps.windows(2).all(|w| w[0].0 < w[1].0),
-        "progress is monotonic"
-    );
-    doc
+/// The quick report, built once for all tests (it runs the tuner and orbit simulations).
+fn quick() -> &'static Document {
+    static DOC: std::sync::OnceLock<Document> = std::sync::OnceLock::new();
+    DOC.get_or_init(|| {
+        let mut steps = Vec::new();
+        let doc = build_report(
+            &Scenario::paper_default(),
+            &ReportOptions { quick: true },
+            &mut |done, total, _| steps.push((done, total)),
+        )
+        .expect("the quick report builds");
+        let total = report::content::build::STEPS.len();
+        assert_eq!(
+            steps.last(),
+            Some(&(total, total)),
+            "progress reaches the end"
+        );
+        assert!(
+            steps.windows(2).all(|w| w[0].0 < w[1].0),
+            "progress is monotonic"
+        );
+        doc
+    })
 }
 
 #[test]
@@ -80,7 +84,7 @@ fn every_listed_figure_is_present_captioned_and_drawn() {
             .unwrap();
         assert_eq!(f.caption, caption);
     }
-    let html = report::document::html::render(&doc);
+    let html = report::document::html::render(doc);
     assert!(
         !html.contains("http://")
             || html.matches("http://").count()

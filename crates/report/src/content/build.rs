@@ -75,7 +75,8 @@ pub fn build_report(
     claims.extend(sims.claims);
     let audit = audit::audit_section(sc, &analysis)?;
     tick(progress);
-    let corrected = corrected::corrected_section(sc, &analysis)?;
+    let (corrected, corrected_integrators) =
+        corrected::corrected_section(sc, &analysis, options.quick)?;
     progress(total, total, "done");
 
     let mut sections = vec![intro(sc)];
@@ -87,6 +88,7 @@ pub fn build_report(
         span.dt_s, span.duration_s
     )];
     integrators.extend(sims.integrators);
+    integrators.extend(corrected_integrators);
     Ok(Document {
         title: "dualspin report: Muliadi, Jenie & Budiyono's prolate dual-spin attitude design, reproduced, audited and corrected".into(),
         header: header::header(sc, options.quick, &integrators),

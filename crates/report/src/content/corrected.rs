@@ -58,8 +58,13 @@ pub fn flagged_rows(name: &str, c: &ClosedLoop) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// The corrected-design section with the paper's compensators on the consistent model.
-pub fn corrected_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, ReportError> {
+/// The corrected-design section: the paper's compensators on the consistent model, the
+/// re-tuned loops and their flight in the paper's orbit; also the integrators used.
+pub fn corrected_section(
+    sc: &Scenario,
+    a: &ScenarioAnalysis,
+    quick: bool,
+) -> Result<(Section, Vec<String>), ReportError> {
     let mut s = Section::new(2, "part-3", "Part 3 — Corrected design");
     s.paragraph(format!(
         "The physically consistent model: 7 states [p q r φ θ ψ δΩ], textbook gravity gradient with the total spin-axis inertia, the orbit-rate coupling φ̇ = p − ν̇ψ, ψ̇ = r + ν̇φ, and the rotor rate kept as a state (physics.md §5), in the scenario's circular orbit (period {} s). Parameters identified from the printed numbers and scaled to h = I_S·Ω_R0 = {} N·m·s.",
@@ -158,8 +163,8 @@ pub fn corrected_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section,
         rows: flagged,
     });
     let map = PoleMapFigure {
-        title: "Consistent model: closed-loop poles with the paper's compensators".into(),
-        sets,
+        title: "Consistent model: closed-loop poles, paper and tuned compensators".into(),
+        sets: Vec::new(),
         open_loop_poles: a
             .models
             .get(ModelId::Physical.name())
@@ -169,6 +174,21 @@ pub fn corrected_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section,
         wn_circles_rad_s: vec![1.0, 2.0, 4.0],
         window: Window::new(-3.5, 1.0, -5.0, 5.0).expect("finite, ordered bounds"),
     };
+    let tuned = super::tuned::tune_loops(&loops, quick)?;
+    super::tuned::tuned_blocks(&mut s, &tuned)?;
+    for t in &tuned {
+        sets.push(GainMarker {
+            label: format!("{} (tuned)", t.paper.name()),
+            poles: t
+                .tuned
+                .evaluation
+                .closed_loop_poles
+                .iter()
+                .map(|z| [z.re, z.im])
+                .collect(),
+        });
+    }
+    let map = PoleMapFigure { sets, ..map };
     let data = serde_json::to_string(&map).map_err(|e| ReportError::Serialize {
         what: "consistent pole map".into(),
         reason: e.to_string(),
@@ -176,7 +196,7 @@ pub fn corrected_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section,
     s.figure(Figure {
         id: "corrected-poles".into(),
         label: "Figure C1".into(),
-        caption: "Closed-loop poles of the paper's three compensators on the physically consistent model (× open-loop poles).".into(),
+        caption: "Closed-loop poles of the paper's three compensators and of the re-tuned ones on the physically consistent model (× open-loop poles).".into(),
         note: "Window −3.5…1 1/s, ±5 rad/s; the slow modes and the −25.8 compensator pole are listed in the tables.".into(),
         svg: map.to_svg()?,
         data: vec![DataFile {
@@ -184,5 +204,6 @@ pub fn corrected_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section,
             contents: data,
         }],
     });
-    Ok(s)
+    let integrators = super::corrected_orbits::orbit_blocks(sc, &tuned, quick, &mut s)?;
+    Ok((s, integrators))
 }

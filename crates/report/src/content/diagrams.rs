@@ -48,27 +48,37 @@ fn sensed_symbol(l: &Loop) -> &'static str {
     }
 }
 
-/// The compensator as printed: `K (s−z…)/(s−p…)`.
+/// The compensator as printed, `K (s+a)/((s+b)(s+c))`, numbers to 4 significant digits.
 pub fn compensator_text(l: &Loop) -> String {
+    use crate::figures::ticks::tick_label;
     let c = l.compensator();
     let factor = |v: &lti::Complex64| {
         if v.im == 0.0 {
             if v.re == 0.0 {
                 "s".to_string()
+            } else if v.re < 0.0 {
+                format!("(s+{})", tick_label(-v.re))
             } else {
-                format!("(s{:+})", -v.re)
+                format!("(s−{})", tick_label(v.re))
             }
         } else {
-            format!("(s−({}{:+}j))", v.re, v.im)
+            format!("(s−({}{:+}j))", tick_label(v.re), tick_label(v.im))
         }
     };
-    let num: String = c.zeros().iter().map(factor).collect();
-    let den: String = c.poles().iter().map(factor).collect();
-    match (num.is_empty(), den.is_empty()) {
-        (true, true) => format!("{}", c.gain()),
-        (false, true) => format!("{} {num}", c.gain()),
-        (true, false) => format!("{} / {den}", c.gain()),
-        (false, false) => format!("{} {num}/{den}", c.gain()),
+    let group = |v: &[lti::Complex64]| {
+        let f: String = v.iter().map(factor).collect();
+        if v.len() > 1 { format!("({f})") } else { f }
+    };
+    let gain = tick_label(c.gain());
+    match (c.zeros().is_empty(), c.poles().is_empty()) {
+        (true, true) => gain,
+        (false, true) => format!("{gain} {}", group(c.zeros())),
+        (true, false) => format!("{gain} / {}", group(c.poles())),
+        (false, false) => format!(
+            "{gain} {}/{}",
+            c.zeros().iter().map(factor).collect::<String>(),
+            group(c.poles())
+        ),
     }
 }
 
