@@ -88,15 +88,15 @@ echo "peer: $PEER_TV"
 H=$(python3 -c "print($TV_ORBITS * $PERIOD)")
 COMMON=(simulate --loop "$LOOP" --e 0.2 --i-deg 30 --dt 1 --initial zero)
 "$BIN" "${COMMON[@]}" --duration "$H" --integrator dop853 --rtol 1e-13 --atol 1e-20 --csv "$WORK/ref.csv" >/dev/null
-"$BIN" "${COMMON[@]}" --duration "$H" --csv "$WORK/auto.csv" >/dev/null
-"$BIN" "${COMMON[@]}" --duration "$H" --integrator dop853 --csv "$WORK/dop.csv" >/dev/null
-T_AUTO=$(best_of_3 "$BIN" "${COMMON[@]}" --orbits 10)
-T_DOP=$(best_of_3 "$BIN" "${COMMON[@]}" --orbits 10 --integrator dop853)
+"$BIN" "${COMMON[@]}" --duration "$H" --integrator magnus4 --csv "$WORK/magnus.csv" >/dev/null
+"$BIN" "${COMMON[@]}" --duration "$H" --csv "$WORK/dop.csv" >/dev/null
+T_MAG=$(best_of_3 "$BIN" "${COMMON[@]}" --orbits 10 --integrator magnus4)
+T_DOP=$(best_of_3 "$BIN" "${COMMON[@]}" --orbits 10)
 "$BIN" "${COMMON[@]}" --orbits 10 --integrator dop853 --json > "$WORK/dop10.json"
-"$PY" - "$WORK" "$PEER_TV" "$T_AUTO" "$T_DOP" "$TV_ORBITS" <<'EOF'
+"$PY" - "$WORK" "$PEER_TV" "$T_MAG" "$T_DOP" "$TV_ORBITS" <<'EOF'
 import json, sys
 import numpy as np
-work, peer, t_auto, t_dop, h = sys.argv[1], json.loads(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+work, peer, t_mag, t_dop, h = sys.argv[1], json.loads(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
 nfev10 = json.load(open(f"{work}/dop10.json"))["integrator"]["n_rhs"]
 def ours(name):
     lines = [l for l in open(f"{work}/{name}.csv") if not l.startswith("#")]
@@ -118,11 +118,12 @@ peer10_lin = peer["wall_s"] * 10.0 / h
 peer10 = peer["wall_s"] / peer["nfev"] * nfev10
 print(f"accuracy over {h} orbits (max error / max |state|, plant states, every 1 s, vs dualspin DOP853 rtol 1e-13):")
 print(f"  scipy DOP853 rtol 1e-10: {err(sc):.2e}")
-print(f"  dualspin auto (Magnus 4, h = 1 s): {err(ours('auto')):.2e}")
-print(f"  dualspin DOP853 rtol 1e-10: {err(ours('dop')):.2e}")
+print(f"  dualspin default (DOP853 rtol 1e-10): {err(ours('dop')):.2e}")
+print(f"  dualspin Magnus 4, h = 1 s (on request): {err(ours('magnus')):.2e}")
 print(f"scipy: {peer['wall_s']:.2f} s for {h} orbits ({peer['nfev']} evaluations, {1e6 * peer['wall_s'] / peer['nfev']:.1f} us each)")
 print(f"  -> 10 orbits: {peer10_lin:.1f} s (linear in time), {peer10:.1f} s ({nfev10} evaluations, as dualspin's DOP853 needs; used below)")
-print(f"dualspin 10 orbits: auto (Magnus 4) {t_auto:.3f} s -> {peer10 / t_auto:.0f}x; DOP853 {t_dop:.3f} s -> {peer10 / t_dop:.0f}x (target >= 200x)")
+print(f"dualspin 10 orbits: default DOP853 {t_dop:.3f} s -> {peer10 / t_dop:.0f}x; Magnus 4 {t_mag:.3f} s -> {peer10 / t_mag:.0f}x (target >= 200x)")
+print(f"  against the issue's peer figure (302 s, 7.5e6 evaluations): {302 / t_dop:.0f}x (DOP853), {302 / t_mag:.0f}x (Magnus 4)")
 EOF
 
 if [[ "$MEMORY" == 1 ]]; then

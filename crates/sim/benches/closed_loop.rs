@@ -6,8 +6,9 @@
 //!   (target ≥ 100× faster); `bench/compare_sim.sh` measures both on this machine.
 //! * `dop853_*` / `magnus4_*`: the time-varying paper model at e = 0.2, i = 30°, output every
 //!   1 s. Peer: scipy `solve_ivp` DOP853 at rtol 1e-10, atol 1e-14, 302 s (target ≥ 200×).
-//!   Accuracy against a tight reference is measured by `tests/closed_loop_accuracy.rs` and the
-//!   comparison script.
+//!   DOP853 is the default for time-varying runs; Magnus 4 is on request (see
+//!   `closed_loop::run`). Accuracy against a tight reference: `tests/closed_loop_accuracy.rs`
+//!   and the comparison script.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dualspin::timevarying::PaperTimeVarying;

@@ -26,6 +26,7 @@
 //!   (see [`run`]).
 
 pub mod exact;
+pub mod orbit_table;
 pub mod report;
 pub mod run;
 pub mod varying;

@@ -5,12 +5,15 @@
 //!
 //! # Integrator choice ([`Integrator::Auto`])
 //! * coefficients constant (e = 0, and i = 0 or an LVLH frame): [`Integrator::Exact`];
-//! * otherwise, an output step of at least [`MAGNUS_STEP_S`]: [`Integrator::Magnus4`] with
-//!   steps of at most [`MAGNUS_STEP_S`] (on the closed loop's time scales its error at 1 s is
-//!   ~1e-10 of the largest state per orbit, below DOP853's at scipy's tolerances, see
-//!   `benches/closed_loop.rs` and `crates/sim/src/integrate/magnus.rs`);
-//! * otherwise (dense output needed between steps): [`Integrator::Dop853`] at
-//!   [`DEFAULT_RTOL`], [`DEFAULT_ATOL`] with dense output at the output step.
+//! * otherwise [`Integrator::Dop853`] at [`DEFAULT_RTOL`], [`DEFAULT_ATOL`] with dense output
+//!   at the output step: error-controlled whatever the loop.
+//!
+//! [`Integrator::Magnus4`] (exact exponential, steps of at most `step_s` aligned with the output
+//! grid) is available on request. It is twice as fast at h = 1 s and accurate to 1.6e-11 of the
+//! largest state on the lateral loop over 3000 s at e = 0.2, but only 1.6e-5 on the
+//! longitudinal loop, whose undamped roll–yaw integrators (eigenvalues 0, 0 of the paper's
+//! Eq. 6 loop) accumulate its 4th-order truncation error (measured 4.4e-4 of θ at h = 1 s and
+//! 1.1e-6 at 0.25 s): so it is not the default (tests/closed_loop_accuracy.rs).
 //!
 //! Piecewise-constant inputs switch at segment boundaries: DOP853 restarts there, Magnus splits
 //! the step there. An integration that fails (non-finite state, step-size underflow, step
@@ -19,12 +22,12 @@
 
 use super::ClosedLoop;
 use super::exact::run_exact;
-use super::varying::VaryingClosedLoop;
+use super::varying::{OrbitSource, VaryingClosedLoop};
 use crate::SimError;
 use crate::input::ReferenceInput;
 use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, Magnus4, Output, Stats};
 use dualspin::timevarying::{ReferenceFrame, TimeVaryingModel, Variation};
-use orbit::{Orbit, Propagator};
+use orbit::Orbit;
 use serde::Serialize;
 
 /// Relative tolerance of DOP853 runs by default (the peer comparison's scipy setting).
@@ -32,7 +35,7 @@ pub const DEFAULT_RTOL: f64 = 1e-10;
 /// Absolute tolerance of DOP853 runs by default: 1e-14 rad(/s) is far below the smallest
 /// attitude deviation of interest (the paper's 1e-12 deg ≈ 2e-14 rad is the rounding level).
 pub const DEFAULT_ATOL: f64 = 1e-14;
-/// Magnus 4's default largest step, s (module docs).
+/// Magnus 4's default largest step, s, when it is requested (module docs).
 pub const MAGNUS_STEP_S: f64 = 1.0;
 
 /// Breakpoints within this fraction of a step of a grid point are on it.
@@ -203,9 +206,6 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
     let ti = is_time_invariant(cl, orbit);
     let integrator = match cfg.integrator {
         Integrator::Auto if ti => Integrator::Exact,
-        Integrator::Auto if cfg.dt_s >= MAGNUS_STEP_S => Integrator::Magnus4 {
-            step_s: MAGNUS_STEP_S,
-        },
         Integrator::Auto => Integrator::Dop853 {
             rtol: DEFAULT_RTOL,
             atol: DEFAULT_ATOL,
@@ -260,7 +260,7 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
     for (zi, bi) in z.iter_mut().zip(&cl.b_ref) {
         *zi += bi * area;
     }
-    let mut out_prop = Propagator::new(*orbit);
+    let mut out_prop = OrbitSource::for_orbit(*orbit);
     let mut out_var = Variation::default();
     let mut emit = |k: u64, z: &[f64], count: &mut u64| {
         let t = k as f64 * cfg.dt_s;

@@ -1,24 +1,54 @@
 //! The time-varying closed loop as an ODE: `ż = (A_cl0 + P ΔA(t) Pᵀ) z + b_ref δe_ref(t) +
 //! b_δn δn(t) + P bias(t)` (see [`super`]).
 //!
-//! One evaluation: the orbit's cheap rates at t from a warm-started Kepler solve
-//! ([`orbit::Propagator`]), the model's few varying entries ([`TimeVaryingModel::eval`]), one
+//! One evaluation: the orbit's cheap rates at t, interpolated from a one-period table
+//! ([`super::orbit_table`]; a warm-started Kepler solve for e > 0.5), the model's few varying entries ([`TimeVaryingModel::eval`]), one
 //! dense `n × n` product and the sparse corrections. It implements both [`OdeSystem`] (for the
 //! adaptive Runge–Kutta engine) and [`LinearTimeVarying`] (for Magnus 4).
 
 use super::ClosedLoop;
+use super::orbit_table::{DEFAULT_NODES, OrbitTable, TABLE_MAX_E};
 use crate::input::ReferenceInput;
 use crate::integrate::{LinearTimeVarying, OdeSystem};
 use dualspin::timevarying::{TimeVaryingModel, Variation};
 use nalgebra::DMatrix;
-use orbit::{Orbit, Propagator};
+use orbit::{Orbit, OrbitRates, Propagator};
+
+/// Where the orbit's rates come from.
+#[derive(Debug, Clone)]
+pub enum OrbitSource {
+    /// Interpolated from a one-period table ([`OrbitTable`], e ≤ [`TABLE_MAX_E`]).
+    Table(OrbitTable),
+    /// A warm-started Kepler solve per evaluation.
+    Direct(Box<Propagator>),
+}
+
+impl OrbitSource {
+    /// The table for e ≤ [`TABLE_MAX_E`], else the direct solve.
+    pub fn for_orbit(orbit: Orbit) -> Self {
+        if orbit.eccentricity() <= TABLE_MAX_E {
+            OrbitSource::Table(OrbitTable::new(&orbit, DEFAULT_NODES))
+        } else {
+            OrbitSource::Direct(Box::new(Propagator::new(orbit)))
+        }
+    }
+
+    /// The rates at `t_s`.
+    #[inline]
+    pub fn rates_at(&mut self, t_s: f64) -> OrbitRates {
+        match self {
+            OrbitSource::Table(t) => t.rates_at(t_s),
+            OrbitSource::Direct(p) => p.rates_at(t_s),
+        }
+    }
+}
 
 /// The closed loop with its orbit and input, ready to integrate.
 #[derive(Debug, Clone)]
 pub struct VaryingClosedLoop<'a> {
     cl: &'a ClosedLoop,
     input: &'a ReferenceInput,
-    prop: Propagator,
+    prop: OrbitSource,
     var: Variation,
     /// δe_ref inside the current segment, for piecewise-constant inputs.
     segment_value_v: f64,
@@ -31,7 +61,7 @@ impl<'a> VaryingClosedLoop<'a> {
         Self {
             cl,
             input,
-            prop: Propagator::new(orbit),
+            prop: OrbitSource::for_orbit(orbit),
             var: Variation::default(),
             segment_value_v: 0.0,
             n: cl.n_states(),

@@ -1,0 +1,90 @@
+//! Accuracy of the time-varying integrators on the real workload (the paper model's lateral and
+//! longitudinal loops at e = 0.2, i = 30°, 3000 s), against DOP853 at rtol 1e-13, atol 1e-20:
+//! DOP853 at scipy's tolerances (rtol 1e-10, atol 1e-14; the automatic choice) stays within
+//! 1e-10 of the largest state on both loops. For comparison, scipy's `solve_ivp` DOP853 at
+//! those tolerances reaches 3.3e-11 on the lateral loop over a quarter orbit
+//! (bench/compare_sim.sh). Magnus 4 at h = 1 s matches that on the lateral loop but not on the
+//! longitudinal one (undamped roll–yaw integrators accumulate its truncation error), which is
+//! why it is not the automatic choice; the test pins both facts.
+
+use dualspin::timevarying::PaperTimeVarying;
+use orbit::Orbit;
+use scenario::Scenario;
+use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, simulate};
+use sim::input::ReferenceInput;
+
+fn run(name: &str, integrator: Integrator) -> Vec<Vec<f64>> {
+    let s = Scenario::paper_default();
+    let orbit = Orbit::paper(0.2, 30f64.to_radians()).unwrap();
+    let spec = s.loops.get(name).unwrap();
+    let m = PaperTimeVarying::new(
+        &s.spacecraft.paper_elements,
+        orbit.mean_motion_rad_s(),
+        orbit.mu_km3_s2(),
+    )
+    .unwrap();
+    let cl = ClosedLoop::new(
+        name,
+        AttitudeModel::Paper(m),
+        spec.sensed,
+        spec.compensator.clone(),
+        spec.feedback,
+    )
+    .unwrap();
+    let cfg = RunConfig {
+        duration_s: 3000.0,
+        dt_s: 1.0,
+        input: ReferenceInput::Doublet {
+            amplitude_v: 1.0,
+            width_s: 1.0,
+        },
+        integrator,
+        initial: InitialState::Zero,
+    };
+    let mut out = Vec::new();
+    let info = simulate(&cl, &orbit, &cfg, |smp| out.push(smp.z[..6].to_vec())).unwrap();
+    assert!(info.failure.is_none());
+    out
+}
+
+fn error(run: &[Vec<f64>], reference: &[Vec<f64>]) -> f64 {
+    let scale = reference
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    run.iter()
+        .flatten()
+        .zip(reference.iter().flatten())
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+        / scale
+}
+
+#[test]
+fn dop853_at_scipy_tolerances_is_accurate_and_magnus_only_on_damped_loops() {
+    for name in ["lateral", "longitudinal"] {
+        let reference = run(
+            name,
+            Integrator::Dop853 {
+                rtol: 1e-13,
+                atol: 1e-20,
+            },
+        );
+        let magnus = run(name, Integrator::Magnus4 { step_s: 1.0 });
+        let dop = run(
+            name,
+            Integrator::Dop853 {
+                rtol: 1e-10,
+                atol: 1e-14,
+            },
+        );
+        let (em, ed) = (error(&magnus, &reference), error(&dop, &reference));
+        // Measured: DOP853 5e-13 (lateral) and 6e-11 (longitudinal), within its rtol.
+        assert!(ed < 1e-10, "{name}: DOP853 {ed:e}");
+        if name == "lateral" {
+            assert!(em < 5e-11, "{name}: Magnus {em:e}");
+        } else {
+            // 4th-order truncation error accumulated by the undamped integrators: 1.6e-5.
+            assert!(em > 1e-7 && em < 1e-4, "{name}: Magnus {em:e}");
+        }
+    }
+}
