@@ -119,7 +119,10 @@ fn table(out: &mut String, t: &Table) {
         let class = verdict_col
             .and_then(|c| r.get(c))
             .and_then(|v| v.split_whitespace().next())
-            .map(|v| format!(" class=\"verdict-{}\"", v.to_ascii_lowercase()))
+            .map(|v| {
+                let word = v.trim_end_matches(':').to_ascii_lowercase();
+                format!(" class=\"verdict-{}\"", escape(&word))
+            })
             .unwrap_or_default();
         let _ = write!(out, "<tr{class}>");
         for c in r {

@@ -167,7 +167,10 @@ mod tests {
             id: "claims".into(),
             caption: "Claims".into(),
             header: vec!["claim".into(), "verdict".into()],
-            rows: vec![vec!["a, b".into(), "reproduced".into()]],
+            rows: vec![
+                vec!["a, b".into(), "reproduced".into()],
+                vec!["c".into(), "differs: by 3 %".into()],
+            ],
         });
         Document {
             title: "T".into(),
@@ -219,8 +222,9 @@ mod tests {
         assert!(html.contains("text &amp; &lt;markup&gt;"));
         assert!(html.contains("<figure id=\"fig02\"><svg"));
         assert!(html.contains("class=\"verdict-reproduced\""));
+        assert!(html.contains("class=\"verdict-differs\""));
         let csv = std::fs::read_to_string(out.join("data/claims.csv")).unwrap();
-        assert_eq!(csv, "claim,verdict\n\"a, b\",reproduced\n");
+        assert_eq!(csv, "claim,verdict\n\"a, b\",reproduced\nc,differs: by 3 %\n");
         assert!(leftovers(&root).is_empty());
         std::fs::remove_dir_all(&root).unwrap();
     }

@@ -200,3 +200,40 @@ mod tests {
         assert!((w.y_min + 0.5).abs() < 1e-12 && (w.y_max - 1.5).abs() < 1e-12);
     }
 }
+
+#[cfg(test)]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn config() -> ProptestConfig {
+        ProptestConfig {
+            cases: 256,
+            rng_seed: proptest::test_runner::RngSeed::Fixed(6),
+            ..ProptestConfig::default()
+        }
+    }
+
+    proptest! {
+        #![proptest_config(config())]
+
+        /// Every clipped point lies in the window (to rounding: 1e-12 of the coordinates'
+        /// scale, the error of one Liang–Barsky interpolation), and a polyline entirely inside
+        /// comes back unchanged.
+        #[test]
+        fn clipped_points_stay_inside(pts in prop::collection::vec((-3.0f64..3.0, -3.0f64..3.0), 2..40)) {
+            let w = Window::new(-1.0, 1.0, -0.5, 2.0).unwrap();
+            let line: Vec<[f64; 2]> = pts.iter().map(|p| [p.0, p.1]).collect();
+            let tol = 1e-12 * 3.0;
+            for part in clip_polyline(&line, &w) {
+                prop_assert!(part.len() >= 2);
+                for p in part {
+                    prop_assert!(p[0] >= w.x_min - tol && p[0] <= w.x_max + tol);
+                    prop_assert!(p[1] >= w.y_min - tol && p[1] <= w.y_max + tol);
+                }
+            }
+            let inside: Vec<[f64; 2]> = line.iter().map(|p| [p[0] / 3.0, 0.75 + p[1] / 3.0]).collect();
+            prop_assert_eq!(clip_polyline(&inside, &w), vec![inside.clone()]);
+        }
+    }
+}
