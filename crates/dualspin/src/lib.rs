@@ -21,6 +21,8 @@
 //! * [`timevarying`]: paper-fidelity and consistent models with orbit-varying coefficients.
 //! * [`motor`]: the despin motor's separate constants and their combinations b, k.
 //! * [`modes`]: eigenvalues of the model matrices.
+//! * [`nonlinear`]: the nonlinear platform–rotor model (quaternion attitude, despin motor, full
+//!   gravity gradient), its finite-difference linearisation and the energy-sink analysis.
 
 pub mod consistent;
 pub mod error;

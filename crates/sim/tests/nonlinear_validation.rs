@@ -287,3 +287,45 @@ fn directional_loop_drives_pitch_under_the_roll_bias() {
     let last = nl.states.len() - 1;
     assert!(nl.states[last][4].abs() > 1e-2 && li.states[last][4].abs() > 1e-2);
 }
+
+#[test]
+fn inclination_has_no_effect_in_lvlh_axes() {
+    // physics.md §4.9: with an LVLH reference and a point-mass Earth the attitude motion does
+    // not see the inclination. The nonlinear runs at i = 0 and i = 30° (e = 0.2, the paper's
+    // longitudinal loop) agree to the integrator's tolerance (1e-12 rad/s and rad: the orbit
+    // frame differs only by a constant rotation, so only rounding separates them).
+    let p = dimensional_example().expect("identifies");
+    let longitudinal = paper_loops(&p).remove(0);
+    let run = NonlinearRun {
+        duration_s: 500.0,
+        integrator: NonlinearIntegrator::default(),
+        output_step_s: 1.0,
+    };
+    let traj = |i_deg: f64| {
+        let s = NonlinearSetup {
+            orbit: Orbit::paper(0.2, i_deg.to_radians()).expect("paper orbit"),
+            ..setup(&p, NonlinearOptions::default())
+        };
+        let doublet = |t: f64| {
+            if t < 1.0 {
+                1.0
+            } else if t < 2.0 {
+                -1.0
+            } else {
+                0.0
+            }
+        };
+        simulate_nonlinear(&s, Some(&longitudinal), doublet, &SVector::zeros(), &run).expect("runs")
+    };
+    let (a, b) = (traj(0.0), traj(30.0));
+    for (x, y) in a.states.iter().zip(&b.states) {
+        for k in 0..7 {
+            assert!(
+                (x[k] - y[k]).abs() < 1e-12,
+                "state {k}: {} vs {}",
+                x[k],
+                y[k]
+            );
+        }
+    }
+}

@@ -11,7 +11,7 @@
 //! ```
 //! Here the platform is nearly despun (ω_p = n0), the rotor spins at n0 + Ω_R0 and the platform
 //! sees the nutation at the body-frame frequency ω_n, so ω_c = n0 + ω_n, λ_p = −ω_n and
-//! λ_r = Ω_R0 − ω_n (1.89 rad/s for the paper's vehicle, prolate: J_y/J_t ≈ 0.93 < 1). Platform
+//! λ_r = Ω_R0 − ω_n (1.89 rad/s for the paper's vehicle, prolate: J_y/√(J_x J_z) = 0.94 < 1). Platform
 //! dissipation stabilises, rotor dissipation destabilises.
 //!
 //! # The despin motor as an energy sink
@@ -30,8 +30,10 @@
 //! # DANDE
 //! Closing a loop on δe turns the interface torque into an active platform sink. The criterion's
 //! verdict stays right, but the loops drive the axial motion so hard (δΩ, q comparable with the
-//! transverse rates) that the quasi-rigid estimate of σ is off by up to 10× (p loop); the
-//! eigenvalue is then the authority and the estimate is only reported.
+//! transverse rates) that the quasi-rigid estimate of σ is off: by 8 % for the θ loop, 9× for the
+//! p loop and 190× for the r loop (estimates −0.131, −2.31, −501 /s against the eigenvalues'
+//! −0.121, −0.262, −2.66 /s); the eigenvalue is then the authority and the estimate is only
+//! reported.
 
 use crate::DualspinError;
 use crate::consistent::ConsistentModel;
