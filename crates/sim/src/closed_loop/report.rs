@@ -2,8 +2,8 @@
 //!
 //! The metrics are taken on the loop's attitude angle, chosen by the sensed state: p or φ
 //! feedback → φ_S (lateral), q or θ → θ_S (longitudinal), r or ψ → ψ_S (directional). All three
-//! angles are tracked, so the pointing errors (roll → N–S, pitch → E–W; yaw is not one) come
-//! from every run.
+//! angles are tracked, so the pointing errors (roll → N–S, pitch → E–W; yaw is not one) and the
+//! divergence of any angle come from every run.
 
 use super::{ClosedLoop, RunConfig, RunInfo, simulate};
 use crate::SimError;
@@ -64,7 +64,8 @@ pub struct RunReport {
     pub header: RunHeader,
     /// Metrics of the loop's angle.
     pub metrics: AngleMetrics,
-    /// Whether the run diverged (the loop's angle or the integration).
+    /// Whether the run diverged: any of the three angles diverged ([`AngleMetrics::diverged`];
+    /// a loop can hold its own angle while another runs away) or the integration failed.
     pub diverged: bool,
     /// Samples emitted.
     pub samples: u64,
@@ -212,7 +213,7 @@ pub fn run_with_metrics(
     let metrics = which.clone();
     Ok(RunReport {
         header: header(cl, orbit, cfg),
-        diverged: metrics.diverged || info.failure.is_some(),
+        diverged: phi.diverged || theta.diverged || psi.diverged || info.failure.is_some(),
         metrics,
         samples: info.samples,
         integrator: info.integrator,
