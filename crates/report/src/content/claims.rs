@@ -408,6 +408,43 @@ pub fn linear_claims(
             },
         });
     }
+    // 6.3.1: the directional loop makes the yaw libration non-oscillatory.
+    if let Some(z) = a
+        .loops
+        .get("directional")
+        .and_then(|l| slowest_fast_oscillation(&l.closed.closed_loop_poles))
+    {
+        let zeta = -z.re / z.norm();
+        let overshoot = (-std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
+        let dir = sc.loop_named("directional")?;
+        let kd = dir.root_locus_gain();
+        let breakaway = locus_of(&dir, GainSign::Both)?
+            .breakaway_points
+            .iter()
+            .filter(|b| b.gain * kd > 0.0 && b.s.norm() > FAST_WN_RAD_S)
+            .map(|b| b.gain / kd)
+            .fold(f64::NAN, f64::max);
+        out.push(Claim {
+            section: "6.3.1".into(),
+            claim: "r-feedback changes the yaw libration into a non-oscillatory mode".into(),
+            paper_value: "non-oscillatory".into(),
+            measured: format!(
+                "the nutation pair becomes {} (ζ = {zeta:.3}, overshoot {:.1} %); it turns real only beyond the breakaway gain, {:.3} times the design's (Fig. 26)",
+                complex(z),
+                100.0 * overshoot,
+                breakaway
+            ),
+            how: "closed-loop eigenvalues of the r-loop; overshoot exp(−πζ/√(1−ζ²)) of a second-order mode".into(),
+            verdict: if zeta >= 1.0 {
+                Verdict::Reproduced
+            } else {
+                Verdict::Differs(format!(
+                    "well damped but still oscillatory: ζ = {zeta:.3}, one overshoot of {:.1} %",
+                    100.0 * overshoot
+                ))
+            },
+        });
+    }
     // Section 7: damping times.
     for (name, section, what, bound_s, stated) in [
         (

@@ -150,10 +150,10 @@ fn simulation_diagram(title: &str, l: &Loop) -> BlockDiagram {
                 "ref",
                 NodeKind::Terminal,
                 &["δe_ref (doublet)"],
-                [1.3, 4.0],
+                [1.8, 4.0],
                 [0.0, 0.0],
             ),
-            node("sum", NodeKind::Sum, &[], [3.6, 4.0], [0.0, 0.0]),
+            node("sum", NodeKind::Sum, &[], [4.3, 4.0], [0.0, 0.0]),
             node(
                 "plant",
                 NodeKind::Block,
@@ -179,7 +179,7 @@ fn simulation_diagram(title: &str, l: &Loop) -> BlockDiagram {
             edge("plant", "branch", &[], "x", ""),
             edge("branch", "euler", &[], "", ""),
             edge("branch", "ctrl", &[[13.3, 6.4]], y, ""),
-            edge("ctrl", "sum", &[[3.6, 6.4]], "", sign_text(l.feedback())),
+            edge("ctrl", "sum", &[[4.3, 6.4]], "", sign_text(l.feedback())),
         ],
     }
 }

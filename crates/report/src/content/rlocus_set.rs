@@ -659,14 +659,28 @@ fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportErr
             window: None,
         },
     )?;
+    let open_unstable: Vec<Complex64> =
+        locus.poles.iter().copied().filter(|p| p.re > 0.0).collect();
+    let closed_unstable: Vec<Complex64> =
+        slow_poles.iter().copied().filter(|p| p.re > 0.0).collect();
     let note = format!(
-        "Zoom on the slow modes (|s| < {slow} rad/s). Critical gains: {}. At the design gain the slow poles are {}: the +4.89e-4 divergence of Eq. 6 is not moved, and a new slow real pole enters the right half-plane.",
+        "Zoom on the slow modes (|s| < {slow} rad/s). Critical gains: {}. Open-loop poles in the right half-plane: {}; at the design gain the slow closed-loop poles are {}, of which {} in the right half-plane.",
         critical
             .iter()
             .map(|c| c.0.clone())
             .collect::<Vec<_>>()
             .join("; "),
-        modes_text(&slow_poles)
+        if open_unstable.is_empty() {
+            "none".into()
+        } else {
+            modes_text(&open_unstable)
+        },
+        modes_text(&slow_poles),
+        if closed_unstable.is_empty() {
+            "none".into()
+        } else {
+            modes_text(&closed_unstable)
+        }
     );
     figures.push(figure(25, &fig, &zl, note, &name)?);
     // Fig. 26: the nutation pair's breakaway point.
