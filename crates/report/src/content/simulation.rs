@@ -12,9 +12,9 @@
 //!   open-loop amplitudes the paper compares with.
 //!
 //! The integrator is the simulator's automatic choice ([`Integrator::Auto`]): exact
-//! discretisation when the coefficients are constant (e = 0), 4th-order Magnus with 1 s steps
-//! for output steps of at least 1 s, DOP853 (rtol 1e-10, atol 1e-14) with dense output
-//! otherwise. Runs are independent and run in parallel (rayon).
+//! discretisation when the coefficients are constant (e = 0), an adaptive integrator
+//! otherwise; the report header lists the methods and tolerances actually used (from each run's
+//! [`RunInfo`]). Runs are independent and run in parallel (rayon).
 
 use super::build::ReportOptions;
 use super::catalog::{figure_id, paper_figure};
