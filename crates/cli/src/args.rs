@@ -189,7 +189,7 @@ pub struct RlocusArgs {
     #[arg(long)]
     pub svg: Option<PathBuf>,
     /// Zoom window of the SVG: RE_MIN,RE_MAX,IM_MIN,IM_MAX.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, requires = "svg")]
     pub zoom: Option<String>,
     /// Draw the paper's whole root-locus figure set (Figs 5–12, 17–21, 24–26) into --out.
     #[arg(long, conflicts_with = "loop_name")]

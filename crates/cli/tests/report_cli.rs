@@ -171,6 +171,8 @@ fn rlocus_gain_sign_svg_and_zoom() {
         ]);
         assert_eq!(o.status.code(), Some(2), "{bad:?}");
     }
+    let o = dualspin(&["rlocus", "--loop", "lateral", "--zoom", "-1,1,-1,1"]);
+    assert_eq!(o.status.code(), Some(2), "--zoom needs --svg");
     let o = dualspin(&["rlocus", "--loop", "sideways"]);
     assert_eq!(o.status.code(), Some(2));
     std::fs::remove_dir_all(&dir).unwrap();
