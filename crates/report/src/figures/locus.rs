@@ -380,8 +380,13 @@ mod tests {
         ] {
             assert!(svg.contains(text), "missing {text}");
         }
-        // One polyline per branch part at least; none of the open-loop-zero legend (no zeros).
+        // One polyline per branch part at least, each branch in its own colour of the cycle;
+        // none of the open-loop-zero legend (no zeros).
         assert!(svg.matches("<polyline").count() >= 3);
+        for c in &style::CYCLE[..3] {
+            let rgb = format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2);
+            assert!(svg.contains(&rgb), "branch colour {rgb} missing");
+        }
         assert!(!svg.contains("open-loop zero"));
     }
 
