@@ -224,7 +224,10 @@ mod tests {
         assert!(html.contains("class=\"verdict-reproduced\""));
         assert!(html.contains("class=\"verdict-differs\""));
         let csv = std::fs::read_to_string(out.join("data/claims.csv")).unwrap();
-        assert_eq!(csv, "claim,verdict\n\"a, b\",reproduced\nc,differs: by 3 %\n");
+        assert_eq!(
+            csv,
+            "claim,verdict\n\"a, b\",reproduced\nc,differs: by 3 %\n"
+        );
         assert!(leftovers(&root).is_empty());
         std::fs::remove_dir_all(&root).unwrap();
     }
