@@ -95,12 +95,47 @@ impl<'a> VaryingClosedLoop<'a> {
     fn forcing(&self, t: f64, g: &mut [f64]) {
         let u = self.u_ref(t);
         let dn = self.var.delta_n_rad_s;
+        for ((gi, br), bd) in g.iter_mut().zip(&self.cl.b_ref).zip(&self.cl.b_dn) {
+            *gi = br * u + bd * dn;
+        }
         let np = self.cl.n_plant_states();
-        for (i, gi) in g.iter_mut().enumerate() {
-            let bias = if i < np { self.var.bias[i] } else { 0.0 };
-            *gi = self.cl.b_ref[i] * u + self.cl.b_dn[i] * dn + bias;
+        for (gi, b) in g[..np].iter_mut().zip(&self.var.bias) {
+            *gi += b;
         }
     }
+}
+
+/// `dz += A z` for a column-major `n × n` matrix `a`, with the dimension known at compile time
+/// (the inner loop unrolls and vectorises).
+#[inline(always)]
+fn matvec_add_fixed<const N: usize>(a: &[f64], z: &[f64], dz: &mut [f64]) {
+    let dz: &mut [f64; N] = dz.try_into().expect("dz has the system's dimension");
+    for (col, zj) in a.chunks_exact(N).zip(z) {
+        let col: &[f64; N] = col.try_into().expect("chunks_exact yields N values");
+        for i in 0..N {
+            dz[i] += col[i] * zj;
+        }
+    }
+}
+
+/// `dz += A z`, dispatched on the dimension.
+#[inline]
+fn matvec_add(n: usize, a: &[f64], z: &[f64], dz: &mut [f64]) {
+    macro_rules! dispatch {
+        ($($m:literal)*) => {
+            match n {
+                $($m => matvec_add_fixed::<$m>(a, z, dz),)*
+                _ => {
+                    for (col, zj) in a.chunks_exact(n).zip(z) {
+                        for (d, aij) in dz.iter_mut().zip(col) {
+                            *d += aij * zj;
+                        }
+                    }
+                }
+            }
+        };
+    }
+    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12);
 }
 
 impl OdeSystem for VaryingClosedLoop<'_> {
@@ -112,14 +147,7 @@ impl OdeSystem for VaryingClosedLoop<'_> {
     fn rhs(&mut self, t: f64, z: &[f64], dz: &mut [f64]) {
         self.update(t);
         self.forcing(t, dz);
-        let n = self.n;
-        let a = &self.cl.a0;
-        for (j, zj) in z.iter().enumerate() {
-            let col = &a[j * n..(j + 1) * n];
-            for (d, aij) in dz.iter_mut().zip(col) {
-                *d += aij * zj;
-            }
-        }
+        matvec_add(self.n, &self.cl.a0, z, dz);
         for (e, &(i, j)) in self.cl.entries.iter().enumerate() {
             dz[i] += self.var.delta_a[e] * z[j];
         }
