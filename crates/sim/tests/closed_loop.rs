@@ -263,3 +263,49 @@ fn bad_run_settings_are_refused() {
         "exact needs time invariance"
     );
 }
+
+#[test]
+fn off_grid_breakpoints_are_split_exactly() {
+    // Doublet halves of 0.015 s on a 0.01 s grid: the exact path splits the steps containing
+    // 0.015 s and 0.03 s; DOP853 restarts there. Both are exact to their tolerances.
+    let orbit = Orbit::paper(0.0, 0.0).unwrap();
+    let cl = paper_loop("directional", &orbit);
+    let cfg = |integrator| RunConfig {
+        duration_s: 20.0,
+        dt_s: 0.01,
+        input: ReferenceInput::Doublet {
+            amplitude_v: 2.0,
+            width_s: 0.015,
+        },
+        integrator,
+        initial: InitialState::Zero,
+    };
+    let (_, exact) = run(&cl, &orbit, &cfg(Integrator::Exact));
+    let tight = Integrator::Dop853 {
+        rtol: 1e-12,
+        atol: 1e-20,
+    };
+    let (_, adaptive) = run(&cl, &orbit, &cfg(tight));
+    let d = max_rel_diff(&adaptive, &exact);
+    // DOP853 at rtol 1e-12 over 20 s: 1e-9 of the largest state.
+    assert!(d < 1e-9, "split steps: {d:e}");
+}
+
+#[test]
+fn lvlh_physical_model_ignores_inclination() {
+    // With the orbit-referenced frame the consistent model sees only w2, ν̇, δn: no i.
+    let flat = Orbit::paper(0.1, 0.0).unwrap();
+    let tilted = Orbit::paper(0.1, 30f64.to_radians()).unwrap();
+    let cl = physical_loop("longitudinal", ReferenceFrame::Lvlh);
+    let (_, a) = run(&cl, &flat, &doublet(200.0, 0.5, Integrator::Auto));
+    let (_, b) = run(&cl, &tilted, &doublet(200.0, 0.5, Integrator::Auto));
+    assert_eq!(a, b, "identical coefficients give identical runs");
+    // The equatorial frame does see it (the tilt β(t) of the nadir).
+    let cl = physical_loop("longitudinal", ReferenceFrame::Equatorial);
+    let (_, c) = run(&cl, &flat, &doublet(200.0, 0.5, Integrator::Auto));
+    let (_, d) = run(&cl, &tilted, &doublet(200.0, 0.5, Integrator::Auto));
+    assert!(
+        max_rel_diff(&d, &c) > 1e-6,
+        "inclination acts in the equatorial frame"
+    );
+}
