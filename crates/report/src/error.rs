@@ -119,6 +119,15 @@ impl ReportError {
         move |source| ReportError::Design { what, source }
     }
 
+    /// A [`ReportError::Serialize`] naming what was serialised.
+    pub fn serialize(what: impl Into<String>) -> impl FnOnce(serde_json::Error) -> Self {
+        let what = what.into();
+        move |e| ReportError::Serialize {
+            what,
+            reason: e.to_string(),
+        }
+    }
+
     /// A [`ReportError::Model`] naming what was computed.
     pub fn model(what: impl Into<String>) -> impl FnOnce(dualspin::DualspinError) -> Self {
         let what = what.into();

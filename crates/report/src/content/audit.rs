@@ -217,10 +217,8 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
         wn_circles_rad_s: vec![1.0, 2.0, 4.0],
         window,
     };
-    let data = serde_json::to_string(&map).map_err(|e| ReportError::Serialize {
-        what: "shared-actuator pole map".into(),
-        reason: e.to_string(),
-    })?;
+    let data =
+        serde_json::to_string(&map).map_err(ReportError::serialize("shared-actuator pole map"))?;
     s.figure(Figure {
         id: "audit-shared-actuator".into(),
         label: "Figure A1".into(),

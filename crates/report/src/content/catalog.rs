@@ -1,6 +1,9 @@
 //! The paper's figures: number, caption (as printed, with subscripts written `_S`) and what
 //! each shows, so every regenerated figure carries the paper's label.
 
+use crate::ReportError;
+use crate::document::{DataFile, Figure};
+
 /// What a paper figure shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FigureKind {
@@ -147,6 +150,33 @@ const fn fig(number: u32, caption: &'static str, kind: FigureKind) -> PaperFigur
 /// The paper figure with this number.
 pub fn paper_figure(number: u32) -> Option<&'static PaperFigure> {
     PAPER_FIGURES.iter().find(|f| f.number == number)
+}
+
+/// The paper figure with this number, or [`ReportError::BadFigureData`] when the paper has none.
+pub fn require_paper_figure(number: u32) -> Result<&'static PaperFigure, ReportError> {
+    paper_figure(number).ok_or_else(|| ReportError::BadFigureData {
+        figure: format!("Fig. {number}"),
+        problem: "not a figure of the paper".into(),
+    })
+}
+
+impl PaperFigure {
+    /// This figure as drawn: id [`figure_id`], label `Fig. N` and the printed caption, with
+    /// `note`, the SVG and the data behind it in `figNN.<data_ext>`.
+    pub fn drawn(&self, note: String, svg: String, data_ext: &str, data: String) -> Figure {
+        let id = figure_id(self.number);
+        Figure {
+            label: format!("Fig. {}", self.number),
+            caption: self.caption.to_string(),
+            note,
+            svg,
+            data: vec![DataFile {
+                name: format!("{id}.{data_ext}"),
+                contents: data,
+            }],
+            id,
+        }
+    }
 }
 
 /// The figure id used for anchors and file names, `figNN`.

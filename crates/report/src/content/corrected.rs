@@ -189,10 +189,8 @@ pub fn corrected_section(
         });
     }
     let map = PoleMapFigure { sets, ..map };
-    let data = serde_json::to_string(&map).map_err(|e| ReportError::Serialize {
-        what: "consistent pole map".into(),
-        reason: e.to_string(),
-    })?;
+    let data =
+        serde_json::to_string(&map).map_err(ReportError::serialize("consistent pole map"))?;
     s.figure(Figure {
         id: "corrected-poles".into(),
         label: "Figure C1".into(),

@@ -2,9 +2,9 @@
 //! block diagrams of the scenario's loops: the same structure the paper draws, with the
 //! feedback sign under which each design is evaluated written at the summing junction.
 
-use super::catalog::{figure_id, paper_figure};
+use super::catalog::{figure_id, require_paper_figure};
 use crate::ReportError;
-use crate::document::{DataFile, Figure};
+use crate::document::Figure;
 use crate::figures::{BlockDiagram, Edge, Node, NodeKind};
 use design::Loop;
 use lti::FeedbackSign;
@@ -185,26 +185,9 @@ fn simulation_diagram(title: &str, l: &Loop) -> BlockDiagram {
 }
 
 fn figure(number: u32, d: &BlockDiagram, note: String) -> Result<Figure, ReportError> {
-    let paper = paper_figure(number).ok_or_else(|| ReportError::BadFigureData {
-        figure: format!("Fig. {number}"),
-        problem: "not a figure of the paper".into(),
-    })?;
-    let id = figure_id(number);
-    let contents = serde_json::to_string(d).map_err(|e| ReportError::Serialize {
-        what: id.clone(),
-        reason: e.to_string(),
-    })?;
-    Ok(Figure {
-        id: id.clone(),
-        label: format!("Fig. {number}"),
-        caption: paper.caption.to_string(),
-        note,
-        svg: d.to_svg()?,
-        data: vec![DataFile {
-            name: format!("{id}.json"),
-            contents,
-        }],
-    })
+    let paper = require_paper_figure(number)?;
+    let contents = serde_json::to_string(d).map_err(ReportError::serialize(figure_id(number)))?;
+    Ok(paper.drawn(note, d.to_svg()?, "json", contents))
 }
 
 /// The loop diagrams of one loop: the bare feedback diagram (Figs 4, 16, 23), the design

@@ -6,9 +6,9 @@
 //! input on δe (the embedded scenario: a doublet of 1 V, 1 s per half); `none` falls back to
 //! that doublet so a response figure always shows something.
 
-use super::catalog::{figure_id, paper_figure};
+use super::catalog::require_paper_figure;
 use crate::ReportError;
-use crate::document::{DataFile, Figure};
+use crate::document::Figure;
 use crate::figures::{Series, TimeSeriesPlot};
 use dualspin::states::{DELTA_E, PHI, THETA};
 use lti::StateSpace;
@@ -81,22 +81,8 @@ pub fn angle_response_deg(
 }
 
 fn figure(number: u32, plot: &TimeSeriesPlot, note: String) -> Result<Figure, ReportError> {
-    let paper = paper_figure(number).ok_or_else(|| ReportError::BadFigureData {
-        figure: format!("Fig. {number}"),
-        problem: "not a figure of the paper".into(),
-    })?;
-    let id = figure_id(number);
-    Ok(Figure {
-        id: id.clone(),
-        label: format!("Fig. {number}"),
-        caption: paper.caption.to_string(),
-        note,
-        svg: plot.to_svg()?,
-        data: vec![DataFile {
-            name: format!("{id}.csv"),
-            contents: plot.to_csv(),
-        }],
-    })
+    let paper = require_paper_figure(number)?;
+    Ok(paper.drawn(note, plot.to_svg()?, "csv", plot.to_csv()))
 }
 
 /// Largest |y| of a series.

@@ -5,12 +5,12 @@
 //! Sign convention: see [`super::locus_view`]. The paper's `K_θ < 0`, `K_p > 0`, `K_r > 0` are
 //! drawn as the half of the locus in which its printed design sits.
 
-use super::catalog::{figure_id, paper_figure};
+use super::catalog::{figure_id, require_paper_figure};
 use super::locus_view::{
     LocusView, best_damping_gain, locus_figure, locus_of, paper_gain_to_k, xy,
 };
 use crate::ReportError;
-use crate::document::{DataFile, Figure};
+use crate::document::Figure;
 use crate::figures::{LocusFigure, Window};
 use design::{Compensator, Loop};
 use lti::Complex64;
@@ -87,11 +87,7 @@ fn figure(
     note: String,
     loop_name: &str,
 ) -> Result<Figure, ReportError> {
-    let paper = paper_figure(number).ok_or_else(|| ReportError::BadFigureData {
-        figure: format!("Fig. {number}"),
-        problem: "not a figure of the paper".into(),
-    })?;
-    let id = figure_id(number);
+    let paper = require_paper_figure(number)?;
     let data = serde_json::json!({
         "figure": number,
         "loop": loop_name,
@@ -99,21 +95,9 @@ fn figure(
         "drawn": fig,
         "locus": locus,
     });
-    let contents = serde_json::to_string(&data).map_err(|e| ReportError::Serialize {
-        what: id.clone(),
-        reason: e.to_string(),
-    })?;
-    Ok(Figure {
-        id: id.clone(),
-        label: format!("Fig. {number}"),
-        caption: paper.caption.to_string(),
-        note,
-        svg: fig.to_svg()?,
-        data: vec![DataFile {
-            name: format!("{id}.json"),
-            contents,
-        }],
-    })
+    let contents =
+        serde_json::to_string(&data).map_err(ReportError::serialize(figure_id(number)))?;
+    Ok(paper.drawn(note, fig.to_svg()?, "json", contents))
 }
 
 /// Closed-loop poles at `k` with `|s| > FAST_WN_RAD_S`, and the smallest damping among them.

@@ -17,11 +17,11 @@
 //! [`RunInfo`]). Runs are independent and run in parallel (rayon).
 
 use super::build::ReportOptions;
-use super::catalog::{figure_id, paper_figure};
+use super::catalog::require_paper_figure;
 use super::claims::{Claim, Verdict, compare};
 use super::fmt::num;
 use crate::ReportError;
-use crate::document::{DataFile, Figure};
+use crate::document::Figure;
 use crate::figures::{Series, TimeSeriesPlot, Window};
 use design::Compensator;
 use dualspin::states::{PHI, PSI, THETA};
@@ -304,22 +304,8 @@ fn run_specs() -> Vec<RunSpec> {
 }
 
 fn figure(number: u32, plot: &TimeSeriesPlot, note: String) -> Result<Figure, ReportError> {
-    let paper = paper_figure(number).ok_or_else(|| ReportError::BadFigureData {
-        figure: format!("Fig. {number}"),
-        problem: "not a figure of the paper".into(),
-    })?;
-    let id = figure_id(number);
-    Ok(Figure {
-        id: id.clone(),
-        label: format!("Fig. {number}"),
-        caption: paper.caption.to_string(),
-        note,
-        svg: plot.to_svg()?,
-        data: vec![DataFile {
-            name: format!("{id}.csv"),
-            contents: plot.to_csv(),
-        }],
-    })
+    let paper = require_paper_figure(number)?;
+    Ok(paper.drawn(note, plot.to_svg()?, "csv", plot.to_csv()))
 }
 
 /// The y window of a long-run figure: the long-period ranges of its runs with 25 % margins,
