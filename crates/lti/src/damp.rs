@@ -72,6 +72,16 @@ impl Damp {
     }
 }
 
+/// The smallest damping ratio `ζ = −Re λ/|λ|` of the poles with `|λ| > min_wn_rad_s` (a real
+/// pole counts as ζ = ±1); `+∞` when no pole is that fast.
+pub fn smallest_damping_above(poles: &[Complex64], min_wn_rad_s: f64) -> f64 {
+    poles
+        .iter()
+        .filter(|p| p.norm() > min_wn_rad_s)
+        .map(|p| -p.re / p.norm())
+        .fold(f64::INFINITY, f64::min)
+}
+
 impl StateSpace {
     /// Modal data of the eigenvalues of `A`, sorted like [`Self::poles`].
     pub fn damp(&self) -> Result<Damp, LtiError> {
@@ -103,5 +113,22 @@ mod tests {
         assert_eq!(u.time_to_double_s, Some(std::f64::consts::LN_2 / 2.0));
         let o = ModeInfo::of(Complex64::new(0.0, 0.0));
         assert_eq!((o.wn_rad_s, o.zeta, o.time_constant_s), (0.0, None, None));
+    }
+
+    #[test]
+    fn smallest_damping_of_the_fast_poles() {
+        // -3 ± 4j has ζ 0.6, -0.01 (slow, left out) ζ 1, -1 ζ 1; 2 alone is unstable, ζ -1.
+        let poles = [
+            Complex64::new(-3.0, 4.0),
+            Complex64::new(-3.0, -4.0),
+            Complex64::new(-0.01, 0.0),
+            Complex64::new(-1.0, 0.0),
+        ];
+        assert_eq!(smallest_damping_above(&poles, 0.05), 0.6);
+        assert_eq!(
+            smallest_damping_above(&[Complex64::new(2.0, 0.0)], 0.0),
+            -1.0
+        );
+        assert_eq!(smallest_damping_above(&poles, 10.0), f64::INFINITY);
     }
 }

@@ -72,6 +72,7 @@
 //! ```
 
 mod assign;
+mod best_damping;
 mod cancel;
 mod data;
 mod features;

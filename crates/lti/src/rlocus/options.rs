@@ -16,6 +16,15 @@ pub enum GainSign {
 }
 
 impl GainSign {
+    /// Whether the gain `k` belongs to this half, the gain 0 to both (`K >= 0`, `K <= 0`).
+    pub fn contains_gain(self, k: f64) -> bool {
+        match self {
+            GainSign::Positive => k >= 0.0,
+            GainSign::Negative => k <= 0.0,
+            GainSign::Both => true,
+        }
+    }
+
     pub(super) fn includes(self, sigma: f64) -> bool {
         match self {
             GainSign::Positive => sigma > 0.0,

@@ -9,7 +9,7 @@
 //! * **not measured**: needs a run not made in this report (named).
 
 use super::fmt::{complex, duration, num};
-use super::locus_view::{best_damping_gain, locus_of};
+use super::locus_view::locus_of;
 use super::rlocus_set::{FAST_WN_RAD_S, LocusSet};
 use crate::ReportError;
 use crate::document::Table;
@@ -215,7 +215,7 @@ pub fn linear_claims(
     let ql = locus_of(&q_loop, GainSign::Both)?;
     let best_q = [GainSign::Negative, GainSign::Positive]
         .into_iter()
-        .filter_map(|h| best_damping_gain(&ql, h, FAST_WN_RAD_S).ok().flatten())
+        .filter_map(|h| ql.best_damping_gain(h, FAST_WN_RAD_S).ok().flatten())
         .max_by(|x, y| x.1.total_cmp(&y.1));
     let best_theta = set
         .sweep

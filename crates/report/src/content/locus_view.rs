@@ -56,7 +56,7 @@ pub fn refine_for_window(
     let size = (window.x_max - window.x_min).max(window.y_max - window.y_min);
     let bound = ZOOM_STEP_FRACTION * size;
     let idx: Vec<usize> = (0..locus.gains.len())
-        .filter(|&i| in_half(half, locus.gains[i]))
+        .filter(|&i| half.contains_gain(locus.gains[i]))
         .collect();
     let mut out: Vec<Vec<[f64; 2]>> = vec![Vec::new(); locus.branches.len()];
     for (n, &i) in idx.iter().enumerate() {
@@ -140,18 +140,10 @@ pub struct LocusView {
     pub window: Option<Window>,
 }
 
-fn in_half(sign: GainSign, k: f64) -> bool {
-    match sign {
-        GainSign::Positive => k >= 0.0,
-        GainSign::Negative => k <= 0.0,
-        GainSign::Both => true,
-    }
-}
-
 /// The figure of `locus` as described by `view`.
 pub fn locus_figure(locus: &RootLocus, view: &LocusView) -> Result<LocusFigure, ReportError> {
     let keep: Vec<usize> = (0..locus.gains.len())
-        .filter(|&i| in_half(view.sign, locus.gains[i]))
+        .filter(|&i| view.sign.contains_gain(locus.gains[i]))
         .collect();
     let branches: Vec<Vec<[f64; 2]>> = match &view.window {
         Some(w) => refine_for_window(locus, view.sign, w)?,
@@ -164,7 +156,7 @@ pub fn locus_figure(locus: &RootLocus, view: &LocusView) -> Result<LocusFigure, 
     let breakaway: Vec<[f64; 2]> = locus
         .breakaway_points
         .iter()
-        .filter(|b| in_half(view.sign, b.gain))
+        .filter(|b| view.sign.contains_gain(b.gain))
         .map(|b| xy(b.s))
         .collect();
     let mut marked = Vec::new();
@@ -205,7 +197,7 @@ pub fn locus_figure(locus: &RootLocus, view: &LocusView) -> Result<LocusFigure, 
             for c in locus
                 .imaginary_axis_crossings
                 .iter()
-                .filter(|c| in_half(view.sign, c.gain))
+                .filter(|c| view.sign.contains_gain(c.gain))
             {
                 pts.push([0.0, c.omega]);
                 pts.push([0.0, -c.omega]);
@@ -270,60 +262,4 @@ pub fn nice_circles(w: &Window) -> Vec<f64> {
     // Keep the four largest: the small ones crowd the origin.
     let skip = out.len().saturating_sub(4);
     out.split_off(skip)
-}
-
-/// The gain of `half` that maximises the smallest damping ratio of the fast closed-loop poles,
-/// `|s| > min_wn_rad_s` (the nutation and compensator modes; real poles count as ζ = ±1, and
-/// the slow orbital and drift modes are left to the stability verdict), with that ratio:
-/// the sampled gains of the locus first, then a golden-section refinement around the best
-/// sample (60 iterations: the bracket shrinks by 0.618^60 ≈ 3e-13 of its width).
-pub fn best_damping_gain(
-    locus: &RootLocus,
-    half: GainSign,
-    min_wn_rad_s: f64,
-) -> Result<Option<(f64, f64)>, ReportError> {
-    let score = |k: f64| -> Result<f64, ReportError> {
-        let poles = locus
-            .closed_loop_poles(k)
-            .map_err(ReportError::lti(format!("closed-loop poles at k = {k}")))?;
-        Ok(poles
-            .iter()
-            .filter(|p| p.norm() > min_wn_rad_s)
-            .map(|p| -p.re / p.norm())
-            .fold(f64::INFINITY, f64::min))
-    };
-    let gains: Vec<f64> = locus
-        .gains
-        .iter()
-        .copied()
-        .filter(|k| in_half(half, *k) && *k != 0.0)
-        .collect();
-    let mut best: Option<(usize, f64)> = None;
-    for (i, &k) in gains.iter().enumerate() {
-        let s = score(k)?;
-        if s.is_finite() && best.is_none_or(|(_, b)| s > b) {
-            best = Some((i, s));
-        }
-    }
-    let Some((i, _)) = best else { return Ok(None) };
-    let lo = if i > 0 { gains[i - 1] } else { gains[i] };
-    let hi = if i + 1 < gains.len() {
-        gains[i + 1]
-    } else {
-        gains[i]
-    };
-    let (mut a, mut b) = (lo.min(hi), lo.max(hi));
-    let phi = 0.5 * (5f64.sqrt() - 1.0);
-    for _ in 0..60 {
-        let c = b - phi * (b - a);
-        let d = a + phi * (b - a);
-        if score(c)? >= score(d)? {
-            b = d;
-        } else {
-            a = c;
-        }
-    }
-    let k = 0.5 * (a + b);
-    let s = score(k)?;
-    Ok(s.is_finite().then_some((k, s)))
 }

@@ -6,14 +6,13 @@
 //! drawn as the half of the locus in which its printed design sits.
 
 use super::catalog::{figure_id, require_paper_figure};
-use super::locus_view::{
-    LocusView, best_damping_gain, locus_figure, locus_of, paper_gain_to_k, xy,
-};
+use super::locus_view::{LocusView, locus_figure, locus_of, paper_gain_to_k, xy};
 use crate::ReportError;
 use crate::document::Figure;
 use crate::figures::{LocusFigure, Window};
 use design::{Compensator, Loop};
 use lti::Complex64;
+use lti::damp::smallest_damping_above;
 use lti::rlocus::{GainSign, RootLocus};
 use scenario::Scenario;
 
@@ -60,14 +59,6 @@ fn half_of(k: f64) -> GainSign {
     }
 }
 
-fn in_half(half: GainSign, k: f64) -> bool {
-    match half {
-        GainSign::Negative => k <= 0.0,
-        GainSign::Positive => k >= 0.0,
-        GainSign::Both => true,
-    }
-}
-
 fn fmt_k(k: f64) -> String {
     format!("{k:.4e}")
 }
@@ -105,14 +96,12 @@ fn fast_modes(locus: &RootLocus, k: f64) -> Result<(Vec<Complex64>, f64), Report
     let poles = locus
         .closed_loop_poles(k)
         .map_err(ReportError::lti(format!("closed-loop poles at k = {k}")))?;
+    // The upper half-plane only: a conjugate has the same damping ratio.
     let fast: Vec<Complex64> = poles
         .into_iter()
         .filter(|p| p.norm() > FAST_WN_RAD_S && p.im >= 0.0)
         .collect();
-    let zeta = fast
-        .iter()
-        .map(|p| -p.re / p.norm())
-        .fold(f64::INFINITY, f64::min);
+    let zeta = smallest_damping_above(&fast, FAST_WN_RAD_S);
     Ok((fast, zeta))
 }
 
@@ -156,7 +145,7 @@ fn branch_points(
 ) -> Vec<[f64; 2]> {
     let mut out = Vec::new();
     for (i, k) in locus.gains.iter().enumerate() {
-        if in_half(half, *k) && k.abs() <= k_max {
+        if half.contains_gain(*k) && k.abs() <= k_max {
             for b in &locus.branches {
                 if keep(b[i]) {
                     out.push(xy(b[i]));
@@ -193,7 +182,9 @@ fn best_marker(
     locus: &RootLocus,
     half: GainSign,
 ) -> Result<Option<(String, f64, f64)>, ReportError> {
-    Ok(best_damping_gain(locus, half, FAST_WN_RAD_S)?
+    Ok(locus
+        .best_damping_gain(half, FAST_WN_RAD_S)
+        .map_err(ReportError::lti("best-damping gain"))?
         .map(|(k, z)| (format!("best min ζ = {z:.4} at k = {}", fmt_k(k)), k, z)))
 }
 
@@ -338,7 +329,7 @@ fn longitudinal(
     let bp = locus
         .breakaway_points
         .iter()
-        .filter(|b| in_half(half, b.gain))
+        .filter(|b| half.contains_gain(b.gain))
         .min_by(|a, b| a.s.norm().total_cmp(&b.s.norm()));
     let (window, note) = match bp {
         Some(b) => (
@@ -445,7 +436,7 @@ fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportError> 
     let mut critical: Vec<(String, f64)> = locus
         .imaginary_axis_crossings
         .iter()
-        .filter(|c| in_half(half, c.gain))
+        .filter(|c| half.contains_gain(c.gain))
         .map(|c| {
             (
                 format!("jω crossing ω = {:.3e}, k = {}", c.omega, fmt_k(c.gain)),
@@ -456,7 +447,7 @@ fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportError> 
             locus
                 .breakaway_points
                 .iter()
-                .filter(|b| in_half(half, b.gain))
+                .filter(|b| half.contains_gain(b.gain))
                 .map(|b| {
                     (
                         format!("breakaway s = {}, k = {}", fmt_s(b.s), fmt_k(b.gain)),
@@ -487,7 +478,7 @@ fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportError> 
     let crossing = locus
         .imaginary_axis_crossings
         .iter()
-        .filter(|c| in_half(half, c.gain) && c.gain.abs() > kd.abs())
+        .filter(|c| half.contains_gain(c.gain) && c.gain.abs() > kd.abs())
         .min_by(|a, b| a.gain.abs().total_cmp(&b.gain.abs()));
     let (window, marked, note) = match crossing {
         Some(c) => {
@@ -496,7 +487,7 @@ fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportError> 
                 locus
                     .breakaway_points
                     .iter()
-                    .filter(|b| in_half(half, b.gain) && b.s.norm() < 4.0 * c.omega.max(1e-3))
+                    .filter(|b| half.contains_gain(b.gain) && b.s.norm() < 4.0 * c.omega.max(1e-3))
                     .map(|b| xy(b.s)),
             );
             (
@@ -541,7 +532,7 @@ fn divergence_note(locus: &RootLocus, half: GainSign) -> Result<String, ReportEr
     let crossing = locus
         .imaginary_axis_crossings
         .iter()
-        .find(|c| in_half(half, c.gain) && c.omega == 0.0);
+        .find(|c| half.contains_gain(c.gain) && c.omega == 0.0);
     Ok(match crossing {
         Some(c) => {
             let k = 2.0 * c.gain;
@@ -603,7 +594,7 @@ fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportErr
     for b in locus
         .breakaway_points
         .iter()
-        .filter(|b| in_half(half, b.gain) && b.s.norm() < slow)
+        .filter(|b| half.contains_gain(b.gain) && b.s.norm() < slow)
     {
         pts.push(xy(b.s));
         critical.push((
@@ -614,7 +605,7 @@ fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportErr
     for c in locus
         .imaginary_axis_crossings
         .iter()
-        .filter(|c| in_half(half, c.gain) && c.omega < slow)
+        .filter(|c| half.contains_gain(c.gain) && c.omega < slow)
     {
         pts.push([0.0, c.omega]);
         critical.push((
@@ -671,7 +662,7 @@ fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportErr
     let bp = locus
         .breakaway_points
         .iter()
-        .filter(|b| in_half(half, b.gain) && b.s.norm() > FAST_WN_RAD_S)
+        .filter(|b| half.contains_gain(b.gain) && b.s.norm() > FAST_WN_RAD_S)
         .max_by(|a, b| a.s.norm().total_cmp(&b.s.norm()));
     let (window, marked, note) = match bp {
         Some(b) => {
