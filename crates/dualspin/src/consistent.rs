@@ -43,6 +43,56 @@
 //!
 //! Eigenvalues for the reconstructed parameters (period 7225.67 s): −4.2565e−4,
 //! −2.7079e−4 ± 5.9885e−4j, −1.4811e−6 ± 3.868568j, ±8.69558e−4j (the orbital roll–yaw mode).
+//!
+//! # Eccentric orbits: linearisation about the frame-following reference
+//! [`ConsistentModel::a`] is the Jacobian at the circular nominal x = 0 (body on S, inertial
+//! pitch rate n0, rotor at Ω_R0) evaluated with the orbit's w2(t), ν̇(t). In an eccentric orbit the
+//! vehicle does not stay near that point: a despun platform held on S (the θ loop) pitches at the
+//! frame rate, so q = ν̇ − n0 = −δn, first order in e (up to 0.53 n0 at e = 0.2), and the rotor
+//! takes up the platform's axial momentum change through the motor (axial momentum
+//! H_y = J_y ω_y + I_S Ω is conserved: the motor torque is internal and the gravity-gradient
+//! pitch torque vanishes on S). The products of that orbit-driven motion with the roll/yaw
+//! perturbations — the kinematic q·φ, q·ψ and the gyroscopic q·p, q·r, δΩ·p, δΩ·r — are then
+//! *first* order in e times the perturbation, and the nominal linearisation drops them. The
+//! largest, q·φ at the roll-bias offset φ_eq, forces the undamped orbital roll–yaw mode (±i n0)
+//! at resonance (sim's tests/nonlinear_eccentric.rs: 4.6× the nonlinear yaw after one orbit at
+//! e = 0.01).
+//!
+//! [`ConsistentModel::a_about_reference`] linearises instead about the **frame-following
+//! reference** ([`ConsistentModel::reference_state`]) at frame rate ν̇ (α̇ for the equatorial
+//! frame):
+//! ```text
+//! Θ_ref = 0,  ω_ref = (0, ν̇, 0)  (q_ref = ν̇ − n0 = −δn),
+//! δΩ_ref = −J_y q_ref / I_S       (H_y,ref = J_y n0 + h, the nominal axial momentum)
+//! ```
+//! a periodic state that follows the orbit and is x = 0 at e = 0. The affine model is the
+//! first-order Taylor expansion f(x) ≈ f(x_ref) + A_ref (x − x_ref), written in the same state x
+//! (perturbation from the circular nominal) so that it keeps the form ẋ = A x + B u + bias:
+//! A = A_ref, bias = f(x_ref) − A_ref x_ref − B_δn δn. Its neglected terms are quadratic in
+//! x − x_ref (which excludes the O(e) orbit-driven pitch motion), instead of in x.
+//!
+//! Derivation. Dynamics: J_p ω̇ = −ω × H + T_gg − T_m ŷ, H = J ω + I_S Ω ŷ, so
+//! ∂(−ω × H)/∂ω = −[ω×] J + [H×] and ∂(−ω × H)/∂Ω = −I_S ω × ŷ. At ω_ref = ν̇ ŷ,
+//! H_ref = (0, H_y, I_YZ ν̇) with H_y = J_y n0 + h; ω_ref × ŷ = 0 (the δΩ column keeps only the
+//! motor's k). With J_p⁻¹ = [[1/J_x, 0, 0], [0, J_z/Δ, −I_YZ/Δ], [0, −I_YZ/Δ, I_Y/Δ]]:
+//! ```text
+//! ṗ:  A_pq = −2 I_YZ ν̇ / J_x,                 A_pr = (h + J_y n0 − J_z ν̇) / J_x
+//! q̇:  A_qp = I_YZ (h + J_y n0 + (J_z − J_x) ν̇) / Δ
+//! ṙ:  A_rp = −(I_Y (h + J_y n0) + (I_YZ² − I_Y J_x) ν̇) / Δ,      δΩ̇: A_Ωp = −A_qp
+//! ```
+//! (at ν̇ = n0 these are the nominal entries). Gravity gradient: Θ_ref = 0, so the stiffness is
+//! the nominal one at w2. Kinematics: Θ̇ = E(Θ)⁻¹ ω_B/S, ω_B/S = ω − C_BS(Θ) ŷ ν̇; on the
+//! reference ω_B/S = 0, so the sequence-dependent ∂E⁻¹/∂Θ terms (the δn·angle products of
+//! [`crate::kinematics`]) vanish and only ∂(C_BS ŷ)/∂Θ = −[Θ×]-part remains: φ̇ = p − ν̇ ψ,
+//! θ̇ = q + δn, ψ̇ = r + ν̇ φ for **every** Euler sequence. Bias: −ω_ref × H_ref = (−I_YZ ν̇², 0, 0);
+//! the motor torque −k δΩ_ref on the reference cancels against A_qΩ δΩ_ref, and θ̇'s q_ref
+//! against δn, so only the roll row remains:
+//! ```text
+//! bias_p = −I_YZ (ν̇² − 2 ν̇ q_ref + 3 w2) / J_x = −I_YZ (n0² − δn² + 3 w2) / J_x
+//! ```
+//! (for the equatorial frame the gravity-gradient part 3 w2 I_YZ is replaced by −T₀ₓ(β)).
+//! Checked against the finite-difference Jacobian of the nonlinear model at the reference
+//! (tests/eccentric_reference.rs).
 
 use crate::DualspinError;
 use crate::kinematics::AttitudeAngles;
@@ -73,7 +123,21 @@ pub struct ConsistentModel {
     b: ConsistentB,
     bias_fixed: ConsistentVector,
     bias_per_w2: ConsistentVector,
+    rate_fixed: ConsistentA,
+    rate_per_nu_dot: ConsistentA,
 }
+
+/// The entries of A about the frame-following reference that depend on the frame rate (module
+/// docs): the gyroscopic p, q, r couplings and the two kinematic entries.
+pub const REFERENCE_RATE_ENTRIES: [(usize, usize); 7] = [
+    (P, Q),
+    (P, R),
+    (Q, P),
+    (R, P),
+    (DELTA_OMEGA, P),
+    (PHI, PSI),
+    (PSI, PHI),
+];
 
 /// A linear model with an affine term: ẋ = A x + B u + bias.
 #[derive(Debug, Clone, PartialEq)]
@@ -132,6 +196,23 @@ impl ConsistentModel {
         b[(DELTA_OMEGA, DELTA_E)] = bm / is + jz * bm / d;
         b[(THETA, DELTA_N)] = 1.0;
 
+        // Entries of A about the frame-following reference that are affine in the frame rate ν̇
+        // (module docs): value = rate_fixed + ν̇ · rate_per_nu_dot.
+        let hy = h + jy * n0;
+        let mut rate_fixed = ConsistentA::zeros();
+        let mut rate_per_nu_dot = ConsistentA::zeros();
+        rate_per_nu_dot[(P, Q)] = -2.0 * iyz / jx;
+        rate_fixed[(P, R)] = hy / jx;
+        rate_per_nu_dot[(P, R)] = -jz / jx;
+        rate_fixed[(Q, P)] = iyz * hy / d;
+        rate_per_nu_dot[(Q, P)] = iyz * (jz - jx) / d;
+        rate_fixed[(R, P)] = -iy * hy / d;
+        rate_per_nu_dot[(R, P)] = -(iyz * iyz - iy * jx) / d;
+        rate_fixed[(DELTA_OMEGA, P)] = -rate_fixed[(Q, P)];
+        rate_per_nu_dot[(DELTA_OMEGA, P)] = -rate_per_nu_dot[(Q, P)];
+        rate_per_nu_dot[(PHI, PSI)] = -1.0;
+        rate_per_nu_dot[(PSI, PHI)] = 1.0;
+
         let mut bias_fixed = ConsistentVector::zeros();
         bias_fixed[P] = -n0 * n0 * iyz / jx;
         let mut bias_per_w2 = ConsistentVector::zeros();
@@ -145,6 +226,8 @@ impl ConsistentModel {
             b,
             bias_fixed,
             bias_per_w2,
+            rate_fixed,
+            rate_per_nu_dot,
         }
     }
 
@@ -168,6 +251,60 @@ impl ConsistentModel {
         a[(PHI, PSI)] = -c_phi_psi;
         a[(PSI, PHI)] = c_psi_phi;
         a
+    }
+
+    /// The frame-following reference at frame rate `frame_rate_rad_s` (module docs):
+    /// q_ref = ν̇ − n0, δΩ_ref = −J_y q_ref / I_S, all else 0.
+    pub fn reference_state(&self, frame_rate_rad_s: f64) -> ConsistentVector {
+        let p = &self.params;
+        let q_ref = frame_rate_rad_s - p.mean_motion_rad_s();
+        let mut x = ConsistentVector::zeros();
+        x[Q] = q_ref;
+        x[DELTA_OMEGA] = -p.jy_total_kgm2() * q_ref / p.is_rotor_kgm2();
+        x
+    }
+
+    /// A linearised about the frame-following reference (module docs): the nominal model's
+    /// motor and gravity-gradient entries at `w2_rad2_s2`, with the frame rate
+    /// `frame_rate_rad_s` (ν̇ or α̇) in the gyroscopic entries of the p column and the q, r
+    /// columns of ṗ, and in both kinematic entries (φ̇ = p − ν̇ ψ, ψ̇ = r + ν̇ φ, whatever the
+    /// attitude angles). Equal to [`Self::a`] in a circular orbit.
+    pub fn a_about_reference(&self, w2_rad2_s2: f64, frame_rate_rad_s: f64) -> ConsistentA {
+        let mut a = self.a_fixed + self.a_per_w2 * w2_rad2_s2;
+        let v = self.reference_rate_entries(frame_rate_rad_s);
+        for (&(i, j), v) in REFERENCE_RATE_ENTRIES.iter().zip(v) {
+            a[(i, j)] = v;
+        }
+        a
+    }
+
+    /// The values of A about the frame-following reference at [`REFERENCE_RATE_ENTRIES`] for
+    /// frame rate `frame_rate_rad_s` (each affine in it; module docs).
+    #[inline]
+    pub fn reference_rate_entries(&self, frame_rate_rad_s: f64) -> [f64; 7] {
+        REFERENCE_RATE_ENTRIES
+            .map(|(i, j)| self.rate_fixed[(i, j)] + self.rate_per_nu_dot[(i, j)] * frame_rate_rad_s)
+    }
+
+    /// The affine term about the frame-following reference at μ/R³ = `w2_rad2_s2` and frame rate
+    /// `frame_rate_rad_s`: −I_YZ (n0² − δn² + 3 w2) / J_x in the p row (module docs).
+    pub fn bias_about_reference(&self, w2_rad2_s2: f64, frame_rate_rad_s: f64) -> ConsistentVector {
+        let mut b = self.bias(w2_rad2_s2);
+        b[P] += self.gyro_bias_correction(frame_rate_rad_s);
+        b
+    }
+
+    /// ∂A/∂ν̇ at [`REFERENCE_RATE_ENTRIES`] (each entry is affine in the frame rate, and equals
+    /// the nominal entry at ν̇ = n0): A_ref = A(w2, n0) + (ν̇ − n0) · slope at those entries.
+    pub fn reference_rate_slopes(&self) -> [f64; 7] {
+        REFERENCE_RATE_ENTRIES.map(|(i, j)| self.rate_per_nu_dot[(i, j)])
+    }
+
+    /// The part of the reference's roll bias that depends on the frame rate:
+    /// +I_YZ δn² / J_x, δn = n0 − `frame_rate_rad_s` (zero on the circular nominal).
+    pub fn gyro_bias_correction(&self, frame_rate_rad_s: f64) -> f64 {
+        let dn = self.params.mean_motion_rad_s() - frame_rate_rad_s;
+        self.params.iyz_platform_kgm2() * dn * dn / self.params.jx_kgm2()
     }
 
     /// B (constant): columns δe (V) and δn (rad/s).

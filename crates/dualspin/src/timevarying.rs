@@ -32,14 +32,24 @@
 //! R = |R_I| from the ECI position for checking that claim.
 //!
 //! # Physically consistent ([`PhysicalTimeVarying`]; physics.md §5, [`crate::consistent`])
-//! 7 states x = [p q r φ θ ψ δΩ]. Two reference frames ([`ReferenceFrame`]):
-//! * [`ReferenceFrame::Lvlh`]: the consistent model's A(w2, ν̇) and bias(w2) with the orbit's
-//!   w2(t), ν̇(t), δn(t) = n0 − ν̇(t). The inclination has no effect (as above).
+//! 7 states x = [p q r φ θ ψ δΩ], linearised about the **frame-following reference** of the
+//! eccentric orbit ([`ConsistentModel::a_about_reference`], derived in [`crate::consistent`]):
+//! body on S, platform pitching at the frame rate (q_ref = −δn(t)), rotor carrying the axial
+//! momentum change (δΩ_ref = −J_y q_ref / I_S). The frame rate enters the gyroscopic entries
+//! A_pq, A_pr, A_qp, A_rp, A_Ωp and both kinematic entries (φ̇ = p − ν̇ ψ, ψ̇ = r + ν̇ φ), and the
+//! roll bias gains +I_YZ δn² / J_x. A linearisation about the circular nominal instead
+//! ([`ConsistentModel::a`] with the orbit's w2, ν̇) drops the products of the O(e) orbit-driven
+//! pitch motion with roll and yaw — q·φ in ψ̇ above all, which at the roll-bias offset forces the
+//! orbital roll–yaw mode at resonance — and overestimates the long-period yaw several-fold
+//! (sim's tests/eccentric_linear_vs_nonlinear.rs). In a circular orbit the two coincide.
+//! Two reference frames ([`ReferenceFrame`]):
+//! * [`ReferenceFrame::Lvlh`]: w2(t), ν̇(t), δn(t) = n0 − ν̇(t). The inclination has no effect
+//!   (as above).
 //! * [`ReferenceFrame::Equatorial`] (spin axis kept parallel to Earth's pole): S has Y_S = +pole,
 //!   Z_S = the nadir projected on the equator, and turns at α̇(t) about Y_S. The nadir in S is
 //!   ĉ₀ = (0, −sin β, cos β) at geocentric latitude β (sin β = R_ZI/R), so the gravity-gradient
 //!   torque is T ≈ T₀(β) + K(β) Θ ([`crate::gravity_gradient`], which also documents the sign
-//!   correction of physics.md's ĉ₀ = (0, sβ, cβ)). The frame rate α̇ replaces ν̇ in the kinematics
+//!   correction of physics.md's ĉ₀ = (0, sβ, cβ)). The frame rate α̇ replaces ν̇ in the reference
 //!   and δn = n0 − α̇ drives θ̇ (physics.md §5 "fully consistent version"). At i = 0 (β ≡ 0,
 //!   α̇ = ν̇) this is exactly the LVLH model.
 //!
@@ -50,7 +60,7 @@
 //! and the three constant matrices precomputed; `eval` only combines them.
 
 use crate::DualspinError;
-use crate::consistent::ConsistentModel;
+use crate::consistent::{ConsistentModel, REFERENCE_RATE_ENTRIES};
 use crate::gravity_gradient::{linearised, total_inertia_kgm2};
 use crate::paper_form::PaperElements;
 use crate::params::PhysicalParams;
@@ -63,8 +73,8 @@ use orbit::OrbitRates;
 use serde::Serialize;
 
 /// Largest number of time-varying entries of any model here (the equatorial model: 12
-/// gravity-gradient entries and 2 kinematic ones).
-pub const MAX_VARYING: usize = 16;
+/// gravity-gradient entries and the 7 frame-rate entries of [`REFERENCE_RATE_ENTRIES`]).
+pub const MAX_VARYING: usize = 20;
 
 /// Largest number of states of any model here.
 pub const MAX_STATES: usize = CONSISTENT_STATES;
@@ -222,6 +232,7 @@ pub struct PhysicalTimeVarying {
     a0: crate::consistent::ConsistentA,
     bias0: [f64; MAX_STATES],
     gg: GgParts,
+    rate_slopes: [f64; 7],
     entries: Vec<(usize, usize)>,
 }
 
@@ -245,26 +256,18 @@ impl PhysicalTimeVarying {
         let circ = model.circular();
         let mut bias0 = [0.0; MAX_STATES];
         bias0.copy_from_slice(circ.bias.as_slice());
-        let entries = match frame {
-            ReferenceFrame::Lvlh => vec![
-                (P, PHI),
-                (Q, THETA),
-                (R, THETA),
-                (DELTA_OMEGA, THETA),
-                (PHI, PSI),
-                (PSI, PHI),
-            ],
-            ReferenceFrame::Equatorial => {
-                let mut v: Vec<(usize, usize)> = GG_ROWS
-                    .iter()
-                    .flat_map(|&r| GG_COLS.iter().map(move |&c| (r, c)))
-                    .collect();
-                v.extend([(PHI, PSI), (PSI, PHI)]);
-                v
-            }
+        let mut entries: Vec<(usize, usize)> = match frame {
+            ReferenceFrame::Lvlh => vec![(P, PHI), (Q, THETA), (R, THETA), (DELTA_OMEGA, THETA)],
+            ReferenceFrame::Equatorial => GG_ROWS
+                .iter()
+                .flat_map(|&r| GG_COLS.iter().map(move |&c| (r, c)))
+                .collect(),
         };
+        entries.extend(REFERENCE_RATE_ENTRIES);
+        debug_assert!(entries.len() <= MAX_VARYING);
         Ok(Self {
             gg: gg_parts(params),
+            rate_slopes: model.reference_rate_slopes(),
             model,
             frame,
             n0_rad_s: n0,
@@ -365,16 +368,16 @@ impl TimeVaryingModel for PhysicalTimeVarying {
     }
     fn eval(&self, rates: &OrbitRates, out: &mut Variation) {
         let n0 = self.n0_rad_s;
-        let angles = self.model.angles();
-        match self.frame {
+        let (frame_rate, n_gg) = match self.frame {
             ReferenceFrame::Lvlh => {
-                let a = self.model.a(rates.w2_rad2_s2, rates.nu_dot_rad_s);
-                for (e, &(i, j)) in self.entries.iter().enumerate() {
+                // The gravity-gradient entries (the nominal ones at w2; Θ_ref = 0).
+                let a = self.model.a(rates.w2_rad2_s2, n0);
+                for (e, &(i, j)) in self.entries[..4].iter().enumerate() {
                     out.delta_a[e] = a[(i, j)] - self.a0[(i, j)];
                 }
                 let b = self.model.bias(rates.w2_rad2_s2);
                 out.bias.copy_from_slice(b.as_slice());
-                out.delta_n_rad_s = rates.delta_n_rad_s;
+                (rates.nu_dot_rad_s, 4)
             }
             ReferenceFrame::Equatorial => {
                 let (block, bias_p) = self.gg_at(rates.w2_rad2_s2, rates.sin_beta);
@@ -385,16 +388,20 @@ impl TimeVaryingModel for PhysicalTimeVarying {
                         e += 1;
                     }
                 }
-                let alpha_dot = rates.alpha_dot_rad_s;
-                let (c_phi_psi, c_psi_phi) = angles.frame_rate_coefficients(n0, alpha_dot);
-                out.delta_a[e] = -c_phi_psi - self.a0[(PHI, PSI)];
-                out.delta_a[e + 1] = c_psi_phi - self.a0[(PSI, PHI)];
                 out.bias = [0.0; MAX_STATES];
-                // Gyroscopic part of the bias (ω0 × H0: −n0² I_YZ/J_x) plus T₀(β)/J_x.
+                // Gyroscopic part of the nominal bias (ω0 × H0: −n0² I_YZ/J_x) plus T₀(β)/J_x.
                 out.bias[P] = -n0 * n0 * self.params_iyz_over_jx() + bias_p;
-                out.delta_n_rad_s = n0 - alpha_dot;
+                (rates.alpha_dot_rad_s, e)
             }
+        };
+        // The frame-rate entries of the reference linearisation and its roll-bias correction.
+        // A_ref − A0 = (ν̇ − n0) ∂A/∂ν̇ exactly (each entry affine in ν̇, nominal at ν̇ = n0).
+        let dr = frame_rate - n0;
+        for (k, s) in self.rate_slopes.iter().enumerate() {
+            out.delta_a[n_gg + k] = s * dr;
         }
+        out.bias[P] += self.model.gyro_bias_correction(frame_rate);
+        out.delta_n_rad_s = n0 - frame_rate;
     }
 }
 
