@@ -9,7 +9,7 @@
 //! rotation about the boresight and not a pointing error (physics.md §4.11).
 
 use super::fmt::num;
-use super::simulation::POINTING_BUDGET_DEG;
+use super::simulation::{POINTING_BUDGET_DEG, record_angles};
 use super::tuned::TunedLoop;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
@@ -20,9 +20,9 @@ use dualspin::timevarying::{PhysicalTimeVarying, ReferenceFrame};
 use orbit::{AnomalyAtEpoch, Orbit};
 use rayon::prelude::*;
 use scenario::Scenario;
-use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, simulate};
+use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig};
 use sim::input::ReferenceInput;
-use sim::metrics::{AngleMetrics, AngleTracker, MetricsConfig, Pointing};
+use sim::metrics::{AngleMetrics, Pointing};
 use sim::nonlinear::report::run_nonlinear_report;
 use sim::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup};
 
@@ -86,24 +86,7 @@ fn fly(sc: &Scenario, t: &TunedLoop, duration_s: f64, dt_s: f64) -> Result<Fligh
         integrator: Integrator::Auto,
         initial: InitialState::Equilibrium,
     };
-    let mc = MetricsConfig::new(duration_s);
-    let mut tr = [
-        AngleTracker::new(mc),
-        AngleTracker::new(mc),
-        AngleTracker::new(mc),
-    ];
-    let mut t_s = Vec::new();
-    let mut linear_deg: [Vec<f64>; 3] = Default::default();
-    let info = simulate(&cl, &orbit, &cfg, |s| {
-        t_s.push(s.t_s);
-        for (j, idx) in [PHI, THETA, PSI].into_iter().enumerate() {
-            let v = s.z[idx].to_degrees();
-            linear_deg[j].push(v);
-            tr[j].push(s.t_s, v);
-        }
-    })
-    .map_err(sim_err("linear run"))?;
-    let linear = tr.map(|x| x.finish());
+    let rec = record_angles(&cl, &orbit, &cfg).map_err(sim_err("linear run"))?;
     let setup = NonlinearSetup {
         model: NonlinearModel::from_params(params)
             .map_err(ReportError::model("nonlinear model"))?,
@@ -129,18 +112,18 @@ fn fly(sc: &Scenario, t: &TunedLoop, duration_s: f64, dt_s: f64) -> Result<Fligh
         [PHI, THETA, PSI].map(|i| traj.states.iter().map(|s| s[i].to_degrees()).collect());
     Ok(Flight {
         name,
-        t_s,
-        linear_deg,
+        t_s: rec.t_s,
+        linear_deg: rec.angles_deg,
         nonlinear_deg,
-        linear,
+        linear: rec.metrics,
         nonlinear: [nl.angles.phi, nl.angles.theta, nl.angles.psi],
         nonlinear_nutation_max_deg: nl.nutation_angle_max_deg,
         linear_method: format!(
             "{}{}",
-            info.integrator.method,
-            info.integrator.rtol.map_or(String::new(), |r| format!(
+            rec.info.integrator.method,
+            rec.info.integrator.rtol.map_or(String::new(), |r| format!(
                 " rtol {r:e} atol {:e}",
-                info.integrator.atol.unwrap_or(0.0)
+                rec.info.integrator.atol.unwrap_or(0.0)
             ))
         ),
     })

@@ -1,0 +1,207 @@
+//! The simulation figures of each loop (Figs 29–32, 34–37, 39–42) from its runs.
+
+use super::SimulationResults;
+use super::claims::claims;
+use super::runs::{RunResult, Settings, find};
+use crate::ReportError;
+use crate::content::catalog::require_paper_figure;
+use crate::content::fmt::num;
+use crate::document::Figure;
+use crate::figures::{TimeSeriesPlot, Window};
+use scenario::Scenario;
+use sim::metrics::AngleMetrics;
+
+pub(super) struct LoopFigures {
+    pub(super) name: &'static str,
+    pub(super) numbers: [u32; 4],
+    pub(super) angle: usize,
+    pub(super) symbol: &'static str,
+}
+
+pub(super) const LOOPS: [LoopFigures; 3] = [
+    LoopFigures {
+        name: "longitudinal",
+        numbers: [29, 30, 31, 32],
+        angle: 1,
+        symbol: "θ_S",
+    },
+    LoopFigures {
+        name: "lateral",
+        numbers: [34, 35, 36, 37],
+        angle: 0,
+        symbol: "φ_S",
+    },
+    LoopFigures {
+        name: "directional",
+        numbers: [39, 40, 41, 42],
+        angle: 2,
+        symbol: "ψ_S",
+    },
+];
+
+pub(super) fn figure(
+    number: u32,
+    plot: &TimeSeriesPlot,
+    note: String,
+) -> Result<Figure, ReportError> {
+    let paper = require_paper_figure(number)?;
+    Ok(paper.drawn(note, plot.to_svg()?, "csv", plot.to_csv()))
+}
+
+/// The y window of a long-run figure: the long-period ranges of its runs with 25 % margins,
+/// so the orbit-driven oscillation is visible under the start-up transient (which the window
+/// cuts; its peak is in the note). `None` when a run diverged or the ranges are degenerate.
+pub(super) fn long_window(runs: &[&RunResult], angle: usize, t_end_s: f64) -> Option<Window> {
+    if runs.iter().any(|r| r.metrics[angle].diverged) {
+        return None;
+    }
+    let (lo, hi) = runs
+        .iter()
+        .map(|r| r.long_range(angle))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (l, h)| {
+            (a.min(l), b.max(h))
+        });
+    let pad = 0.25 * (hi - lo);
+    Window::new(0.0, t_end_s, lo - pad, hi + pad)
+}
+
+pub(super) fn metrics_text(m: &AngleMetrics) -> String {
+    format!(
+        "peak {} deg at {:.1} s, 2 % damping time {}, long-period range [{}, {}] deg{}",
+        num(m.peak_deg),
+        m.peak_time_s,
+        m.damping_time_2pct_s
+            .map_or("-".into(), |t| format!("{t:.1} s")),
+        num(m.long_period_min_deg),
+        num(m.long_period_max_deg),
+        if m.diverged { ", DIVERGED" } else { "" }
+    )
+}
+
+pub(super) fn loop_figures(
+    sc: &Scenario,
+    lf: &LoopFigures,
+    runs: &[RunResult],
+    st: &Settings,
+    out: &mut SimulationResults,
+) -> Result<(), ReportError> {
+    let a = lf.angle;
+    let y_label = format!("{} (deg)", lf.symbol);
+    let model = sc.loops.get(lf.name).map_or("?", |l| l.model.name());
+    let input = crate::content::responses::input_text(sc.simulation.input);
+    // Fig a: eccentricity at i = 30°, short.
+    let short_e: Vec<&RunResult> = [0.0, 0.1, 0.2]
+        .iter()
+        .map(|e| find(runs, *e, 30.0, false, false))
+        .collect::<Result<_, _>>()?;
+    let plot = TimeSeriesPlot {
+        title: format!(
+            "Fig. {}: {}, eccentricity at i = 30°, {} s",
+            lf.numbers[0], lf.symbol, st.short_s
+        ),
+        x_label: "t (s)".into(),
+        y_label: y_label.clone(),
+        series: short_e
+            .iter()
+            .map(|r| r.series(a, format!("e = {}", r.spec.e)))
+            .collect(),
+        window: None,
+    };
+    let m = &short_e[2].metrics[a];
+    out.figures.push(figure(
+        lf.numbers[0],
+        &plot,
+        format!(
+            "{} loop on {model}, {input}, i = 30°. e = 0.2: {}.",
+            lf.name,
+            metrics_text(m)
+        ),
+    )?);
+    // Fig b: eccentricity at i = 30°, long, drift only.
+    let long_e: Vec<&RunResult> = [0.0, 0.1, 0.2]
+        .iter()
+        .map(|e| find(runs, *e, 30.0, true, false))
+        .collect::<Result<_, _>>()?;
+    let plot = TimeSeriesPlot {
+        title: format!(
+            "Fig. {}: {}, orbital drift δn, i = 30°, {:.0} s",
+            lf.numbers[1], lf.symbol, st.long_s
+        ),
+        x_label: "t (s)".into(),
+        y_label: y_label.clone(),
+        series: long_e
+            .iter()
+            .map(|r| r.series(a, format!("e = {}", r.spec.e)))
+            .collect(),
+        window: long_window(&long_e, a, st.long_s),
+    };
+    let ml = &long_e[2].metrics[a];
+    out.figures.push(figure(
+        lf.numbers[1],
+        &plot,
+        format!(
+            "No reference input: only δn(t) and the time-varying gravity gradient drive the loop; the vertical axis frames the long-period oscillation (the start-up transient is cut when the runs stay bounded). e = 0.2: {}.",
+            metrics_text(ml)
+        ),
+    )?);
+    // Fig c: inclination at e = 0.2, short.
+    let short_i: Vec<&RunResult> = [0.0, 15.0, 30.0]
+        .iter()
+        .map(|i| find(runs, 0.2, *i, false, false))
+        .collect::<Result<_, _>>()?;
+    let di_short = short_i[2].max_diff(short_i[0], a);
+    let plot = TimeSeriesPlot {
+        title: format!(
+            "Fig. {}: {}, inclination at e = 0.2, {} s",
+            lf.numbers[2], lf.symbol, st.short_s
+        ),
+        x_label: "t (s)".into(),
+        y_label: y_label.clone(),
+        series: short_i
+            .iter()
+            .map(|r| r.series(a, format!("i = {}°", r.spec.i_deg)))
+            .collect(),
+        window: None,
+    };
+    out.figures.push(figure(
+        lf.numbers[2],
+        &plot,
+        format!(
+            "{input}, e = 0.2. Largest difference between i = 30° and i = 0°: {} deg (the paper-fidelity model is referred to the LVLH stability axes, in which inclination does not enter).",
+            num(di_short)
+        ),
+    )?);
+    // Fig d: inclination at e = 0.2, long.
+    let long_i: Vec<&RunResult> = [0.0, 30.0]
+        .iter()
+        .map(|i| find(runs, 0.2, *i, true, false))
+        .collect::<Result<_, _>>()?;
+    let di_long = long_i[1].max_diff(long_i[0], a);
+    let plot = TimeSeriesPlot {
+        title: format!(
+            "Fig. {}: {}, inclination at e = 0.2, {:.0} s",
+            lf.numbers[3], lf.symbol, st.long_s
+        ),
+        x_label: "t (s)".into(),
+        y_label: y_label.clone(),
+        series: long_i
+            .iter()
+            .map(|r| r.series(a, format!("i = {}°", r.spec.i_deg)))
+            .collect(),
+        window: long_window(&long_i, a, st.long_s),
+    };
+    out.figures.push(figure(
+        lf.numbers[3],
+        &plot,
+        format!(
+            "Drift input only, e = 0.2. Largest difference between i = 30° and i = 0°: {} deg. i = 30°: {}.",
+            num(di_long),
+            metrics_text(&long_i[1].metrics[a])
+        ),
+    )?);
+    let open = find(runs, 0.2, 30.0, true, true)?;
+    claims(
+        lf, short_e[0], short_e[2], long_e[2], open, di_short, di_long, out,
+    );
+    Ok(())
+}
