@@ -29,8 +29,8 @@ fn linearize_json_equals_the_consistent_model() {
             .map(|j| model.a[(i, j)].abs())
             .fold(0.0, f64::max)
             .max(1e-300);
-        for j in 0..7 {
-            let got = a[i][j].as_f64().unwrap();
+        for (j, a_ij) in a[i].as_array().unwrap().iter().enumerate() {
+            let got = a_ij.as_f64().unwrap();
             assert!(
                 (got - model.a[(i, j)]).abs() <= 1e-6 * row_scale,
                 "A[{i}][{j}]: {got} vs {}",
@@ -38,8 +38,8 @@ fn linearize_json_equals_the_consistent_model() {
             );
         }
         let b_scale = (0..2).map(|j| model.b[(i, j)].abs()).fold(0.0, f64::max);
-        for j in 0..2 {
-            let got = b[i][j].as_f64().unwrap();
+        for (j, b_ij) in b[i].as_array().unwrap().iter().enumerate() {
+            let got = b_ij.as_f64().unwrap();
             assert!(
                 (got - model.b[(i, j)]).abs() <= 1e-6 * b_scale.max(1e-300),
                 "B[{i}][{j}]"
