@@ -42,6 +42,10 @@
 //! pitch motion with roll and yaw — q·φ in ψ̇ above all, which at the roll-bias offset forces the
 //! orbital roll–yaw mode at resonance — and overestimates the long-period yaw several-fold
 //! (sim's tests/eccentric_linear_vs_nonlinear.rs). In a circular orbit the two coincide.
+//! [`Linearisation::CircularNominal`] keeps that older linearisation for comparison. The
+//! frame-following reference assumes the pitch is held on S: a loop that leaves the pitch free
+//! (the paper's p and r loops alone) lets the platform keep its inertial pitch rate, so θ follows
+//! ∫δn (up to ±2e rad) and neither linearisation about θ = 0 holds at first order in e.
 //! Two reference frames ([`ReferenceFrame`]):
 //! * [`ReferenceFrame::Lvlh`]: w2(t), ν̇(t), δn(t) = n0 − ν̇(t). The inclination has no effect
 //!   (as above).
@@ -233,7 +237,25 @@ pub struct PhysicalTimeVarying {
     bias0: [f64; MAX_STATES],
     gg: GgParts,
     rate_slopes: [f64; 7],
+    linearisation: Linearisation,
     entries: Vec<(usize, usize)>,
+}
+
+/// About which trajectory [`PhysicalTimeVarying`] is linearised (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Linearisation {
+    /// The frame-following reference of the eccentric orbit: platform held on S, pitching at the
+    /// frame rate (q_ref = −δn), rotor taking up the axial momentum
+    /// ([`ConsistentModel::a_about_reference`]). Right when the pitch is held on S (the θ loop,
+    /// an Earth-pointing despun platform). The default.
+    #[default]
+    FrameFollowing,
+    /// The circular nominal x = 0 with the orbit's w2(t), ν̇(t) ([`ConsistentModel::a`]: inertial
+    /// pitch rate n0, kinematic entries of the default 3-2-1 angles). The model before the
+    /// frame-following correction; it drops the O(e) products of the pitch motion with roll and
+    /// yaw when the pitch is held (kept for comparison).
+    CircularNominal,
 }
 
 /// Rows of the 7-state model that gravity-gradient torques drive, in [`GgParts`] order.
@@ -245,6 +267,15 @@ impl PhysicalTimeVarying {
     /// The model for `params` (n0 = `params.mean_motion_rad_s()`, > 0) with angles measured from
     /// `frame`.
     pub fn new(params: &PhysicalParams, frame: ReferenceFrame) -> Result<Self, DualspinError> {
+        Self::with_linearisation(params, frame, Linearisation::default())
+    }
+
+    /// [`Self::new`] linearised about `linearisation`'s trajectory.
+    pub fn with_linearisation(
+        params: &PhysicalParams,
+        frame: ReferenceFrame,
+        linearisation: Linearisation,
+    ) -> Result<Self, DualspinError> {
         let n0 = params.mean_motion_rad_s();
         if !(n0.is_finite() && n0 > 0.0) {
             return Err(DualspinError::NotPositive {
@@ -268,6 +299,7 @@ impl PhysicalTimeVarying {
         Ok(Self {
             gg: gg_parts(params),
             rate_slopes: model.reference_rate_slopes(),
+            linearisation,
             model,
             frame,
             n0_rad_s: n0,
@@ -280,6 +312,11 @@ impl PhysicalTimeVarying {
     /// The underlying consistent model.
     pub fn consistent(&self) -> &ConsistentModel {
         &self.model
+    }
+
+    /// The trajectory the model is linearised about.
+    pub fn linearisation(&self) -> Linearisation {
+        self.linearisation
     }
 
     /// The gravity-gradient block (rows p, q, r, δΩ; columns φ, θ, ψ) and p-row bias at
@@ -395,12 +432,29 @@ impl TimeVaryingModel for PhysicalTimeVarying {
             }
         };
         // The frame-rate entries of the reference linearisation and its roll-bias correction.
-        // A_ref − A0 = (ν̇ − n0) ∂A/∂ν̇ exactly (each entry affine in ν̇, nominal at ν̇ = n0).
-        let dr = frame_rate - n0;
-        for (k, s) in self.rate_slopes.iter().enumerate() {
-            out.delta_a[n_gg + k] = s * dr;
+        match self.linearisation {
+            Linearisation::FrameFollowing => {
+                // A_ref − A0 = (ν̇ − n0) ∂A/∂ν̇ exactly (each entry affine in ν̇, nominal at
+                // ν̇ = n0).
+                let dr = frame_rate - n0;
+                for (k, s) in self.rate_slopes.iter().enumerate() {
+                    out.delta_a[n_gg + k] = s * dr;
+                }
+                out.bias[P] += self.model.gyro_bias_correction(frame_rate);
+            }
+            Linearisation::CircularNominal => {
+                // Gyroscopic entries at n0; kinematic ones of the model's angles.
+                let (c_phi_psi, c_psi_phi) =
+                    self.model.angles().frame_rate_coefficients(n0, frame_rate);
+                for (k, &(i, j)) in REFERENCE_RATE_ENTRIES.iter().enumerate() {
+                    out.delta_a[n_gg + k] = match (i, j) {
+                        (PHI, PSI) => -c_phi_psi - self.a0[(i, j)],
+                        (PSI, PHI) => c_psi_phi - self.a0[(i, j)],
+                        _ => 0.0,
+                    };
+                }
+            }
         }
-        out.bias[P] += self.model.gyro_bias_correction(frame_rate);
         out.delta_n_rad_s = n0 - frame_rate;
     }
 }
@@ -517,6 +571,45 @@ mod tests {
         }
         let want_bias = t0[0] / jx - n0 * n0 * iyz / jx;
         assert!((v.bias[P] - want_bias).abs() < 1e-12 * want_bias.abs());
+    }
+
+    #[test]
+    fn circular_nominal_linearisation_is_the_consistent_model_at_the_orbit_rates() {
+        let id = identify_from_paper().expect("identifies");
+        let n0 = id.params.mean_motion_rad_s();
+        let (w2, nu_dot) = (1.9 * n0 * n0, 1.5 * n0);
+        let r = rates(w2, nu_dot, n0, 0.0, nu_dot);
+        let cm = ConsistentModel::new(&id.params);
+        for (lin, want_a, want_b) in [
+            (
+                Linearisation::CircularNominal,
+                cm.a(w2, nu_dot),
+                cm.bias(w2),
+            ),
+            (
+                Linearisation::FrameFollowing,
+                cm.a_about_reference(w2, nu_dot),
+                cm.bias_about_reference(w2, nu_dot),
+            ),
+        ] {
+            let m = PhysicalTimeVarying::with_linearisation(&id.params, ReferenceFrame::Lvlh, lin)
+                .expect("valid");
+            let (a, v) = a_matrix_at(&m, &r).expect("builds");
+            // A0 + ΔA against the direct evaluation: rounding of O(4) entries, 1e-15 relative.
+            for i in 0..CONSISTENT_STATES {
+                for j in 0..CONSISTENT_STATES {
+                    let tol = 1e-15 * want_a.amax();
+                    assert!(
+                        (a[(i, j)] - want_a[(i, j)]).abs() < tol,
+                        "{lin:?} ({i},{j})"
+                    );
+                }
+            }
+            assert!(
+                (v.bias[P] - want_b[P]).abs() < 1e-12 * want_b[P].abs(),
+                "{lin:?}"
+            );
+        }
     }
 
     #[test]
