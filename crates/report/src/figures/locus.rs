@@ -9,19 +9,12 @@
 //! asymptotes, damping rays) and circles are then drawn true.
 
 use super::clip::{Window, clip_polyline};
-use super::style::{self, FONT, HEIGHT_PX, LABEL_PX, SMALL_PX, TITLE_PX, WIDTH_PX};
+use super::frame::{self, Chart, PLOT_AREA_PX};
+use super::style::{self, FONT, LABEL_PX, SMALL_PX};
 use super::ticks::{snap, tick_label};
 use crate::ReportError;
-use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use serde::Serialize;
-
-/// Plot-area size used for the equal-aspect correction: the figure minus the label areas and
-/// margins of [`LocusFigure::to_svg`] (approximate to a few pixels: the caption height varies).
-const PLOT_AREA_PX: (f64, f64) = (
-    WIDTH_PX as f64 - 84.0 - 24.0,
-    HEIGHT_PX as f64 - 48.0 - 24.0 - 30.0,
-);
 
 /// Asymptote lines from the centroid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -68,8 +61,6 @@ pub struct LocusFigure {
     pub equal_aspect: bool,
 }
 
-type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
-
 impl LocusFigure {
     /// The window actually drawn (after the equal-aspect correction).
     pub fn drawn_window(&self) -> Window {
@@ -84,21 +75,11 @@ impl LocusFigure {
     pub fn to_svg(&self) -> Result<String, ReportError> {
         self.check()?;
         let w = self.drawn_window();
-        let err = |e: &dyn std::fmt::Display| ReportError::Draw {
-            figure: self.title.clone(),
-            reason: e.to_string(),
-        };
+        let err = frame::draw_error(&self.title);
         let mut svg = String::new();
         {
-            let root = SVGBackend::with_string(&mut svg, (WIDTH_PX, HEIGHT_PX)).into_drawing_area();
-            root.fill(&WHITE).map_err(|e| err(&e))?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(&self.title, (FONT, TITLE_PX))
-                .margin(12)
-                .x_label_area_size(48)
-                .y_label_area_size(84)
-                .build_cartesian_2d(w.x_min..w.x_max, w.y_min..w.y_max)
-                .map_err(|e| err(&e))?;
+            let root = frame::root(&mut svg).map_err(|e| err(&e))?;
+            let mut chart = frame::chart(&root, &self.title, &w).map_err(|e| err(&e))?;
             chart
                 .configure_mesh()
                 .x_desc("Re s (1/s)")
@@ -123,14 +104,7 @@ impl LocusFigure {
                 }
             }
             self.draw_markers(&mut chart, &w).map_err(|e| err(&e))?;
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.85))
-                .border_style(RGBColor(120, 120, 120))
-                .label_font((FONT, SMALL_PX))
-                .draw()
-                .map_err(|e| err(&e))?;
+            frame::legend(&mut chart).map_err(|e| err(&e))?;
             root.present().map_err(|e| err(&e))?;
         }
         Ok(svg)

@@ -2,6 +2,7 @@
 
 pub mod clip;
 pub mod diagram;
+mod frame;
 pub mod locus;
 pub mod polemap;
 pub mod style;

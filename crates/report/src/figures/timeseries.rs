@@ -6,7 +6,8 @@
 //! the figure's width) however many samples there are. The CSV keeps every sample.
 
 use super::clip::{Window, clip_polyline};
-use super::style::{self, FONT, HEIGHT_PX, LABEL_PX, SMALL_PX, TITLE_PX, WIDTH_PX};
+use super::frame;
+use super::style::{self, FONT, LABEL_PX, SMALL_PX, WIDTH_PX};
 use super::ticks::{snap, tick_label};
 use crate::ReportError;
 use plotters::prelude::*;
@@ -46,20 +47,10 @@ impl TimeSeriesPlot {
     pub fn to_svg(&self) -> Result<String, ReportError> {
         let window = self.checked_window()?;
         let mut svg = String::new();
-        let err = |e: &dyn std::fmt::Display| ReportError::Draw {
-            figure: self.title.clone(),
-            reason: e.to_string(),
-        };
+        let err = frame::draw_error(&self.title);
         {
-            let root = SVGBackend::with_string(&mut svg, (WIDTH_PX, HEIGHT_PX)).into_drawing_area();
-            root.fill(&WHITE).map_err(|e| err(&e))?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(&self.title, (FONT, TITLE_PX))
-                .margin(12)
-                .x_label_area_size(48)
-                .y_label_area_size(84)
-                .build_cartesian_2d(window.x_min..window.x_max, window.y_min..window.y_max)
-                .map_err(|e| err(&e))?;
+            let root = frame::root(&mut svg).map_err(|e| err(&e))?;
+            let mut chart = frame::chart(&root, &self.title, &window).map_err(|e| err(&e))?;
             chart
                 .configure_mesh()
                 .x_desc(&self.x_label)
@@ -100,14 +91,7 @@ impl TimeSeriesPlot {
                         PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(2))
                     });
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.85))
-                .border_style(RGBColor(120, 120, 120))
-                .label_font((FONT, SMALL_PX))
-                .draw()
-                .map_err(|e| err(&e))?;
+            frame::legend(&mut chart).map_err(|e| err(&e))?;
             root.present().map_err(|e| err(&e))?;
         }
         Ok(svg)
