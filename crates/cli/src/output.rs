@@ -1,16 +1,9 @@
 //! Number formatting for tables.
 
-/// A real number with 5 significant digits, scientific outside [1e-3, 1e5).
+/// A real number with 5 significant digits, scientific outside [1e-3, 1e5)
+/// ([`report::content::fmt::significant`]).
 pub fn num(x: f64) -> String {
-    let a = x.abs();
-    if x == 0.0 {
-        "0".into()
-    } else if (1e-3..1e5).contains(&a) {
-        let decimals = (4 - a.log10().floor() as i32).clamp(0, 7) as usize;
-        format!("{x:.decimals$}")
-    } else {
-        format!("{x:.4e}")
-    }
+    report::content::fmt::significant(x, 5)
 }
 
 /// A complex number `re ± im j` with [`num`] parts; just `re` when real.
@@ -25,4 +18,12 @@ pub fn complex(re: f64, im: f64) -> String {
             num(im.abs())
         )
     }
+}
+
+/// Complex numbers as [`complex`], joined by `, `.
+pub fn complex_list(v: &[lti::Complex64]) -> String {
+    v.iter()
+        .map(|z| complex(z.re, z.im))
+        .collect::<Vec<_>>()
+        .join(", ")
 }

@@ -1,6 +1,6 @@
 //! `dualspin analyze`: tables or one JSON document.
 
-use crate::output::{complex, num};
+use crate::output::{complex, complex_list, num};
 use anyhow::Result;
 use design::analysis::{ClosedLoop, PoleIssue};
 use scenario::Scenario;
@@ -172,8 +172,5 @@ fn list(v: &[lti::Complex64]) -> String {
     if v.is_empty() {
         return "none".into();
     }
-    v.iter()
-        .map(|z| complex(z.re, z.im))
-        .collect::<Vec<_>>()
-        .join(", ")
+    complex_list(v)
 }

@@ -9,7 +9,7 @@
 //! corrected one (nutation damping with no slow mode diverging); the gain sign is searched both
 //! ways.
 
-use crate::output::{complex, num};
+use crate::output::{complex, complex_list, num};
 use anyhow::{Context, Result, bail};
 use design::paper_designs::{PaperDesign, paper_design, sweep_zeros_for};
 use design::tune::evaluate::{Criterion, DesignEvaluation};
@@ -143,18 +143,12 @@ fn verdict(v: &Verdict) -> String {
 }
 
 fn compensator(e: &DesignEvaluation) -> String {
-    let roots = |v: &[lti::Complex64]| {
-        v.iter()
-            .map(|z| complex(z.re, z.im))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
     let c = &e.compensator;
     format!(
         "K = {}, zeros [{}], poles [{}]  (root-locus k = {})",
         num(c.gain()),
-        roots(c.zeros()),
-        roots(c.poles()),
+        complex_list(c.zeros()),
+        complex_list(c.poles()),
         num(e.root_locus_gain)
     )
 }
@@ -205,11 +199,7 @@ fn tables(o: &Output) -> String {
     );
     s += &format!(
         "structural modes (no compensator on this channel moves them): [{}]\n",
-        p.structural_modes
-            .iter()
-            .map(|z| complex(z.re, z.im))
-            .collect::<Vec<_>>()
-            .join(", ")
+        complex_list(&p.structural_modes)
     );
     s += &design_block("paper's design", &p.printed);
     s += &format!(

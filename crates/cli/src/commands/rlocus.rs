@@ -5,7 +5,7 @@
 //! compensator in unit-gain zero–pole form and `G = y/δe`; a negative-feedback design sits at
 //! `k = K`, a positive-feedback one at `k = −K`.
 
-use crate::output::{complex, num};
+use crate::output::{complex, complex_list, num};
 use anyhow::{Context, Result, bail};
 use lti::rlocus::{GainSign, RootLocus};
 use report::content::locus_view::{LocusView, locus_figure, locus_of};
@@ -139,16 +139,10 @@ fn table(lp: &design::Loop, l: &RootLocus, kd: f64) -> Result<String> {
         lp.model(),
         num(kd)
     );
-    let list = |v: &[lti::Complex64]| {
-        v.iter()
-            .map(|z| complex(z.re, z.im))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
     out += &format!(
         "open-loop poles: {}\nopen-loop zeros: {}\n",
-        list(&l.poles),
-        list(&l.zeros)
+        complex_list(&l.poles),
+        complex_list(&l.zeros)
     );
     for c in &l.near_cancellations {
         out += &format!(
@@ -182,7 +176,7 @@ fn table(lp: &design::Loop, l: &RootLocus, kd: f64) -> Result<String> {
     }
     out += &format!(
         "closed-loop poles at the design gain: {}\n{} gains sampled, {}\n",
-        list(&l.closed_loop_poles(kd)?),
+        complex_list(&l.closed_loop_poles(kd)?),
         l.gains.len(),
         if l.complete {
             "complete"

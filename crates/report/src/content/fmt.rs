@@ -4,16 +4,23 @@ use lti::Complex64;
 
 /// A real number with 4 significant digits, scientific outside `[1e-3, 1e5)`.
 pub fn num(x: f64) -> String {
+    significant(x, 4)
+}
+
+/// A real number with `digits` (at least 1) significant digits: fixed point in `[1e-3, 1e5)`
+/// (at most 7 decimals), scientific outside; `0`, `NaN`, `inf` as such.
+pub fn significant(x: f64, digits: usize) -> String {
     let a = x.abs();
+    let after_point = digits.max(1) - 1;
     if x == 0.0 {
         "0".into()
     } else if !x.is_finite() {
         x.to_string()
     } else if (1e-3..1e5).contains(&a) {
-        let decimals = (3 - a.log10().floor() as i32).clamp(0, 7) as usize;
+        let decimals = (after_point as i32 - a.log10().floor() as i32).clamp(0, 7) as usize;
         format!("{x:.decimals$}")
     } else {
-        format!("{x:.3e}")
+        format!("{x:.after_point$e}")
     }
 }
 
@@ -66,6 +73,8 @@ mod tests {
         assert_eq!(num(0.12078), "0.1208");
         assert_eq!(num(4.8936e-4), "4.894e-4");
         assert_eq!(num(-29800.0), "-29800");
+        assert_eq!(significant(0.12078, 5), "0.12078");
+        assert_eq!(significant(4.8936e-4, 5), "4.8936e-4");
         assert_eq!(
             poles(&[
                 Complex64::new(-0.1, 3.0),
