@@ -4,6 +4,9 @@
 use lti::{Complex64, LtiError, Polynomial};
 use proptest::prelude::*;
 
+mod common;
+use common::greedy_match;
+
 fn c(re: f64, im: f64) -> Complex64 {
     Complex64::new(re, im)
 }
@@ -11,20 +14,9 @@ fn c(re: f64, im: f64) -> Complex64 {
 /// Greedy nearest matching of `expected` to `computed`; returns the per-root distances.
 fn match_distances(computed: &[Complex64], expected: &[Complex64]) -> Vec<f64> {
     assert_eq!(computed.len(), expected.len(), "root count");
-    let mut used = vec![false; computed.len()];
-    expected
-        .iter()
-        .map(|e| {
-            let (j, d) = computed
-                .iter()
-                .enumerate()
-                .filter(|(j, _)| !used[*j])
-                .map(|(j, z)| (j, (z - e).norm()))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .expect("same length, so an unused root remains");
-            used[j] = true;
-            d
-        })
+    greedy_match(computed, expected)
+        .into_iter()
+        .map(|(_, d)| d)
         .collect()
 }
 

@@ -5,6 +5,9 @@ use lti::rlocus::{BranchEnd, RootLocus, RootLocusOptions};
 use lti::{Complex64, Polynomial};
 use serde_json::Value;
 
+mod common;
+use common::{assert_branches_smooth, greedy_match};
+
 const ORACLE: &str = include_str!("../../../tests/oracles/rlocus_paper.json");
 
 struct Case {
@@ -69,20 +72,12 @@ fn locus(c: &Case) -> RootLocus {
 /// well-separated sets) and returns the largest distance, relative to `max(|expected|, floor)`.
 fn worst_match(expected: &[Complex64], got: &[Complex64], floor: f64) -> f64 {
     assert_eq!(expected.len(), got.len(), "{expected:?} vs {got:?}");
-    let mut used = vec![false; got.len()];
-    let mut worst: f64 = 0.0;
-    for e in expected {
-        let (j, d) = got
-            .iter()
-            .enumerate()
-            .filter(|(j, _)| !used[*j])
-            .map(|(j, g)| (j, (g - e).norm()))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .expect("a candidate is left");
-        used[j] = true;
-        worst = worst.max(d / e.norm().max(floor));
-    }
-    worst
+    greedy_match(got, expected)
+        .into_iter()
+        .zip(expected)
+        .fold(0.0, |worst: f64, ((_, d), e)| {
+            worst.max(d / e.norm().max(floor))
+        })
 }
 
 const LOOPS: [&str; 3] = ["longitudinal", "lateral", "directional"];
@@ -325,44 +320,6 @@ fn serialises_to_the_documented_shape() {
             .all(|b| b.as_array().expect("points").len() == gains.len())
     );
     assert_eq!(branches[0][0].as_array().expect("[re, im]").len(), 2);
-}
-
-/// No step longer than the documented bound, no turn above 5 degrees except at breakaway
-/// gains (genuine corners) and K = 0.
-fn assert_branches_smooth(rl: &RootLocus, step_fraction: f64) {
-    let size = rl.view.size;
-    let centre = rl.view.centre();
-    let h = |s: Complex64| {
-        let r = (s - centre).norm() / size;
-        (step_fraction * size * r.max(1.0).powi(2)).min((0.5 * r * size).max(step_fraction * size))
-    };
-    let corner: Vec<usize> = rl
-        .breakaway_points
-        .iter()
-        .filter_map(|b| rl.gains.iter().position(|k| *k == b.gain))
-        .collect();
-    for b in &rl.branches {
-        for k in 1..b.len() {
-            let step = (b[k] - b[k - 1]).norm();
-            assert!(
-                step <= h(b[k]).max(h(b[k - 1])) * (1.0 + 1e-9),
-                "step {step} at K = {}",
-                rl.gains[k]
-            );
-            if k >= 2 && !corner.contains(&(k - 1)) && rl.gains[k - 1] != 0.0 {
-                let d0 = b[k - 1] - b[k - 2];
-                let d1 = b[k] - b[k - 1];
-                if d0.norm() > 1e-10 * size && d1.norm() > 1e-10 * size {
-                    let turn = (d1 / d0).arg().abs().to_degrees();
-                    assert!(
-                        turn <= 5.0 + 1e-9,
-                        "turn {turn} deg at K = {}",
-                        rl.gains[k - 1]
-                    );
-                }
-            }
-        }
-    }
 }
 
 #[test]

@@ -9,6 +9,9 @@ use lti::{Complex64, Polynomial, StateSpace};
 use nalgebra::DMatrix;
 use serde_json::Value;
 
+mod common;
+use common::greedy_match;
+
 const ORACLE: &str = include_str!("../../../tests/oracles/rlocus_paper.json");
 
 /// Eq. 2 (`gravity_gradient = false`) or Eq. 6; states [p q r phi theta psi], input delta_e.
@@ -104,16 +107,7 @@ fn paper_loops_from_state_space() {
         // Greedy matching; 1e-9 relative (floor 1e-12 absolute for the poles at or within 1e-13
         // of the origin): the state-space route rounds differently from the exact polynomials,
         // and the root cluster near the origin has condition numbers ~1e5.
-        let mut used = vec![false; got.len()];
-        for w in &want {
-            let (j, d) = got
-                .iter()
-                .enumerate()
-                .filter(|(j, _)| !used[*j])
-                .map(|(j, g)| (j, (g - w).norm()))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .expect("a candidate is left");
-            used[j] = true;
+        for ((j, d), w) in greedy_match(&got, &want).into_iter().zip(&want) {
             assert!(d <= 1e-9 * w.norm() + 1e-12, "{name}: {w} vs {}", got[j]);
         }
     }

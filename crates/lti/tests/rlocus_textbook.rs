@@ -3,6 +3,9 @@
 use lti::rlocus::{BranchEnd, GainSign, RootLocus, RootLocusOptions};
 use lti::{Complex64, Polynomial};
 
+mod common;
+use common::assert_branches_smooth;
+
 fn textbook() -> RootLocus {
     // 1/(s(s+1)(s+2)): D = s^3 + 3 s^2 + 2 s.
     let num = Polynomial::new(vec![1.0]);
@@ -106,46 +109,6 @@ fn textbook_branches_are_continuous_and_complete() {
                 r.norm() < 1e-12 * scale,
                 "residual {r} at K = {gain}, s = {s}"
             );
-        }
-    }
-}
-
-/// No step longer than the refinement bound, no turn above 5 degrees except at breakaway gains.
-pub fn assert_branches_smooth(rl: &RootLocus, step_fraction: f64) {
-    let size = rl.view.size;
-    let centre = rl.view.centre();
-    let corner: Vec<usize> = rl
-        .breakaway_points
-        .iter()
-        .filter_map(|b| rl.gains.iter().position(|k| *k == b.gain))
-        .collect();
-    for b in &rl.branches {
-        for k in 1..b.len() {
-            // The documented bound: step_fraction * size within one view size of the centre,
-            // growing as r^2 beyond, capped at r / 2.
-            let h = |s: Complex64| {
-                let r = (s - centre).norm() / size;
-                (step_fraction * size * r.max(1.0).powi(2))
-                    .min((0.5 * r * size).max(step_fraction * size))
-            };
-            let step = (b[k] - b[k - 1]).norm();
-            assert!(
-                step <= h(b[k]).max(h(b[k - 1])) * (1.0 + 1e-9),
-                "step {step} at K = {}",
-                rl.gains[k]
-            );
-            if k >= 2 && !corner.contains(&(k - 1)) && rl.gains[k - 1] != 0.0 {
-                let d0 = b[k - 1] - b[k - 2];
-                let d1 = b[k] - b[k - 1];
-                if d0.norm() > 1e-10 * size && d1.norm() > 1e-10 * size {
-                    let turn = (d1 / d0).arg().abs().to_degrees();
-                    assert!(
-                        turn <= 5.0 + 1e-9,
-                        "turn {turn} deg at K = {}",
-                        rl.gains[k - 1]
-                    );
-                }
-            }
         }
     }
 }

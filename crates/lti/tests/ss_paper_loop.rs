@@ -6,6 +6,9 @@ use lti::{Complex64, FeedbackSign, PBH_DEFAULT_TOL, Polynomial, StateSpace, Tran
 use nalgebra::DMatrix;
 use serde::Deserialize;
 
+mod common;
+use common::greedy_match;
+
 #[derive(Deserialize)]
 struct DampOracle {
     poles: Vec<[f64; 2]>,
@@ -71,16 +74,7 @@ fn k_theta() -> TransferFunction {
 /// `rel * max(|expected|, floor)` of its oracle value. The floor handles exact zeros.
 fn assert_close(got: &[Complex64], want: &[Complex64], rel: f64, floor: f64) {
     assert_eq!(got.len(), want.len(), "{got:?} vs {want:?}");
-    let mut used = vec![false; got.len()];
-    for w in want {
-        let (j, d) = got
-            .iter()
-            .enumerate()
-            .filter(|(j, _)| !used[*j])
-            .map(|(j, g)| (j, (g - w).norm()))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .unwrap();
-        used[j] = true;
+    for ((_, d), w) in greedy_match(got, want).into_iter().zip(want) {
         assert!(
             d <= rel * w.norm().max(floor),
             "{w}: error {d:e}; got {got:?}"

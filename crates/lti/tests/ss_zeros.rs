@@ -5,22 +5,16 @@
 use lti::{Complex64, LtiError, PBH_DEFAULT_TOL, StateSpace, TransferFunction};
 use nalgebra::DMatrix;
 
+mod common;
+use common::greedy_match;
+
 fn c(re: f64, im: f64) -> Complex64 {
     Complex64::new(re, im)
 }
 
 fn assert_roots(got: &[Complex64], want: &[Complex64], tol: f64) {
     assert_eq!(got.len(), want.len(), "{got:?} vs {want:?}");
-    let mut used = vec![false; got.len()];
-    for w in want {
-        let (j, d) = got
-            .iter()
-            .enumerate()
-            .filter(|(j, _)| !used[*j])
-            .map(|(j, g)| (j, (g - w).norm()))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .unwrap();
-        used[j] = true;
+    for ((_, d), w) in greedy_match(got, want).into_iter().zip(want) {
         assert!(d <= tol * w.norm().max(1.0), "{w}: {d:e}; got {got:?}");
     }
 }
