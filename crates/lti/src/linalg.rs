@@ -29,7 +29,7 @@ pub(crate) fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>, LtiError> 
         )?;
         ev.extend(schur.complex_eigenvalues().iter().copied());
     }
-    ev.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+    crate::poly::roots::sort_roots(&mut ev);
     Ok(ev)
 }
 

@@ -399,7 +399,7 @@ impl RootLocus {
             };
             out.push(pair.closed_loop_root(k, rest));
         }
-        out.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+        crate::poly::roots::sort_roots(&mut out);
         Ok(out)
     }
 

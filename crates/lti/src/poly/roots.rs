@@ -81,9 +81,15 @@ impl Polynomial {
             _ => conjugate_symmetrise(reduced, aberth(reduced)?),
         };
         roots.extend(std::iter::repeat_n(Complex64::new(0.0, 0.0), n_zero));
-        roots.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+        sort_roots(&mut roots);
         Ok(roots)
     }
+}
+
+/// Sorts roots, poles or eigenvalues by increasing real part, then increasing imaginary part:
+/// the order of every root and pole list of the crate.
+pub fn sort_roots(roots: &mut [Complex64]) {
+    roots.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
 }
 
 /// Aberth–Ehrlich on coefficients with `c[0] != 0`, `c[n] != 0`, `n >= 2`.
