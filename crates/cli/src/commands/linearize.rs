@@ -76,23 +76,9 @@ pub fn run(scenario: &Scenario, json: bool) -> Result<()> {
     );
     println!("x = [{}]", CONSISTENT_STATE_NAMES.join(", "));
     println!("u = [{}]\n\nA =", INPUT_NAMES.join(", "));
-    for r in &a {
-        println!(
-            "  {}",
-            r.iter()
-                .map(|v| format!("{:>12}", num(*v)))
-                .collect::<String>()
-        );
-    }
+    print_matrix(&a);
     println!("\nB =");
-    for r in &b {
-        println!(
-            "  {}",
-            r.iter()
-                .map(|v| format!("{:>12}", num(*v)))
-                .collect::<String>()
-        );
-    }
+    print_matrix(&b);
     println!(
         "\nbias (x' = A x + B u + bias) = [{}]",
         lin.bias
@@ -109,4 +95,16 @@ pub fn run(scenario: &Scenario, json: bool) -> Result<()> {
         "\nlargest difference from the consistent 7-state model: {worst:.1e} of the row scale"
     );
     Ok(())
+}
+
+/// Prints a matrix row by row, each entry right-aligned in 12 columns.
+fn print_matrix(rows: &[Vec<f64>]) {
+    for r in rows {
+        println!(
+            "  {}",
+            r.iter()
+                .map(|v| format!("{:>12}", num(*v)))
+                .collect::<String>()
+        );
+    }
 }
