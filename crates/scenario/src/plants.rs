@@ -4,7 +4,8 @@ use crate::ScenarioError;
 use crate::types::{LoopSpec, ModelId, Scenario};
 use design::Loop;
 use dualspin::ConsistentModel;
-use lti::StateSpace;
+use dualspin::states::DELTA_E;
+use lti::{Complex64, StateSpace};
 
 impl Scenario {
     /// The plant model `id` as a state space with inputs [δe, δn] and every state as an output:
@@ -53,6 +54,30 @@ impl Scenario {
         .map_err(|e| ScenarioError::Model {
             field: format!("loops.{name}"),
             reason: e.to_string(),
+        })
+    }
+
+    /// The closed-loop poles of plant `model` with every loop of the scenario closed on the
+    /// single actuator δe at once (each added by [`StateSpace::feedback_channel_tf`] with its
+    /// own compensator, sensed state and sign), sorted like [`StateSpace::poles`].
+    pub fn shared_actuator_poles(&self, model: ModelId) -> Result<Vec<Complex64>, ScenarioError> {
+        let mut sys = self.plant(model)?;
+        for (name, spec) in self.loops.iter() {
+            let model_error = |reason: String| ScenarioError::Model {
+                field: format!("loops.{name}"),
+                reason,
+            };
+            let c = spec
+                .compensator
+                .tf()
+                .map_err(|e| model_error(format!("compensator: {e}")))?;
+            sys = sys
+                .feedback_channel_tf(&c, DELTA_E, spec.sensed.index(), spec.feedback)
+                .map_err(|e| model_error(format!("closing it on {}: {e}", model.name())))?;
+        }
+        sys.poles().map_err(|e| ScenarioError::Model {
+            field: "loops".into(),
+            reason: format!("poles of the shared-actuator loop: {e}"),
         })
     }
 }

@@ -197,3 +197,20 @@ fn wrong_shapes_are_named() {
     let msg = error_of("loops = 3");
     assert_eq!(msg, "loops: expected a table, found 3");
 }
+
+#[test]
+fn the_three_loops_on_one_actuator_are_unstable() {
+    // physics.md §4.10: closing all three printed loops at once on δe of Eq. 6 is unstable,
+    // rightmost pair +0.76 ± 2.51j (two printed digits, so 0.005 absolute).
+    let p = Scenario::paper_default()
+        .shared_actuator_poles(ModelId::PaperEq6)
+        .expect("the default scenario's loops close");
+    let worst = p
+        .iter()
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+        .expect("a 6-state plant has poles");
+    assert!(
+        (worst.re - 0.76).abs() < 0.005 && (worst.im.abs() - 2.51).abs() < 0.005,
+        "{worst}"
+    );
+}

@@ -7,30 +7,14 @@ use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{GainMarker, PoleMapFigure, Window};
 use design::analysis::PoleIssue;
-use dualspin::states::DELTA_E;
 use lti::{Complex64, FeedbackSign};
 use scenario::analysis::ScenarioAnalysis;
 use scenario::{ModelId, Scenario};
 
-/// The closed loop with all three loops of the scenario on the single actuator δe of `model`
-/// (each loop added by `StateSpace::feedback_channel_tf`, its own sign), and its poles.
+/// The closed-loop poles with all three loops of the scenario on the single actuator δe of
+/// `model` ([`Scenario::shared_actuator_poles`]), rightmost first.
 pub fn shared_actuator_poles(sc: &Scenario, model: ModelId) -> Result<Vec<Complex64>, ReportError> {
-    let mut sys = sc.plant(model)?;
-    for (name, spec) in sc.loops.iter() {
-        let c = spec
-            .compensator
-            .tf()
-            .map_err(ReportError::design(format!("compensator of {name}")))?;
-        sys = sys
-            .feedback_channel_tf(&c, DELTA_E, spec.sensed.index(), spec.feedback)
-            .map_err(ReportError::lti(format!(
-                "closing {name} on {}",
-                model.name()
-            )))?;
-    }
-    let mut p = sys
-        .poles()
-        .map_err(ReportError::lti("poles of the shared-actuator loop"))?;
+    let mut p = sc.shared_actuator_poles(model)?;
     p.sort_by(|a, b| b.re.total_cmp(&a.re).then(a.im.total_cmp(&b.im)));
     Ok(p)
 }
