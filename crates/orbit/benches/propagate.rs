@@ -11,26 +11,18 @@ fn benches(c: &mut Criterion) {
     // 1000 samples spread over one orbit (cold) and a 10 ms step (warm, like an RK4 loop).
     let times: Vec<f64> = (0..1000).map(|k| k as f64 * period_s / 1000.0).collect();
 
-    c.bench_function("solve_kepler e=0.2 (1000 M over an orbit)", |b| {
-        b.iter(|| {
-            let mut acc = 0.0;
-            for &t in &times {
-                let m = orbit.mean_anomaly_at(t);
-                acc += solve_kepler(black_box(m), 0.2).map_or(0.0, |s| s.eccentric_anomaly_rad);
-            }
-            acc
-        })
-    });
-    c.bench_function("solve_kepler e=0.99 (1000 M over an orbit)", |b| {
-        b.iter(|| {
-            let mut acc = 0.0;
-            for &t in &times {
-                let m = orbit.mean_anomaly_at(t);
-                acc += solve_kepler(black_box(m), 0.99).map_or(0.0, |s| s.eccentric_anomaly_rad);
-            }
-            acc
-        })
-    });
+    for e in [0.2, 0.99] {
+        c.bench_function(&format!("solve_kepler e={e} (1000 M over an orbit)"), |b| {
+            b.iter(|| {
+                let mut acc = 0.0;
+                for &t in &times {
+                    let m = orbit.mean_anomaly_at(t);
+                    acc += solve_kepler(black_box(m), e).map_or(0.0, |s| s.eccentric_anomaly_rad);
+                }
+                acc
+            })
+        });
+    }
     c.bench_function("Orbit::rates_at cold (1000 calls)", |b| {
         b.iter(|| {
             times
