@@ -1,9 +1,11 @@
 //! Accuracy of the time-varying integrators on the real workload (the paper model's lateral and
 //! longitudinal loops at e = 0.2, i = 30°, 3000 s), against DOP853 at rtol 1e-13, atol 1e-20:
-//! DOP853 at scipy's tolerances (rtol 1e-10, atol 1e-14; the automatic choice) stays within
-//! 1e-10 of the largest state on both loops. For comparison, scipy's `solve_ivp` DOP853 at
-//! those tolerances reaches 3.3e-11 on the lateral loop over a quarter orbit
-//! (bench/compare_sim.sh). Magnus 4 at h = 1 s matches that on the lateral loop but not on the
+//! DOP853 at scipy's tolerances (rtol 1e-10, atol 1e-14; the automatic choice, with Hairer's
+//! and scipy's I controller) stays within 2.5e-10 of the largest state on both loops. For
+//! comparison, scipy 1.17.1 `solve_ivp` DOP853 at those tolerances on the same 3000 s
+//! (bench/peers_sim.py, against the same reference; scipy at rtol 1e-13 agrees with that
+//! reference to 5e-15 and 2e-14): 1.72e-10 on the longitudinal loop (ours: 1.72e-10, the same
+//! steps) and 1.0e-11 on the lateral one (ours: 1.6e-12). Magnus 4 at h = 1 s matches that on the lateral loop but not on the
 //! longitudinal one (undamped roll–yaw integrators accumulate its truncation error), which is
 //! why it is not the automatic choice; the test pins both facts.
 
@@ -78,8 +80,9 @@ fn dop853_at_scipy_tolerances_is_accurate_and_magnus_only_on_damped_loops() {
             },
         );
         let (em, ed) = (error(&magnus, &reference), error(&dop, &reference));
-        // Measured: DOP853 5e-13 (lateral) and 6e-11 (longitudinal), within its rtol.
-        assert!(ed < 1e-10, "{name}: DOP853 {ed:e}");
+        // Measured: DOP853 1.6e-12 (lateral) and 1.72e-10 (longitudinal, scipy's error too):
+        // a global error of a few rtol.
+        assert!(ed < 2.5e-10, "{name}: DOP853 {ed:e}");
         if name == "lateral" {
             assert!(em < 5e-11, "{name}: Magnus {em:e}");
         } else {

@@ -6,7 +6,11 @@
 //! # Integrator choice ([`Integrator::Auto`])
 //! * coefficients constant (e = 0, and i = 0 or an LVLH frame): [`Integrator::Exact`];
 //! * otherwise [`Integrator::Dop853`] at [`DEFAULT_RTOL`], [`DEFAULT_ATOL`] with dense output
-//!   at the output step: error-controlled whatever the loop.
+//!   at the output step: error-controlled whatever the loop. Its step controller has Hairer's
+//!   `dop853.f` defaults ([`AdaptiveConfig::hairer`]: the I controller, ratio in [0.333, 6]):
+//!   on the lateral loop at e = 0.2 this takes 17 % fewer evaluations than the PI controller
+//!   (β = 0.04) at the same tolerances, with an error (2.7e-11 of the largest state over a
+//!   quarter orbit, against rtol 1e-13) still below scipy's DOP853 (3.3e-11).
 //!
 //! [`Integrator::Magnus4`] (exact exponential, steps of at most `step_s` aligned with the output
 //! grid) is available on request. It is twice as fast at h = 1 s and accurate to 1.6e-11 of the
@@ -283,7 +287,7 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
             info.integrator.method = "dop853";
             info.integrator.rtol = Some(rtol);
             info.integrator.atol = Some(atol);
-            let mut rk = AdaptiveRk::new(DOP853, n, AdaptiveConfig::new(rtol, atol))?;
+            let mut rk = AdaptiveRk::new(DOP853, n, AdaptiveConfig::hairer(&DOP853, rtol, atol))?;
             let mut bounds: Vec<f64> = cfg
                 .input
                 .breakpoints()

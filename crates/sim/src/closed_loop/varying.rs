@@ -1,16 +1,20 @@
 //! The time-varying closed loop as an ODE: `ż = (A_cl0 + P ΔA(t) Pᵀ) z + b_ref δe_ref(t) +
 //! b_δn δn(t) + P bias(t)` (see [`super`]).
 //!
-//! One evaluation: the orbit's cheap rates at t, interpolated from a one-period table
-//! ([`super::orbit_table`]; a warm-started Kepler solve for e > 0.5), the model's few varying entries ([`TimeVaryingModel::eval`]), one
-//! dense `n × n` product and the sparse corrections. It implements both [`OdeSystem`] (for the
-//! adaptive Runge–Kutta engine) and [`LinearTimeVarying`] (for Magnus 4).
+//! One evaluation: the model's time-varying quantities at t — its few varying entries, δn and
+//! the bias ([`TimeVaryingModel::eval`]) — then one dense `n × n` product and the sparse
+//! corrections. For e ≤ [`TABLE_MAX_E`] the quantities come from a one-period
+//! [`PeriodicTable`] of the model's own outputs at exact Kepler nodes ([`VariationTable`]): no
+//! orbit or model evaluation per call, and the fields that are constant over the orbit (the
+//! paper model's zero bias, for instance) are not interpolated. Above it, a warm-started Kepler
+//! solve and the model per call. It implements both [`OdeSystem`] (for the adaptive
+//! Runge–Kutta engine) and [`LinearTimeVarying`] (for Magnus 4).
 
 use super::ClosedLoop;
-use super::orbit_table::{DEFAULT_NODES, OrbitTable, TABLE_MAX_E};
+use super::orbit_table::{DEFAULT_NODES, OrbitTable, PeriodicTable, TABLE_MAX_E};
 use crate::input::ReferenceInput;
 use crate::integrate::{LinearTimeVarying, OdeSystem};
-use dualspin::timevarying::{TimeVaryingModel, Variation};
+use dualspin::timevarying::{MAX_STATES, MAX_VARYING, TimeVaryingModel, Variation};
 use nalgebra::DMatrix;
 use orbit::{Orbit, OrbitRates, Propagator};
 
@@ -43,28 +47,190 @@ impl OrbitSource {
     }
 }
 
+/// Positions in the flat layout of a [`Variation`]: `delta_a[0..MAX_VARYING]`, δn, `bias`.
+const DN: usize = MAX_VARYING;
+const BIAS: usize = MAX_VARYING + 1;
+const FLAT: usize = MAX_VARYING + 1 + MAX_STATES;
+
+fn flatten(v: &Variation, out: &mut [f64; FLAT]) {
+    out[..DN].copy_from_slice(&v.delta_a);
+    out[DN] = v.delta_n_rad_s;
+    out[BIAS..].copy_from_slice(&v.bias);
+}
+
+/// A model's time-varying quantities over one period, interpolated (module docs).
+///
+/// The nodes are the model evaluated at the exact Kepler rates ([`Orbit::rates_at`]); the model
+/// outputs are smooth functions of the rates (linear in w2 and δn for the paper model, products
+/// of w2 with (sin β, cos β) polynomials for the equatorial one), so the interpolation error has
+/// the same (n0 Δ/δ)^8 decay as the rates' ([`super::orbit_table`]; tested against
+/// [`TimeVaryingModel::eval`] per model).
+#[derive(Debug, Clone)]
+pub struct VariationTable {
+    table: PeriodicTable,
+    /// Flat position of each interpolated field.
+    live: Vec<usize>,
+    /// All fields; the constant ones hold their value.
+    template: [f64; FLAT],
+}
+
+impl VariationTable {
+    /// Samples `model` in `orbit` at `nodes` (≥ 16) times over one period.
+    pub fn new<M: TimeVaryingModel + ?Sized>(model: &M, orbit: &Orbit, nodes: usize) -> Self {
+        let n = nodes.max(16);
+        let step_s = orbit.period_s() / n as f64;
+        let mut var = Variation::default();
+        let samples: Vec<[f64; FLAT]> = (0..n)
+            .map(|j| {
+                model.eval(&orbit.rates_at(j as f64 * step_s), &mut var);
+                let mut flat = [0.0; FLAT];
+                flatten(&var, &mut flat);
+                flat
+            })
+            .collect();
+        let template = samples[0];
+        // Fields equal at every node are constant over the orbit (the quantities are functions
+        // of the mean anomaly): keep their value, do not interpolate them.
+        let live: Vec<usize> = (0..FLAT)
+            .filter(|&f| samples.iter().any(|x| x[f] != template[f]))
+            .collect();
+        let values: Vec<f64> = samples
+            .iter()
+            .flat_map(|x| live.iter().map(move |&f| x[f]))
+            .collect();
+        let table = if live.is_empty() {
+            PeriodicTable::from_nodes(step_s, 1, &vec![0.0; n])
+        } else {
+            PeriodicTable::from_nodes(step_s, live.len(), &values)
+        };
+        Self {
+            table,
+            live,
+            template,
+        }
+    }
+
+    /// Number of interpolated fields.
+    pub fn live_fields(&self) -> usize {
+        self.live.len()
+    }
+
+    /// Writes the quantities at `t_s` into the flat layout `out` (its constant fields must
+    /// already hold the template's values).
+    fn eval_flat(&self, t_s: f64, out: &mut [f64; FLAT]) {
+        let mut buf = [0.0; FLAT];
+        let l = self.live.len();
+        self.table.eval_into(t_s, &mut buf[..l.max(1)]);
+        for (&f, v) in self.live.iter().zip(&buf[..l]) {
+            out[f] = *v;
+        }
+    }
+
+    /// The quantities at `t_s`.
+    pub fn eval(&self, t_s: f64, out: &mut Variation) {
+        let mut flat = self.template;
+        self.eval_flat(t_s, &mut flat);
+        out.delta_a.copy_from_slice(&flat[..DN]);
+        out.delta_n_rad_s = flat[DN];
+        out.bias.copy_from_slice(&flat[BIAS..]);
+    }
+}
+
+/// Where the model's quantities come from.
+#[derive(Debug, Clone)]
+enum VariationSource {
+    Table(VariationTable),
+    Direct(Box<Propagator>, Variation),
+}
+
 /// The closed loop with its orbit and input, ready to integrate.
+///
+/// The right-hand side is "compiled" once: the entries of ΔA, the bias and δn that are constant
+/// over the orbit are folded into `a_eff` and `g_const`; only the live ones are applied per
+/// call (for the paper model: its three gravity-gradient entries, ±δn and the δn input).
 #[derive(Debug, Clone)]
 pub struct VaryingClosedLoop<'a> {
     cl: &'a ClosedLoop,
     input: &'a ReferenceInput,
-    prop: OrbitSource,
-    var: Variation,
+    source: VariationSource,
+    /// Live values of the current evaluation (table: the interpolated fields; direct: the flat
+    /// layout of [`Variation`]).
+    buf: [f64; FLAT],
+    /// A_cl0 plus the constant entries of ΔA, column-major.
+    a_eff: Vec<f64>,
+    /// The constant forcing: bias and b_δn δn where constant.
+    g_const: Vec<f64>,
+    /// (field, row, column) of the live entries of ΔA.
+    live_entries: Vec<(usize, usize, usize)>,
+    /// (field, row) of the live bias entries.
+    live_bias: Vec<(usize, usize)>,
+    /// The field of δn, if it varies.
+    live_dn: Option<usize>,
     /// δe_ref inside the current segment, for piecewise-constant inputs.
     segment_value_v: f64,
+    piecewise_constant: bool,
     n: usize,
 }
 
 impl<'a> VaryingClosedLoop<'a> {
     /// The system for loop `cl` in `orbit` driven by `input`.
     pub fn new(cl: &'a ClosedLoop, orbit: Orbit, input: &'a ReferenceInput) -> Self {
+        let n = cl.n_states();
+        let np = cl.n_plant_states();
+        let m = cl.entries.len();
+        let mut a_eff = cl.a0.clone();
+        let mut g_const = vec![0.0; n];
+        let mut live_entries = Vec::new();
+        let mut live_bias = Vec::new();
+        let mut live_dn = None;
+        let source = if orbit.eccentricity() <= TABLE_MAX_E {
+            let t = VariationTable::new(cl.model(), &orbit, DEFAULT_NODES);
+            // Field index of each flat position, if live.
+            let mut field = [None; FLAT];
+            for (f, &pos) in t.live.iter().enumerate() {
+                field[pos] = Some(f);
+            }
+            for (e, &(i, j)) in cl.entries.iter().enumerate() {
+                match field[e] {
+                    Some(f) => live_entries.push((f, i, j)),
+                    None => a_eff[j * n + i] += t.template[e],
+                }
+            }
+            match field[DN] {
+                Some(f) => live_dn = Some(f),
+                None => {
+                    for (g, b) in g_const.iter_mut().zip(&cl.b_dn) {
+                        *g += b * t.template[DN];
+                    }
+                }
+            }
+            for i in 0..np {
+                match field[BIAS + i] {
+                    Some(f) => live_bias.push((f, i)),
+                    None => g_const[i] += t.template[BIAS + i],
+                }
+            }
+            VariationSource::Table(t)
+        } else {
+            live_entries.extend(cl.entries.iter().enumerate().map(|(e, &(i, j))| (e, i, j)));
+            live_dn = Some(DN);
+            live_bias.extend((0..np).map(|i| (BIAS + i, i)));
+            VariationSource::Direct(Box::new(Propagator::new(orbit)), Variation::default())
+        };
+        debug_assert!(live_entries.len() <= m);
         Self {
             cl,
             input,
-            prop: OrbitSource::for_orbit(orbit),
-            var: Variation::default(),
+            source,
+            buf: [0.0; FLAT],
+            a_eff,
+            g_const,
+            live_entries,
+            live_bias,
+            live_dn,
             segment_value_v: 0.0,
-            n: cl.n_states(),
+            piecewise_constant: input.is_piecewise_constant(),
+            n,
         }
     }
 
@@ -76,17 +242,27 @@ impl<'a> VaryingClosedLoop<'a> {
 
     #[inline]
     fn u_ref(&self, t: f64) -> f64 {
-        if self.input.is_piecewise_constant() {
+        if self.piecewise_constant {
             self.segment_value_v
         } else {
             self.input.value_at(t)
         }
     }
 
+    /// Fills `buf` with the live values at `t`.
     #[inline]
     fn update(&mut self, t: f64) {
-        let rates = self.prop.rates_at(t);
-        self.cl.model().eval(&rates, &mut self.var);
+        match &mut self.source {
+            VariationSource::Table(table) => {
+                let l = table.live.len();
+                table.table.eval_into(t, &mut self.buf[..l.max(1)]);
+            }
+            VariationSource::Direct(prop, var) => {
+                let rates = prop.rates_at(t);
+                self.cl.model().eval(&rates, var);
+                flatten(var, &mut self.buf);
+            }
+        }
     }
 
     /// Writes the forcing g(t) = b_ref δe_ref + b_δn δn + P bias into `g` (after
@@ -94,28 +270,47 @@ impl<'a> VaryingClosedLoop<'a> {
     #[inline]
     fn forcing(&self, t: f64, g: &mut [f64]) {
         let u = self.u_ref(t);
-        let dn = self.var.delta_n_rad_s;
-        for ((gi, br), bd) in g.iter_mut().zip(&self.cl.b_ref).zip(&self.cl.b_dn) {
-            *gi = br * u + bd * dn;
+        match self.live_dn {
+            Some(f) => {
+                let dn = self.buf[f];
+                for (((gi, gc), br), bd) in g
+                    .iter_mut()
+                    .zip(&self.g_const)
+                    .zip(&self.cl.b_ref)
+                    .zip(&self.cl.b_dn)
+                {
+                    *gi = gc + br * u + bd * dn;
+                }
+            }
+            None => {
+                for ((gi, gc), br) in g.iter_mut().zip(&self.g_const).zip(&self.cl.b_ref) {
+                    *gi = gc + br * u;
+                }
+            }
         }
-        let np = self.cl.n_plant_states();
-        for (gi, b) in g[..np].iter_mut().zip(&self.var.bias) {
-            *gi += b;
+        for &(f, i) in &self.live_bias {
+            g[i] += self.buf[f];
         }
     }
 }
 
-/// `dz += A z` for a column-major `n × n` matrix `a`, with the dimension known at compile time
-/// (the inner loop unrolls and vectorises).
+/// `dz += A z` for a column-major `n × n` matrix `a`, with the dimension known at compile time:
+/// the sums stay in registers (a local array) and the inner loop unrolls and vectorises.
 #[inline(always)]
 fn matvec_add_fixed<const N: usize>(a: &[f64], z: &[f64], dz: &mut [f64]) {
     let dz: &mut [f64; N] = dz.try_into().expect("dz has the system's dimension");
-    for (col, zj) in a.chunks_exact(N).zip(z) {
-        let col: &[f64; N] = col.try_into().expect("chunks_exact yields N values");
+    let z: &[f64; N] = z.try_into().expect("z has the system's dimension");
+    let mut acc = *dz;
+    for j in 0..N {
+        let col: &[f64; N] = a[j * N..(j + 1) * N]
+            .try_into()
+            .expect("a is N × N, column-major");
+        let zj = z[j];
         for i in 0..N {
-            dz[i] += col[i] * zj;
+            acc[i] += col[i] * zj;
         }
     }
+    *dz = acc;
 }
 
 /// `dz += A z`, dispatched on the dimension.
@@ -147,9 +342,9 @@ impl OdeSystem for VaryingClosedLoop<'_> {
     fn rhs(&mut self, t: f64, z: &[f64], dz: &mut [f64]) {
         self.update(t);
         self.forcing(t, dz);
-        matvec_add(self.n, &self.cl.a0, z, dz);
-        for (e, &(i, j)) in self.cl.entries.iter().enumerate() {
-            dz[i] += self.var.delta_a[e] * z[j];
+        matvec_add(self.n, &self.a_eff, z, dz);
+        for &(f, i, j) in &self.live_entries {
+            dz[i] += self.buf[f] * z[j];
         }
     }
 }
@@ -161,9 +356,9 @@ impl LinearTimeVarying for VaryingClosedLoop<'_> {
 
     fn eval(&mut self, t: f64, a: &mut DMatrix<f64>, g: &mut [f64]) {
         self.update(t);
-        a.as_mut_slice().copy_from_slice(&self.cl.a0);
-        for (e, &(i, j)) in self.cl.entries.iter().enumerate() {
-            a[(i, j)] += self.var.delta_a[e];
+        a.as_mut_slice().copy_from_slice(&self.a_eff);
+        for &(f, i, j) in &self.live_entries {
+            a[(i, j)] += self.buf[f];
         }
         self.forcing(t, g);
     }

@@ -75,6 +75,26 @@ impl AdaptiveConfig {
         }
     }
 
+    /// The defaults of Hairer's codes for `tableau`, with the given tolerances: for DOP853
+    /// those of `dop853.f` (safety 0.9, step ratio in [0.333, 6], β = 0: the plain I
+    /// controller, whose error target 0.9⁸ ≈ 0.43 is also scipy's), otherwise those of
+    /// `dopri5.f` ([`AdaptiveConfig::new`]: ratio in [0.2, 10], β = 0.04).
+    ///
+    /// `dop853.f` couples its memory exponent as α = 1/8 − 0.2 β, [`AdaptiveConfig::new`]'s
+    /// engine as α = 1/q − 0.75 β (dopri5's); with β = 0 both are 1/8.
+    pub fn hairer(tableau: &Tableau, rtol: f64, atol: f64) -> Self {
+        let base = Self::new(rtol, atol);
+        match tableau.error {
+            ErrorEstimator::Dop853 => Self {
+                fac_min: 0.333,
+                fac_max: 6.0,
+                beta: 0.0,
+                ..base
+            },
+            _ => base,
+        }
+    }
+
     fn validate(&self) -> Result<(), SimError> {
         let bad = |what, expected, v: f64| {
             Err(SimError::InvalidArgument {
@@ -133,6 +153,9 @@ pub struct AdaptiveRk {
     k: Vec<Vec<f64>>,
     y_new: Vec<f64>,
     scratch: Vec<f64>,
+    /// DOP853's two error vectors (2 × dim) and a zero vector, for [`Self::error_norm`].
+    err_vectors: Vec<f64>,
+    zeros: Vec<f64>,
     dense: Dense,
 }
 
@@ -189,6 +212,8 @@ impl AdaptiveRk {
             k: vec![vec![0.0; dim]; n_k],
             y_new: vec![0.0; dim],
             scratch: vec![0.0; dim],
+            err_vectors: vec![0.0; 2 * dim],
+            zeros: vec![0.0; dim],
             dense: Dense::new(&tableau, dim),
         })
     }
@@ -219,20 +244,17 @@ impl AdaptiveRk {
                 rms_scaled(&self.scratch, x, &self.y_new, &self.config)
             }
             ErrorEstimator::Dop853 => {
+                // e5 = Σ_j E5_j k_j and e3 = Σ_j B_j k_j − Σ BHH_j k_j (stage-wise sums over
+                // whole vectors, so the small-dimension kernels of `combine` apply), then the
+                // scaled norms.
+                let (e5v, e3v) = self.err_vectors.split_at_mut(n);
+                combine(e5v, &self.zeros, 1.0, &d8::E5, &self.k[..12]);
+                combine(e3v, &self.zeros, 1.0, &d8::B3, &self.k[..12]);
                 let (mut e5, mut e3) = (0.0, 0.0);
                 for (i, (xi, yi)) in x.iter().zip(&self.y_new).enumerate() {
                     let sc = self.config.atol + self.config.rtol * xi.abs().max(yi.abs());
-                    let (mut a5, mut a3) = (0.0, 0.0);
-                    for j in 0..12 {
-                        let kj = self.k[j][i];
-                        a5 += d8::E5[j] * kj;
-                        a3 += d8::B[j] * kj;
-                    }
-                    for (j, bhh) in d8::BHH {
-                        a3 -= bhh * self.k[j][i];
-                    }
-                    e5 += (a5 / sc).powi(2);
-                    e3 += (a3 / sc).powi(2);
+                    e5 += (e5v[i] / sc).powi(2);
+                    e3 += (e3v[i] / sc).powi(2);
                 }
                 let deno = e5 + 0.01 * e3;
                 let deno = if deno > 0.0 { deno } else { 1.0 };
@@ -409,7 +431,13 @@ impl AdaptiveRk {
                 if last {
                     return Ok(stats);
                 }
-                let fac = c.safety * err.powf(-alpha) * err_prev.powf(c.beta);
+                // β = 0 (the I controller) needs no second power: one `pow` per step.
+                let memory = if c.beta == 0.0 {
+                    1.0
+                } else {
+                    err_prev.powf(c.beta)
+                };
+                let fac = c.safety * err.powf(-alpha) * memory;
                 let mut fac = fac.clamp(c.fac_min, c.fac_max);
                 if rejected_last {
                     fac = fac.min(1.0);

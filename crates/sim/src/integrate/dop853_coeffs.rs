@@ -188,6 +188,17 @@ pub const BHH: [(usize, f64); 3] = [
     (8, 0.733846688281611857341361741547),
     (11, 0.220588235294117647058823529412e-1),
 ];
+/// The 3rd-order error weights `b − b̂₃` as one vector (`B` less `BHH` at its three stages), so
+/// that the error is one weighted sum of the stages.
+pub const B3: [f64; 12] = {
+    let mut w = B;
+    let mut i = 0;
+    while i < BHH.len() {
+        w[BHH[i].0] -= BHH[i].1;
+        i += 1;
+    }
+    w
+};
 /// 5th-order error weights `er` (Hairer's er1, er6..er12).
 pub const E5: [f64; 12] = [
     0.1312004499419488073250102996e-1,

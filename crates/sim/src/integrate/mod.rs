@@ -86,9 +86,44 @@ pub struct Stats {
     pub n_rejected: u64,
 }
 
-/// `y = x + h Σ_j a_j k_j` over the given stages (no allocation).
+/// `y = x + h Σ_j a_j k_j` over the given stages (no allocation). Zero weights are skipped.
+/// Small dimensions (≤ 16: every closed loop and the nonlinear plant) run a copy with the
+/// dimension known at compile time, whose sums stay in registers.
 #[inline]
 pub(crate) fn combine(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[Vec<f64>]) {
+    macro_rules! dispatch {
+        ($($m:literal)*) => {
+            match y.len() {
+                $($m => combine_fixed::<$m>(y, x, h, a, k),)*
+                _ => combine_any(y, x, h, a, k),
+            }
+        };
+    }
+    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16);
+}
+
+#[inline(always)]
+fn combine_fixed<const N: usize>(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[Vec<f64>]) {
+    let mut acc = [0.0; N];
+    for (aj, kj) in a.iter().zip(k) {
+        if *aj == 0.0 {
+            continue;
+        }
+        let kj: &[f64; N] = kj[..N]
+            .try_into()
+            .expect("stages have the state's dimension");
+        for i in 0..N {
+            acc[i] += aj * kj[i];
+        }
+    }
+    let x: &[f64; N] = x.try_into().expect("x has the state's dimension");
+    let y: &mut [f64; N] = y.try_into().expect("y has the state's dimension");
+    for i in 0..N {
+        y[i] = x[i] + h * acc[i];
+    }
+}
+
+fn combine_any(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[Vec<f64>]) {
     y.copy_from_slice(x);
     for (aj, kj) in a.iter().zip(k) {
         if *aj == 0.0 {
