@@ -5,7 +5,7 @@ use super::figures::LoopFigures;
 use super::runs::RunResult;
 use crate::content::claims::{Claim, Verdict, compare};
 use crate::content::fmt::num;
-use sim::metrics::Pointing;
+use sim::metrics::{AngleMetrics, Pointing};
 
 pub(super) fn range_text(r: &RunResult, angle: usize) -> String {
     let m = &r.metrics[angle];
@@ -41,6 +41,30 @@ pub(super) fn range_verdict(
     }
 }
 
+/// A claimed 2 % damping time `paper_s` against the run's metrics `m`.
+fn damping_time_claim(
+    section: &str,
+    claim: &str,
+    paper_value: &str,
+    paper_s: f64,
+    m: &AngleMetrics,
+    how: &str,
+) -> Claim {
+    Claim {
+        section: section.into(),
+        claim: claim.into(),
+        paper_value: paper_value.into(),
+        measured: m
+            .damping_time_2pct_s
+            .map_or("not damped in the run".into(), |t| format!("{t:.1} s")),
+        how: how.into(),
+        verdict: m.damping_time_2pct_s.map_or(
+            Verdict::Contradicted("the envelope does not fall to 2 % within the run".into()),
+            |t| compare(paper_s, t, "s"),
+        ),
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 pub(super) fn claims(
     lf: &LoopFigures,
@@ -61,21 +85,14 @@ pub(super) fn claims(
     let pointing = Pointing::from_metrics(&long_e2.metrics[0], &long_e2.metrics[1]);
     match lf.name {
         "longitudinal" => {
-            out.claims.push(Claim {
-                section: "6.1.1".into(),
-                claim: "θ_S oscillation damps with a damping time of about 60 s".into(),
-                paper_value: "±60 s".into(),
-                measured: m
-                    .damping_time_2pct_s
-                    .map_or("not damped in the run".into(), |t| format!("{t:.1} s")),
-                how: how_short.into(),
-                verdict: m.damping_time_2pct_s.map_or(
-                    Verdict::Contradicted(
-                        "the envelope does not fall to 2 % within the run".into(),
-                    ),
-                    |t| compare(60.0, t, "s"),
-                ),
-            });
+            out.claims.push(damping_time_claim(
+                "6.1.1",
+                "θ_S oscillation damps with a damping time of about 60 s",
+                "±60 s",
+                60.0,
+                m,
+                how_short,
+            ));
             out.claims.push(Claim {
                 section: "6.1.1".into(),
                 claim: "The deviation −1.5° becomes a damped oscillation of 0.01° within 30 s"
@@ -129,21 +146,14 @@ pub(super) fn claims(
             });
         }
         "lateral" => {
-            out.claims.push(Claim {
-                section: "6.2.1".into(),
-                claim: "φ_S damps with a damping time of 25 s".into(),
-                paper_value: "25 s".into(),
-                measured: m
-                    .damping_time_2pct_s
-                    .map_or("not damped in the run".into(), |t| format!("{t:.1} s")),
-                how: how_short.into(),
-                verdict: m.damping_time_2pct_s.map_or(
-                    Verdict::Contradicted(
-                        "the envelope does not fall to 2 % within the run".into(),
-                    ),
-                    |t| compare(25.0, t, "s"),
-                ),
-            });
+            out.claims.push(damping_time_claim(
+                "6.2.1",
+                "φ_S damps with a damping time of 25 s",
+                "25 s",
+                25.0,
+                m,
+                how_short,
+            ));
             out.claims.push(Claim {
                 section: "6.2.1; 7".into(),
                 claim: "The long-period φ_S oscillation is reduced from −4e-3…+6e-3 deg (open loop) to −1.5e-3…+1.5e-3 deg".into(),
