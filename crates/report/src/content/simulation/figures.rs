@@ -2,7 +2,7 @@
 
 use super::SimulationResults;
 use super::claims::claims;
-use super::runs::{RunResult, Settings, find};
+use super::runs::{RunResult, RunSpec, Settings, find};
 use crate::ReportError;
 use crate::content::catalog::require_paper_figure;
 use crate::content::fmt::num;
@@ -46,6 +46,27 @@ pub(super) fn figure(
 ) -> Result<Figure, ReportError> {
     let paper = require_paper_figure(number)?;
     Ok(paper.drawn(note, plot.to_svg()?, "csv", plot.to_csv()))
+}
+
+/// The plot of `angle` (deg) of `runs` against time, one curve per run named by `label`.
+fn angle_plot(
+    title: String,
+    y_label: &str,
+    runs: &[&RunResult],
+    angle: usize,
+    label: impl Fn(&RunSpec) -> String,
+    window: Option<Window>,
+) -> TimeSeriesPlot {
+    TimeSeriesPlot {
+        title,
+        x_label: "t (s)".into(),
+        y_label: y_label.to_string(),
+        series: runs
+            .iter()
+            .map(|r| r.series(angle, label(&r.spec)))
+            .collect(),
+        window,
+    }
 }
 
 /// The y window of a long-run figure: the long-period ranges of its runs with 25 % margins,
@@ -94,19 +115,17 @@ pub(super) fn loop_figures(
         .iter()
         .map(|e| find(runs, *e, 30.0, false, false))
         .collect::<Result<_, _>>()?;
-    let plot = TimeSeriesPlot {
-        title: format!(
+    let plot = angle_plot(
+        format!(
             "Fig. {}: {}, eccentricity at i = 30°, {} s",
             lf.numbers[0], lf.symbol, st.short_s
         ),
-        x_label: "t (s)".into(),
-        y_label: y_label.clone(),
-        series: short_e
-            .iter()
-            .map(|r| r.series(a, format!("e = {}", r.spec.e)))
-            .collect(),
-        window: None,
-    };
+        &y_label,
+        &short_e,
+        a,
+        |s| format!("e = {}", s.e),
+        None,
+    );
     let m = &short_e[2].metrics[a];
     out.figures.push(figure(
         lf.numbers[0],
@@ -122,19 +141,17 @@ pub(super) fn loop_figures(
         .iter()
         .map(|e| find(runs, *e, 30.0, true, false))
         .collect::<Result<_, _>>()?;
-    let plot = TimeSeriesPlot {
-        title: format!(
+    let plot = angle_plot(
+        format!(
             "Fig. {}: {}, orbital drift δn, i = 30°, {:.0} s",
             lf.numbers[1], lf.symbol, st.long_s
         ),
-        x_label: "t (s)".into(),
-        y_label: y_label.clone(),
-        series: long_e
-            .iter()
-            .map(|r| r.series(a, format!("e = {}", r.spec.e)))
-            .collect(),
-        window: long_window(&long_e, a, st.long_s),
-    };
+        &y_label,
+        &long_e,
+        a,
+        |s| format!("e = {}", s.e),
+        long_window(&long_e, a, st.long_s),
+    );
     let ml = &long_e[2].metrics[a];
     out.figures.push(figure(
         lf.numbers[1],
@@ -150,19 +167,17 @@ pub(super) fn loop_figures(
         .map(|i| find(runs, 0.2, *i, false, false))
         .collect::<Result<_, _>>()?;
     let di_short = short_i[2].max_diff(short_i[0], a);
-    let plot = TimeSeriesPlot {
-        title: format!(
+    let plot = angle_plot(
+        format!(
             "Fig. {}: {}, inclination at e = 0.2, {} s",
             lf.numbers[2], lf.symbol, st.short_s
         ),
-        x_label: "t (s)".into(),
-        y_label: y_label.clone(),
-        series: short_i
-            .iter()
-            .map(|r| r.series(a, format!("i = {}°", r.spec.i_deg)))
-            .collect(),
-        window: None,
-    };
+        &y_label,
+        &short_i,
+        a,
+        |s| format!("i = {}°", s.i_deg),
+        None,
+    );
     out.figures.push(figure(
         lf.numbers[2],
         &plot,
@@ -177,19 +192,17 @@ pub(super) fn loop_figures(
         .map(|i| find(runs, 0.2, *i, true, false))
         .collect::<Result<_, _>>()?;
     let di_long = long_i[1].max_diff(long_i[0], a);
-    let plot = TimeSeriesPlot {
-        title: format!(
+    let plot = angle_plot(
+        format!(
             "Fig. {}: {}, inclination at e = 0.2, {:.0} s",
             lf.numbers[3], lf.symbol, st.long_s
         ),
-        x_label: "t (s)".into(),
-        y_label: y_label.clone(),
-        series: long_i
-            .iter()
-            .map(|r| r.series(a, format!("i = {}°", r.spec.i_deg)))
-            .collect(),
-        window: long_window(&long_i, a, st.long_s),
-    };
+        &y_label,
+        &long_i,
+        a,
+        |s| format!("i = {}°", s.i_deg),
+        long_window(&long_i, a, st.long_s),
+    );
     out.figures.push(figure(
         lf.numbers[3],
         &plot,
