@@ -28,6 +28,9 @@ pub struct Case {
     pub orbit: Orbit,
     /// The run settings.
     pub config: RunConfig,
+    /// The inclination as the user gave it, deg: shown in headers and JSON (the orbit holds
+    /// radians, whose conversion back would print 30° as 29.999999999999996).
+    pub i_deg: f64,
 }
 
 fn positive(flag: &str, v: f64) -> Result<f64> {
@@ -174,6 +177,7 @@ pub fn build_case(args: &RunArgs, scenario: &Scenario, e: f64, i_deg: f64) -> Re
         closed_loop,
         orbit,
         config,
+        i_deg,
     })
 }
 
@@ -201,7 +205,8 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let case = build_case(&args.run, &scenario, e, i_deg)?;
     let mut csv = match &args.csv {
         Some(path) => {
-            let h = header(&case.closed_loop, &case.orbit, &case.config);
+            let mut h = header(&case.closed_loop, &case.orbit, &case.config);
+            h.i_deg = case.i_deg;
             Some(
                 CsvWriter::create(
                     path,
@@ -214,7 +219,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         None => None,
     };
     let bar = progress_bar(sample_count(&case.config)?);
-    let report = run_with_metrics(
+    let mut report = run_with_metrics(
         &case.closed_loop,
         &case.orbit,
         &case.config,
@@ -225,6 +230,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             }
         },
     )?;
+    report.header.i_deg = case.i_deg;
     if let Some(b) = bar {
         b.finish_and_clear();
     }

@@ -90,8 +90,11 @@ pub fn run(args: &SimulateArgs, scenario: &Scenario) -> Result<()> {
         output_step_s: case.config.dt_s,
     };
     let input = reference_input(r, scenario)?;
-    let (nl, traj) = run_nonlinear_report(&setup, Some(&lp), &input, &x0, xc0, &run)?;
-    let linear = run_with_metrics(&case.closed_loop, &case.orbit, &case.config, None, &|_| {})?;
+    let (mut nl, traj) = run_nonlinear_report(&setup, Some(&lp), &input, &x0, xc0, &run)?;
+    let mut linear = run_with_metrics(&case.closed_loop, &case.orbit, &case.config, None, &|_| {})?;
+    // The user's degrees, not their round trip through radians.
+    nl.i_deg = i_deg;
+    linear.header.i_deg = i_deg;
     if let Some(path) = &args.csv {
         let mut f = std::io::BufWriter::new(
             std::fs::File::create(path).with_context(|| format!("--csv {}", path.display()))?,

@@ -1,15 +1,33 @@
 //! `dualspin sweep`: the (e, i) grid in parallel (rayon), one CSV row of metrics per case, in
 //! grid order (e slowest). A case that fails to build stops the sweep with its message; a case
-//! that diverges is a row with `diverged = true`.
+//! that diverges is a row with `diverged = true`. When stderr is a terminal a progress bar
+//! there counts the samples of all cases (and the cases finished).
 
 use crate::args::SweepArgs;
 use crate::commands::load;
 use crate::commands::simulate::build_case;
 use anyhow::{Context, Result, anyhow};
+use indicatif::{ProgressBar, ProgressStyle};
 use sim::closed_loop::report::{RunReport, run_with_metrics};
+use sim::closed_loop::run::sample_count;
 use sim::sweep::{grid, parse_range, run_parallel};
-use std::io::Write;
+use std::io::{IsTerminal, Write};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
+
+/// The sweep's progress bar on stderr (samples of all cases), when stderr is a terminal.
+fn progress_bar(total_samples: u64, cases: usize) -> Option<ProgressBar> {
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = ProgressBar::new(total_samples);
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent}% eta {eta} {msg}")
+            .expect("the template is valid"),
+    );
+    bar.set_message(format!("0/{cases} cases"));
+    Some(bar)
+}
 
 const COLUMNS: &str = "e,i_deg,angle,peak_deg,peak_time_s,damping_time_2pct_s,damping_time_1e_s,\
 transient_end_s,long_period_min_deg,long_period_max_deg,final_deg,max_abs_deg,diverged,\
@@ -63,11 +81,39 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         .iter()
         .map(|&(e, i)| build_case(&args.run, &scenario, e, i))
         .collect::<Result<Vec<_>>>()?;
-    let results = run_parallel(&built, |_, case| {
+    let planned = built
+        .iter()
+        .map(|c| sample_count(&c.config))
+        .collect::<Result<Vec<_>, _>>()?;
+    let bar = progress_bar(planned.iter().sum(), built.len());
+    let finished = AtomicU64::new(0);
+    let results = run_parallel(&built, |k, case| {
         let t0 = Instant::now();
-        let r = run_with_metrics(&case.closed_loop, &case.orbit, &case.config, None, &|_| {});
+        // Samples of this case already counted on the bar.
+        let counted = AtomicU64::new(0);
+        let progress = |index: u64| {
+            if let Some(b) = &bar {
+                let before = counted.swap(index, Ordering::Relaxed);
+                b.inc(index.saturating_sub(before));
+            }
+        };
+        let r = run_with_metrics(
+            &case.closed_loop,
+            &case.orbit,
+            &case.config,
+            None,
+            &progress,
+        );
+        if let Some(b) = &bar {
+            b.inc(planned[k].saturating_sub(counted.load(Ordering::Relaxed)));
+            let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
+            b.set_message(format!("{done}/{} cases", built.len()));
+        }
         r.map(|r| (r, t0.elapsed().as_secs_f64()))
     });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
     let mut text = String::from(COLUMNS);
     text.push('\n');
     for ((e, i), r) in cases.iter().zip(results) {
