@@ -35,11 +35,17 @@
 //! δe (V) enters through the motor. δn enters only θ̇ = q + δn in the linear model: its products
 //! with ψ and φ in φ̇, ψ̇ are second order about the circular nominal. For an elliptic orbit the
 //! orbit terms are not inputs but coefficients: [`ConsistentModel::a`] takes w2 = μ/R³ and ν̇, and
-//! [`ConsistentModel::bias`] takes w2; the gyroscopic n0 terms stay at the mean motion (the
-//! linearisation point). δn(t) = n0 − ν̇(t) then drives the δn column.
+//! [`ConsistentModel::bias`] takes w2, with the gyroscopic n0 terms at the mean motion (the
+//! linearisation point x = 0); δn(t) = n0 − ν̇(t) then drives the δn column. That linearisation
+//! misses first-order-in-e terms when the platform is held on S; use
+//! [`ConsistentModel::a_about_reference`] and [`ConsistentModel::bias_about_reference`] (next
+//! section) for eccentric orbits.
 //!
-//! Differences from physics.md §5: the kinematic rows for an elliptic orbit depend on the angle
-//! definition (physics.md uses ν̇ in both; exact only for the linearised-DCM approximation).
+//! Differences from physics.md §5: about the circular nominal the kinematic rows for an elliptic
+//! orbit depend on the angle definition (physics.md uses ν̇ in both; exact only for the
+//! linearised-DCM approximation). About the frame-following reference they are physics.md's
+//! (ν̇ in both) for every Euler sequence, but physics.md's gyroscopic entries keep n0 where the
+//! reference has ν̇, and its roll bias lacks the +I_YZ δn²/J_x term.
 //!
 //! Eigenvalues for the reconstructed parameters (period 7225.67 s): −4.2565e−4,
 //! −2.7079e−4 ± 5.9885e−4j, −1.4811e−6 ± 3.868568j, ±8.69558e−4j (the orbital roll–yaw mode).
