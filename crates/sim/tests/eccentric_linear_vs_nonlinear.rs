@@ -21,8 +21,14 @@
 //! LVLH e 0.2, 10 orbits  1.8e-5, 1.3e-5   (2.6, 2.8)
 //! equatorial i 30°, e 0.01 / 0.2, 1 and 10 orbits: ≤ 2.9e-4   (0.12 … 5.3)
 //! ```
-//! The remaining 1e-5 – 3e-4 are the second-order terms in x − x_ref (the roll offset times the
-//! pitch error of the loop, ~1e-4 of the linear terms).
+//! The remaining gap is not eccentricity's: in absolute terms it is (2.1e-9, 3.5e-9) rad in a
+//! circular orbit, (2.1e-9, 3.4e-9) at e = 0.01 and (2.6e-9, 1.9e-9) at e = 0.2 after one orbit,
+//! and it does not grow over ten orbits (the circular-nominal model's gap: 1.4e-6 / 1.9e-6 rad at
+//! e = 0.01 and 3.0e-5 / 3.2e-5 rad at e = 0.2). It is the circular model's own second-order
+//! error, O(φ_eq²) ≈ 3.6e-9 rad: the linear equilibrium the runs start from differs from the
+//! nonlinear one at that order, so the nonlinear run carries an undamped orbital roll–yaw
+//! oscillation of that size (it is independent of the doublet's amplitude and of starting on the
+//! frame-following reference, both checked). Including φ_eq in the reference would remove it.
 
 use dualspin::PhysicalParams;
 use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
@@ -140,6 +146,17 @@ fn runs(e: f64, incl_deg: f64, frame: ReferenceFrame, orbits: f64) -> Runs {
     }
 }
 
+/// Largest |linear − nonlinear| of (φ, ψ) over the run, rad.
+fn abs_gap(r: &Runs, linear: &Angles) -> [f64; 2] {
+    let mut diff = [0.0f64; 2];
+    for (a, b) in r.nonlinear.iter().zip(linear) {
+        for k in 0..2 {
+            diff[k] = diff[k].max((a[k] - b[k]).abs());
+        }
+    }
+    diff
+}
+
 /// Largest |linear − nonlinear| of (φ, ψ) over the run, relative to the nonlinear model's
 /// largest |φ − φ_eq| and |ψ|.
 fn gap(r: &Runs, linear: &Angles) -> [f64; 2] {
@@ -188,6 +205,22 @@ fn lvlh_e001_one_orbit() {
     assert!((g[5] / g[4] - 1.0).abs() < 1e-3, "{g:?}");
     // And the circular-nominal gap is > 100× the frame-following one.
     assert!(g[3] > 100.0 * g[1], "{g:?}");
+}
+
+#[test]
+fn remaining_gap_is_the_circular_orbits_own() {
+    // Absolute gap of the frame-following model at e = 0.2 against the same measure in a
+    // circular orbit (where both linearisations coincide): within 2× (measured 0.55 – 1.2×),
+    // while the circular-nominal model's is > 1000× (measured 9000×).
+    let circ = runs(0.0, 0.0, ReferenceFrame::Lvlh, 1.0);
+    let ecc = runs(0.2, 0.0, ReferenceFrame::Lvlh, 1.0);
+    let floor = abs_gap(&circ, &circ.reference);
+    let (g_ref, g_nom) = (abs_gap(&ecc, &ecc.reference), abs_gap(&ecc, &ecc.nominal));
+    eprintln!("absolute gap (phi, psi): circular {floor:?}, e 0.2 {g_ref:?}, nominal {g_nom:?}");
+    for k in 0..2 {
+        assert!(g_ref[k] < 2.0 * floor[k], "{k}: {g_ref:?} vs {floor:?}");
+        assert!(g_nom[k] > 1e3 * floor[k], "{k}: {g_nom:?} vs {floor:?}");
+    }
 }
 
 #[test]
