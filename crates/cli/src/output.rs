@@ -6,6 +6,11 @@ pub fn num(x: f64) -> String {
     report::content::fmt::significant(x, 5)
 }
 
+/// A damping ratio with 5 decimals, `-` when there is none.
+pub fn zeta(z: Option<f64>) -> String {
+    z.map_or("-".into(), |z| format!("{z:.5}"))
+}
+
 /// A complex number `re ± im j` with [`num`] parts; just `re` when real.
 pub fn complex(re: f64, im: f64) -> String {
     if im == 0.0 {

@@ -1,6 +1,6 @@
 //! `dualspin analyze`: tables or one JSON document.
 
-use crate::output::{complex, complex_list, num};
+use crate::output::{complex, complex_list, num, zeta};
 use anyhow::Result;
 use design::analysis::{ClosedLoop, PoleIssue};
 use scenario::Scenario;
@@ -49,7 +49,7 @@ fn tables(a: &ScenarioAnalysis) -> String {
                     complex(i.pole_re, i.pole_im)
                 },
                 num(i.wn_rad_s),
-                i.zeta.map_or("-".into(), |z| format!("{z:.5}")),
+                zeta(i.zeta),
                 i.time_constant_s.map_or("-".into(), num),
                 i.time_to_double_s.map_or("-".into(), num),
                 if mode.controllable_from_delta_e {
@@ -123,8 +123,7 @@ fn tables(a: &ScenarioAnalysis) -> String {
             o.feedback,
             if o.stable { "stable" } else { "NOT stable" },
             worst,
-            o.min_oscillatory_damping
-                .map_or("-".into(), |z| format!("{z:.5}"))
+            zeta(o.min_oscillatory_damping)
         );
     }
     out +=
@@ -154,7 +153,7 @@ fn closed_table(c: &ClosedLoop) -> String {
         out += &format!(
             "{:>26} {:>9} {:>12}\n",
             complex(m.pole_re, m.pole_im),
-            m.zeta.map_or("-".into(), |z| format!("{z:.5}")),
+            zeta(m.zeta),
             m.time_constant_s.map_or("-".into(), num)
         );
     }

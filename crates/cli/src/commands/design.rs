@@ -9,7 +9,7 @@
 //! corrected one (nutation damping with no slow mode diverging); the gain sign is searched both
 //! ways.
 
-use crate::output::{complex, complex_list, num};
+use crate::output::{complex, complex_list, num, zeta};
 use anyhow::{Context, Result, bail};
 use design::paper_designs::{PaperDesign, paper_design, sweep_zeros_for};
 use design::tune::evaluate::{Criterion, DesignEvaluation};
@@ -177,7 +177,7 @@ fn design_block(title: &str, e: &DesignEvaluation) -> String {
         s += &format!(
             "   {:>26} {:>9} {:>12} {:>12} {:>10}  {}\n",
             complex(i.pole_re, i.pole_im),
-            i.zeta.map_or("-".into(), |z| format!("{z:.5}")),
+            zeta(i.zeta),
             i.time_constant_s.map_or("-".into(), num),
             i.time_to_double_s.map_or("-".into(), num),
             format!("{:?}", m.stability).to_lowercase(),

@@ -2,7 +2,7 @@
 //! `dualspin::findings`), the loops' sign conventions, every unstable or marginal mode of each
 //! published design, and the three loops closed together on the single actuator δe.
 
-use super::fmt::{complex, duration, num, poles};
+use super::fmt::{complex, duration, num, poles, zeta};
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{GainMarker, PoleMapFigure, Window};
@@ -69,21 +69,17 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
         rows.push(vec![
             name.to_string(),
             format!("{}-feedback on {}", l.sensed.name(), l.model),
-            super::fmt::num(l.compensator.gain()),
+            num(l.compensator.gain()),
             sign_name(l.closed.feedback).into(),
             num(l.root_locus_gain),
-            l.closed
-                .min_oscillatory_damping
-                .map_or("-".into(), |z| format!("{z:.4}")),
+            zeta(l.closed.min_oscillatory_damping),
             if l.closed.stable {
                 "stable"
             } else {
                 "NOT stable"
             }
             .into(),
-            l.other_sign
-                .min_oscillatory_damping
-                .map_or("-".into(), |z| format!("{z:.4}")),
+            zeta(l.other_sign.min_oscillatory_damping),
             if l.other_sign.stable {
                 "stable"
             } else {

@@ -5,7 +5,7 @@
 //! first evaluated on the consistent model as they are. Re-tuned designs are added by the
 //! caller when a tuner is available (`tuned` rows), so this module only reports.
 
-use super::fmt::{complex, duration, num, poles};
+use super::fmt::{complex, duration, num, poles, zeta};
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{GainMarker, PoleMapFigure, Window};
@@ -93,7 +93,7 @@ pub fn corrected_section(
                     vec![
                         complex(lti::Complex64::new(i.pole_re, i.pole_im)),
                         num(i.wn_rad_s),
-                        i.zeta.map_or("-".into(), |z| format!("{z:.4}")),
+                        zeta(i.zeta),
                         i.time_constant_s
                             .map(|t| format!("τ = {}", duration(t)))
                             .or(i
@@ -127,8 +127,7 @@ pub fn corrected_section(
             super::diagrams::compensator_text(l),
             format!("{:?}", l.feedback()).to_lowercase(),
             poles(&c.closed_loop_poles),
-            c.min_oscillatory_damping
-                .map_or("-".into(), |z| format!("{z:.4}")),
+            zeta(c.min_oscillatory_damping),
             if c.stable { "stable" } else { "NOT stable" }.into(),
         ]);
         flagged.extend(flagged_rows(l.name(), &c));

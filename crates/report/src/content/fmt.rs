@@ -54,6 +54,11 @@ pub fn poles(v: &[Complex64]) -> String {
     out.join(", ")
 }
 
+/// A damping ratio with 4 decimals, `-` when there is none.
+pub fn zeta(z: Option<f64>) -> String {
+    z.map_or("-".into(), |z| format!("{z:.4}"))
+}
+
 /// Seconds in the most readable unit.
 pub fn duration(t_s: f64) -> String {
     match t_s {
@@ -84,5 +89,9 @@ mod tests {
             "-0.1000±3.000j, 0.5000"
         );
         assert_eq!(duration(1416.0), "23.6 min");
+        assert_eq!(
+            (zeta(Some(0.030984)), zeta(None)),
+            ("0.0310".into(), "-".into())
+        );
     }
 }

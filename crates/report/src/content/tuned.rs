@@ -7,7 +7,7 @@
 //! channel can move) included, and the verdict covers all poles.
 
 use super::diagrams::compensator_text;
-use super::fmt::{complex, num, poles};
+use super::fmt::{complex, num, poles, zeta};
 use crate::ReportError;
 use crate::document::{Section, Table};
 use design::Loop;
@@ -89,9 +89,7 @@ pub fn tuned_blocks(s: &mut Section, tuned: &[TunedLoop]) -> Result<(), ReportEr
         rows.push(vec![
             t.paper.name().to_string(),
             compensator_text(&t.paper),
-            paper_eval
-                .min_oscillatory_damping
-                .map_or("-".into(), |z| format!("{z:.4}")),
+            zeta(paper_eval.min_oscillatory_damping),
             compensator_text(&t.paper.with_compensator(e.compensator.clone())),
             t.tuned.value.map_or("-".into(), |v| format!("{v:.4}")),
             e.decay_rate_per_s.map_or("-".into(), num),

@@ -2,7 +2,7 @@
 
 use super::{Claim, REPRODUCED_REL, Verdict, compare};
 use crate::ReportError;
-use crate::content::fmt::{complex, duration, num};
+use crate::content::fmt::{complex, duration, num, zeta};
 use crate::content::locus_view::{locus_of, paper_gain_to_k};
 use crate::content::rlocus_set::{FAST_WN_RAD_S, LocusSet};
 use design::{Compensator, Loop, SensedState};
@@ -287,7 +287,7 @@ pub fn linear_claims(
             paper_value: "qualitative".into(),
             measured: format!(
                 "smallest oscillatory ζ {}; rightmost pole {}; {} unstable, {} marginal",
-                l.closed.min_oscillatory_damping.map_or("-".into(), |z| format!("{z:.4}")),
+                zeta(l.closed.min_oscillatory_damping),
                 complex(worst),
                 unstable.len(),
                 marginal
