@@ -62,7 +62,9 @@
 //! *first* order in e times the perturbation, and the nominal linearisation drops them. The
 //! largest, q·φ at the roll-bias offset φ_eq, forces the undamped orbital roll–yaw mode (±i n0)
 //! at resonance (sim's tests/nonlinear_eccentric.rs: 4.6× the nonlinear yaw after one orbit at
-//! e = 0.01).
+//! e = 0.01 from rest, 3.6× from the circular equilibrium; about the reference below the
+//! remaining gap is 2–3e-9 rad, the circular model's own O(φ_eq²), for e = 0 … 0.2 and 1–10
+//! orbits: sim's tests/eccentric_linear_vs_nonlinear.rs).
 //!
 //! [`ConsistentModel::a_about_reference`] linearises instead about the **frame-following
 //! reference** ([`ConsistentModel::reference_state`]) at frame rate ν̇ (α̇ for the equatorial
@@ -89,8 +91,9 @@
 //! (at ν̇ = n0 these are the nominal entries). Gravity gradient: Θ_ref = 0, so the stiffness is
 //! the nominal one at w2. Kinematics: Θ̇ = E(Θ)⁻¹ ω_B/S, ω_B/S = ω − C_BS(Θ) ŷ ν̇; on the
 //! reference ω_B/S = 0, so the sequence-dependent ∂E⁻¹/∂Θ terms (the δn·angle products of
-//! [`crate::kinematics`]) vanish and only ∂(C_BS ŷ)/∂Θ = −[Θ×]-part remains: φ̇ = p − ν̇ ψ,
-//! θ̇ = q + δn, ψ̇ = r + ν̇ φ for **every** Euler sequence. Bias: −ω_ref × H_ref = (−I_YZ ν̇², 0, 0);
+//! [`crate::kinematics`]) vanish; with C_BS ≈ I − [Θ×] for every sequence, only
+//! −ν̇ ∂(C_BS ŷ)/∂Θ = ν̇ (Θ × ŷ)-terms remain: φ̇ = p − ν̇ ψ, θ̇ = q + δn, ψ̇ = r + ν̇ φ for **every**
+//! Euler sequence. Bias: −ω_ref × H_ref = (−I_YZ ν̇², 0, 0);
 //! the motor torque −k δΩ_ref on the reference cancels against A_qΩ δΩ_ref, and θ̇'s q_ref
 //! against δn, so only the roll row remains:
 //! ```text
