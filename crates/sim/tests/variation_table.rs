@@ -79,7 +79,8 @@ fn tabulated_quantities_match_the_model_at_exact_rates() {
                 worst = worst.max(d / s);
             }
             // Interpolation error of the degree-7 table (orbit_table module docs), relative
-            // to each field's scale: < 1e-13 at e = 0.2 measured, 1e-12 allowed; e = 0.5 10×.
+            // to each field's scale; measured at 2048 nodes: < 1e-14 at e = 0.2, 1.8e-12 at
+            // e = 0.5 (the equatorial model; 7.5e-11 at 1024 nodes).
             assert!(
                 worst < tol,
                 "{} {} e {e}: {worst:e}",

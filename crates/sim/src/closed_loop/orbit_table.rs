@@ -19,16 +19,18 @@
 //!
 //! Accuracy: the functions are analytic in a strip of half-width δ = acosh(1/e) in M about the
 //! real axis (the nearest singularity of 1/(1 − e cos E)), so the interpolation error decays like
-//! (n0 Δ / δ)^8 with Δ = T/nodes. With [`DEFAULT_NODES`] = 4096 the error is below 1e-13 of the
-//! natural scales (n0² for w2, n0 for ν̇, δn, α̇, 1 for sin β) at e ≤ 0.2 and below 1e-12 at
-//! e = 0.5 (tested), far below the integrators' tolerances; a run falls back to the direct
-//! Kepler evaluation for e > [`TABLE_MAX_E`]. Memory: 8 coefficients per field and node
-//! (1.5 MB for six fields at the default size).
+//! (n0 Δ / δ)^8 with Δ = T/nodes. With [`DEFAULT_NODES`] = 2048 the error is at the rounding
+//! floor of the Kepler reference itself (measured: 4.7e-14 of the natural scales — n0² for w2,
+//! n0 for ν̇, δn, α̇, 1 for sin β — at e = 0.2, and 6.2e-13 at e = 0.5; 4096 nodes give the same,
+//! 1024 nodes 1.8e-12 at e = 0.5), below 1e-13 at e ≤ 0.2 and 1e-12 at e = 0.5 (tested), far
+//! below the integrators' tolerances; a run falls back to the direct Kepler evaluation for
+//! e > [`TABLE_MAX_E`]. Memory: 8 coefficients per field and node (0.8 MB for six fields at
+//! the default size).
 
 use orbit::{Orbit, OrbitRates};
 
 /// Nodes per period.
-pub const DEFAULT_NODES: usize = 4096;
+pub const DEFAULT_NODES: usize = 2048;
 
 /// Largest eccentricity the table is used for (error < 1e-13 up to here, see module docs).
 pub const TABLE_MAX_E: f64 = 0.5;
