@@ -29,6 +29,15 @@
 //! nonlinear one at that order, so the nonlinear run carries an undamped orbital roll–yaw
 //! oscillation of that size (it is independent of the doublet's amplitude and of starting on the
 //! frame-following reference, both checked). Including φ_eq in the reference would remove it.
+//!
+//! Scope: the frame-following reference assumes the θ loop holds the pitch. With the pitch free
+//! (open loop, or the paper's p loop alone) the platform keeps roughly its inertial pitch rate,
+//! θ follows ∫δn (max 0.031 rad at e = 0.01, 0.75 rad at e = 0.2 over one orbit, measured on the
+//! nonlinear model), and neither linearisation about θ = 0 holds: open loop at e = 0.01 the
+//! relative (φ, ψ) gap is (0.32, 0.46) frame-following against (0.32, 0.21) circular nominal
+//! (0.005 in a circular orbit). Such runs would need a reference with θ_ref(t), which depends on
+//! the loop and is not a function of the orbit rates the time-varying models see. (The r loop
+//! alone diverges in pitch even in a circular orbit.)
 
 use dualspin::PhysicalParams;
 use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
