@@ -10,7 +10,7 @@
 
 use crate::{Compensator, DesignError, SensedState};
 use dualspin::states::DELTA_E;
-use lti::{FeedbackSign, StateSpace, TransferFunction};
+use lti::{FeedbackSign, Polynomial, StateSpace, TransferFunction};
 
 /// A single-input feedback loop around one plant model.
 #[derive(Debug, Clone, PartialEq)]
@@ -96,6 +96,15 @@ impl Loop {
         Ok(self.plant.to_tf(DELTA_E, self.sensed.index())?)
     }
 
+    /// The open loop `N/D = C0(s)·G(s)` of the root locus `1 + k·C0(s)·G(s) = 0`: the
+    /// compensator in unit-gain zero–pole form times the plant's `y/δe`, as numerator and
+    /// denominator polynomials.
+    pub fn root_locus_open_loop(&self) -> Result<(Polynomial, Polynomial), DesignError> {
+        let g = self.plant_tf()?;
+        let (cn, cd) = self.compensator.unit_polynomials();
+        Ok((g.num().mul(&cn), g.den().mul(&cd)))
+    }
+
     /// The root-locus parameter `k` of `1 + k·C0(s)·G(s) = 0` at which this loop sits:
     /// `K` for negative feedback and `−K` for positive feedback (crate docs).
     pub fn root_locus_gain(&self) -> f64 {
@@ -111,5 +120,49 @@ impl Loop {
             self.sensed.index(),
             self.feedback,
         )?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DMatrix;
+
+    #[test]
+    fn root_locus_open_loop_is_the_unit_compensator_times_the_plant() {
+        // Double integrator y'' = δe, y = x1: G = 1/s². C = 5 (s + 2)/(s + 10), so
+        // C0·G = (s + 2) / (s³ + 10 s²) by hand. Tolerance 1e-12: the ss→tf conversion rounds.
+        let plant = StateSpace::new(
+            DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]),
+            DMatrix::from_row_slice(2, 1, &[0.0, 1.0]),
+            DMatrix::identity(2, 2),
+            DMatrix::zeros(2, 1),
+        )
+        .expect("consistent dimensions");
+        let c = Compensator::real(5.0, &[-2.0], &[-10.0]).expect("real zero and pole");
+        let lp = Loop::new(
+            "test",
+            "double integrator",
+            plant,
+            SensedState::P,
+            c,
+            FeedbackSign::Negative,
+        )
+        .expect("state 0 exists");
+        let (n, d) = lp.root_locus_open_loop().expect("proper plant");
+        let scale = d.coeffs()[d.degree()];
+        let close = |got: &[f64], want: &[f64]| {
+            got.len() == want.len()
+                && got
+                    .iter()
+                    .zip(want)
+                    .all(|(g, w)| (g / scale - w).abs() < 1e-12)
+        };
+        assert!(close(n.coeffs(), &[2.0, 1.0]), "{:?}", n.coeffs());
+        assert!(
+            close(d.coeffs(), &[0.0, 0.0, 10.0, 1.0]),
+            "{:?}",
+            d.coeffs()
+        );
     }
 }

@@ -22,12 +22,10 @@ const FULL_PAD: f64 = 0.25;
 /// have ζ between 0 and 0.7, the rays bracket that range.
 pub const DAMPING_RAYS: [f64; 5] = [0.05, 0.1, 0.2, 0.4, 0.7];
 
-/// The open loop `N/D = C0(s)·G(s)` of a loop, `G = y/δe` of its plant.
+/// The open loop `N/D = C0(s)·G(s)` of a loop ([`Loop::root_locus_open_loop`]).
 pub fn open_loop(l: &Loop) -> Result<(Polynomial, Polynomial), ReportError> {
-    let what = format!("open loop of {}", l.name());
-    let g = l.plant_tf().map_err(ReportError::design(what))?;
-    let (cn, cd) = l.compensator().unit_polynomials();
-    Ok((g.num().mul(&cn), g.den().mul(&cd)))
+    l.root_locus_open_loop()
+        .map_err(ReportError::design(format!("open loop of {}", l.name())))
 }
 
 /// The root locus of a loop over `sign`, with the engine's default resolution.
