@@ -46,11 +46,32 @@ impl FeedbackSign {
         }
     }
 
+    /// `negative` or `positive`, as in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            FeedbackSign::Negative => "negative",
+            FeedbackSign::Positive => "positive",
+        }
+    }
+
     /// The other sign.
     pub fn flipped(self) -> Self {
         match self {
             FeedbackSign::Negative => FeedbackSign::Positive,
             FeedbackSign::Positive => FeedbackSign::Negative,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::FeedbackSign;
+
+    #[test]
+    fn feedback_sign_name_is_its_json_name() {
+        for s in [FeedbackSign::Negative, FeedbackSign::Positive] {
+            let json = serde_json::to_string(&s).expect("a unit variant serialises");
+            assert_eq!(json, format!("\"{}\"", s.name()));
         }
     }
 }

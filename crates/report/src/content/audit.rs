@@ -7,7 +7,7 @@ use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{GainMarker, PoleMapFigure, Window};
 use design::analysis::PoleIssue;
-use lti::{Complex64, FeedbackSign};
+use lti::Complex64;
 use scenario::analysis::ScenarioAnalysis;
 use scenario::{ModelId, Scenario};
 
@@ -17,13 +17,6 @@ pub fn shared_actuator_poles(sc: &Scenario, model: ModelId) -> Result<Vec<Comple
     let mut p = sc.shared_actuator_poles(model)?;
     p.sort_by(|a, b| b.re.total_cmp(&a.re).then(a.im.total_cmp(&b.im)));
     Ok(p)
-}
-
-fn sign_name(s: FeedbackSign) -> &'static str {
-    match s {
-        FeedbackSign::Negative => "negative",
-        FeedbackSign::Positive => "positive",
-    }
 }
 
 /// The audit section.
@@ -70,7 +63,7 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
             name.to_string(),
             format!("{}-feedback on {}", l.sensed.name(), l.model),
             num(l.compensator.gain()),
-            sign_name(l.closed.feedback).into(),
+            l.closed.feedback.name().into(),
             num(l.root_locus_gain),
             zeta(l.closed.min_oscillatory_damping),
             if l.closed.stable {
@@ -86,7 +79,7 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
                 "NOT stable"
             }
             .into(),
-            sign_name(l.nutation_damping_sign).into(),
+            l.nutation_damping_sign.name().into(),
         ]);
     }
     s.paragraph("Sign conventions: the paper prints its gains without one consistent feedback convention. For each loop the sign that damps nutation (the larger smallest oscillatory damping ratio of the two signs) is the one the scenario uses; the other sign is shown for comparison.");

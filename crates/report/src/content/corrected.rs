@@ -125,7 +125,7 @@ pub fn corrected_section(
         rows.push(vec![
             l.name().to_string(),
             super::diagrams::compensator_text(l),
-            format!("{:?}", l.feedback()).to_lowercase(),
+            l.feedback().name().into(),
             poles(&c.closed_loop_poles),
             zeta(c.min_oscillatory_damping),
             if c.stable { "stable" } else { "NOT stable" }.into(),
