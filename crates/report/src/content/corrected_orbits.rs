@@ -9,7 +9,7 @@
 //! rotation about the boresight and not a pointing error (physics.md §4.11).
 
 use super::fmt::num;
-use super::simulation::{POINTING_BUDGET_DEG, record_angles};
+use super::simulation::{POINTING_BUDGET_DEG, record_angles, scenario_orbit};
 use super::tuned::TunedLoop;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
@@ -17,7 +17,7 @@ use crate::figures::{Series, TimeSeriesPlot};
 use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
 use dualspin::states::{CONSISTENT_STATES, PHI, PSI, THETA};
 use dualspin::timevarying::{PhysicalTimeVarying, ReferenceFrame};
-use orbit::{AnomalyAtEpoch, Orbit};
+use orbit::Orbit;
 use rayon::prelude::*;
 use scenario::Scenario;
 use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig};
@@ -43,19 +43,7 @@ struct Flight {
 }
 
 fn orbit(sc: &Scenario) -> Result<Orbit, ReportError> {
-    let o = &sc.orbit;
-    Orbit::from_period(
-        o.period_s,
-        E,
-        I_DEG.to_radians(),
-        o.raan_deg.to_radians(),
-        o.argp_deg.to_radians(),
-        AnomalyAtEpoch::Mean(o.mean_anomaly_deg.to_radians()),
-    )
-    .map_err(|source| ReportError::Orbit {
-        what: "evaluation orbit".into(),
-        source,
-    })
+    scenario_orbit(sc, E, I_DEG, "evaluation orbit")
 }
 
 fn fly(sc: &Scenario, t: &TunedLoop, duration_s: f64, dt_s: f64) -> Result<Flight, ReportError> {

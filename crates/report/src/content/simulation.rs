@@ -30,8 +30,8 @@ use crate::ReportError;
 use crate::document::Figure;
 use figures::{LOOPS, loop_figures};
 use rayon::prelude::*;
-pub(crate) use runs::record_angles;
 use runs::{RunResult, RunSpec, run, run_specs, settings};
+pub(crate) use runs::{record_angles, scenario_orbit};
 use scenario::Scenario;
 
 /// The paper's pointing budget, N–S and E–W, deg (its reference 5).

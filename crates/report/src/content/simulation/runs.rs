@@ -124,19 +124,7 @@ pub(super) fn run(
     st: &Settings,
 ) -> Result<RunResult, ReportError> {
     let what = format!("{name} run e = {}, i = {}°", rs.e, rs.i_deg);
-    let o = &sc.orbit;
-    let orbit = Orbit::from_period(
-        o.period_s,
-        rs.e,
-        rs.i_deg.to_radians(),
-        o.raan_deg.to_radians(),
-        o.argp_deg.to_radians(),
-        AnomalyAtEpoch::Mean(o.mean_anomaly_deg.to_radians()),
-    )
-    .map_err(|source| ReportError::Orbit {
-        what: what.clone(),
-        source,
-    })?;
+    let orbit = scenario_orbit(sc, rs.e, rs.i_deg, what.clone())?;
     let n0 = orbit.mean_motion_rad_s();
     let mu = orbit.mu_km3_s2();
     let elements = sc.spacecraft.paper_elements;
@@ -188,6 +176,29 @@ pub(super) fn run(
         angles_deg: rec.angles_deg,
         metrics: rec.metrics,
         info: rec.info,
+    })
+}
+
+/// The scenario's orbit (period, node, argument of perigee, anomaly at epoch) with eccentricity
+/// `e` and inclination `i_deg`, named `what` in errors.
+pub(crate) fn scenario_orbit(
+    sc: &Scenario,
+    e: f64,
+    i_deg: f64,
+    what: impl Into<String>,
+) -> Result<Orbit, ReportError> {
+    let o = &sc.orbit;
+    Orbit::from_period(
+        o.period_s,
+        e,
+        i_deg.to_radians(),
+        o.raan_deg.to_radians(),
+        o.argp_deg.to_radians(),
+        AnomalyAtEpoch::Mean(o.mean_anomaly_deg.to_radians()),
+    )
+    .map_err(|source| ReportError::Orbit {
+        what: what.into(),
+        source,
     })
 }
 
