@@ -65,17 +65,31 @@ fn damping_time_claim(
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-pub(super) fn claims(
-    lf: &LoopFigures,
-    short_e0: &RunResult,
-    short_e2: &RunResult,
-    long_e2: &RunResult,
-    open: &RunResult,
-    di_short: f64,
-    di_long: f64,
-    out: &mut SimulationResults,
-) {
+/// The runs and differences of one loop that its claims measure.
+pub(super) struct ClaimRuns<'a> {
+    /// Short run, e = 0, i = 30°.
+    pub(super) short_e0: &'a RunResult,
+    /// Short run, e = 0.2, i = 30°.
+    pub(super) short_e2: &'a RunResult,
+    /// Long run, e = 0.2, i = 30°.
+    pub(super) long_e2: &'a RunResult,
+    /// Long open-loop run, e = 0.2, i = 30°.
+    pub(super) open: &'a RunResult,
+    /// Largest difference of the angle between i = 30° and 0°, short runs, deg.
+    pub(super) di_short: f64,
+    /// The same for the long runs, deg.
+    pub(super) di_long: f64,
+}
+
+pub(super) fn claims(lf: &LoopFigures, runs: &ClaimRuns, out: &mut SimulationResults) {
+    let ClaimRuns {
+        short_e0,
+        short_e2,
+        long_e2,
+        open,
+        di_short,
+        di_long,
+    } = *runs;
     let a = lf.angle;
     let m = &short_e2.metrics[a];
     let om = &open.metrics[a];

@@ -1,7 +1,7 @@
 //! The simulation figures of each loop (Figs 29–32, 34–37, 39–42) from its runs.
 
 use super::SimulationResults;
-use super::claims::claims;
+use super::claims::{ClaimRuns, claims};
 use super::runs::{RunResult, RunSpec, Settings, find};
 use crate::ReportError;
 use crate::content::catalog::require_paper_figure;
@@ -213,8 +213,14 @@ pub(super) fn loop_figures(
         ),
     )?);
     let open = find(runs, 0.2, 30.0, true, true)?;
-    claims(
-        lf, short_e[0], short_e[2], long_e[2], open, di_short, di_long, out,
-    );
+    let measured = ClaimRuns {
+        short_e0: short_e[0],
+        short_e2: short_e[2],
+        long_e2: long_e[2],
+        open,
+        di_short,
+        di_long,
+    };
+    claims(lf, &measured, out);
     Ok(())
 }
