@@ -1,28 +1,34 @@
 #!/usr/bin/env bash
-# Side-by-side timing of dualspin's closed-loop simulation against its peers (issue 4):
+# Side-by-side timing of dualspin's closed-loop simulation against its peers (issue 4), from a
+# fresh machine: it makes its own throw-away venv ($VENV, default bench/.venv, gitignored) with
+# numpy, scipy and python-control 0.10.1, builds dualspin in release, runs both sides on the
+# same cases and prints the timings and their ratios.
 #
 #  1. time-invariant: python-control 0.10.1 forced_response, lateral closed loop (Eq. 6,
 #     circular orbit), N orbits at dt = 0.01 s, against `dualspin simulate` on the same case
 #     (exact discretisation; our time includes process start-up, the metrics of all three
 #     angles and JSON output). Target: >= 100x faster.
 #  2. time-varying: scipy solve_ivp DOP853 (rtol 1e-10, atol 1e-14) on the time-varying paper
-#     model at e = 0.2 for a shorter horizon H (scipy needs ~300 s for 10 orbits), its time
-#     scaled linearly to 10 orbits (the step is stability-limited after the transient, so the
-#     work per orbit is constant: check nfev); dualspin runs the full 10 orbits. Accuracy of
-#     both over H against a tight reference (dualspin DOP853 at rtol 1e-13, atol 1e-20;
-#     agreement of scipy with it is printed too). Target: >= 200x faster at equal or better
-#     accuracy.
+#     model at e = 0.2 over H orbits (default 10, the full case: about 75 s on a quiet 2-core
+#     machine), against dualspin DOP853 (same tolerances) over 10 orbits. With --tv-orbits
+#     H < 10 scipy's 10-orbit time is *estimated*: its time per evaluation times the
+#     evaluations of dualspin's 10-orbit run (same method, error norm and controller, so the
+#     same steps: measured 7,127,241 vs 7,126,677 evaluations); the output says so. Accuracy
+#     of both over H (and at most 3000 s) against a tight reference (dualspin DOP853 at rtol
+#     1e-13, atol 1e-20; scipy at rtol 1e-13 agrees with it to 2e-14). Target: >= 200x faster
+#     at equal or better accuracy.
 #  3. peak memory of a 10-orbit run streaming full-rate CSV (dt = 0.01 s) to disk
 #     (/usr/bin/time -v), target < 100 MB. Skipped with --no-memory.
 #
 # Usage: bench/compare_sim.sh [--ti-orbits N] [--tv-orbits H] [--loop NAME] [--no-memory]
-# The peers are installed in a throw-away venv ($VENV, default bench/.venv); DUALSPIN_BIN
-# selects a prebuilt binary instead of `cargo build --release`.
+# DUALSPIN_BIN selects a prebuilt binary instead of `cargo build --release`. Timings are the
+# best of 3 runs; the machine's load is printed first (other jobs on a 2-core machine slow
+# both sides, not always equally).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 TI_ORBITS=10
-TV_ORBITS=0.25
+TV_ORBITS=10
 LOOP=lateral
 MEMORY=1
 while [[ $# -gt 0 ]]; do
@@ -37,10 +43,19 @@ done
 
 VENV="${VENV:-bench/.venv}"
 if [[ ! -x "$VENV/bin/python" ]]; then
+  echo "creating the venv $VENV" >&2
   python3 -m venv "$VENV"
-  "$VENV/bin/pip" install --quiet numpy scipy control==0.10.1
 fi
 PY="$VENV/bin/python"
+# The venv may exist without the peers (bench/nonlinear_basilisk.py shares it): check imports.
+if ! "$PY" -c 'import numpy, scipy, control; assert control.__version__ == "0.10.1"' 2>/dev/null; then
+  echo "installing numpy, scipy, control==0.10.1 into $VENV" >&2
+  "$VENV/bin/pip" install --quiet numpy scipy control==0.10.1
+fi
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); $(date -u '+%Y-%m-%d %H:%M UTC')"
+echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+"$PY" -c 'import numpy, scipy, control, sys; print("peers: python", sys.version.split()[0], "numpy", numpy.__version__, "scipy", scipy.__version__, "python-control", control.__version__)'
+echo
 # DUALSPIN_BIN: a prebuilt binary (else the release build of this tree).
 if [[ -z "${DUALSPIN_BIN:-}" ]]; then
   cargo build --release -p dualspin-cli >&2
@@ -82,10 +97,12 @@ print(f"agreement: phi max|.| {phi['max_abs_deg']:.9e} vs {peer['phi_max_abs_deg
 EOF
 
 echo
-echo "== 2. time-varying paper model, $LOOP loop, e = 0.2: scipy over $TV_ORBITS orbits, dualspin over 10"
+echo "== 2. time-varying paper model, $LOOP loop, e = 0.2, i = 30 deg: scipy over $TV_ORBITS orbits, dualspin over 10"
 PEER_TV=$("$PY" bench/peers_sim.py tv --loop "$LOOP" --orbits "$TV_ORBITS" --e 0.2 --rtol 1e-10 --atol 1e-14 --every 1 --out "$WORK/scipy.csv")
 echo "peer: $PEER_TV"
-H=$(python3 -c "print($TV_ORBITS * $PERIOD)")
+# Accuracy horizon: scipy's, at most 3000 s (the lateral paper loop grows without bound, so a
+# longer horizon only measures the relative error of a huge final state).
+H=$(python3 -c "print(min($TV_ORBITS * $PERIOD, 3000.0))")
 COMMON=(simulate --loop "$LOOP" --e 0.2 --i-deg 30 --dt 1 --initial zero)
 "$BIN" "${COMMON[@]}" --duration "$H" --integrator dop853 --rtol 1e-13 --atol 1e-20 --csv "$WORK/ref.csv" >/dev/null
 "$BIN" "${COMMON[@]}" --duration "$H" --integrator magnus4 --csv "$WORK/magnus.csv" >/dev/null
@@ -93,10 +110,11 @@ COMMON=(simulate --loop "$LOOP" --e 0.2 --i-deg 30 --dt 1 --initial zero)
 T_MAG=$(best_of_3 "$BIN" "${COMMON[@]}" --orbits 10 --integrator magnus4)
 T_DOP=$(best_of_3 "$BIN" "${COMMON[@]}" --orbits 10)
 "$BIN" "${COMMON[@]}" --orbits 10 --integrator dop853 --json > "$WORK/dop10.json"
-"$PY" - "$WORK" "$PEER_TV" "$T_MAG" "$T_DOP" "$TV_ORBITS" <<'EOF'
+"$PY" - "$WORK" "$PEER_TV" "$T_MAG" "$T_DOP" "$TV_ORBITS" "$H" <<'EOF2'
 import json, sys
 import numpy as np
-work, peer, t_mag, t_dop, h = sys.argv[1], json.loads(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+work, peer, t_mag, t_dop = sys.argv[1], json.loads(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+h_orbits, h_acc = float(sys.argv[5]), float(sys.argv[6])
 nfev10 = json.load(open(f"{work}/dop10.json"))["integrator"]["n_rhs"]
 def ours(name):
     lines = [l for l in open(f"{work}/{name}.csv") if not l.startswith("#")]
@@ -108,23 +126,28 @@ def ours(name):
 ref = ours("ref")
 sc = np.genfromtxt(f"{work}/scipy.csv", delimiter=",", skip_header=1)[:, :7]
 m = min(len(ref), len(sc))
+assert np.allclose(sc[:m, 0], ref[:m, 0]), "time grids differ"
 scale = np.abs(ref[:m, 1:]).max()
 err = lambda run: np.abs(run[:m, 1:] - ref[:m, 1:]).max() / scale
-assert np.allclose(sc[:m, 0], ref[:m, 0]), "time grids differ"
-# Two estimates of scipy's 10-orbit time: linear in the horizon, and per evaluation times the
-# evaluations dualspin's DOP853 (same method and tolerances) needs for 10 orbits. The larger
-# is used for the ratio only if it is the per-evaluation one (it counts the real work).
-peer10_lin = peer["wall_s"] * 10.0 / h
-peer10 = peer["wall_s"] / peer["nfev"] * nfev10
-print(f"accuracy over {h} orbits (max error / max |state|, plant states, every 1 s, vs dualspin DOP853 rtol 1e-13):")
+print(f"accuracy over {h_acc:.0f} s (max error / max |state|, plant states every 1 s, vs dualspin DOP853 rtol 1e-13):")
 print(f"  scipy DOP853 rtol 1e-10: {err(sc):.2e}")
 print(f"  dualspin default (DOP853 rtol 1e-10): {err(ours('dop')):.2e}")
 print(f"  dualspin Magnus 4, h = 1 s (on request): {err(ours('magnus')):.2e}")
-print(f"scipy: {peer['wall_s']:.2f} s for {h} orbits ({peer['nfev']} evaluations, {1e6 * peer['wall_s'] / peer['nfev']:.1f} us each)")
-print(f"  -> 10 orbits: {peer10_lin:.1f} s (linear in time), {peer10:.1f} s ({nfev10} evaluations, as dualspin's DOP853 needs; used below)")
-print(f"dualspin 10 orbits: default DOP853 {t_dop:.3f} s -> {peer10 / t_dop:.0f}x; Magnus 4 {t_mag:.3f} s -> {peer10 / t_mag:.0f}x (target >= 200x)")
+us = 1e6 * peer["wall_s"] / peer["nfev"]
+print(f"scipy: {peer['wall_s']:.2f} s for {h_orbits:g} orbits ({peer['nfev']} evaluations, {us:.1f} us each)")
+if h_orbits >= 10:
+    peer10 = peer["wall_s"] * 10.0 / h_orbits
+    how = "measured"
+else:
+    peer10 = peer["wall_s"] / peer["nfev"] * nfev10
+    how = (f"ESTIMATED from {h_orbits:g} orbits: {us:.1f} us per evaluation x {nfev10} evaluations "
+           f"(dualspin's 10-orbit count, same controller); linear in time it would be "
+           f"{peer['wall_s'] * 10.0 / h_orbits:.1f} s, an underestimate (work per orbit grows)")
+print(f"scipy 10 orbits: {peer10:.1f} s ({how})")
+print(f"dualspin 10 orbits ({nfev10} evaluations): default DOP853 {t_dop:.3f} s -> {peer10 / t_dop:.0f}x; "
+      f"Magnus 4 {t_mag:.3f} s -> {peer10 / t_mag:.0f}x (target >= 200x)")
 print(f"  against the issue's peer figure (302 s, 7.5e6 evaluations): {302 / t_dop:.0f}x (DOP853), {302 / t_mag:.0f}x (Magnus 4)")
-EOF
+EOF2
 
 if [[ "$MEMORY" == 1 ]]; then
   echo

@@ -55,6 +55,11 @@ fn tabulated_quantities_match_the_model_at_exact_rates() {
         for cl in loops(&orbit) {
             let model = cl.model();
             let table = VariationTable::new(model, &orbit, DEFAULT_NODES);
+            if model.name() == "paper" {
+                // Eq. 6 time-varying form: A14, A25, A35 ∝ w2/n0² − 1 and ±δn, δn input: two
+                // independent functions of time.
+                assert_eq!(table.tabulated_fields(), 2);
+            }
             let m = model.varying_entries().len();
             let (mut a, mut b) = (Variation::default(), Variation::default());
             // Scale per field: its largest magnitude over the samples (an entry that varies

@@ -58,6 +58,26 @@ fn flatten(v: &Variation, out: &mut [f64; FLAT]) {
     out[BIAS..].copy_from_slice(&v.bias);
 }
 
+/// `c` with `x[q] = c · x[b]` at every node, to 1e-14 of max |x[q]| (a few roundings of the
+/// model's products: the factor changes the quantity by at most that, far below the table's
+/// interpolation error), if there is one.
+fn proportional(samples: &[[f64; FLAT]], b: usize, q: usize) -> Option<f64> {
+    let (jmax, bmax) = samples
+        .iter()
+        .enumerate()
+        .map(|(j, x)| (j, x[b].abs()))
+        .max_by(|u, v| u.1.total_cmp(&v.1))?;
+    if bmax == 0.0 {
+        return None;
+    }
+    let c = samples[jmax][q] / samples[jmax][b];
+    let qmax = samples.iter().fold(0.0f64, |m, x| m.max(x[q].abs()));
+    samples
+        .iter()
+        .all(|x| (x[q] - c * x[b]).abs() <= 1e-14 * qmax)
+        .then_some(c)
+}
+
 /// A model's time-varying quantities over one period, interpolated (module docs).
 ///
 /// The nodes are the model evaluated at the exact Kepler rates ([`Orbit::rates_at`]); the model
@@ -68,8 +88,11 @@ fn flatten(v: &Variation, out: &mut [f64; FLAT]) {
 #[derive(Debug, Clone)]
 pub struct VariationTable {
     table: PeriodicTable,
-    /// Flat position of each interpolated field.
-    live: Vec<usize>,
+    /// Each varying quantity: (flat position, tabulated field, factor): its value is the factor
+    /// times the field (interpolation is linear, so a quantity proportional to another at every
+    /// node is that multiple of its interpolant; the paper model's six varying quantities are
+    /// multiples of two: w2/n0² − 1 and δn).
+    live: Vec<(usize, usize, f64)>,
     /// All fields; the constant ones hold their value.
     template: [f64; FLAT],
 }
@@ -91,17 +114,33 @@ impl VariationTable {
         let template = samples[0];
         // Fields equal at every node are constant over the orbit (the quantities are functions
         // of the mean anomaly): keep their value, do not interpolate them.
-        let live: Vec<usize> = (0..FLAT)
+        let varying: Vec<usize> = (0..FLAT)
             .filter(|&f| samples.iter().any(|x| x[f] != template[f]))
             .collect();
+        // Tabulated fields (flat positions) and each varying quantity as a multiple of one.
+        let mut fields: Vec<usize> = Vec::new();
+        let mut live = Vec::new();
+        for &q in &varying {
+            let multiple = fields
+                .iter()
+                .enumerate()
+                .find_map(|(k, &b)| proportional(&samples, b, q).map(|c| (k, c)));
+            match multiple {
+                Some((k, c)) => live.push((q, k, c)),
+                None => {
+                    live.push((q, fields.len(), 1.0));
+                    fields.push(q);
+                }
+            }
+        }
         let values: Vec<f64> = samples
             .iter()
-            .flat_map(|x| live.iter().map(move |&f| x[f]))
+            .flat_map(|x| fields.iter().map(move |&f| x[f]))
             .collect();
-        let table = if live.is_empty() {
+        let table = if fields.is_empty() {
             PeriodicTable::from_nodes(step_s, 1, &vec![0.0; n])
         } else {
-            PeriodicTable::from_nodes(step_s, live.len(), &values)
+            PeriodicTable::from_nodes(step_s, fields.len(), &values)
         };
         Self {
             table,
@@ -111,18 +150,21 @@ impl VariationTable {
     }
 
     /// Number of interpolated fields.
-    pub fn live_fields(&self) -> usize {
-        self.live.len()
+    pub fn tabulated_fields(&self) -> usize {
+        if self.live.is_empty() {
+            0
+        } else {
+            self.table.fields()
+        }
     }
 
     /// Writes the quantities at `t_s` into the flat layout `out` (its constant fields must
     /// already hold the template's values).
     fn eval_flat(&self, t_s: f64, out: &mut [f64; FLAT]) {
         let mut buf = [0.0; FLAT];
-        let l = self.live.len();
-        self.table.eval_into(t_s, &mut buf[..l.max(1)]);
-        for (&f, v) in self.live.iter().zip(&buf[..l]) {
-            out[f] = *v;
+        self.table.eval_into(t_s, &mut buf);
+        for &(pos, f, c) in &self.live {
+            out[pos] = c * buf[f];
         }
     }
 
@@ -160,12 +202,12 @@ pub struct VaryingClosedLoop<'a> {
     a_eff: Vec<f64>,
     /// The constant forcing: bias and b_δn δn where constant.
     g_const: Vec<f64>,
-    /// (field, row, column) of the live entries of ΔA.
-    live_entries: Vec<(usize, usize, usize)>,
-    /// (field, row) of the live bias entries.
-    live_bias: Vec<(usize, usize)>,
-    /// The field of δn, if it varies.
-    live_dn: Option<usize>,
+    /// (field, factor, row, column) of the live entries of ΔA: the entry is factor × field.
+    live_entries: Vec<(usize, f64, usize, usize)>,
+    /// (field, factor, row) of the live bias entries.
+    live_bias: Vec<(usize, f64, usize)>,
+    /// The field and factor of δn, if it varies.
+    live_dn: Option<(usize, f64)>,
     /// δe_ref inside the current segment, for piecewise-constant inputs.
     segment_value_v: f64,
     piecewise_constant: bool,
@@ -185,19 +227,19 @@ impl<'a> VaryingClosedLoop<'a> {
         let mut live_dn = None;
         let source = if orbit.eccentricity() <= TABLE_MAX_E {
             let t = VariationTable::new(cl.model(), &orbit, DEFAULT_NODES);
-            // Field index of each flat position, if live.
+            // (field, factor) of each flat position, if live.
             let mut field = [None; FLAT];
-            for (f, &pos) in t.live.iter().enumerate() {
-                field[pos] = Some(f);
+            for &(pos, f, c) in &t.live {
+                field[pos] = Some((f, c));
             }
             for (e, &(i, j)) in cl.entries.iter().enumerate() {
                 match field[e] {
-                    Some(f) => live_entries.push((f, i, j)),
+                    Some((f, c)) => live_entries.push((f, c, i, j)),
                     None => a_eff[j * n + i] += t.template[e],
                 }
             }
             match field[DN] {
-                Some(f) => live_dn = Some(f),
+                Some(fc) => live_dn = Some(fc),
                 None => {
                     for (g, b) in g_const.iter_mut().zip(&cl.b_dn) {
                         *g += b * t.template[DN];
@@ -206,15 +248,20 @@ impl<'a> VaryingClosedLoop<'a> {
             }
             for i in 0..np {
                 match field[BIAS + i] {
-                    Some(f) => live_bias.push((f, i)),
+                    Some((f, c)) => live_bias.push((f, c, i)),
                     None => g_const[i] += t.template[BIAS + i],
                 }
             }
             VariationSource::Table(t)
         } else {
-            live_entries.extend(cl.entries.iter().enumerate().map(|(e, &(i, j))| (e, i, j)));
-            live_dn = Some(DN);
-            live_bias.extend((0..np).map(|i| (BIAS + i, i)));
+            live_entries.extend(
+                cl.entries
+                    .iter()
+                    .enumerate()
+                    .map(|(e, &(i, j))| (e, 1.0, i, j)),
+            );
+            live_dn = Some((DN, 1.0));
+            live_bias.extend((0..np).map(|i| (BIAS + i, 1.0, i)));
             VariationSource::Direct(Box::new(Propagator::new(orbit)), Variation::default())
         };
         debug_assert!(live_entries.len() <= m);
@@ -254,8 +301,7 @@ impl<'a> VaryingClosedLoop<'a> {
     fn update(&mut self, t: f64) {
         match &mut self.source {
             VariationSource::Table(table) => {
-                let l = table.live.len();
-                table.table.eval_into(t, &mut self.buf[..l.max(1)]);
+                table.table.eval_into(t, &mut self.buf);
             }
             VariationSource::Direct(prop, var) => {
                 let rates = prop.rates_at(t);
@@ -271,8 +317,8 @@ impl<'a> VaryingClosedLoop<'a> {
     fn forcing(&self, t: f64, g: &mut [f64]) {
         let u = self.u_ref(t);
         match self.live_dn {
-            Some(f) => {
-                let dn = self.buf[f];
+            Some((f, c)) => {
+                let dn = c * self.buf[f];
                 for (((gi, gc), br), bd) in g
                     .iter_mut()
                     .zip(&self.g_const)
@@ -288,8 +334,8 @@ impl<'a> VaryingClosedLoop<'a> {
                 }
             }
         }
-        for &(f, i) in &self.live_bias {
-            g[i] += self.buf[f];
+        for &(f, c, i) in &self.live_bias {
+            g[i] += c * self.buf[f];
         }
     }
 }
@@ -343,8 +389,8 @@ impl OdeSystem for VaryingClosedLoop<'_> {
         self.update(t);
         self.forcing(t, dz);
         matvec_add(self.n, &self.a_eff, z, dz);
-        for &(f, i, j) in &self.live_entries {
-            dz[i] += self.buf[f] * z[j];
+        for &(f, c, i, j) in &self.live_entries {
+            dz[i] += c * self.buf[f] * z[j];
         }
     }
 }
@@ -357,8 +403,8 @@ impl LinearTimeVarying for VaryingClosedLoop<'_> {
     fn eval(&mut self, t: f64, a: &mut DMatrix<f64>, g: &mut [f64]) {
         self.update(t);
         a.as_mut_slice().copy_from_slice(&self.a_eff);
-        for &(f, i, j) in &self.live_entries {
-            a[(i, j)] += self.buf[f];
+        for &(f, c, i, j) in &self.live_entries {
+            a[(i, j)] += c * self.buf[f];
         }
         self.forcing(t, g);
     }

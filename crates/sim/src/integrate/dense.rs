@@ -68,17 +68,11 @@ impl Dense {
                     self.rows[1][i] = h * f_old[i] - dy;
                     self.rows[2][i] = 2.0 * dy - h * (f_new[i] + f_old[i]);
                 }
+                // row = h Σ_j d_j k_j: `combine` from zero (`scratch`, free after the extra
+                // stages), so its small-dimension kernels apply.
+                scratch.fill(0.0);
                 for (r, d) in d8::D.iter().enumerate() {
-                    let row = &mut self.rows[3 + r];
-                    row.fill(0.0);
-                    for (dj, kj) in d.iter().zip(k.iter()) {
-                        if *dj != 0.0 {
-                            let f = h * dj;
-                            for (v, ki) in row.iter_mut().zip(kj) {
-                                *v += f * ki;
-                            }
-                        }
-                    }
+                    combine(&mut self.rows[3 + r], scratch, h, d, k);
                 }
                 3
             }
