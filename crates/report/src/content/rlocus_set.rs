@@ -18,6 +18,7 @@ use crate::ReportError;
 use crate::document::Figure;
 use crate::figures::{LocusFigure, Window};
 use design::Loop;
+use design::paper_designs::LONGITUDINAL_SWEEP_ZEROS;
 use lti::Complex64;
 use lti::damp::smallest_damping_above;
 use lti::rlocus::{GainSign, RootLocus};
@@ -27,14 +28,12 @@ use scenario::Scenario;
 /// 3.87 rad/s, compensator poles 0.5–26 rad/s); the orbital and drift modes are below 0.01.
 pub const FAST_WN_RAD_S: f64 = 0.05;
 
-/// The longitudinal zero sweep of Figs 6–10: compensator zeros, with the pole at −1.
-pub const ZERO_SWEEP: [(u32, f64); 5] = [
-    (6, -0.2),
-    (7, -0.46),
-    (8, -0.4819),
-    (9, -0.5210),
-    (10, -0.498),
-];
+/// The longitudinal zero sweep of Figs 6–10: figure number and compensator zero (the paper's
+/// zeros, [`LONGITUDINAL_SWEEP_ZEROS`], in figure order), with the pole at −1.
+pub const ZERO_SWEEP: [(u32, f64); 5] = {
+    let z = LONGITUDINAL_SWEEP_ZEROS;
+    [(6, z[0]), (7, z[1]), (8, z[2]), (9, z[3]), (10, z[4])]
+};
 
 /// One root-locus result of the set, for the claims table and the CLI.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
