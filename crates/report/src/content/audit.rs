@@ -3,6 +3,7 @@
 //! published design, and the three loops closed together on the single actuator δe.
 
 use super::fmt::{complex, duration, num, poles, zeta};
+use super::locus_view::DAMPING_RAYS;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{GainMarker, PoleMapFigure, Window};
@@ -186,7 +187,7 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
         title: "Closed-loop poles: each loop alone and all three on δe".into(),
         sets,
         open_loop_poles: Vec::new(),
-        damping_rays: vec![0.05, 0.1, 0.2, 0.4, 0.7],
+        damping_rays: DAMPING_RAYS.to_vec(),
         wn_circles_rad_s: vec![1.0, 2.0, 4.0],
         window,
     };

@@ -6,6 +6,7 @@
 //! caller when a tuner is available (`tuned` rows), so this module only reports.
 
 use super::fmt::{complex, duration, num, poles, zeta};
+use super::locus_view::DAMPING_RAYS;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{GainMarker, PoleMapFigure, Window};
@@ -169,7 +170,7 @@ pub fn corrected_section(
             .get(ModelId::Physical.name())
             .map(|m| m.eigenvalues.iter().map(|z| [z.re, z.im]).collect())
             .unwrap_or_default(),
-        damping_rays: vec![0.05, 0.1, 0.2, 0.4, 0.7],
+        damping_rays: DAMPING_RAYS.to_vec(),
         wn_circles_rad_s: vec![1.0, 2.0, 4.0],
         window: Window::new(-3.5, 1.0, -5.0, 5.0).expect("finite, ordered bounds"),
     };

@@ -34,8 +34,8 @@ use runs::{RunResult, RunSpec, run, run_specs, settings};
 pub(crate) use runs::{record_angles, scenario_orbit};
 use scenario::Scenario;
 
-/// The paper's pointing budget, N–S and E–W, deg (its reference 5).
-pub const POINTING_BUDGET_DEG: f64 = 0.047;
+/// The paper's pointing budget, N–S and E–W, deg (its reference 5): the simulator's own.
+pub use sim::metrics::POINTING_BUDGET_DEG;
 
 /// What the simulations produced.
 #[derive(Debug, Clone, Default)]
