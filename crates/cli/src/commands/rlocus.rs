@@ -81,7 +81,7 @@ pub fn run(scenario: &Scenario, req: &Request<'_>) -> Result<()> {
     let kd = lp.root_locus_gain();
     if let Some(path) = req.svg {
         let mut marked = Vec::new();
-        if in_sign(sign, kd) {
+        if sign.contains_gain(kd) {
             marked.push((format!("design k = {}", num(kd)), kd));
         }
         let fig = locus_figure(
@@ -106,14 +106,6 @@ pub fn run(scenario: &Scenario, req: &Request<'_>) -> Result<()> {
         print!("{}", table(&lp, &locus, kd)?);
     }
     Ok(())
-}
-
-fn in_sign(sign: GainSign, k: f64) -> bool {
-    match sign {
-        GainSign::Positive => k >= 0.0,
-        GainSign::Negative => k <= 0.0,
-        GainSign::Both => true,
-    }
 }
 
 /// The JSON document: the engine's data plus the design gain and its closed-loop poles.
