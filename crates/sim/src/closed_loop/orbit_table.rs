@@ -72,27 +72,30 @@ fn inverse_vandermonde() -> [[f64; STENCIL]; STENCIL] {
 pub struct PeriodicTable {
     step_s: f64,
     inv_step: f64,
-    inv_n: f64,
-    n: usize,
+    /// n − 1 (n a power of two): the node index modulo n of any integer.
+    mask: usize,
     fields: usize,
     /// Interval j, coefficient k, field f at `(j·8 + k)·fields + f`.
     coeffs: Vec<f64>,
 }
 
 impl PeriodicTable {
-    /// The table of the node values `values[j·fields + f]` (j = 0 … n − 1, n ≥ 8) at spacing
-    /// `step_s`.
+    /// The table of the node values `values[j·fields + f]` (j = 0 … n − 1, n ≥ 8 a power of
+    /// two, so that the period wrap is a bit mask) at spacing `step_s`.
     ///
     /// # Panics
-    /// If `values.len()` is not a multiple of `fields` or there are fewer than 8 nodes (both
-    /// are the callers' construction invariants, not user input).
+    /// If `values.len()` is not a multiple of `fields` or the node count is not a power of two
+    /// ≥ 8 (the callers' construction invariants, not user input).
     pub fn from_nodes(step_s: f64, fields: usize, values: &[f64]) -> Self {
         assert!(
             fields > 0 && values.len().is_multiple_of(fields),
             "values hold whole nodes"
         );
         let n = values.len() / fields;
-        assert!(n >= STENCIL, "at least one stencil of nodes");
+        assert!(
+            n >= STENCIL && n.is_power_of_two(),
+            "a power-of-two count of nodes, at least one stencil"
+        );
         let m = inverse_vandermonde();
         let mut coeffs = vec![0.0; n * STENCIL * fields];
         for j in 0..n {
@@ -112,8 +115,7 @@ impl PeriodicTable {
         Self {
             step_s,
             inv_step: 1.0 / step_s,
-            inv_n: 1.0 / n as f64,
-            n,
+            mask: n - 1,
             fields,
             coeffs,
         }
@@ -133,18 +135,18 @@ impl PeriodicTable {
     #[inline]
     fn locate(&self, t_s: f64) -> (&[f64], f64) {
         let g = t_s * self.inv_step;
-        // Periods elapsed, floored (a truncating cast plus a correction for t < 0: `f64::floor`
-        // is a library call on the baseline x86-64 target).
-        let x = g * self.inv_n;
-        let mut periods = x as i64 as f64;
-        if periods > x {
-            periods -= 1.0;
+        // ⌊g⌋ by a truncating cast and a correction for g < 0 (`f64::floor` is a library call
+        // on the baseline x86-64 target), then the node index modulo n by the mask: a short
+        // dependency chain before the table row is loaded. |g| < 2^53 for any run (t < 10^12 s).
+        let mut k = g as i64;
+        if k as f64 > g {
+            k -= 1;
         }
-        let g = g - periods * self.n as f64;
-        // g ∈ [0, n) up to rounding; the cast truncates and the `min` keeps j in range.
-        let j = (g as usize).min(self.n - 1);
+        // Two's complement: the mask gives k mod n for negative k too.
+        let j = (k as usize) & self.mask;
+        let s = g - k as f64;
         let w = STENCIL * self.fields;
-        (&self.coeffs[j * w..(j + 1) * w], g - j as f64)
+        (&self.coeffs[j * w..(j + 1) * w], s)
     }
 
     /// Writes the interpolated fields at `t_s` into `out` (length ≥ [`PeriodicTable::fields`]).
@@ -207,9 +209,9 @@ pub struct OrbitTable {
 }
 
 impl OrbitTable {
-    /// Samples `orbit` at `nodes` (≥ 16) times over one period.
+    /// Samples `orbit` at `nodes` times over one period (rounded up to a power of two ≥ 16).
     pub fn new(orbit: &Orbit, nodes: usize) -> Self {
-        let n = nodes.max(16);
+        let n = nodes.max(16).next_power_of_two();
         let step_s = orbit.period_s() / n as f64;
         let values: Vec<f64> = (0..n)
             .flat_map(|j| {

@@ -98,9 +98,10 @@ pub struct VariationTable {
 }
 
 impl VariationTable {
-    /// Samples `model` in `orbit` at `nodes` (≥ 16) times over one period.
+    /// Samples `model` in `orbit` at `nodes` times over one period (rounded up to a power of
+    /// two ≥ 16).
     pub fn new<M: TimeVaryingModel + ?Sized>(model: &M, orbit: &Orbit, nodes: usize) -> Self {
-        let n = nodes.max(16);
+        let n = nodes.max(16).next_power_of_two();
         let step_s = orbit.period_s() / n as f64;
         let mut var = Variation::default();
         let samples: Vec<[f64; FLAT]> = (0..n)

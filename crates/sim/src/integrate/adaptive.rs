@@ -437,7 +437,14 @@ impl AdaptiveRk {
                 } else {
                     err_prev.powf(c.beta)
                 };
-                let fac = c.safety * err.powf(-alpha) * memory;
+                // err^(−1/8) (DOP853's I controller) as three square roots: the same value to
+                // rounding, without a `pow` call per step.
+                let shrink = if alpha == 0.125 {
+                    1.0 / err.sqrt().sqrt().sqrt()
+                } else {
+                    err.powf(-alpha)
+                };
+                let fac = c.safety * shrink * memory;
                 let mut fac = fac.clamp(c.fac_min, c.fac_max);
                 if rejected_last {
                     fac = fac.min(1.0);
