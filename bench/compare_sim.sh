@@ -22,8 +22,8 @@
 #
 # Usage: bench/compare_sim.sh [--ti-orbits N] [--tv-orbits H] [--loop NAME] [--no-memory]
 # DUALSPIN_BIN selects a prebuilt binary instead of `cargo build --release`. Timings are the
-# best of 3 runs; the machine's load is printed first (other jobs on a 2-core machine slow
-# both sides, not always equally).
+# best of 5 runs (dualspin) or one run (the peers); the machine's load is printed first (other
+# jobs on a 2-core machine slow both sides, not always equally). Results: bench/README.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -65,10 +65,10 @@ WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
 PERIOD=7225.67
 
-# Best wall time of 3 runs of a command, seconds.
-best_of_3() {
+# Best wall time of 5 runs of a command, seconds (the least disturbed by other jobs).
+best_of_5() {
   local best=""
-  for _ in 1 2 3; do
+  for _ in 1 2 3 4 5; do
     local t0 t1
     t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N)
     best=$(python3 -c "import sys; a=float(sys.argv[1]); b='$best'; print(a if not b else min(a, float(b)))" "$(python3 -c "print($t1-$t0)")")
@@ -83,7 +83,7 @@ PEER_TI=$("$PY" bench/peers_sim.py ti --loop "$LOOP" --orbits "$TI_ORBITS" --dt 
 echo "peer: $PEER_TI"
 OURS_TI_ARGS=(simulate --loop "$LOOP" --orbits "$TI_ORBITS" --dt 0.01 --input "$WORK/doublet.csv" --json)
 "$BIN" "${OURS_TI_ARGS[@]}" > "$WORK/ti.json"
-T_OURS_TI=$(best_of_3 "$BIN" "${OURS_TI_ARGS[@]}")
+T_OURS_TI=$(best_of_5 "$BIN" "${OURS_TI_ARGS[@]}")
 "$PY" - "$WORK/ti.json" "$PEER_TI" "$T_OURS_TI" <<'EOF'
 import json, sys
 ours = json.load(open(sys.argv[1])); peer = json.loads(sys.argv[2]); t = float(sys.argv[3])
@@ -107,8 +107,8 @@ COMMON=(simulate --loop "$LOOP" --e 0.2 --i-deg 30 --dt 1 --initial zero)
 "$BIN" "${COMMON[@]}" --duration "$H" --integrator dop853 --rtol 1e-13 --atol 1e-20 --csv "$WORK/ref.csv" >/dev/null
 "$BIN" "${COMMON[@]}" --duration "$H" --integrator magnus4 --csv "$WORK/magnus.csv" >/dev/null
 "$BIN" "${COMMON[@]}" --duration "$H" --csv "$WORK/dop.csv" >/dev/null
-T_MAG=$(best_of_3 "$BIN" "${COMMON[@]}" --orbits 10 --integrator magnus4)
-T_DOP=$(best_of_3 "$BIN" "${COMMON[@]}" --orbits 10)
+T_MAG=$(best_of_5 "$BIN" "${COMMON[@]}" --orbits 10 --integrator magnus4)
+T_DOP=$(best_of_5 "$BIN" "${COMMON[@]}" --orbits 10)
 "$BIN" "${COMMON[@]}" --orbits 10 --integrator dop853 --json > "$WORK/dop10.json"
 "$PY" - "$WORK" "$PEER_TV" "$T_MAG" "$T_DOP" "$TV_ORBITS" "$H" <<'EOF2'
 import json, sys

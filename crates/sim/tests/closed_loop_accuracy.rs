@@ -5,7 +5,7 @@
 //! comparison, scipy 1.17.1 `solve_ivp` DOP853 at those tolerances on the same 3000 s
 //! (bench/peers_sim.py, against the same reference; scipy at rtol 1e-13 agrees with that
 //! reference to 5e-15 and 2e-14): 1.72e-10 on the longitudinal loop (ours: 1.72e-10, the same
-//! steps) and 1.0e-11 on the lateral one (ours: 1.6e-12). Magnus 4 at h = 1 s matches that on the lateral loop but not on the
+//! steps) and 1.0e-11 on the lateral one (ours: 1.9e-12). Magnus 4 at h = 1 s matches that on the lateral loop but not on the
 //! longitudinal one (undamped roll–yaw integrators accumulate its truncation error), which is
 //! why it is not the automatic choice; the test pins both facts.
 
@@ -80,7 +80,7 @@ fn dop853_at_scipy_tolerances_is_accurate_and_magnus_only_on_damped_loops() {
             },
         );
         let (em, ed) = (error(&magnus, &reference), error(&dop, &reference));
-        // Measured: DOP853 1.6e-12 (lateral) and 1.72e-10 (longitudinal, scipy's error too):
+        // Measured: DOP853 1.9e-12 (lateral) and 1.72e-10 (longitudinal, scipy's error too):
         // a global error of a few rtol.
         assert!(ed < 2.5e-10, "{name}: DOP853 {ed:e}");
         if name == "lateral" {

@@ -9,8 +9,9 @@
 //!   at the output step: error-controlled whatever the loop. Its step controller has Hairer's
 //!   `dop853.f` defaults ([`AdaptiveConfig::hairer`]: the I controller, ratio in [0.333, 6]):
 //!   on the lateral loop at e = 0.2 this takes 17 % fewer evaluations than the PI controller
-//!   (β = 0.04) at the same tolerances, with an error (2.7e-11 of the largest state over a
-//!   quarter orbit, against rtol 1e-13) still below scipy's DOP853 (3.3e-11).
+//!   (β = 0.04) at the same tolerances — as many as scipy's DOP853 (7.13 million over 10
+//!   orbits) — with an error (6.0e-12 of the largest state over a quarter orbit, 1.9e-12 over
+//!   3000 s, against rtol 1e-13) below scipy's (3.3e-11, 1.0e-11; bench/compare_sim.sh).
 //!
 //! [`Integrator::Magnus4`] (exact exponential, steps of at most `step_s` aligned with the output
 //! grid) is available on request. It is twice as fast at h = 1 s and accurate to 1.6e-11 of the
