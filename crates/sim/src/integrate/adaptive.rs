@@ -30,7 +30,7 @@
 use super::dense::Dense;
 use super::dop853_coeffs as d8;
 use super::tableau::{DenseOutput, ErrorEstimator, Tableau};
-use super::{OdeSystem, Stats, combine};
+use super::{OdeSystem, Stats, combine_sparse, nonzeros};
 use crate::SimError;
 
 /// Tolerances and controller settings of an adaptive run.
@@ -156,6 +156,12 @@ pub struct AdaptiveRk {
     /// DOP853's two error vectors (2 × dim) and a zero vector, for [`Self::error_norm`].
     err_vectors: Vec<f64>,
     zeros: Vec<f64>,
+    /// The tableau's stage rows, weights and DOP853 error weights as nonzero (stage, weight)
+    /// pairs (built once: the stage loop skips no zeros at run time).
+    a_nz: Vec<Vec<(usize, f64)>>,
+    b_nz: Vec<(usize, f64)>,
+    e5_nz: Vec<(usize, f64)>,
+    e3_nz: Vec<(usize, f64)>,
     dense: Dense,
 }
 
@@ -214,6 +220,10 @@ impl AdaptiveRk {
             scratch: vec![0.0; dim],
             err_vectors: vec![0.0; 2 * dim],
             zeros: vec![0.0; dim],
+            a_nz: tableau.a.iter().map(|row| nonzeros(row)).collect(),
+            b_nz: nonzeros(tableau.b),
+            e5_nz: nonzeros(&d8::E5),
+            e3_nz: nonzeros(&d8::B3),
             dense: Dense::new(&tableau, dim),
         })
     }
@@ -248,8 +258,8 @@ impl AdaptiveRk {
                 // whole vectors, so the small-dimension kernels of `combine` apply), then the
                 // scaled norms.
                 let (e5v, e3v) = self.err_vectors.split_at_mut(n);
-                combine(e5v, &self.zeros, 1.0, &d8::E5, &self.k[..12]);
-                combine(e3v, &self.zeros, 1.0, &d8::B3, &self.k[..12]);
+                combine_sparse(e5v, &self.zeros, 1.0, &self.e5_nz, &self.k[..12]);
+                combine_sparse(e3v, &self.zeros, 1.0, &self.e3_nz, &self.k[..12]);
                 let (mut e5, mut e3) = (0.0, 0.0);
                 for (i, (xi, yi)) in x.iter().zip(&self.y_new).enumerate() {
                     let sc = self.config.atol + self.config.rtol * xi.abs().max(yi.abs());
@@ -377,10 +387,10 @@ impl AdaptiveRk {
             }
             for i in 1..s {
                 let (done, rest) = self.k.split_at_mut(i);
-                combine(&mut self.scratch, x, h, tab.a[i], done);
+                combine_sparse(&mut self.scratch, x, h, &self.a_nz[i], done);
                 sys.rhs(t + tab.c[i] * h, &self.scratch, &mut rest[0]);
             }
-            combine(&mut self.y_new, x, h, tab.b, &self.k[..s]);
+            combine_sparse(&mut self.y_new, x, h, &self.b_nz, &self.k[..s]);
             let t_new = if last { t_end_s } else { t + h };
             sys.rhs(t_new, &self.y_new, &mut self.k[s]);
             stats.n_rhs += s as u64;

@@ -135,3 +135,59 @@ fn combine_any(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[Vec<f64>]) {
         }
     }
 }
+
+/// The nonzero weights of a row of a tableau as (stage, weight) pairs, for [`combine_sparse`].
+pub(crate) fn nonzeros(a: &[f64]) -> Vec<(usize, f64)> {
+    a.iter()
+        .enumerate()
+        .filter(|(_, w)| **w != 0.0)
+        .map(|(j, w)| (j, *w))
+        .collect()
+}
+
+/// [`combine`] over the nonzero weights only (`a` from [`nonzeros`]; DOP853's stage rows are a
+/// quarter zeros): the same sums in the same order.
+#[inline]
+pub(crate) fn combine_sparse(y: &mut [f64], x: &[f64], h: f64, a: &[(usize, f64)], k: &[Vec<f64>]) {
+    macro_rules! dispatch {
+        ($($m:literal)*) => {
+            match y.len() {
+                $($m => combine_sparse_fixed::<$m>(y, x, h, a, k),)*
+                _ => {
+                    y.copy_from_slice(x);
+                    for &(j, aj) in a {
+                        let f = h * aj;
+                        for (yi, ki) in y.iter_mut().zip(&k[j]) {
+                            *yi += f * ki;
+                        }
+                    }
+                }
+            }
+        };
+    }
+    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16);
+}
+
+#[inline(always)]
+fn combine_sparse_fixed<const N: usize>(
+    y: &mut [f64],
+    x: &[f64],
+    h: f64,
+    a: &[(usize, f64)],
+    k: &[Vec<f64>],
+) {
+    let mut acc = [0.0; N];
+    for &(j, aj) in a {
+        let kj: &[f64; N] = k[j][..N]
+            .try_into()
+            .expect("stages have the state's dimension");
+        for i in 0..N {
+            acc[i] += aj * kj[i];
+        }
+    }
+    let x: &[f64; N] = x.try_into().expect("x has the state's dimension");
+    let y: &mut [f64; N] = y.try_into().expect("y has the state's dimension");
+    for i in 0..N {
+        y[i] = x[i] + h * acc[i];
+    }
+}
