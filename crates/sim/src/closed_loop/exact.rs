@@ -156,13 +156,21 @@ pub fn run_exact<S: FnMut(u64, f64, &[f64], f64)>(
         }
         Ok(())
     };
+    let r = Recurrence {
+        phi: &phi,
+        g0: &g0,
+        g1: &g1,
+        n,
+        dt_s,
+        n_samples,
+        u_at: &u_at,
+        interior: &interior,
+    };
     macro_rules! fixed {
         ($($m:literal)*) => {
             match na {
-                $($m => run_fixed::<$m, _, _, _>(&phi, &g0, &g1, &mut z, n, dt_s, n_samples, &u_at,
-                        &interior, &mut split, &mut sink, &mut stats)?,)*
-                _ => run_general(&phi, &g0, &g1, &mut z, n, dt_s, n_samples, &u_at,
-                        &interior, &mut split, &mut sink, &mut stats)?,
+                $($m => run_fixed::<$m, _, _, _>(&r, &mut z, &mut split, &mut sink, &mut stats)?,)*
+                _ => run_general(&r, &mut z, &mut split, &mut sink, &mut stats)?,
             }
         };
     }
@@ -170,17 +178,23 @@ pub fn run_exact<S: FnMut(u64, f64, &[f64], f64)>(
     Ok(stats)
 }
 
-#[allow(clippy::too_many_arguments)]
-fn run_fixed<const N: usize, U, P, S>(
-    phi: &DMatrix<f64>,
-    g0: &[f64],
-    g1: &[f64],
-    z: &mut [f64],
+/// The read-only pieces of one exact-hold run: the discretised closed loop (Φ, Γ0, Γ1), the
+/// number of plant states `n` (outputs are the first `n` states), the grid, the input at each
+/// grid point and the grid steps that contain interior breakpoints.
+struct Recurrence<'a, U> {
+    phi: &'a DMatrix<f64>,
+    g0: &'a [f64],
+    g1: &'a [f64],
     n: usize,
     dt_s: f64,
     n_samples: u64,
-    u_at: &U,
-    interior: &[(u64, Vec<f64>)],
+    u_at: &'a U,
+    interior: &'a [(u64, Vec<f64>)],
+}
+
+fn run_fixed<const N: usize, U, P, S>(
+    r: &Recurrence<'_, U>,
+    z: &mut [f64],
     split: &mut P,
     sink: &mut S,
     stats: &mut ExactStats,
@@ -190,6 +204,16 @@ where
     P: FnMut(u64, &mut [f64], &[f64]) -> Result<(), SimError>,
     S: FnMut(u64, f64, &[f64], f64),
 {
+    let &Recurrence {
+        phi,
+        g0,
+        g1,
+        n,
+        dt_s,
+        n_samples,
+        u_at,
+        interior,
+    } = r;
     // A block needs the input constant over its steps: u_(k+1..k+B−1) = u_k for a
     // piecewise-constant input (zero-order hold), and also u_(k+B) for a sampled one (the
     // first-order-hold term of the block's last step vanishes only then).
@@ -307,17 +331,9 @@ where
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
 fn run_general<U, P, S>(
-    phi: &DMatrix<f64>,
-    g0: &[f64],
-    g1: &[f64],
+    r: &Recurrence<'_, U>,
     z: &mut [f64],
-    n: usize,
-    dt_s: f64,
-    n_samples: u64,
-    u_at: &U,
-    interior: &[(u64, Vec<f64>)],
     split: &mut P,
     sink: &mut S,
     stats: &mut ExactStats,
@@ -327,6 +343,16 @@ where
     P: FnMut(u64, &mut [f64], &[f64]) -> Result<(), SimError>,
     S: FnMut(u64, f64, &[f64], f64),
 {
+    let &Recurrence {
+        phi,
+        g0,
+        g1,
+        n,
+        dt_s,
+        n_samples,
+        u_at,
+        interior,
+    } = r;
     let na = z.len();
     let mut y = vec![0.0; na];
     let mut next_split = interior.iter().peekable();
