@@ -1,29 +1,13 @@
 //! Closed-loop runs against closed forms and against each other.
 
+mod common;
+use common::paper_loop;
+
 use dualspin::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
 use orbit::Orbit;
 use scenario::Scenario;
 use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, simulate};
 use sim::input::ReferenceInput;
-
-fn paper_loop(name: &str, orbit: &Orbit) -> ClosedLoop {
-    let s = Scenario::paper_default();
-    let spec = s.loops.get(name).expect("paper loop");
-    let m = PaperTimeVarying::new(
-        &s.spacecraft.paper_elements,
-        orbit.mean_motion_rad_s(),
-        orbit.mu_km3_s2(),
-    )
-    .expect("valid");
-    ClosedLoop::new(
-        name,
-        AttitudeModel::Paper(m),
-        spec.sensed,
-        spec.compensator.clone(),
-        spec.feedback,
-    )
-    .expect("closes")
-}
 
 fn physical_loop(name: &str, frame: ReferenceFrame) -> ClosedLoop {
     let s = Scenario::paper_default();

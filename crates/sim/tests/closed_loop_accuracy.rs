@@ -9,30 +9,16 @@
 //! longitudinal one (undamped roll–yaw integrators accumulate its truncation error), which is
 //! why it is not the automatic choice; the test pins both facts.
 
-use dualspin::timevarying::PaperTimeVarying;
+mod common;
+use common::paper_loop;
+
 use orbit::Orbit;
-use scenario::Scenario;
-use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, simulate};
+use sim::closed_loop::{InitialState, Integrator, RunConfig, simulate};
 use sim::input::ReferenceInput;
 
 fn run(name: &str, integrator: Integrator) -> Vec<Vec<f64>> {
-    let s = Scenario::paper_default();
     let orbit = Orbit::paper(0.2, 30f64.to_radians()).unwrap();
-    let spec = s.loops.get(name).unwrap();
-    let m = PaperTimeVarying::new(
-        &s.spacecraft.paper_elements,
-        orbit.mean_motion_rad_s(),
-        orbit.mu_km3_s2(),
-    )
-    .unwrap();
-    let cl = ClosedLoop::new(
-        name,
-        AttitudeModel::Paper(m),
-        spec.sensed,
-        spec.compensator.clone(),
-        spec.feedback,
-    )
-    .unwrap();
+    let cl = paper_loop(name, &orbit);
     let cfg = RunConfig {
         duration_s: 3000.0,
         dt_s: 1.0,

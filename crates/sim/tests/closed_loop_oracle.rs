@@ -2,9 +2,11 @@
 //! (tests/oracles/sim_closed_loop.py): same plant (Eq. 6, Eq. 3), compensators and signs, the
 //! same piecewise-linear doublet, 30 s at dt = 0.01 s, circular equatorial orbit.
 
+mod common;
+use common::paper_loop;
+
 use orbit::Orbit;
-use scenario::Scenario;
-use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, simulate};
+use sim::closed_loop::{InitialState, Integrator, RunConfig, simulate};
 use sim::input::ReferenceInput;
 
 const ORACLE: &str = include_str!("../../../tests/oracles/sim_closed_loop.json");
@@ -12,7 +14,6 @@ const ORACLE: &str = include_str!("../../../tests/oracles/sim_closed_loop.json")
 #[test]
 fn exact_runs_match_python_control_forced_response() {
     let oracle: serde_json::Value = serde_json::from_str(ORACLE).unwrap();
-    let s = Scenario::paper_default();
     let orbit = Orbit::paper(0.0, 0.0).unwrap();
     let corners: Vec<(f64, f64)> = oracle["input_corners"]
         .as_array()
@@ -21,21 +22,7 @@ fn exact_runs_match_python_control_forced_response() {
         .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
         .collect();
     for name in ["longitudinal", "lateral", "directional"] {
-        let spec = s.loops.get(name).unwrap();
-        let m = dualspin::timevarying::PaperTimeVarying::new(
-            &s.spacecraft.paper_elements,
-            orbit.mean_motion_rad_s(),
-            orbit.mu_km3_s2(),
-        )
-        .unwrap();
-        let cl = ClosedLoop::new(
-            name,
-            AttitudeModel::Paper(m),
-            spec.sensed,
-            spec.compensator.clone(),
-            spec.feedback,
-        )
-        .unwrap();
+        let cl = paper_loop(name, &orbit);
         let cfg = RunConfig {
             duration_s: 30.0,
             dt_s: 0.01,
