@@ -1,6 +1,6 @@
 //! `dualspin linearize`: the nonlinear model's finite-difference Jacobian at the circular
 //! nominal, end to end, against the consistent 7-state model built independently by
-//! `dualspin::ConsistentModel` (the sympy-checked derivation, tests/oracles/dualspin_consistent.py).
+//! `model::ConsistentModel` (the sympy-checked derivation, tests/oracles/dualspin_consistent.py).
 
 use std::process::Command;
 
@@ -21,7 +21,7 @@ fn linearize_json_equals_the_consistent_model() {
     let a = v["A"].as_array().unwrap();
     let b = v["B"].as_array().unwrap();
     let model =
-        dualspin::ConsistentModel::new(&dualspin::dimensional_example().unwrap()).circular();
+        model::ConsistentModel::new(&model::dimensional_example().unwrap()).circular();
     // Tolerance: 1e-6 of each row's largest entry (issue 5); central differences with Ridders'
     // extrapolation reach ~1e-15 here, so this is loose by design, not by need.
     for i in 0..7 {

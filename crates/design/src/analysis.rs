@@ -18,7 +18,7 @@
 //! integrator ψ̇ = r in the θ-loop.
 
 use crate::{DesignError, Loop};
-use dualspin::states::DELTA_E;
+use model::states::DELTA_E;
 use lti::{Cancellation, Complex64, FeedbackSign, MINREAL_DEFAULT_TOL, ModeInfo, PBH_DEFAULT_TOL};
 use serde::Serialize;
 

@@ -9,7 +9,7 @@
 //! inputs stay `[δe_ref, δn]`, its outputs the plant's states, its states `[x, x_C]`.
 
 use crate::{Compensator, DesignError, SensedState};
-use dualspin::states::DELTA_E;
+use model::states::DELTA_E;
 use lti::{FeedbackSign, Polynomial, StateSpace, TransferFunction};
 
 /// A single-input feedback loop around one plant model.

@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-/// A sensed state of the attitude models. Indices follow [`dualspin::states`]
+/// A sensed state of the attitude models. Indices follow [`model::states`]
 /// (x = [p q r φ θ ψ (δΩ)]), the same in the paper-form and the consistent model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -36,7 +36,7 @@ impl SensedState {
 
     /// The state index in the models.
     pub fn index(self) -> usize {
-        use dualspin::states as s;
+        use model::states as s;
         match self {
             SensedState::P => s::P,
             SensedState::Q => s::Q,
@@ -78,7 +78,7 @@ mod tests {
         for s in SensedState::ALL {
             assert_eq!(SensedState::parse(s.name()), Some(s));
         }
-        assert_eq!(SensedState::Theta.index(), dualspin::states::THETA);
+        assert_eq!(SensedState::Theta.index(), model::states::THETA);
         assert_eq!(SensedState::parse("omega"), None);
     }
 }

@@ -76,7 +76,7 @@ pub enum ReportError {
         what: String,
         /// The cause.
         #[source]
-        source: dualspin::DualspinError,
+        source: model::DualspinError,
     },
     /// A simulation failed to start (bad settings or model).
     #[error("{what}: {source}")]
@@ -129,7 +129,7 @@ impl ReportError {
     }
 
     /// A [`ReportError::Model`] naming what was computed.
-    pub fn model(what: impl Into<String>) -> impl FnOnce(dualspin::DualspinError) -> Self {
+    pub fn model(what: impl Into<String>) -> impl FnOnce(model::DualspinError) -> Self {
         let what = what.into();
         move |source| ReportError::Model { what, source }
     }

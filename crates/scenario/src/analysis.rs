@@ -5,7 +5,7 @@ use crate::ScenarioError;
 use crate::types::{ModelId, Scenario};
 use design::SensedState;
 use design::analysis::LoopAnalysis;
-use dualspin::states::DELTA_E;
+use model::states::DELTA_E;
 use lti::{Complex64, ModeInfo, PBH_DEFAULT_TOL};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -53,7 +53,7 @@ pub struct ScenarioAnalysis {
     /// Closed-loop analysis of each loop, keyed by loop name.
     pub loops: BTreeMap<&'static str, LoopAnalysis>,
     /// The audited contradictions of the paper.
-    pub findings: Vec<dualspin::Finding>,
+    pub findings: Vec<model::Finding>,
 }
 
 /// The sensed states of the paper's three loops, for the per-mode observability columns.
@@ -79,7 +79,7 @@ impl Scenario {
             let l = self.build_loop(name, spec)?;
             loops.insert(name, l.analyze().map_err(|e| err(&e))?);
         }
-        let findings = dualspin::findings().map_err(|e| model_err("findings".into())(&e))?;
+        let findings = model::findings().map_err(|e| model_err("findings".into())(&e))?;
         Ok(ScenarioAnalysis {
             scenario: self.name.clone(),
             models,
@@ -109,10 +109,10 @@ impl Scenario {
                 observable_from: seen.iter().map(|(n, m)| (*n, !m[i].deficient)).collect(),
             })
             .collect();
-        let states = if plant.n_states() == dualspin::states::CONSISTENT_STATES {
-            dualspin::states::CONSISTENT_STATE_NAMES.to_vec()
+        let states = if plant.n_states() == model::states::CONSISTENT_STATES {
+            model::states::CONSISTENT_STATE_NAMES.to_vec()
         } else {
-            dualspin::states::PAPER_STATE_NAMES.to_vec()
+            model::states::PAPER_STATE_NAMES.to_vec()
         };
         Ok(ModelAnalysis {
             states,

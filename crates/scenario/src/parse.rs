@@ -5,10 +5,10 @@ use crate::ScenarioError;
 use crate::reader::Section;
 use crate::types::*;
 use design::{Compensator, SensedState};
-use dualspin::identify::dimensional_example;
-use dualspin::paper::EQ6;
-use dualspin::paper_form::PaperElements;
-use dualspin::params::{GravityGradientCoeffs, ParamValues, PhysicalParams};
+use model::identify::dimensional_example;
+use model::paper::EQ6;
+use model::paper_form::PaperElements;
+use model::params::{GravityGradientCoeffs, ParamValues, PhysicalParams};
 use lti::FeedbackSign;
 
 pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
@@ -48,7 +48,7 @@ pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
 
 /// The paper's orbit: period 7225.67 s, circular, equatorial, starting at perigee.
 pub(crate) const DEFAULT_ORBIT: OrbitSpec = OrbitSpec {
-    period_s: dualspin::paper::ORBIT_PERIOD_S,
+    period_s: model::paper::ORBIT_PERIOD_S,
     e: 0.0,
     i_deg: 0.0,
     raan_deg: 0.0,
@@ -71,7 +71,7 @@ fn default_physical(
     field: String,
     mean_motion_rad_s: f64,
 ) -> Result<PhysicalParams, ScenarioError> {
-    let model_error = |e: dualspin::DualspinError| ScenarioError::Model {
+    let model_error = |e: model::DualspinError| ScenarioError::Model {
         field: field.clone(),
         reason: e.to_string(),
     };

@@ -3,8 +3,8 @@
 use crate::ScenarioError;
 use crate::types::{LoopSpec, ModelId, Scenario};
 use design::Loop;
-use dualspin::ConsistentModel;
-use dualspin::states::DELTA_E;
+use model::ConsistentModel;
+use model::states::DELTA_E;
 use lti::{Complex64, StateSpace};
 
 impl Scenario {

@@ -1,8 +1,8 @@
 //! The validated scenario types.
 
 use design::{Compensator, SensedState};
-use dualspin::paper_form::PaperElements;
-use dualspin::params::PhysicalParams;
+use model::paper_form::PaperElements;
+use model::params::PhysicalParams;
 use lti::FeedbackSign;
 use serde::Serialize;
 

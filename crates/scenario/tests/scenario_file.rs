@@ -21,7 +21,7 @@ fn error_of(text: &str) -> String {
 #[test]
 fn default_scenario_is_the_paper() {
     let s = Scenario::paper_default();
-    assert_eq!(s.spacecraft.paper_elements, dualspin::paper::EQ6);
+    assert_eq!(s.spacecraft.paper_elements, model::paper::EQ6);
     assert_eq!(s.orbit.period_s, 7225.67);
     assert_eq!(s.loops.longitudinal.model, ModelId::PaperEq2);
     assert_eq!(s.loops.longitudinal.compensator.gain(), -29800.0);
@@ -32,10 +32,10 @@ fn default_scenario_is_the_paper() {
 
 #[test]
 fn default_physical_parameters_are_the_reconstructed_set() {
-    // The file prints 10 significant digits of dualspin::dimensional_example(): agreement to
+    // The file prints 10 significant digits of model::dimensional_example(): agreement to
     // 1e-9 relative (rounding of the 10th digit is at most 5e-10).
     let file = *Scenario::paper_default().spacecraft.physical.values();
-    let want = *dualspin::dimensional_example().unwrap().values();
+    let want = *model::dimensional_example().unwrap().values();
     let pairs = [
         (file.jx_kgm2, want.jx_kgm2),
         (file.jz_kgm2, want.jz_kgm2),
@@ -75,7 +75,7 @@ fn minimal_file_takes_the_paper_defaults() {
     // Absent [spacecraft.physical] takes the reconstructed set at full precision.
     assert_eq!(
         s.spacecraft.physical,
-        dualspin::dimensional_example().unwrap()
+        model::dimensional_example().unwrap()
     );
     assert_eq!(s.orbit, d.orbit);
     assert_eq!(s.simulation, d.simulation);

@@ -11,7 +11,7 @@
 //!   and the comparison script.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dualspin::timevarying::PaperTimeVarying;
+use model::timevarying::PaperTimeVarying;
 use orbit::Orbit;
 use scenario::Scenario;
 use sim::closed_loop::report::run_with_metrics;

@@ -18,10 +18,10 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use design::{Compensator, Loop, SensedState};
-use dualspin::nonlinear::{
+use model::nonlinear::{
     EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
 };
-use dualspin::{ConsistentModel, dimensional_example};
+use model::{ConsistentModel, dimensional_example};
 use lti::FeedbackSign;
 use nalgebra::SVector;
 use orbit::Orbit;

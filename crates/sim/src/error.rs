@@ -68,7 +68,7 @@ pub enum SimError {
     Orbit(#[from] orbit::OrbitError),
     /// An error of the satellite-model crate.
     #[error(transparent)]
-    Dualspin(#[from] dualspin::DualspinError),
+    Dualspin(#[from] model::DualspinError),
     /// An error of the design crate.
     #[error(transparent)]
     Design(#[from] design::DesignError),

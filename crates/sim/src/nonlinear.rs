@@ -9,7 +9,7 @@
 //! * [`compare`]: nutation frequency, decay rate and long-period motion of nonlinear and linear
 //!   runs side by side.
 //!
-//! The plant is [`dualspin::nonlinear::NonlinearModel`] (platform quaternion, platform rate,
+//! The plant is [`model::nonlinear::NonlinearModel`] (platform quaternion, platform rate,
 //! relative rotor rate; despin motor; full gravity gradient of the Keplerian orbit).
 
 pub mod compare;

@@ -3,7 +3,7 @@
 mod common;
 use common::paper_loop;
 
-use dualspin::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
+use model::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
 use orbit::Orbit;
 use scenario::Scenario;
 use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, simulate};
@@ -140,7 +140,7 @@ fn simulated_decay_rate_is_the_dominant_closed_loop_pole() {
         .unwrap();
     assert!((dominant.re + 0.2618).abs() < 1e-3, "{dominant}");
     let (t, z) = run(&cl, &orbit, &doublet(40.0, 0.01, Integrator::Exact));
-    let phi: Vec<f64> = z.iter().map(|z| z[dualspin::states::PHI]).collect();
+    let phi: Vec<f64> = z.iter().map(|z| z[model::states::PHI]).collect();
     // After 6 s the −2.24 and −25.8 s⁻¹ modes are below e^-13 of their start; the slow modes
     // (|λ| < 3e-3 s⁻¹) are a locally linear drift, removed by the neighbour midpoint.
     let pts: Vec<(f64, f64)> = turning_points(&t, &phi)
@@ -169,7 +169,7 @@ fn simulated_decay_rate_is_the_dominant_closed_loop_pole() {
 
 #[test]
 fn delta_n_has_zero_mean_over_an_orbit() {
-    use dualspin::timevarying::{TimeVaryingModel, Variation};
+    use model::timevarying::{TimeVaryingModel, Variation};
     let orbit = Orbit::paper(0.2, 30f64.to_radians()).unwrap();
     let n0 = orbit.mean_motion_rad_s();
     let s = Scenario::paper_default();
@@ -197,7 +197,7 @@ fn delta_n_has_zero_mean_over_an_orbit() {
 
 #[test]
 fn paper_model_ignores_inclination_exactly() {
-    use dualspin::timevarying::{TimeVaryingModel, Variation};
+    use model::timevarying::{TimeVaryingModel, Variation};
     let s = Scenario::paper_default();
     let flat = Orbit::paper(0.2, 0.0).unwrap();
     let tilted = Orbit::paper(0.2, 30f64.to_radians()).unwrap();

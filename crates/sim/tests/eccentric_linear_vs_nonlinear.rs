@@ -39,9 +39,9 @@
 //! the loop and is not a function of the orbit rates the time-varying models see. (The r loop
 //! alone diverges in pitch even in a circular orbit.)
 
-use dualspin::PhysicalParams;
-use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
-use dualspin::timevarying::{Linearisation, PhysicalTimeVarying, ReferenceFrame};
+use model::PhysicalParams;
+use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
+use model::timevarying::{Linearisation, PhysicalTimeVarying, ReferenceFrame};
 use nalgebra::SVector;
 use orbit::Orbit;
 use scenario::Scenario;

@@ -11,8 +11,8 @@
 //! should be linearised about the trimmed equilibrium (φ_eq ≠ 0), not the nominal.
 
 use design::{Compensator, Loop, SensedState};
-use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
-use dualspin::{ConsistentModel, dimensional_example};
+use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
+use model::{ConsistentModel, dimensional_example};
 use lti::FeedbackSign;
 use nalgebra::SVector;
 use orbit::{Orbit, Propagator};
@@ -68,7 +68,7 @@ impl OdeSystem for TimeVaryingLinear {
     }
 }
 
-fn final_angles_deg(p: &dualspin::PhysicalParams, orbit: Orbit, bilinear: bool) -> (f64, f64) {
+fn final_angles_deg(p: &model::PhysicalParams, orbit: Orbit, bilinear: bool) -> (f64, f64) {
     let mut sys = TimeVaryingLinear {
         model: ConsistentModel::new(p),
         orbit: Propagator::new(orbit),

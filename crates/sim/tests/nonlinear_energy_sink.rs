@@ -2,11 +2,11 @@
 //! open motor circuit, and what the DANDE loops change.
 
 use design::{Compensator, Loop, SensedState};
-use dualspin::nonlinear::{
+use model::nonlinear::{
     EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
     closed_loop_energy_sink, passive_energy_sink, split_motor,
 };
-use dualspin::{ConsistentModel, dimensional_example};
+use model::{ConsistentModel, dimensional_example};
 use lti::{FeedbackSign, StateSpace, TransferFunction};
 use nalgebra::{DVector, SVector};
 use orbit::Orbit;

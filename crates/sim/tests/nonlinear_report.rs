@@ -1,8 +1,8 @@
 //! `dualspin simulate --model nonlinear`'s library path: the report's metrics against the linear
 //! runs' (sim::closed_loop on the physical model) and the impulse input.
 
-use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
-use dualspin::timevarying::{PhysicalTimeVarying, ReferenceFrame};
+use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
+use model::timevarying::{PhysicalTimeVarying, ReferenceFrame};
 use nalgebra::SVector;
 use orbit::Orbit;
 use scenario::Scenario;
@@ -100,7 +100,7 @@ fn an_impulse_is_the_state_jump_b_times_its_area() {
     .expect("runs");
     // ẋ = A x + B δe_ref with δe_ref = A δ(t): x(0⁺) = B A (the consistent model's B, whose δe
     // column gives q(0⁺) = −J_z b A/Δ = −5.12e-6 rad/s here).
-    let b = dualspin::ConsistentModel::new(&sc.spacecraft.physical).b();
+    let b = model::ConsistentModel::new(&sc.spacecraft.physical).b();
     let x0 = SVector::<f64, 7>::from_fn(|i, _| b[(i, 0)] * area);
     assert!((nl.states[0][1] - x0[1]).abs() < 1e-18);
     let li = simulate_linear(&s, None, |_| 0.0, &x0, &run).expect("runs");

@@ -3,10 +3,10 @@
 //! amplitude, and closed-loop nutation against the linear closed-loop eigenvalues.
 
 use design::{Compensator, Loop, SensedState};
-use dualspin::nonlinear::{
+use model::nonlinear::{
     EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
 };
-use dualspin::{ConsistentModel, PhysicalParams, dimensional_example};
+use model::{ConsistentModel, PhysicalParams, dimensional_example};
 use lti::FeedbackSign;
 use nalgebra::SVector;
 use orbit::Orbit;

@@ -1,7 +1,7 @@
 //! The tabulated time-varying quantities and the "compiled" closed-loop right-hand side against
 //! the model evaluated at the exact Kepler rates (`Orbit::rates_at`, no table).
 
-use dualspin::timevarying::{
+use model::timevarying::{
     PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame, TimeVaryingModel, Variation,
 };
 use orbit::Orbit;

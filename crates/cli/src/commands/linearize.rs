@@ -1,6 +1,6 @@
 //! `dualspin linearize`: the nonlinear model's finite-difference Jacobian at the circular nominal.
 //!
-//! The nonlinear platform–rotor model (dualspin::nonlinear) of the scenario's physical
+//! The nonlinear platform–rotor model (model::nonlinear) of the scenario's physical
 //! parameters is linearised by Ridders' central differences about the nominal of a circular
 //! equatorial orbit with the scenario's period: body on the stability axes, platform rate
 //! (0, n0, 0), rotor at Ω_R0 relative to the platform. Prints A, B (x = [p q r φ θ ψ δΩ],
@@ -9,10 +9,10 @@
 
 use crate::output::{complex, num};
 use anyhow::{Context, Result};
-use dualspin::ConsistentModel;
-use dualspin::modes::eigenvalues;
-use dualspin::nonlinear::{EulerSequence, NonlinearModel, OrbitSample, StabilityFrame, linearize};
-use dualspin::states::{CONSISTENT_STATE_NAMES, CONSISTENT_STATES, INPUT_NAMES, INPUTS};
+use model::ConsistentModel;
+use model::modes::eigenvalues;
+use model::nonlinear::{EulerSequence, NonlinearModel, OrbitSample, StabilityFrame, linearize};
+use model::states::{CONSISTENT_STATE_NAMES, CONSISTENT_STATES, INPUT_NAMES, INPUTS};
 use orbit::{AnomalyAtEpoch, Orbit};
 use scenario::Scenario;
 use serde_json::json;
@@ -55,7 +55,7 @@ pub fn run(scenario: &Scenario, json: bool) -> Result<()> {
     let b = rows(&|i, j| lin.b[(i, j)], INPUTS);
     if json {
         let doc = json!({
-            "model": "nonlinear (dualspin::nonlinear), Ridders central differences",
+            "model": "nonlinear (model::nonlinear), Ridders central differences",
             "scenario": scenario.name,
             "sequence": "euler321",
             "frame": "lvlh",

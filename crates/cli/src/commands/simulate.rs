@@ -7,7 +7,7 @@ use crate::args::{RunArgs, SimulateArgs};
 use crate::commands::load;
 use crate::output::num;
 use anyhow::{Context, Result, anyhow, bail};
-use dualspin::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
+use model::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
 use indicatif::{ProgressBar, ProgressStyle};
 use orbit::{AnomalyAtEpoch, Orbit};
 use scenario::{InputSpec, Scenario};

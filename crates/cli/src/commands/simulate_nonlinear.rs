@@ -1,5 +1,5 @@
 //! `dualspin simulate --model nonlinear`: the scenario's loop closed on the nonlinear plant
-//! (dualspin::nonlinear, sim::nonlinear), side by side with the same loop on the time-varying
+//! (model::nonlinear, sim::nonlinear), side by side with the same loop on the time-varying
 //! linear physical model.
 //!
 //! Settings shared with the linear runs: `--loop`, `--e`, `--i-deg`, `--frame`, `--duration` /
@@ -13,7 +13,7 @@ use super::simulate::{build_case, reference_input};
 use crate::args::{RunArgs, SimulateArgs};
 use crate::output::num;
 use anyhow::{Context, Result, anyhow, bail};
-use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
+use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
 use orbit::{AnomalyAtEpoch, Orbit};
 use scenario::Scenario;
 use sim::closed_loop::report::run_with_metrics;
@@ -78,8 +78,8 @@ pub fn run(args: &SimulateArgs, scenario: &Scenario) -> Result<()> {
         "zero" => Vec::new(),
         _ => case.closed_loop.equilibrium().unwrap_or_default(),
     };
-    let n = dualspin::states::CONSISTENT_STATES;
-    let mut x0 = dualspin::consistent::ConsistentVector::zeros();
+    let n = model::states::CONSISTENT_STATES;
+    let mut x0 = model::consistent::ConsistentVector::zeros();
     for (k, v) in z0.iter().take(n).enumerate() {
         x0[k] = *v;
     }

@@ -21,7 +21,7 @@
 //! it bounds what the all-modes criteria can reach.
 
 use crate::{DesignError, Loop};
-use dualspin::states::DELTA_E;
+use model::states::DELTA_E;
 use lti::{Complex64, StateSpace};
 use nalgebra::DMatrix;
 

@@ -1,5 +1,5 @@
 //! Part 2, the audit: the model's internal consistency (the findings, each computed by
-//! `dualspin::findings`), the loops' sign conventions, every unstable or marginal mode of each
+//! `model::findings`), the loops' sign conventions, every unstable or marginal mode of each
 //! published design, and the three loops closed together on the single actuator δe.
 
 use super::fmt::{complex, duration, num, poles, zeta};
@@ -38,7 +38,7 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
             f.explanation.to_string(),
         ]);
     }
-    s.paragraph("Internal consistency of the printed model: every value below is computed from the printed matrices, the parameters identified from them and our derivations (dualspin::findings); none is typed in.");
+    s.paragraph("Internal consistency of the printed model: every value below is computed from the printed matrices, the parameters identified from them and our derivations (model::findings); none is typed in.");
     s.table(Table {
         id: "findings".into(),
         caption:

@@ -14,9 +14,9 @@ use super::tuned::TunedLoop;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{Series, TimeSeriesPlot};
-use dualspin::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
-use dualspin::states::{CONSISTENT_STATES, PHI, PSI, THETA};
-use dualspin::timevarying::{PhysicalTimeVarying, ReferenceFrame};
+use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
+use model::states::{CONSISTENT_STATES, PHI, PSI, THETA};
+use model::timevarying::{PhysicalTimeVarying, ReferenceFrame};
 use orbit::Orbit;
 use rayon::prelude::*;
 use scenario::Scenario;
@@ -83,7 +83,7 @@ fn fly(sc: &Scenario, t: &TunedLoop, duration_s: f64, dt_s: f64) -> Result<Fligh
         sequence: EulerSequence::Euler321,
     };
     let z0 = cl.equilibrium().unwrap_or_default();
-    let mut x0 = dualspin::consistent::ConsistentVector::zeros();
+    let mut x0 = model::consistent::ConsistentVector::zeros();
     for (k, v) in z0.iter().take(CONSISTENT_STATES).enumerate() {
         x0[k] = *v;
     }

@@ -10,7 +10,7 @@ use super::catalog::require_paper_figure;
 use crate::ReportError;
 use crate::document::Figure;
 use crate::figures::{Series, TimeSeriesPlot};
-use dualspin::states::{DELTA_E, PHI, THETA};
+use model::states::{DELTA_E, PHI, THETA};
 use lti::StateSpace;
 use lti::timeresp::{TimeGrid, doublet_response, impulse_response, step_response};
 use scenario::{InputSpec, ModelId, Scenario};

@@ -7,7 +7,7 @@
 //!             └──────── C(s) ◀─────────────────────┘      σ = −1 negative, +1 positive feedback
 //! ```
 //! The plant is a [`TimeVaryingModel`] (paper fidelity or physically consistent,
-//! [`dualspin::timevarying`]); the compensator `C(s) = K ∏(s − z)/∏(s − p)` is realised in the
+//! [`model::timevarying`]); the compensator `C(s) = K ∏(s − z)/∏(s − p)` is realised in the
 //! controllable canonical form of [`lti::StateSpace::from_tf`] (states x_C, output
 //! `v = C_C x_C + D_C y`), and `δe = δe_ref + σ v` ([`design::Loop`]'s convention). The closed
 //! loop's state is `z = [x, x_C]`:
@@ -35,7 +35,7 @@ pub use run::{InitialState, Integrator, IntegratorInfo, RunConfig, RunInfo, Samp
 
 use crate::SimError;
 use design::{Compensator, Loop, SensedState};
-use dualspin::timevarying::{
+use model::timevarying::{
     MAX_STATES, PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame, TimeVaryingModel, Variation,
 };
 use lti::{FeedbackSign, StateSpace};
@@ -72,7 +72,7 @@ impl TimeVaryingModel for AttitudeModel {
             AttitudeModel::Physical(m) => m.n_states(),
         }
     }
-    fn nominal(&self) -> Result<StateSpace, dualspin::DualspinError> {
+    fn nominal(&self) -> Result<StateSpace, model::DualspinError> {
         match self {
             AttitudeModel::Paper(m) => m.nominal(),
             AttitudeModel::Physical(m) => m.nominal(),

@@ -10,8 +10,8 @@ use crate::SimError;
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig, Pointing};
 use crate::output::CsvWriter;
 use design::SensedState;
-use dualspin::states::{PHI, PSI, THETA};
-use dualspin::timevarying::TimeVaryingModel;
+use model::states::{PHI, PSI, THETA};
+use model::timevarying::TimeVaryingModel;
 use orbit::Orbit;
 use serde::Serialize;
 
@@ -21,7 +21,7 @@ pub struct RunHeader {
     /// Plant model name.
     pub model: &'static str,
     /// Reference frame of the angles.
-    pub frame: dualspin::timevarying::ReferenceFrame,
+    pub frame: model::timevarying::ReferenceFrame,
     /// Loop name.
     pub loop_name: String,
     /// Sensed state.

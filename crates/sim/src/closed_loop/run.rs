@@ -31,7 +31,7 @@ use super::varying::{OrbitSource, VaryingClosedLoop};
 use crate::SimError;
 use crate::input::ReferenceInput;
 use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, Magnus4, Output, Stats};
-use dualspin::timevarying::{ReferenceFrame, TimeVaryingModel, Variation};
+use model::timevarying::{ReferenceFrame, TimeVaryingModel, Variation};
 use orbit::Orbit;
 use serde::Serialize;
 

@@ -14,7 +14,7 @@ use super::ClosedLoop;
 use super::orbit_table::{DEFAULT_NODES, OrbitTable, PeriodicTable, TABLE_MAX_E};
 use crate::input::ReferenceInput;
 use crate::integrate::{LinearTimeVarying, OdeSystem};
-use dualspin::timevarying::{MAX_STATES, MAX_VARYING, TimeVaryingModel, Variation};
+use model::timevarying::{MAX_STATES, MAX_VARYING, TimeVaryingModel, Variation};
 use nalgebra::DMatrix;
 use orbit::{Orbit, OrbitRates, Propagator};
 

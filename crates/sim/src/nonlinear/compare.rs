@@ -3,7 +3,7 @@
 //! nutation frequency, decay rate and long-period motion.
 //!
 //! # Linear reference
-//! ẋ = A x + B_δe δe + bias with A, B, bias of [`dualspin::ConsistentModel::circular`] for the
+//! ẋ = A x + B_δe δe + bias with A, B, bias of [`model::ConsistentModel::circular`] for the
 //! run's Euler sequence (the linearisation of the nonlinear model about the circular nominal),
 //! closed by the same [`RealisedCompensator`]: δe = δe_ref + σ (C_C x_C + D_C y). For an
 //! elliptic orbit this LTI reference holds only near the mean motion; the time-varying linear
@@ -23,8 +23,8 @@ use super::run::{NonlinearRun, NonlinearTrajectory, simulate_nonlinear};
 use crate::SimError;
 use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, FixedRk, OdeSystem, Output};
 use design::Loop;
-use dualspin::ConsistentModel;
-use dualspin::states::{CONSISTENT_STATES, DELTA_E, PHI, PSI, THETA};
+use model::ConsistentModel;
+use model::states::{CONSISTENT_STATES, DELTA_E, PHI, PSI, THETA};
 use nalgebra::SVector;
 use serde::Serialize;
 
@@ -241,7 +241,7 @@ pub struct RunFeatures {
 
 /// Features of `traj`; the long-period window starts at `long_period_from_s`.
 pub fn features(traj: &NonlinearTrajectory, long_period_from_s: f64) -> RunFeatures {
-    let p = traj.series(dualspin::states::P);
+    let p = traj.series(model::states::P);
     let nutation = fit_oscillation(&traj.t_s, &p);
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];

@@ -16,7 +16,7 @@
 //! and the frame rates ν̇ = |r × v|/R², α̇ = (r × v)_z/ρ² with the constant angular momentum.
 //! Nodes are computed on demand and kept in a small direct-mapped cache, so any time order works.
 
-use dualspin::nonlinear::{OrbitSample, StabilityFrame};
+use model::nonlinear::{OrbitSample, StabilityFrame};
 use nalgebra::{Matrix3, Vector3};
 use orbit::{Orbit, Propagator};
 

@@ -1,19 +1,19 @@
 //! The nonlinear closed loop as an ODE system: nonlinear plant, analytic Kepler orbit and a
 //! realised compensator feeding δe from the sensed state.
 //!
-//! State: [q0 q1 q2 q3 ω_x ω_y ω_z Ω | x_C] ([`dualspin::nonlinear::model`] for the first
+//! State: [q0 q1 q2 q3 ω_x ω_y ω_z Ω | x_C] ([`model::nonlinear::model`] for the first
 //! eight). The orbit comes from exact Kepler nodes interpolated to the stage times
 //! ([`super::orbit_table`]).
 //!
-//! Sensed values follow the linear models' state ([`dualspin::states`]): p = ω_x, q = ω_y − n0,
+//! Sensed values follow the linear models' state ([`model::states`]): p = ω_x, q = ω_y − n0,
 //! r = ω_z, and (φ, θ, ψ) the Euler angles of the body relative to the stability frame.
 
 use super::controller::RealisedCompensator;
 use crate::integrate::OdeSystem;
 use design::SensedState;
-use dualspin::nonlinear::attitude::inertial_from_body;
-use dualspin::nonlinear::model::{QUAT, RATE};
-use dualspin::nonlinear::{
+use model::nonlinear::attitude::inertial_from_body;
+use model::nonlinear::model::{QUAT, RATE};
+use model::nonlinear::{
     EulerSequence, NONLINEAR_STATES, NonlinearModel, NonlinearState, OrbitSample, StabilityFrame,
 };
 use nalgebra::Matrix3;

@@ -15,8 +15,8 @@ use crate::closed_loop::report::AllAngles;
 use crate::input::ReferenceInput;
 use crate::metrics::{AngleTracker, MetricsConfig, Pointing};
 use design::Loop;
-use dualspin::ConsistentModel;
-use dualspin::states::{CONSISTENT_STATES, DELTA_E, P, PHI, PSI, THETA};
+use model::ConsistentModel;
+use model::states::{CONSISTENT_STATES, DELTA_E, P, PHI, PSI, THETA};
 use nalgebra::SVector;
 use serde::Serialize;
 

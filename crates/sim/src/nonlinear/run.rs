@@ -8,7 +8,7 @@
 //!   at `output_step_s`; the default (rtol 1e-12, atol 1e-14, see [`NonlinearIntegrator::default`]).
 //!
 //! Outputs per sample: time, the linear models' state [p q r φ θ ψ δΩ] of the plant
-//! ([`dualspin::nonlinear::NonlinearModel::linear_state`]), the nutation angle, δe, and the
+//! ([`model::nonlinear::NonlinearModel::linear_state`]), the nutation angle, δe, and the
 //! compensator states are not reported.
 
 use super::controller::RealisedCompensator;
@@ -16,8 +16,8 @@ use super::plant::{NonlinearClosedLoop, NonlinearSetup, OrbitCache, plant_state}
 use crate::SimError;
 use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, FixedRk, OdeSystem, Output, Stats};
 use design::Loop;
-use dualspin::nonlinear::NONLINEAR_STATES;
-use dualspin::states::CONSISTENT_STATES;
+use model::nonlinear::NONLINEAR_STATES;
+use model::states::CONSISTENT_STATES;
 use nalgebra::SVector;
 use serde::Serialize;
 
@@ -81,7 +81,7 @@ pub struct NonlinearTrajectory {
 }
 
 impl NonlinearTrajectory {
-    /// The time series of state `index` ([`dualspin::states`]).
+    /// The time series of state `index` ([`model::states`]).
     pub fn series(&self, index: usize) -> Vec<f64> {
         self.states.iter().map(|s| s[index]).collect()
     }

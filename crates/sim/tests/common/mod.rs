@@ -1,6 +1,6 @@
 //! Shared test fixtures for the closed-loop tests.
 
-use dualspin::timevarying::PaperTimeVarying;
+use model::timevarying::PaperTimeVarying;
 use orbit::Orbit;
 use scenario::Scenario;
 use sim::closed_loop::{AttitudeModel, ClosedLoop};

@@ -1,7 +1,7 @@
-//! The despin motor as a nutation energy sink (dualspin::nonlinear::energy_sink).
+//! The despin motor as a nutation energy sink (model::nonlinear::energy_sink).
 
-use dualspin::nonlinear::passive_energy_sink;
-use dualspin::{ConsistentModel, dimensional_example, modes};
+use model::nonlinear::passive_energy_sink;
+use model::{ConsistentModel, dimensional_example, modes};
 
 #[test]
 fn motor_damping_is_a_platform_sink_that_damps_the_prolate_vehicle() {
@@ -56,7 +56,7 @@ fn bearing_friction_alone_damps_in_proportion_to_c() {
     // Independent check of the eigenvalue: the consistent model's own eigenvalues.
     let mut v = *p.values();
     v.motor_damping_nms_per_rad = c;
-    let pc = dualspin::PhysicalParams::new(v).expect("valid");
+    let pc = model::PhysicalParams::new(v).expect("valid");
     let nut = modes::highest_frequency(&ConsistentModel::new(&pc).circular().a);
     assert!((nut.re - with_c.eigenvalue.re).abs() < 1e-12);
 }

@@ -1,12 +1,12 @@
 //! The finite-difference Jacobian of the nonlinear model against the consistent 7-state model
 //! and, reduced as the paper reduces it, against the paper-form model.
 
-use dualspin::nonlinear::{
+use model::nonlinear::{
     EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, OrbitSample, StabilityFrame,
     linearize,
 };
-use dualspin::paper_form::PaperElements;
-use dualspin::{ConsistentModel, PaperGravityGradient, dimensional_example};
+use model::paper_form::PaperElements;
+use model::{ConsistentModel, PaperGravityGradient, dimensional_example};
 use nalgebra::{Matrix3, Vector3};
 use orbit::{AnomalyAtEpoch, Orbit};
 
@@ -129,7 +129,7 @@ fn paper_reduction_gives_the_paper_form_rows() {
     assert_close("B6", &b6, &want_b, &row_scales(&want_b));
     // Against the paper's printed Eq. 2 (5 significant digits, so 1e-4 relative), every entry
     // but A33, printed with the wrong sign (physics.md §4.2).
-    let printed = dualspin::paper::EQ2;
+    let printed = model::paper::EQ2;
     let reduced = PaperElements {
         a13: a6[(0, 2)],
         a14: a6[(0, 3)],

@@ -1,9 +1,9 @@
 //! Property tests (deterministic seed): scale invariance, the reduction identity and the
 //! paper-fidelity time-varying form, over random valid parameter sets.
 
-use dualspin::consistent::ConsistentModel;
-use dualspin::paper_form::{PaperElements, PaperGravityGradient};
-use dualspin::params::{GravityGradientCoeffs, ParamValues, PhysicalParams};
+use model::consistent::ConsistentModel;
+use model::paper_form::{PaperElements, PaperGravityGradient};
+use model::params::{GravityGradientCoeffs, ParamValues, PhysicalParams};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 

@@ -1,8 +1,8 @@
 //! Each finding's numbers against independent values: the printed matrices and
 //! tests/oracles/dualspin_consistent.json (sympy/numpy).
 
-use dualspin::findings::{Finding, findings};
-use dualspin::identify::paper_mean_motion_rad_s;
+use model::findings::{Finding, findings};
+use model::identify::paper_mean_motion_rad_s;
 use serde_json::Value;
 
 const ORACLE: &str = include_str!("../../../tests/oracles/dualspin_consistent.json");

@@ -1,9 +1,9 @@
 //! Hot-path cost of the time-varying model terms a simulator evaluates every step.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dualspin::consistent::ConsistentModel;
-use dualspin::identify::{identify_from_paper, paper_mean_motion_rad_s};
-use dualspin::paper::EQ6;
+use model::consistent::ConsistentModel;
+use model::identify::{identify_from_paper, paper_mean_motion_rad_s};
+use model::paper::EQ6;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {

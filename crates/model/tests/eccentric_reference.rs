@@ -1,5 +1,5 @@
 //! The physically consistent time-varying model linearised about the frame-following reference
-//! of an eccentric orbit ([`dualspin::ConsistentModel::a_about_reference`]) against the
+//! of an eccentric orbit ([`model::ConsistentModel::a_about_reference`]) against the
 //! finite-difference Jacobian of the nonlinear model at that reference.
 //!
 //! The reference x_ref = (0, ν̇ − n0, 0, 0, 0, 0, −J_y (ν̇ − n0)/I_S) is the nominal of a vehicle
@@ -11,10 +11,10 @@
 //! affine model's value at x_ref are checked against the nonlinear right-hand side of the true
 //! vehicle directly.
 
-use dualspin::nonlinear::{EulerSequence, NonlinearModel, OrbitSample, StabilityFrame, linearize};
-use dualspin::states::{P, Q, THETA};
-use dualspin::timevarying::{PhysicalTimeVarying, ReferenceFrame, a_matrix_at};
-use dualspin::{ConsistentModel, PhysicalParams, dimensional_example};
+use model::nonlinear::{EulerSequence, NonlinearModel, OrbitSample, StabilityFrame, linearize};
+use model::states::{P, Q, THETA};
+use model::timevarying::{PhysicalTimeVarying, ReferenceFrame, a_matrix_at};
+use model::{ConsistentModel, PhysicalParams, dimensional_example};
 use nalgebra::{DMatrix, SVector};
 use orbit::Orbit;
 
@@ -30,7 +30,7 @@ fn shifted_params(p: &PhysicalParams, frame_rate_rad_s: f64) -> PhysicalParams {
     let x_ref = ConsistentModel::new(p).reference_state(frame_rate_rad_s);
     let mut v = *p.values();
     v.mean_motion_rad_s = frame_rate_rad_s;
-    v.rotor_rate_rel_platform_rad_s += x_ref[dualspin::states::DELTA_OMEGA];
+    v.rotor_rate_rel_platform_rad_s += x_ref[model::states::DELTA_OMEGA];
     PhysicalParams::new(v).expect("a small change of two valid rates stays valid")
 }
 
@@ -151,7 +151,7 @@ fn nominal_linearisation_misses_the_frame_rate_terms() {
     let w2 = 1.953 * n0 * n0;
     let a_nom = m.a(w2, nu_dot);
     let a_ref = m.a_about_reference(w2, nu_dot);
-    use dualspin::states::{PHI, PSI};
+    use model::states::{PHI, PSI};
     assert!((a_nom[(PSI, PHI)] - n0).abs() < 1e-18);
     assert!((a_ref[(PSI, PHI)] - nu_dot).abs() < 1e-18);
     let ratio = a_ref[(P, Q)] / a_nom[(P, Q)];

@@ -2,13 +2,13 @@
 //! tests/oracles/dualspin_consistent.json (sympy Jacobian of the nonlinear equations, numpy
 //! eigenvalues) and against the paper's printed numbers.
 
-use dualspin::AttitudeAngles;
-use dualspin::consistent::ConsistentModel;
-use dualspin::identify::{A35Reading, identify, identify_from_paper, paper_mean_motion_rad_s};
-use dualspin::modes::{eigenvalues, highest_frequency, most_unstable};
-use dualspin::paper::{EQ2, EQ6};
-use dualspin::paper_form::{PaperElements, PaperGravityGradient};
-use dualspin::params::{ParamValues, PhysicalParams, rotor_rate_rel_from_inertial_momentum};
+use model::AttitudeAngles;
+use model::consistent::ConsistentModel;
+use model::identify::{A35Reading, identify, identify_from_paper, paper_mean_motion_rad_s};
+use model::modes::{eigenvalues, highest_frequency, most_unstable};
+use model::paper::{EQ2, EQ6};
+use model::paper_form::{PaperElements, PaperGravityGradient};
+use model::params::{ParamValues, PhysicalParams, rotor_rate_rel_from_inertial_momentum};
 use lti::Complex64;
 use serde_json::Value;
 
@@ -427,7 +427,7 @@ fn rotor_rate_reading_relative_to_platform() {
 
 #[test]
 fn dimensional_example_matches_physics_note() {
-    let p = dualspin::dimensional_example().expect("scales");
+    let p = model::dimensional_example().expect("scales");
     close(p.rotor_momentum_rel_nms(), 2034.0, 1e-12, "h");
     // physics.md §3 to its printed digits: within one unit of the last printed digit (the note
     // truncates some values, e.g. J_z = 506.5 printed as 506).
@@ -463,7 +463,7 @@ fn dimensional_example_matches_physics_note() {
 fn general_stiffness_path_reproduces_the_lvlh_model() {
     // The LVLH stiffness and torque from gravity_gradient, mapped by torque_input, equal the
     // closed-form entries (itself checked against sympy above): 1e-12 relative.
-    use dualspin::gravity_gradient::{linearised, total_inertia_kgm2};
+    use model::gravity_gradient::{linearised, total_inertia_kgm2};
     let id = identify_from_paper().expect("identifies");
     let m = ConsistentModel::new(&id.params);
     let n0 = paper_mean_motion_rad_s();

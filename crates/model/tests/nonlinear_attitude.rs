@@ -1,7 +1,7 @@
 //! Euler sequences and quaternion conventions of the nonlinear model.
 
-use dualspin::nonlinear::EulerSequence;
-use dualspin::nonlinear::attitude::{
+use model::nonlinear::EulerSequence;
+use model::nonlinear::attitude::{
     frame_rotation, inertial_from_body, quaternion_from_inertial_from_body, quaternion_rate,
 };
 use nalgebra::{Matrix3, Vector3};
@@ -101,7 +101,7 @@ proptest! {
 
 #[test]
 fn only_the_linearised_dcm_angles_have_no_exact_sequence() {
-    use dualspin::AttitudeAngles;
+    use model::AttitudeAngles;
     for a in AttitudeAngles::ALL {
         match EulerSequence::from_angles(a) {
             Some(s) => assert_eq!(s.angles(), a),
