@@ -1,6 +1,11 @@
 //! Command-line arguments.
 
 use clap::{Parser, Subcommand};
+use design::tune::evaluate::Criterion;
+use lti::rlocus::GainSign;
+use model::{ModelId, ReferenceFrame};
+use scenario::{InputChoice, InputKind, LoopId};
+use sim::{InitialKind, IntegratorKind, Overrides, Span};
 use std::path::PathBuf;
 
 /// dualspin: the attitude stability system of a prolate dual-spin satellite in an inclined
@@ -74,16 +79,17 @@ pub enum ScenarioAction {
 #[derive(Debug, Clone, clap::Args)]
 pub struct RunArgs {
     /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback).
-    #[arg(long = "loop")]
-    pub loop_name: String,
-    /// Plant model: paper (Eq. 6, time-varying), paper_eq2 (no gravity gradient), physical
-    /// (consistent 7-state model), nonlinear (`simulate` only: quaternion platform–rotor model,
-    /// shown side by side with physical).
-    #[arg(long, default_value = "paper")]
-    pub model: String,
-    /// Reference frame of the physical model: equatorial (spin axis parallel to the pole) or lvlh.
-    #[arg(long, default_value = "equatorial")]
-    pub frame: String,
+    #[arg(long = "loop", value_enum)]
+    pub loop_id: LoopId,
+    /// Plant model: paper_eq6 (the paper's Eq. 6 with its time-varying terms; `paper` is the
+    /// same), paper_eq2 (no gravity gradient), physical (consistent 7-state model), nonlinear
+    /// (`simulate` only: quaternion platform–rotor model, shown side by side with physical).
+    #[arg(long, value_enum, default_value_t = ModelId::PaperEq6)]
+    pub model: ModelId,
+    /// Reference frame of the physical and nonlinear models: equatorial (spin axis parallel to
+    /// the pole) or lvlh.
+    #[arg(long, value_enum, default_value_t = ReferenceFrame::Equatorial)]
+    pub frame: ReferenceFrame,
     /// Duration, s (default: the scenario's).
     #[arg(long, conflicts_with = "orbits", allow_negative_numbers = true)]
     pub duration: Option<f64>,
@@ -93,33 +99,89 @@ pub struct RunArgs {
     /// Output step, s (default: the scenario's).
     #[arg(long, allow_negative_numbers = true)]
     pub dt: Option<f64>,
-    /// δe_ref: doublet, impulse, step, none, or a CSV file of `t,value` samples.
-    #[arg(long)]
-    pub input: Option<String>,
+    /// δe_ref: a kind, or a CSV file of `t,value` samples (default: the scenario's).
+    #[arg(long, value_parser = InputParser)]
+    pub input: Option<InputChoice>,
     /// Input amplitude, V (area in V·s for an impulse; default: the scenario's).
     #[arg(long, allow_negative_numbers = true)]
     pub amplitude: Option<f64>,
     /// Width of each half of the doublet, s (default: the scenario's).
     #[arg(long, allow_negative_numbers = true)]
     pub width: Option<f64>,
-    /// Integrator: auto, exact, dop853 or magnus4.
-    #[arg(long, default_value = "auto")]
-    pub integrator: String,
-    /// DOP853 relative tolerance.
-    #[arg(long, allow_negative_numbers = true, default_value_t = sim::closed_loop::run::DEFAULT_RTOL)]
-    pub rtol: f64,
-    /// DOP853 absolute tolerance.
-    #[arg(long, allow_negative_numbers = true, default_value_t = sim::closed_loop::run::DEFAULT_ATOL)]
-    pub atol: f64,
-    /// Largest Magnus 4 step, s.
-    #[arg(long, allow_negative_numbers = true, default_value_t = sim::closed_loop::run::MAGNUS_STEP_S)]
-    pub magnus_step: f64,
+    /// Integrator: auto (exact for time-invariant linear runs, else DOP853), exact, dop853,
+    /// magnus4 (linear models) or rk4 (nonlinear model, fixed step min(--dt, 0.01 s)).
+    #[arg(long, value_enum, default_value_t = IntegratorKind::Auto)]
+    pub integrator: IntegratorKind,
+    /// DOP853 relative tolerance [default: 1e-10; nonlinear model: 1e-12 with auto].
+    #[arg(long, allow_negative_numbers = true)]
+    pub rtol: Option<f64>,
+    /// DOP853 absolute tolerance [default: 1e-14].
+    #[arg(long, allow_negative_numbers = true)]
+    pub atol: Option<f64>,
+    /// Largest Magnus 4 step, s [default: 1].
+    #[arg(long, allow_negative_numbers = true)]
+    pub magnus_step: Option<f64>,
     /// Initial state: equilibrium (balances the physical model's roll bias) or zero.
-    #[arg(long, default_value = "equilibrium")]
-    pub initial: String,
+    #[arg(long, value_enum, default_value_t = InitialKind::Equilibrium)]
+    pub initial: InitialKind,
     /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
     #[arg(long)]
     pub scenario: Option<PathBuf>,
+}
+
+impl RunArgs {
+    /// The study overrides these arguments give, for eccentricity `e` and inclination `i_deg`.
+    pub fn overrides(&self, e: Option<f64>, i_deg: Option<f64>) -> Overrides {
+        Overrides {
+            e,
+            i_deg,
+            span: match (self.duration, self.orbits) {
+                (Some(d), _) => Some(Span::Seconds(d)),
+                (None, Some(n)) => Some(Span::Orbits(n)),
+                (None, None) => None,
+            },
+            dt_s: self.dt,
+            input: self.input.clone(),
+            amplitude_v: self.amplitude,
+            width_s: self.width,
+            model: Some(self.model),
+            frame: Some(self.frame),
+            integrator: Some(self.integrator),
+            rtol: self.rtol,
+            atol: self.atol,
+            magnus_step_s: self.magnus_step,
+            initial: Some(self.initial),
+        }
+    }
+}
+
+/// `--input`: a kind (listed in `--help`) or a file path.
+#[derive(Debug, Clone, Copy)]
+pub struct InputParser;
+
+impl clap::builder::TypedValueParser for InputParser {
+    type Value = InputChoice;
+
+    fn parse_ref(
+        &self,
+        _cmd: &clap::Command,
+        _arg: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> Result<InputChoice, clap::Error> {
+        let Ok(v) = value.to_string_lossy().parse();
+        Ok(v)
+    }
+
+    fn possible_values(
+        &self,
+    ) -> Option<Box<dyn Iterator<Item = clap::builder::PossibleValue> + '_>> {
+        Some(Box::new(
+            InputKind::NAMES
+                .iter()
+                .map(|n| clap::builder::PossibleValue::new(*n))
+                .chain([clap::builder::PossibleValue::new("FILE.csv")]),
+        ))
+    }
 }
 
 /// `dualspin simulate`.
@@ -177,11 +239,11 @@ pub struct ReportArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct RlocusArgs {
     /// The loop: longitudinal, lateral or directional.
-    #[arg(long = "loop", required_unless_present = "all")]
-    pub loop_name: Option<String>,
-    /// Gains to sweep: pos (k >= 0), neg (k <= 0) or both.
-    #[arg(long, default_value = "both")]
-    pub gain_sign: String,
+    #[arg(long = "loop", value_enum, required_unless_present = "all")]
+    pub loop_id: Option<LoopId>,
+    /// Gains to sweep: positive (k >= 0, also `pos`), negative (k <= 0, `neg`) or both.
+    #[arg(long, value_enum, default_value_t = GainSign::Both)]
+    pub gain_sign: GainSign,
     /// Print one JSON document instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -192,7 +254,7 @@ pub struct RlocusArgs {
     #[arg(long, allow_hyphen_values = true, requires = "svg")]
     pub zoom: Option<String>,
     /// Draw the paper's whole root-locus figure set (Figs 5–12, 17–21, 24–26) into --out.
-    #[arg(long, conflicts_with = "loop_name")]
+    #[arg(long, conflicts_with = "loop_id")]
     pub all: bool,
     /// Output directory for --all.
     #[arg(long, requires = "all")]
@@ -206,18 +268,19 @@ pub struct RlocusArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct DesignArgs {
     /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback).
-    #[arg(long = "loop")]
-    pub loop_name: String,
+    #[arg(long = "loop", value_enum)]
+    pub loop_id: LoopId,
     /// Run the automatic tuner (seeded with the paper's design, both gain signs).
     #[arg(long)]
     pub tune: bool,
-    /// Plant model: paper_eq2, paper_eq6 or physical (default: the loop's own).
-    #[arg(long)]
-    pub model: Option<String>,
+    /// Plant model: paper_eq2, paper_eq6 or physical (default: the loop's own; the nonlinear
+    /// model has no transfer function).
+    #[arg(long, value_enum)]
+    pub model: Option<ModelId>,
     /// Tuner criterion: nutation_damping (the paper's), stable_nutation_damping (the paper's
     /// with no slow mode diverging), all_modes_damping or decay_rate (default: the first two).
-    #[arg(long)]
-    pub criterion: Option<String>,
+    #[arg(long, value_enum)]
+    pub criterion: Option<Criterion>,
     /// Number of real compensator zeros to tune (default: the paper's).
     #[arg(long)]
     pub zeros: Option<usize>,

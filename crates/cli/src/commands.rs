@@ -6,10 +6,10 @@ mod linearize;
 mod report;
 mod rlocus;
 mod simulate;
-mod simulate_nonlinear;
 mod sweep;
 
 use crate::args::{Cli, Command, ScenarioAction};
+use crate::output::{out, outln};
 use anyhow::{Context, Result};
 use scenario::Scenario;
 use std::path::Path;
@@ -22,8 +22,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Rlocus(a) => rlocus::run(
             &load(a.scenario.as_deref())?,
             &rlocus::Request {
-                loop_name: a.loop_name.as_deref(),
-                gain_sign: &a.gain_sign,
+                loop_id: a.loop_id,
+                gain_sign: a.gain_sign,
                 json: a.json,
                 svg: a.svg.as_deref(),
                 zoom: a.zoom.as_deref(),
@@ -34,10 +34,10 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Design(a) => design::run(
             &load(a.scenario.as_deref())?,
             &design::Request {
-                loop_name: &a.loop_name,
+                loop_id: a.loop_id,
                 tune: a.tune,
-                model: a.model.as_deref(),
-                criterion: a.criterion.as_deref(),
+                model: a.model,
+                criterion: a.criterion,
                 zeros: a.zeros,
                 poles: a.poles,
                 max_gain: a.max_gain,
@@ -49,12 +49,12 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Linearize { scenario, json } => linearize::run(&load(scenario.as_deref())?, json),
         Command::Scenario { action } => match action {
             ScenarioAction::Show => {
-                print!("{}", scenario::DEFAULT_TOML);
+                out!("{}", scenario::DEFAULT_TOML);
                 Ok(())
             }
             ScenarioAction::Check { file } => {
                 let s = load(Some(&file))?;
-                println!("{}: valid scenario \"{}\"", file.display(), s.name);
+                outln!("{}: valid scenario \"{}\"", file.display(), s.name);
                 Ok(())
             }
         },
@@ -66,5 +66,36 @@ pub fn load(path: Option<&Path>) -> Result<Scenario> {
     match path {
         None => Ok(Scenario::paper_default()),
         Some(p) => Scenario::from_file(p).with_context(|| format!("scenario {}", p.display())),
+    }
+}
+
+/// A study's error, with an override named by its command-line flag (`e` → `--e`).
+pub fn study_error(e: sim::SimError) -> anyhow::Error {
+    match e {
+        sim::SimError::InvalidOverride {
+            field,
+            expected,
+            found,
+        } => anyhow::anyhow!("{}: expected {expected}, found {found}", flag(field)),
+        other => other.into(),
+    }
+}
+
+/// The flag of a [`sim::Overrides`] field.
+fn flag(field: &str) -> &str {
+    match field {
+        "e" => "--e",
+        "i_deg" => "--i-deg",
+        "duration_s" => "--duration",
+        "orbits" => "--orbits",
+        "dt_s" => "--dt",
+        "input" => "--input",
+        "amplitude_v" => "--amplitude",
+        "width_s" => "--width",
+        "integrator" => "--integrator",
+        "rtol" => "--rtol",
+        "atol" => "--atol",
+        "magnus_step_s" => "--magnus-step",
+        other => other,
     }
 }

@@ -32,3 +32,39 @@ pub fn complex_list(v: &[lti::Complex64]) -> String {
         .collect::<Vec<_>>()
         .join(", ")
 }
+
+/// Standard output was closed by its reader (`dualspin … | head`): the command ends quietly,
+/// as Unix tools do ([`crate::main`]).
+#[derive(Debug, thiserror::Error)]
+#[error("standard output closed")]
+pub struct StdoutClosed;
+
+/// Writes to standard output; a closed pipe is [`StdoutClosed`], any other failure (a full
+/// disk) an error naming standard output.
+pub fn write_out(args: std::fmt::Arguments<'_>) -> anyhow::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_fmt(args).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(StdoutClosed.into()),
+        Err(e) => Err(anyhow::anyhow!("writing to standard output: {e}")),
+    }
+}
+
+/// Pretty JSON of `value` on standard output.
+pub fn print_json<T: serde::Serialize>(value: &T) -> anyhow::Result<()> {
+    write_out(format_args!("{}\n", serde_json::to_string_pretty(value)?))
+}
+
+/// `print!` through [`write_out`], returning its error with `?`.
+macro_rules! out {
+    ($($t:tt)*) => { $crate::output::write_out(format_args!($($t)*))? };
+}
+
+/// `println!` through [`write_out`], returning its error with `?`.
+macro_rules! outln {
+    () => { $crate::output::write_out(format_args!("\n"))? };
+    ($($t:tt)*) => { $crate::output::write_out(format_args!("{}\n", format_args!($($t)*)))? };
+}
+
+pub(crate) use {out, outln};

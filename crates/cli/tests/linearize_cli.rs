@@ -20,8 +20,7 @@ fn linearize_json_equals_the_consistent_model() {
     assert_eq!(states.len(), 7);
     let a = v["A"].as_array().unwrap();
     let b = v["B"].as_array().unwrap();
-    let model =
-        model::ConsistentModel::new(&model::dimensional_example().unwrap()).circular();
+    let model = model::ConsistentModel::new(&model::dimensional_example().unwrap()).circular();
     // Tolerance: 1e-6 of each row's largest entry (issue 5); central differences with Ridders'
     // extrapolation reach ~1e-15 here, so this is loose by design, not by need.
     for i in 0..7 {

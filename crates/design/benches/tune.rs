@@ -15,7 +15,7 @@ fn bench(c: &mut Bench) {
     for name in ["longitudinal", "lateral", "directional"] {
         let lp = s.loop_named(name).expect("a paper loop");
         let mut structure = LoopStructure::like(lp.compensator());
-        structure.gain_sign = GainSign::Either;
+        structure.gain_sign = GainSign::Both;
         let options = TuneOptions {
             seeds: vec![lp.compensator().clone()],
             ..TuneOptions::default()

@@ -18,8 +18,8 @@
 //! integrator ψ̇ = r in the θ-loop.
 
 use crate::{DesignError, Loop};
-use model::states::DELTA_E;
 use lti::{Cancellation, Complex64, FeedbackSign, MINREAL_DEFAULT_TOL, ModeInfo, PBH_DEFAULT_TOL};
+use model::states::DELTA_E;
 use serde::Serialize;
 
 /// Poles with `|Re λ|` at most this (1/s) are marginal (module docs).

@@ -9,8 +9,8 @@
 //! inputs stay `[δe_ref, δn]`, its outputs the plant's states, its states `[x, x_C]`.
 
 use crate::{Compensator, DesignError, SensedState};
-use model::states::DELTA_E;
 use lti::{FeedbackSign, Polynomial, StateSpace, TransferFunction};
+use model::states::DELTA_E;
 
 /// A single-input feedback loop around one plant model.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,39 +1,25 @@
 //! The state a loop senses.
 
-use serde::Serialize;
-
-/// A sensed state of the attitude models. Indices follow [`model::states`]
-/// (x = [p q r φ θ ψ (δΩ)]), the same in the paper-form and the consistent model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum SensedState {
-    /// Roll rate p, rad/s.
-    P,
-    /// Pitch (spin-axis) rate q, rad/s.
-    Q,
-    /// Yaw rate r, rad/s.
-    R,
-    /// Roll angle φ_S, rad.
-    Phi,
-    /// Pitch angle θ_S, rad.
-    Theta,
-    /// Yaw angle ψ_S, rad.
-    Psi,
+lti::choice! {
+    /// A sensed state of the attitude models. Indices follow [`model::states`]
+    /// (x = [p q r φ θ ψ (δΩ)]), the same in the paper-form and the consistent model.
+    pub enum SensedState("sensed state") {
+        /// Roll rate p, rad/s.
+        P = "p",
+        /// Pitch (spin-axis) rate q, rad/s.
+        Q = "q",
+        /// Yaw rate r, rad/s.
+        R = "r",
+        /// Roll angle φ_S, rad.
+        Phi = "phi",
+        /// Pitch angle θ_S, rad.
+        Theta = "theta",
+        /// Yaw angle ψ_S, rad.
+        Psi = "psi",
+    }
 }
 
 impl SensedState {
-    /// All sensed states in index order.
-    pub const ALL: [SensedState; 6] = [
-        SensedState::P,
-        SensedState::Q,
-        SensedState::R,
-        SensedState::Phi,
-        SensedState::Theta,
-        SensedState::Psi,
-    ];
-    /// Names accepted in scenario files and on the command line.
-    pub const NAMES: [&'static str; 6] = ["p", "q", "r", "phi", "theta", "psi"];
-
     /// The state index in the models.
     pub fn index(self) -> usize {
         use model::states as s;
@@ -45,19 +31,6 @@ impl SensedState {
             SensedState::Theta => s::THETA,
             SensedState::Psi => s::PSI,
         }
-    }
-
-    /// The name used in files and JSON.
-    pub fn name(self) -> &'static str {
-        Self::NAMES[self as usize]
-    }
-
-    /// Parses a name; `None` if unknown.
-    pub fn parse(s: &str) -> Option<Self> {
-        Self::NAMES
-            .iter()
-            .position(|n| *n == s)
-            .map(|i| Self::ALL[i])
     }
 
     /// Whether the state is an angle (rad) rather than a rate (rad/s).

@@ -7,7 +7,7 @@
 //! right-half-plane pole an unstable compensator). It is searched in the coordinates
 //! `x = [log10 |K|, log10(−z_1), …, log10(−p_1), …]`, in which the box bounds are a box and the
 //! decades the paper's numbers span (`|K|` from 3e4 to 1.5e6, roots from 0.4 to 26 1/s) are
-//! equally resolved. The sign of `K` is fixed per search ([`GainSign`]; `Either` runs both).
+//! equally resolved. The sign of `K` is fixed per search ([`GainSign`]; `Both` runs both).
 //!
 //! # Search (documented global-then-local)
 //! 1. **Global**: `global_points` Halton points of the box (deterministic, low discrepancy),
@@ -42,24 +42,13 @@ pub use evaluate::{Criterion, DesignEvaluation, ModeReport, Stability, Verdict};
 
 use crate::{Compensator, DesignError, Loop};
 use lti::Complex64;
+pub use lti::rlocus::GainSign;
 use nelder_mead::{LocalOptions, halton_box, maximise};
 use rayon::prelude::*;
 use serde::Serialize;
 
 /// Damping-criterion search scores lose this much per decade of `|K|` (module docs).
 pub const GAIN_TIE_BREAK_PER_DECADE: f64 = 1e-9;
-
-/// The sign of the compensator gain `K` in the loop's own feedback convention.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum GainSign {
-    /// `K > 0`.
-    Positive,
-    /// `K < 0`.
-    Negative,
-    /// Both signs are searched; the better wins.
-    Either,
-}
 
 /// The structure of the compensator to tune and the box it lives in.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -187,7 +176,7 @@ impl LoopStructure {
         match self.gain_sign {
             GainSign::Positive => vec![1.0],
             GainSign::Negative => vec![-1.0],
-            GainSign::Either => vec![-1.0, 1.0],
+            GainSign::Both => vec![-1.0, 1.0],
         }
     }
 }

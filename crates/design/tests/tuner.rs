@@ -249,7 +249,7 @@ fn every_criterion_on_every_paper_loop_recomputes() {
     for name in ["longitudinal", "lateral", "directional"] {
         let lp = paper_loop(name);
         let mut structure = LoopStructure::like(lp.compensator());
-        structure.gain_sign = GainSign::Either;
+        structure.gain_sign = GainSign::Both;
         for criterion in Criterion::ALL {
             let t = tune(&lp, &structure, criterion, &seeded(&lp)).unwrap();
             check_recomputed(&lp, &t);
@@ -267,7 +267,7 @@ fn lateral_divergence_survives_the_paper_criterion_and_is_reported() {
     // pitch divergence, and the verdict says so.
     let lp = paper_loop("lateral");
     let mut structure = LoopStructure::like(lp.compensator());
-    structure.gain_sign = GainSign::Either;
+    structure.gain_sign = GainSign::Both;
     let t = tune(&lp, &structure, Criterion::NutationDamping, &seeded(&lp)).unwrap();
     check_recomputed(&lp, &t);
     let rhp: Vec<f64> = t
@@ -329,7 +329,7 @@ fn physical_model_designs_recompute_and_beat_the_paper_gains() {
     for name in ["longitudinal", "directional"] {
         let lp = on_model(name, ModelId::Physical);
         let mut structure = LoopStructure::like(lp.compensator());
-        structure.gain_sign = GainSign::Either;
+        structure.gain_sign = GainSign::Both;
         let t = tune(&lp, &structure, Criterion::AllModesDamping, &seeded(&lp)).unwrap();
         check_recomputed(&lp, &t);
         let paper =
@@ -355,7 +355,7 @@ fn corrected_designs_on_the_physical_model_have_no_divergence() {
     for name in ["longitudinal", "lateral", "directional"] {
         let lp = on_model(name, ModelId::Physical);
         let mut structure = LoopStructure::like(lp.compensator());
-        structure.gain_sign = GainSign::Either;
+        structure.gain_sign = GainSign::Both;
         structure.gain_abs[1] = 1e7;
         let t = tune(
             &lp,

@@ -7,6 +7,7 @@
 //!   feedback path `H`, negative feedback means `u = r - H y`, closed loop `G / (1 + G H)`.
 //! - State-space systems are continuous time `x' = A x + B u`, `y = C x + D u`.
 
+pub mod choice;
 pub mod controllability;
 pub mod damp;
 pub mod error;
@@ -27,14 +28,14 @@ pub use poly::Polynomial;
 pub use ss::StateSpace;
 pub use tf::{Cancellation, MINREAL_DEFAULT_TOL, TransferFunction};
 
-/// The sign with which a feedback path is summed into the reference.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum FeedbackSign {
-    /// `u = r - H y`; closed loop `G / (1 + G H)`.
-    Negative,
-    /// `u = r + H y`; closed loop `G / (1 - G H)`.
-    Positive,
+choice! {
+    /// The sign with which a feedback path is summed into the reference.
+    pub enum FeedbackSign("feedback sign") {
+        /// `u = r - H y`; closed loop `G / (1 + G H)`.
+        Negative = "negative",
+        /// `u = r + H y`; closed loop `G / (1 - G H)`.
+        Positive = "positive",
+    }
 }
 
 impl FeedbackSign {
@@ -43,14 +44,6 @@ impl FeedbackSign {
         match self {
             FeedbackSign::Negative => -1.0,
             FeedbackSign::Positive => 1.0,
-        }
-    }
-
-    /// `negative` or `positive`, as in JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            FeedbackSign::Negative => "negative",
-            FeedbackSign::Positive => "positive",
         }
     }
 

@@ -40,6 +40,12 @@ pub enum DualspinError {
         /// The identification step.
         step: &'static str,
     },
+    /// An orbit could not be built.
+    #[error(transparent)]
+    Orbit(#[from] orbit::OrbitError),
+    /// The nonlinear model's angles reached gimbal lock (±90° of the middle angle).
+    #[error("gimbal lock of the Euler angles at the linearisation point")]
+    GimbalLock,
     /// A linear-systems construction failed.
     #[error(transparent)]
     Lti(#[from] lti::LtiError),

@@ -16,6 +16,8 @@
 //!   coupling and the roll torque bias; A(w2, ν̇) for elliptic orbits.
 //! * [`gravity_gradient`]: exact torque, its linearisation, inclined-orbit terms.
 //! * [`mod@findings`]: the audited contradictions of the paper, as data.
+//! * [`frame`]: the stability frame (LVLH or equatorial) of the angles.
+//! * [`model_id`]: the names of the models.
 //! * [`kinematics`]: which attitude angles; their effect on the kinematic rows.
 //! * [`states`]: state and input names and indices.
 //! * [`timevarying`]: paper-fidelity and consistent models with orbit-varying coefficients.
@@ -27,9 +29,11 @@
 pub mod consistent;
 pub mod error;
 pub mod findings;
+pub mod frame;
 pub mod gravity_gradient;
 pub mod identify;
 pub mod kinematics;
+pub mod model_id;
 pub mod modes;
 pub mod motor;
 pub mod nonlinear;
@@ -42,8 +46,10 @@ pub mod timevarying;
 pub use consistent::{AffineModel, ConsistentModel};
 pub use error::DualspinError;
 pub use findings::{Finding, findings};
+pub use frame::ReferenceFrame;
 pub use identify::{Identification, dimensional_example, identify_from_paper};
 pub use kinematics::AttitudeAngles;
+pub use model_id::ModelId;
 pub use motor::DespinMotor;
 pub use paper_form::{PaperElements, PaperGravityGradient};
 pub use params::{GravityGradientCoeffs, ParamValues, PhysicalParams};

@@ -22,7 +22,7 @@ pub mod motor;
 
 pub use attitude::EulerSequence;
 pub use energy_sink::{EnergySink, EnergySinkMode, closed_loop_energy_sink, passive_energy_sink};
-pub use frame::{OrbitSample, StabilityFrame};
+pub use frame::{OrbitSample, ReferenceFrame};
 pub use linearize::{Linearization, linearize};
 pub use model::{MotorDrive, NONLINEAR_STATES, NonlinearModel, NonlinearOptions, NonlinearState};
 pub use motor::split_motor;

@@ -63,7 +63,6 @@
 //! cos β), K = 3 w2 (s² K_ss + s c K_sc + c² K_cc) and T₀ likewise, with s = −sin β, c = cos β
 //! and the three constant matrices precomputed; `eval` only combines them.
 
-use crate::DualspinError;
 use crate::consistent::{ConsistentModel, REFERENCE_RATE_ENTRIES};
 use crate::gravity_gradient::{linearised, total_inertia_kgm2};
 use crate::paper_form::PaperElements;
@@ -71,6 +70,7 @@ use crate::params::PhysicalParams;
 use crate::states::{
     CONSISTENT_STATES, DELTA_OMEGA, INPUTS, P, PAPER_STATES, PHI, PSI, Q, R, THETA,
 };
+use crate::{DualspinError, ModelId};
 use lti::StateSpace;
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use orbit::OrbitRates;
@@ -104,20 +104,12 @@ impl Default for Variation {
     }
 }
 
-/// Which stability frame the angles are measured from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ReferenceFrame {
-    /// Orbit-referenced LVLH axes (Y_S = +orbit normal), turning at ν̇.
-    Lvlh,
-    /// Equatorially referenced axes (Y_S = +pole, spin axis parallel to the pole), turning at α̇.
-    Equatorial,
-}
+pub use crate::frame::ReferenceFrame;
 
 /// A linear attitude model whose coefficients follow the orbit (module docs).
 pub trait TimeVaryingModel {
-    /// A short name for output headers.
-    fn name(&self) -> &'static str;
+    /// Which model this is (recorded in every output header).
+    fn model_id(&self) -> ModelId;
     /// The reference frame of the angles.
     fn frame(&self) -> ReferenceFrame;
     /// Number of states.
@@ -135,6 +127,7 @@ pub trait TimeVaryingModel {
 /// The paper-fidelity model (module docs).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PaperTimeVarying {
+    id: ModelId,
     elements: PaperElements,
     n0_rad_s: f64,
     mu_km3_s2: f64,
@@ -144,7 +137,9 @@ pub struct PaperTimeVarying {
 impl PaperTimeVarying {
     /// The model for the printed (or derived) `elements`, whose gravity-gradient entries are the
     /// circular-orbit values at mean motion `n0_rad_s` (> 0). `mu_km3_s2` is used only by
-    /// [`PaperTimeVarying::eval_from_position`].
+    /// [`PaperTimeVarying::eval_from_position`]. The model is [`ModelId::PaperEq2`] when the
+    /// gravity-gradient entries A14, A25, A35 are all zero (Eq. 2 is Eq. 6 without them), else
+    /// [`ModelId::PaperEq6`].
     pub fn new(
         elements: &PaperElements,
         n0_rad_s: f64,
@@ -155,7 +150,15 @@ impl PaperTimeVarying {
                 return Err(DualspinError::NotPositive { what, value: v });
             }
         }
+        let no_gravity_gradient = [elements.a14, elements.a25, elements.a35]
+            .iter()
+            .all(|v| *v == 0.0);
         Ok(Self {
+            id: if no_gravity_gradient {
+                ModelId::PaperEq2
+            } else {
+                ModelId::PaperEq6
+            },
             elements: *elements,
             n0_rad_s,
             mu_km3_s2,
@@ -196,8 +199,8 @@ impl PaperTimeVarying {
 }
 
 impl TimeVaryingModel for PaperTimeVarying {
-    fn name(&self) -> &'static str {
-        "paper"
+    fn model_id(&self) -> ModelId {
+        self.id
     }
     fn frame(&self) -> ReferenceFrame {
         ReferenceFrame::Lvlh
@@ -385,8 +388,8 @@ fn gg_parts(params: &PhysicalParams) -> GgParts {
 }
 
 impl TimeVaryingModel for PhysicalTimeVarying {
-    fn name(&self) -> &'static str {
-        "physical"
+    fn model_id(&self) -> ModelId {
+        ModelId::Physical
     }
     fn frame(&self) -> ReferenceFrame {
         self.frame

@@ -11,9 +11,9 @@
 //! affine model's value at x_ref are checked against the nonlinear right-hand side of the true
 //! vehicle directly.
 
-use model::nonlinear::{EulerSequence, NonlinearModel, OrbitSample, StabilityFrame, linearize};
+use model::nonlinear::{EulerSequence, NonlinearModel, OrbitSample, ReferenceFrame, linearize};
 use model::states::{P, Q, THETA};
-use model::timevarying::{PhysicalTimeVarying, ReferenceFrame, a_matrix_at};
+use model::timevarying::{PhysicalTimeVarying, a_matrix_at};
 use model::{ConsistentModel, PhysicalParams, dimensional_example};
 use nalgebra::{DMatrix, SVector};
 use orbit::Orbit;
@@ -34,7 +34,7 @@ fn shifted_params(p: &PhysicalParams, frame_rate_rad_s: f64) -> PhysicalParams {
     PhysicalParams::new(v).expect("a small change of two valid rates stays valid")
 }
 
-fn check_orbit(orbit: Orbit, frame: ReferenceFrame, stability: StabilityFrame) {
+fn check_orbit(orbit: Orbit, frame: ReferenceFrame, stability: ReferenceFrame) {
     let p = dimensional_example().expect("identifies");
     // The example's mean motion is the paper orbit's (same period, 7225.67 s).
     assert!((p.mean_motion_rad_s() / orbit.mean_motion_rad_s() - 1.0).abs() < 1e-12);
@@ -123,10 +123,10 @@ fn check_orbit(orbit: Orbit, frame: ReferenceFrame, stability: StabilityFrame) {
 #[test]
 fn reference_jacobian_matches_finite_differences_lvlh_e02() {
     let orbit = Orbit::paper(0.2, 0.0).expect("paper orbit");
-    check_orbit(orbit, ReferenceFrame::Lvlh, StabilityFrame::Lvlh);
+    check_orbit(orbit, ReferenceFrame::Lvlh, ReferenceFrame::Lvlh);
     // LVLH: inclination has no effect on the model, and the nonlinear sample agrees.
     let inclined = Orbit::paper(0.2, 30f64.to_radians()).expect("paper orbit");
-    check_orbit(inclined, ReferenceFrame::Lvlh, StabilityFrame::Lvlh);
+    check_orbit(inclined, ReferenceFrame::Lvlh, ReferenceFrame::Lvlh);
 }
 
 #[test]
@@ -135,7 +135,7 @@ fn reference_jacobian_matches_finite_differences_equatorial_e02() {
     check_orbit(
         orbit,
         ReferenceFrame::Equatorial,
-        StabilityFrame::Equatorial,
+        ReferenceFrame::Equatorial,
     );
 }
 

@@ -2,7 +2,7 @@
 //! and, reduced as the paper reduces it, against the paper-form model.
 
 use model::nonlinear::{
-    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, OrbitSample, StabilityFrame,
+    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, OrbitSample, ReferenceFrame,
     linearize,
 };
 use model::paper_form::PaperElements;
@@ -15,7 +15,7 @@ use orbit::{AnomalyAtEpoch, Orbit};
 /// finite-difference zero is ~1e-15 of the row scale, not exactly 0).
 const REL_TOL: f64 = 1e-6;
 
-fn circular_sample(n0: f64, t_s: f64, frame: StabilityFrame) -> OrbitSample {
+fn circular_sample(n0: f64, t_s: f64, frame: ReferenceFrame) -> OrbitSample {
     let orbit = Orbit::from_period(
         std::f64::consts::TAU / n0,
         0.0,
@@ -58,7 +58,7 @@ fn jacobian_equals_the_consistent_model_for_every_euler_sequence() {
     let n0 = p.mean_motion_rad_s();
     let model = NonlinearModel::from_params(&p).expect("k > 0");
     // An arbitrary time on the circular orbit: the model is time-invariant in S.
-    let sample = circular_sample(n0, 1234.5, StabilityFrame::Lvlh);
+    let sample = circular_sample(n0, 1234.5, ReferenceFrame::Lvlh);
     for seq in EulerSequence::ALL {
         let lin = linearize(&model, &sample, seq).expect("nominal far from gimbal lock");
         let cm = ConsistentModel::with_angles(&p, seq.angles()).circular();
@@ -85,13 +85,13 @@ fn equatorial_frame_equals_lvlh_in_an_equatorial_orbit() {
     let n0 = p.mean_motion_rad_s();
     let a = linearize(
         &model,
-        &circular_sample(n0, 500.0, StabilityFrame::Lvlh),
+        &circular_sample(n0, 500.0, ReferenceFrame::Lvlh),
         EulerSequence::Euler321,
     )
     .expect("regular");
     let b = linearize(
         &model,
-        &circular_sample(n0, 500.0, StabilityFrame::Equatorial),
+        &circular_sample(n0, 500.0, ReferenceFrame::Equatorial),
         EulerSequence::Euler321,
     )
     .expect("regular");

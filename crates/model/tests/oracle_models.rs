@@ -2,6 +2,7 @@
 //! tests/oracles/dualspin_consistent.json (sympy Jacobian of the nonlinear equations, numpy
 //! eigenvalues) and against the paper's printed numbers.
 
+use lti::Complex64;
 use model::AttitudeAngles;
 use model::consistent::ConsistentModel;
 use model::identify::{A35Reading, identify, identify_from_paper, paper_mean_motion_rad_s};
@@ -9,7 +10,6 @@ use model::modes::{eigenvalues, highest_frequency, most_unstable};
 use model::paper::{EQ2, EQ6};
 use model::paper_form::{PaperElements, PaperGravityGradient};
 use model::params::{ParamValues, PhysicalParams, rotor_rate_rel_from_inertial_momentum};
-use lti::Complex64;
 use serde_json::Value;
 
 const ORACLE: &str = include_str!("../../../tests/oracles/dualspin_consistent.json");

@@ -5,8 +5,8 @@ use crate::ScenarioError;
 use crate::types::{ModelId, Scenario};
 use design::SensedState;
 use design::analysis::LoopAnalysis;
-use model::states::DELTA_E;
 use lti::{Complex64, ModeInfo, PBH_DEFAULT_TOL};
+use model::states::DELTA_E;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -69,7 +69,7 @@ impl Scenario {
             }
         };
         let mut models = BTreeMap::new();
-        for id in ModelId::ALL {
+        for id in ModelId::LINEAR {
             let err = model_err(format!("models.{}", id.name()));
             models.insert(id.name(), self.model_analysis(id).map_err(|e| err(&e))?);
         }

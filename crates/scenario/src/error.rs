@@ -72,4 +72,22 @@ pub enum ScenarioError {
         /// What the model rejected.
         reason: String,
     },
+    /// A reference-input file could not be read.
+    #[error("cannot read input file {path}: {reason}")]
+    InputIo {
+        /// The path given.
+        path: String,
+        /// The operating system's reason.
+        reason: String,
+    },
+    /// A reference-input file is malformed.
+    #[error("input file {path}, line {line}: {reason}")]
+    InputFile {
+        /// The path given.
+        path: String,
+        /// The 1-based line (0: the file as a whole).
+        line: usize,
+        /// What is wrong.
+        reason: String,
+    },
 }

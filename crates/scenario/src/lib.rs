@@ -10,12 +10,15 @@
 
 pub mod analysis;
 pub mod error;
+pub mod input;
+mod orbit;
 mod parse;
 mod plants;
 pub mod reader;
 mod types;
 
 pub use error::ScenarioError;
+pub use input::{InputChoice, InputKind, ReferenceInput};
 pub use types::*;
 
 /// The paper's Palapa B2R scenario, as a commented TOML file.

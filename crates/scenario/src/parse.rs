@@ -1,15 +1,16 @@
 //! Reading a scenario table into validated types, section by section. Every absent optional
 //! section or field takes the paper's value, documented in `default.toml`.
 
-use crate::ScenarioError;
+use crate::input::InputKind;
 use crate::reader::Section;
 use crate::types::*;
+use crate::{ReferenceInput, ScenarioError};
 use design::{Compensator, SensedState};
+use lti::FeedbackSign;
 use model::identify::dimensional_example;
 use model::paper::EQ6;
 use model::paper_form::PaperElements;
 use model::params::{GravityGradientCoeffs, ParamValues, PhysicalParams};
-use lti::FeedbackSign;
 
 pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
     let name = root.opt_str("name")?.unwrap_or("unnamed").to_string();
@@ -60,7 +61,7 @@ pub(crate) const DEFAULT_ORBIT: OrbitSpec = OrbitSpec {
 pub(crate) const DEFAULT_SIMULATION: SimulationSpec = SimulationSpec {
     duration_s: 500.0,
     dt_s: 0.01,
-    input: InputSpec::Doublet {
+    input: ReferenceInput::Doublet {
         amplitude_v: 1.0,
         width_s: 1.0,
     },
@@ -176,15 +177,18 @@ fn loop_spec(s: &Section) -> Result<LoopSpec, ScenarioError> {
     let model = s
         .opt_choice("model", &ModelId::NAMES, ModelId::parse)?
         .ok_or_else(|| missing(s, "model", "one of paper_eq2, paper_eq6, physical"))?;
+    if !model.is_linear() {
+        return Err(ScenarioError::InvalidChoice {
+            field: s.field("model"),
+            found: model.name().to_string(),
+            valid: ModelId::LINEAR.map(ModelId::name).join(", "),
+        });
+    }
     let sensed = s
         .opt_choice("sensed", &SensedState::NAMES, SensedState::parse)?
         .ok_or_else(|| missing(s, "sensed", "one of p, q, r, phi, theta, psi"))?;
     let feedback = s
-        .opt_choice("feedback", &["negative", "positive"], |v| match v {
-            "negative" => Some(FeedbackSign::Negative),
-            "positive" => Some(FeedbackSign::Positive),
-            _ => None,
-        })?
+        .opt_choice("feedback", &FeedbackSign::NAMES, FeedbackSign::parse)?
         .ok_or_else(|| missing(s, "feedback", "\"negative\" or \"positive\""))?;
     let gain = s.f64("gain")?;
     let zeros = s.f64_list_or_empty("zeros")?;
@@ -218,26 +222,13 @@ fn simulation(s: &Section) -> Result<SimulationSpec, ScenarioError> {
         dt_s > 0.0 && dt_s <= duration_s,
         "0 < dt_s <= duration_s",
     )?;
-    const KINDS: [&str; 4] = ["none", "impulse", "step", "doublet"];
     let kind = s
-        .opt_choice("input", &KINDS, |v| KINDS.iter().position(|k| *k == v))?
-        .unwrap_or(3);
+        .opt_choice("input", &InputKind::NAMES, InputKind::parse)?
+        .unwrap_or(InputKind::Doublet);
     let amplitude = s.f64_or("input_amplitude_v", 1.0)?;
     let width_s = s.f64_or("input_width_s", 1.0)?;
     s.check("input_width_s", width_s, width_s > 0.0, "a width > 0 s")?;
-    let input = match KINDS[kind] {
-        "none" => InputSpec::None,
-        "impulse" => InputSpec::Impulse {
-            area_v_s: amplitude,
-        },
-        "step" => InputSpec::Step {
-            amplitude_v: amplitude,
-        },
-        _ => InputSpec::Doublet {
-            amplitude_v: amplitude,
-            width_s,
-        },
-    };
+    let input = ReferenceInput::of_kind(kind, amplitude, width_s);
     s.finish()?;
     Ok(SimulationSpec {
         duration_s,

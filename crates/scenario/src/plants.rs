@@ -3,9 +3,9 @@
 use crate::ScenarioError;
 use crate::types::{LoopSpec, ModelId, Scenario};
 use design::Loop;
+use lti::{Complex64, StateSpace};
 use model::ConsistentModel;
 use model::states::DELTA_E;
-use lti::{Complex64, StateSpace};
 
 impl Scenario {
     /// The plant model `id` as a state space with inputs [δe, δn] and every state as an output:
@@ -18,6 +18,16 @@ impl Scenario {
             ModelId::PaperEq6 => elements.state_space(),
             ModelId::Physical => {
                 ConsistentModel::new(&self.spacecraft.physical).circular_state_space()
+            }
+            ModelId::Nonlinear => {
+                return Err(ScenarioError::InvalidChoice {
+                    field: "model".into(),
+                    found: id.name().to_string(),
+                    valid: format!(
+                        "{} (the nonlinear model has no state space; its Jacobian is `physical`)",
+                        ModelId::LINEAR.map(ModelId::name).join(", ")
+                    ),
+                });
             }
         };
         built.map_err(|e| ScenarioError::Model {

@@ -1,9 +1,10 @@
 //! The validated scenario types.
 
+use crate::ReferenceInput;
 use design::{Compensator, SensedState};
+use lti::FeedbackSign;
 use model::paper_form::PaperElements;
 use model::params::PhysicalParams;
-use lti::FeedbackSign;
 use serde::Serialize;
 
 /// A validated scenario.
@@ -31,37 +32,7 @@ pub struct Spacecraft {
     pub physical: PhysicalParams,
 }
 
-/// The plant models a loop can be closed around.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ModelId {
-    /// The paper's printed Eq. 2 (no gravity gradient), 6 states.
-    PaperEq2,
-    /// The paper's printed Eq. 6 (with gravity gradient), 6 states.
-    PaperEq6,
-    /// The physically consistent 7-state model in the scenario's circular orbit.
-    Physical,
-}
-
-impl ModelId {
-    /// Every model, in report order.
-    pub const ALL: [ModelId; 3] = [ModelId::PaperEq2, ModelId::PaperEq6, ModelId::Physical];
-    /// The names accepted in scenario files and on the command line.
-    pub const NAMES: [&'static str; 3] = ["paper_eq2", "paper_eq6", "physical"];
-
-    /// The name used in files and JSON.
-    pub fn name(self) -> &'static str {
-        Self::NAMES[self as usize]
-    }
-
-    /// Parses a name; `None` if unknown.
-    pub fn parse(s: &str) -> Option<Self> {
-        Self::NAMES
-            .iter()
-            .position(|n| *n == s)
-            .map(|i| Self::ALL[i])
-    }
-}
+pub use model::ModelId;
 
 /// Keplerian orbit settings (validated: period > 0, 0 ≤ e < 1, finite angles).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -93,6 +64,18 @@ pub struct LoopSpec {
     pub feedback: FeedbackSign,
 }
 
+lti::choice! {
+    /// The paper's three loops.
+    pub enum LoopId("loop") {
+        /// θ-feedback (Eq. 5), the longitudinal (pitch) loop.
+        Longitudinal = "longitudinal",
+        /// p-feedback (Eq. 8), the lateral (roll) loop.
+        Lateral = "lateral",
+        /// r-feedback (Eq. 9), the directional (yaw) loop.
+        Directional = "directional",
+    }
+}
+
 /// The paper's three loops.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Loops {
@@ -106,7 +89,7 @@ pub struct Loops {
 
 impl Loops {
     /// The loop names, in order.
-    pub const NAMES: [&'static str; 3] = ["longitudinal", "lateral", "directional"];
+    pub const NAMES: [&'static str; 3] = LoopId::NAMES;
 
     /// `(name, loop)` pairs in order.
     pub fn iter(&self) -> [(&'static str, &LoopSpec); 3] {
@@ -119,45 +102,26 @@ impl Loops {
 
     /// The loop of a given name.
     pub fn get(&self, name: &str) -> Option<&LoopSpec> {
-        self.iter()
-            .into_iter()
-            .find(|(n, _)| *n == name)
-            .map(|(_, l)| l)
+        LoopId::parse(name).map(|id| self.of(id))
+    }
+
+    /// The loop `id`.
+    pub fn of(&self, id: LoopId) -> &LoopSpec {
+        match id {
+            LoopId::Longitudinal => &self.longitudinal,
+            LoopId::Lateral => &self.lateral,
+            LoopId::Directional => &self.directional,
+        }
     }
 }
 
-/// The reference input δe_ref of a simulation.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(rename_all = "snake_case", tag = "kind")]
-pub enum InputSpec {
-    /// No reference input.
-    None,
-    /// An impulse of the given area, V·s.
-    Impulse {
-        /// Area, V·s.
-        area_v_s: f64,
-    },
-    /// A step of the given amplitude, V.
-    Step {
-        /// Amplitude, V.
-        amplitude_v: f64,
-    },
-    /// A doublet: +A on [0, w), −A on [w, 2w).
-    Doublet {
-        /// Amplitude, V.
-        amplitude_v: f64,
-        /// Width of each half, s.
-        width_s: f64,
-    },
-}
-
 /// Simulation settings.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SimulationSpec {
     /// Duration, s (> 0).
     pub duration_s: f64,
     /// Output step, s (> 0).
     pub dt_s: f64,
-    /// The reference input.
-    pub input: InputSpec,
+    /// The reference input (none, impulse, step or doublet in a file).
+    pub input: ReferenceInput,
 }

@@ -1,6 +1,6 @@
 //! The scenario format: the embedded default, and every error path of the reader.
 
-use scenario::{DEFAULT_TOML, InputSpec, ModelId, Scenario, ScenarioError};
+use scenario::{DEFAULT_TOML, ModelId, ReferenceInput, Scenario, ScenarioError};
 
 /// The default scenario with `from` replaced by `to` (which must occur exactly once).
 fn edited(from: &str, to: &str) -> String {
@@ -27,7 +27,7 @@ fn default_scenario_is_the_paper() {
     assert_eq!(s.loops.longitudinal.compensator.gain(), -29800.0);
     assert_eq!(s.loops.lateral.compensator.poles().len(), 2);
     assert_eq!(s.loops.directional.compensator.gain(), 300000.0);
-    assert!(matches!(s.simulation.input, InputSpec::Doublet { .. }));
+    assert!(matches!(s.simulation.input, ReferenceInput::Doublet { .. }));
 }
 
 #[test]
@@ -73,10 +73,7 @@ fn minimal_file_takes_the_paper_defaults() {
     let d = Scenario::paper_default();
     assert_eq!(s.spacecraft.paper_elements, d.spacecraft.paper_elements);
     // Absent [spacecraft.physical] takes the reconstructed set at full precision.
-    assert_eq!(
-        s.spacecraft.physical,
-        model::dimensional_example().unwrap()
-    );
+    assert_eq!(s.spacecraft.physical, model::dimensional_example().unwrap());
     assert_eq!(s.orbit, d.orbit);
     assert_eq!(s.simulation, d.simulation);
 }

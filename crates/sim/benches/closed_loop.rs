@@ -13,10 +13,10 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use model::timevarying::PaperTimeVarying;
 use orbit::Orbit;
+use scenario::ReferenceInput;
 use scenario::Scenario;
 use sim::closed_loop::report::run_with_metrics;
 use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, simulate};
-use sim::input::ReferenceInput;
 use std::hint::black_box;
 
 fn lateral(orbit: &Orbit) -> ClosedLoop {

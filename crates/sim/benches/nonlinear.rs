@@ -18,11 +18,11 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use design::{Compensator, Loop, SensedState};
+use lti::FeedbackSign;
 use model::nonlinear::{
-    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
+    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, ReferenceFrame,
 };
 use model::{ConsistentModel, dimensional_example};
-use lti::FeedbackSign;
 use nalgebra::SVector;
 use orbit::Orbit;
 use sim::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup, simulate_nonlinear};
@@ -36,7 +36,7 @@ fn setup() -> (NonlinearSetup, Loop) {
     let setup = NonlinearSetup {
         model: NonlinearModel::from_params(&p).expect("k > 0"),
         orbit: Orbit::paper(0.2, 30f64.to_radians()).expect("paper orbit"),
-        frame: StabilityFrame::Lvlh,
+        frame: ReferenceFrame::Lvlh,
         sequence: EulerSequence::Euler321,
     };
     let plant = ConsistentModel::new(&p)

@@ -13,6 +13,16 @@ pub enum SimError {
         /// What was found.
         found: String,
     },
+    /// A study's override (a field of [`crate::study::Overrides`]) is outside its valid range.
+    #[error("{field}: expected {expected}, found {found}")]
+    InvalidOverride {
+        /// The [`crate::study::Overrides`] field.
+        field: &'static str,
+        /// What was expected.
+        expected: String,
+        /// What was found.
+        found: String,
+    },
     /// A vector or matrix had the wrong size.
     #[error("{what}: expected dimension {expected}, found {found}")]
     Dimension {
@@ -63,6 +73,9 @@ pub enum SimError {
         /// What is wrong with it.
         reason: String,
     },
+    /// An error of the scenario crate (a scenario field or a reference input).
+    #[error(transparent)]
+    Scenario(#[from] scenario::ScenarioError),
     /// An error of the orbit crate.
     #[error(transparent)]
     Orbit(#[from] orbit::OrbitError),

@@ -2,11 +2,12 @@
 
 pub mod closed_loop;
 pub mod error;
-pub mod input;
 pub mod integrate;
 pub mod metrics;
 pub mod nonlinear;
 pub mod output;
+pub mod study;
 pub mod sweep;
 
 pub use error::SimError;
+pub use study::{InitialKind, IntegratorKind, Overrides, Span, Study, StudyResult};

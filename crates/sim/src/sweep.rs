@@ -3,6 +3,9 @@
 
 use crate::SimError;
 use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Largest number of values a range may expand to (a typo guard: 0:1:1e-9 is not a sweep).
 pub const MAX_RANGE_VALUES: usize = 100_000;
@@ -62,6 +65,57 @@ where
         .collect()
 }
 
+/// Runs `case(index, item)` for every item in parallel and hands each result to `sink` **in
+/// index order, as soon as it and every earlier one are done** (a reorder buffer), so a long
+/// sweep streams its rows and an interrupted one keeps every row already written. The first
+/// error of `sink` stops the sweep: cases not yet started are skipped, and the error returned.
+pub fn run_ordered<T, R, E, F, S>(items: &[T], case: F, sink: S) -> Result<(), E>
+where
+    T: Sync,
+    R: Send,
+    E: Send,
+    F: Fn(usize, &T) -> R + Sync,
+    S: FnMut(usize, R) -> Result<(), E> + Send,
+{
+    struct Order<R, S, E> {
+        next: usize,
+        pending: BTreeMap<usize, R>,
+        sink: S,
+        error: Option<E>,
+    }
+    let state = Mutex::new(Order {
+        next: 0,
+        pending: BTreeMap::new(),
+        sink,
+        error: None,
+    });
+    let failed = AtomicBool::new(false);
+    items.par_iter().enumerate().for_each(|(k, item)| {
+        if failed.load(Ordering::Relaxed) {
+            return;
+        }
+        let r = case(k, item);
+        let mut g = state.lock().unwrap_or_else(|p| p.into_inner());
+        let o = &mut *g;
+        if o.error.is_some() {
+            return;
+        }
+        o.pending.insert(k, r);
+        while let Some(r) = o.pending.remove(&o.next) {
+            if let Err(e) = (o.sink)(o.next, r) {
+                o.error = Some(e);
+                failed.store(true, Ordering::Relaxed);
+                return;
+            }
+            o.next += 1;
+        }
+    });
+    match state.into_inner().unwrap_or_else(|p| p.into_inner()).error {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -76,6 +130,41 @@ mod tests {
         let g = grid(&[0.0, 0.1], &[0.0, 10.0, 20.0]);
         assert_eq!(g.len(), 6);
         assert_eq!(g[4], (0.1, 10.0));
+    }
+
+    #[test]
+    fn ordered_sink_sees_every_index_once_in_order_and_stops_at_its_error() {
+        let items: Vec<u64> = (0..200).collect();
+        let mut seen = Vec::new();
+        run_ordered(
+            &items,
+            |_, v| v * 2,
+            |k, r| {
+                seen.push((k, r));
+                Ok::<(), ()>(())
+            },
+        )
+        .unwrap();
+        assert!(
+            seen.iter()
+                .enumerate()
+                .all(|(i, (k, r))| *k == i && *r == 2 * i as u64)
+        );
+        assert_eq!(seen.len(), 200);
+        let mut written = 0;
+        let err = run_ordered(
+            &items,
+            |_, v| *v,
+            |k, _| {
+                if k == 50 {
+                    return Err(k);
+                }
+                written += 1;
+                Ok(())
+            },
+        );
+        assert_eq!(err, Err(50));
+        assert_eq!(written, 50, "rows 0..50 were delivered before the error");
     }
 
     #[test]

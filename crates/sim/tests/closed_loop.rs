@@ -5,9 +5,9 @@ use common::paper_loop;
 
 use model::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
 use orbit::Orbit;
+use scenario::ReferenceInput;
 use scenario::Scenario;
 use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, simulate};
-use sim::input::ReferenceInput;
 
 fn physical_loop(name: &str, frame: ReferenceFrame) -> ClosedLoop {
     let s = Scenario::paper_default();
@@ -190,8 +190,12 @@ fn delta_n_has_zero_mean_over_an_orbit() {
         }
         let mean = sum / steps as f64;
         // |δn| reaches 0.53 n0 at e = 0.2; its mean is zero to rounding.
-        assert!(peak > 0.4 * n0, "{}", m.name());
-        assert!(mean.abs() < 1e-12 * n0, "{}: mean δn {mean:e}", m.name());
+        assert!(peak > 0.4 * n0, "{}", m.model_id());
+        assert!(
+            mean.abs() < 1e-12 * n0,
+            "{}: mean δn {mean:e}",
+            m.model_id()
+        );
     }
 }
 

@@ -13,8 +13,8 @@ mod common;
 use common::paper_loop;
 
 use orbit::Orbit;
+use scenario::ReferenceInput;
 use sim::closed_loop::{InitialState, Integrator, RunConfig, simulate};
-use sim::input::ReferenceInput;
 
 fn run(name: &str, integrator: Integrator) -> Vec<Vec<f64>> {
     let orbit = Orbit::paper(0.2, 30f64.to_radians()).unwrap();

@@ -6,8 +6,8 @@ mod common;
 use common::paper_loop;
 
 use orbit::Orbit;
+use scenario::ReferenceInput;
 use sim::closed_loop::{InitialState, Integrator, RunConfig, simulate};
-use sim::input::ReferenceInput;
 
 const ORACLE: &str = include_str!("../../../tests/oracles/sim_closed_loop.json");
 
@@ -26,7 +26,9 @@ fn exact_runs_match_python_control_forced_response() {
         let cfg = RunConfig {
             duration_s: 30.0,
             dt_s: 0.01,
-            input: ReferenceInput::Samples(corners.clone()),
+            input: ReferenceInput::Samples {
+                points: corners.clone(),
+            },
             integrator: Integrator::Exact,
             initial: InitialState::Zero,
         };

@@ -40,13 +40,13 @@
 //! alone diverges in pitch even in a circular orbit.)
 
 use model::PhysicalParams;
-use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
-use model::timevarying::{Linearisation, PhysicalTimeVarying, ReferenceFrame};
+use model::nonlinear::{EulerSequence, NonlinearModel, ReferenceFrame};
+use model::timevarying::{Linearisation, PhysicalTimeVarying};
 use nalgebra::SVector;
 use orbit::Orbit;
+use scenario::ReferenceInput;
 use scenario::Scenario;
 use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, simulate};
-use sim::input::ReferenceInput;
 use sim::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup, simulate_nonlinear_from};
 
 /// Output step, s: 720 samples per orbit resolve the orbital-period motion.
@@ -123,8 +123,8 @@ fn runs(e: f64, incl_deg: f64, frame: ReferenceFrame, orbits: f64) -> Runs {
         model: NonlinearModel::from_params(&p).expect("k > 0"),
         orbit,
         frame: match frame {
-            ReferenceFrame::Lvlh => StabilityFrame::Lvlh,
-            ReferenceFrame::Equatorial => StabilityFrame::Equatorial,
+            ReferenceFrame::Lvlh => ReferenceFrame::Lvlh,
+            ReferenceFrame::Equatorial => ReferenceFrame::Equatorial,
         },
         sequence: EulerSequence::Euler321,
     };

@@ -11,9 +11,9 @@
 //! should be linearised about the trimmed equilibrium (φ_eq ≠ 0), not the nominal.
 
 use design::{Compensator, Loop, SensedState};
-use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
-use model::{ConsistentModel, dimensional_example};
 use lti::FeedbackSign;
+use model::nonlinear::{EulerSequence, NonlinearModel, ReferenceFrame};
+use model::{ConsistentModel, dimensional_example};
 use nalgebra::SVector;
 use orbit::{Orbit, Propagator};
 use sim::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, OdeSystem, Output};
@@ -96,7 +96,7 @@ fn eccentric_orbit_long_period_yaw_needs_the_q_phi_kinematic_term() {
     let setup = NonlinearSetup {
         model: NonlinearModel::from_params(&p).expect("k > 0"),
         orbit,
-        frame: StabilityFrame::Lvlh,
+        frame: ReferenceFrame::Lvlh,
         sequence: EulerSequence::Euler321,
     };
     let plant = ConsistentModel::new(&p)

@@ -2,12 +2,12 @@
 //! open motor circuit, and what the DANDE loops change.
 
 use design::{Compensator, Loop, SensedState};
+use lti::{FeedbackSign, StateSpace, TransferFunction};
 use model::nonlinear::{
-    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
+    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, ReferenceFrame,
     closed_loop_energy_sink, passive_energy_sink, split_motor,
 };
 use model::{ConsistentModel, dimensional_example};
-use lti::{FeedbackSign, StateSpace, TransferFunction};
 use nalgebra::{DVector, SVector};
 use orbit::Orbit;
 use sim::nonlinear::{
@@ -18,7 +18,7 @@ fn setup(model: NonlinearModel) -> NonlinearSetup {
     NonlinearSetup {
         model,
         orbit: Orbit::paper(0.0, 0.0).expect("paper orbit"),
-        frame: StabilityFrame::Lvlh,
+        frame: ReferenceFrame::Lvlh,
         sequence: EulerSequence::Euler321,
     }
 }

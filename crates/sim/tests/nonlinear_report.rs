@@ -1,14 +1,14 @@
 //! `dualspin simulate --model nonlinear`'s library path: the report's metrics against the linear
 //! runs' (sim::closed_loop on the physical model) and the impulse input.
 
-use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
-use model::timevarying::{PhysicalTimeVarying, ReferenceFrame};
+use model::nonlinear::{EulerSequence, NonlinearModel, ReferenceFrame};
+use model::timevarying::PhysicalTimeVarying;
 use nalgebra::SVector;
 use orbit::Orbit;
+use scenario::ReferenceInput;
 use scenario::Scenario;
 use sim::closed_loop::report::run_with_metrics;
 use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig};
-use sim::input::ReferenceInput;
 use sim::nonlinear::compare::simulate_linear;
 use sim::nonlinear::report::run_nonlinear_report;
 use sim::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup};
@@ -17,7 +17,7 @@ fn setup(sc: &Scenario) -> NonlinearSetup {
     NonlinearSetup {
         model: NonlinearModel::from_params(&sc.spacecraft.physical).expect("k > 0"),
         orbit: Orbit::paper(0.0, 0.0).expect("paper orbit"),
-        frame: StabilityFrame::Lvlh,
+        frame: ReferenceFrame::Lvlh,
         sequence: EulerSequence::Euler321,
     }
 }
@@ -76,7 +76,7 @@ fn report_metrics_match_the_linear_run_in_the_circular_orbit() {
     let (fa, fb) = (nl.angles.phi.final_deg, linear.angles.phi.final_deg);
     assert!((fa / fb - 1.0).abs() < 1e-3, "{fa} vs {fb}");
     assert!(!nl.diverged && !linear.diverged);
-    assert_eq!(nl.model, "nonlinear");
+    assert_eq!(nl.model.name(), "nonlinear");
 }
 
 #[test]

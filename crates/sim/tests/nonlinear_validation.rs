@@ -3,11 +3,11 @@
 //! amplitude, and closed-loop nutation against the linear closed-loop eigenvalues.
 
 use design::{Compensator, Loop, SensedState};
+use lti::FeedbackSign;
 use model::nonlinear::{
-    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
+    EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, ReferenceFrame,
 };
 use model::{ConsistentModel, PhysicalParams, dimensional_example};
-use lti::FeedbackSign;
 use nalgebra::SVector;
 use orbit::Orbit;
 use sim::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, OdeSystem, Output};
@@ -25,7 +25,7 @@ fn setup(params: &PhysicalParams, options: NonlinearOptions) -> NonlinearSetup {
             .expect("k > 0")
             .with_options(options),
         orbit: Orbit::paper(0.0, 0.0).expect("paper orbit"),
-        frame: StabilityFrame::Lvlh,
+        frame: ReferenceFrame::Lvlh,
         sequence: EulerSequence::Euler321,
     }
 }

@@ -5,11 +5,11 @@ use model::timevarying::{
     PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame, TimeVaryingModel, Variation,
 };
 use orbit::Orbit;
+use scenario::ReferenceInput;
 use scenario::Scenario;
 use sim::closed_loop::orbit_table::DEFAULT_NODES;
 use sim::closed_loop::varying::{VariationTable, VaryingClosedLoop};
 use sim::closed_loop::{AttitudeModel, ClosedLoop};
-use sim::input::ReferenceInput;
 use sim::integrate::OdeSystem;
 
 fn loops(orbit: &Orbit) -> Vec<ClosedLoop> {
@@ -55,7 +55,7 @@ fn tabulated_quantities_match_the_model_at_exact_rates() {
         for cl in loops(&orbit) {
             let model = cl.model();
             let table = VariationTable::new(model, &orbit, DEFAULT_NODES);
-            if model.name() == "paper" {
+            if matches!(model, AttitudeModel::Paper(_)) {
                 // Eq. 6 time-varying form: A14, A25, A35 ∝ w2/n0² − 1 and ±δn, δn input: two
                 // independent functions of time.
                 assert_eq!(table.tabulated_fields(), 2);
@@ -90,7 +90,7 @@ fn tabulated_quantities_match_the_model_at_exact_rates() {
                 worst < tol,
                 "{} {} e {e}: {worst:e}",
                 cl.name(),
-                model.name()
+                model.model_id()
             );
         }
     }
@@ -131,7 +131,7 @@ fn compiled_right_hand_side_is_the_closed_loop_equation() {
                     (dz[i] - want[i]).abs() <= 1e-11 * scale,
                     "{} {} t {t} row {i}: {} vs {}",
                     cl.name(),
-                    cl.model().name(),
+                    cl.model().model_id(),
                     dz[i],
                     want[i]
                 );

@@ -1,6 +1,7 @@
 //! `dualspin analyze`: tables or one JSON document.
 
 use crate::output::{complex, complex_list, num, zeta};
+use crate::output::{out, outln};
 use anyhow::Result;
 use design::analysis::{ClosedLoop, PoleIssue};
 use scenario::Scenario;
@@ -10,9 +11,9 @@ use scenario::analysis::ScenarioAnalysis;
 pub fn run(scenario: &Scenario, json: bool) -> Result<()> {
     let analysis = scenario.analyze()?;
     if json {
-        println!("{}", serde_json::to_string_pretty(&analysis)?);
+        outln!("{}", serde_json::to_string_pretty(&analysis)?);
     } else {
-        print!("{}", tables(&analysis));
+        out!("{}", tables(&analysis));
     }
     Ok(())
 }

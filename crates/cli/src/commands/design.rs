@@ -9,24 +9,25 @@
 //! corrected one (nutation damping with no slow mode diverging); the gain sign is searched both
 //! ways.
 
+use crate::output::out;
 use crate::output::{complex, complex_list, num, zeta};
 use anyhow::{Context, Result, bail};
 use design::paper_designs::{PaperDesign, paper_design, sweep_zeros_for};
 use design::tune::evaluate::{Criterion, DesignEvaluation};
 use design::tune::{GainSign, LoopStructure, TuneOptions, TunedDesign, Verdict, tune};
-use scenario::{LoopSpec, ModelId, Scenario};
+use scenario::{LoopId, LoopSpec, ModelId, Scenario};
 use serde::Serialize;
 
 /// What `dualspin design` was asked to do.
-pub struct Request<'a> {
-    /// The loop's name.
-    pub loop_name: &'a str,
+pub struct Request {
+    /// The loop.
+    pub loop_id: LoopId,
     /// Run the tuner.
     pub tune: bool,
     /// The plant model (`None`: the loop's own).
-    pub model: Option<&'a str>,
+    pub model: Option<ModelId>,
     /// The tuner's criterion (`None`: nutation and all-modes damping).
-    pub criterion: Option<&'a str>,
+    pub criterion: Option<Criterion>,
     /// Compensator zeros and poles of the tuned design (`None`: the paper's counts).
     pub zeros: Option<usize>,
     /// See `zeros`.
@@ -47,43 +48,26 @@ struct Output {
 
 /// Runs the command and prints tables or one JSON document.
 pub fn run(scenario: &Scenario, r: &Request) -> Result<()> {
-    let spec = scenario.loops.get(r.loop_name).with_context(|| {
-        format!(
-            "--loop: unknown loop `{}` (valid: {})",
-            r.loop_name,
-            scenario::Loops::NAMES.join(", ")
+    let spec = scenario.loops.of(r.loop_id);
+    let model = r.model.unwrap_or(spec.model);
+    let lp = scenario
+        .build_loop(
+            r.loop_id.name(),
+            &LoopSpec {
+                model,
+                ..spec.clone()
+            },
         )
-    })?;
-    let model = match r.model {
-        None => spec.model,
-        Some(m) => ModelId::parse(m).with_context(|| {
-            format!(
-                "--model: unknown model `{m}` (valid: {})",
-                ModelId::NAMES.join(", ")
-            )
-        })?,
-    };
-    let lp = scenario.build_loop(
-        r.loop_name,
-        &LoopSpec {
-            model,
-            ..spec.clone()
-        },
-    )?;
+        .with_context(|| format!("--model {model}"))?;
     let criteria: Vec<Criterion> = match r.criterion {
         None => vec![Criterion::NutationDamping, Criterion::StableNutationDamping],
-        Some(c) => vec![Criterion::parse(c).with_context(|| {
-            format!(
-                "--criterion: unknown criterion `{c}` (valid: {})",
-                Criterion::NAMES.join(", ")
-            )
-        })?],
+        Some(c) => vec![c],
     };
-    let paper = paper_design(&lp, sweep_zeros_for(r.loop_name))?;
+    let paper = paper_design(&lp, sweep_zeros_for(r.loop_id.name()))?;
     let mut tuned = Vec::new();
     if r.tune {
         let mut structure = LoopStructure::like(lp.compensator());
-        structure.gain_sign = GainSign::Either;
+        structure.gain_sign = GainSign::Both;
         if let Some(z) = r.zeros {
             structure.zeros = z;
         }
@@ -113,9 +97,9 @@ pub fn run(scenario: &Scenario, r: &Request) -> Result<()> {
         tuned,
     };
     if r.json {
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        crate::output::print_json(&out)?;
     } else {
-        print!("{}", tables(&out));
+        out!("{}", tables(&out));
     }
     Ok(())
 }
@@ -180,7 +164,7 @@ fn design_block(title: &str, e: &DesignEvaluation) -> String {
             zeta(i.zeta),
             i.time_constant_s.map_or("-".into(), num),
             i.time_to_double_s.map_or("-".into(), num),
-            format!("{:?}", m.stability).to_lowercase(),
+            m.stability.name(),
             role
         );
     }
@@ -190,7 +174,7 @@ fn design_block(title: &str, e: &DesignEvaluation) -> String {
 fn tables(o: &Output) -> String {
     let p = &o.paper;
     let mut s = format!(
-        "dualspin design: loop {} ({}-feedback, {:?} feedback) on {}, scenario \"{}\"\n",
+        "dualspin design: loop {} ({}-feedback, {} feedback) on {}, scenario \"{}\"\n",
         p.loop_name,
         p.sensed.name(),
         p.feedback,

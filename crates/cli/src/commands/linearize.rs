@@ -7,45 +7,21 @@
 //! u = [δe δn]), the constant roll-bias term, the eigenvalues and the largest deviation from the
 //! consistent 7-state model.
 
+use crate::output::outln;
 use crate::output::{complex, num};
 use anyhow::{Context, Result};
-use model::ConsistentModel;
-use model::modes::eigenvalues;
-use model::nonlinear::{EulerSequence, NonlinearModel, OrbitSample, StabilityFrame, linearize};
+use model::nonlinear::linearize::nominal_jacobian;
 use model::states::{CONSISTENT_STATE_NAMES, CONSISTENT_STATES, INPUT_NAMES, INPUTS};
-use orbit::{AnomalyAtEpoch, Orbit};
 use scenario::Scenario;
 use serde_json::json;
 
 /// Runs the command.
 pub fn run(scenario: &Scenario, json: bool) -> Result<()> {
-    let params = &scenario.spacecraft.physical;
-    let model = NonlinearModel::from_params(params).context("nonlinear model")?;
-    let orbit = Orbit::from_period(
-        scenario.orbit.period_s,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        AnomalyAtEpoch::Mean(0.0),
-    )
-    .context("circular orbit of the scenario's period")?;
-    let sample = OrbitSample::new(&orbit.state_at(0.0), StabilityFrame::Lvlh);
-    let seq = EulerSequence::Euler321;
-    let lin = linearize(&model, &sample, seq)
-        .context("linearisation (the nominal is far from gimbal lock)")?;
-    let consistent = ConsistentModel::with_angles(params, seq.angles()).circular();
-    let mut worst = 0.0f64;
-    for i in 0..CONSISTENT_STATES {
-        let row_scale = consistent.a.row(i).amax().max(consistent.b.row(i).amax());
-        for j in 0..CONSISTENT_STATES {
-            worst = worst.max((lin.a[(i, j)] - consistent.a[(i, j)]).abs() / row_scale);
-        }
-        for j in 0..INPUTS {
-            worst = worst.max((lin.b[(i, j)] - consistent.b[(i, j)]).abs() / row_scale);
-        }
-    }
-    let ev = eigenvalues(&lin.a);
+    let nj = nominal_jacobian(&scenario.spacecraft.physical, scenario.orbit.period_s)
+        .context("linearisation of the nonlinear model at the circular nominal")?;
+    let lin = &nj.linearization;
+    let worst = nj.max_row_relative_difference_from_consistent_model;
+    let ev = &nj.eigenvalues;
     let rows = |m: &dyn Fn(usize, usize) -> f64, cols: usize| -> Vec<Vec<f64>> {
         (0..CONSISTENT_STATES)
             .map(|i| (0..cols).map(|j| m(i, j)).collect())
@@ -67,19 +43,19 @@ pub fn run(scenario: &Scenario, json: bool) -> Result<()> {
             "eigenvalues": ev.iter().map(|z| [z.re, z.im]).collect::<Vec<_>>(),
             "max_row_relative_difference_from_consistent_model": worst,
         });
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        crate::output::print_json(&doc)?;
         return Ok(());
     }
-    println!(
+    outln!(
         "Nonlinear model linearised at the circular nominal (scenario \"{}\", 3-2-1 angles, LVLH)",
         scenario.name
     );
-    println!("x = [{}]", CONSISTENT_STATE_NAMES.join(", "));
-    println!("u = [{}]\n\nA =", INPUT_NAMES.join(", "));
-    print_matrix(&a);
-    println!("\nB =");
-    print_matrix(&b);
-    println!(
+    outln!("x = [{}]", CONSISTENT_STATE_NAMES.join(", "));
+    outln!("u = [{}]\n\nA =", INPUT_NAMES.join(", "));
+    print_matrix(&a)?;
+    outln!("\nB =");
+    print_matrix(&b)?;
+    outln!(
         "\nbias (x' = A x + B u + bias) = [{}]",
         lin.bias
             .iter()
@@ -87,24 +63,23 @@ pub fn run(scenario: &Scenario, json: bool) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    println!("\neigenvalues:");
-    for z in &ev {
-        println!("  {}", complex(z.re, z.im));
+    outln!("\neigenvalues:");
+    for z in ev {
+        outln!("  {}", complex(z.re, z.im));
     }
-    println!(
-        "\nlargest difference from the consistent 7-state model: {worst:.1e} of the row scale"
-    );
+    outln!("\nlargest difference from the consistent 7-state model: {worst:.1e} of the row scale");
     Ok(())
 }
 
 /// Prints a matrix row by row, each entry right-aligned in 12 columns.
-fn print_matrix(rows: &[Vec<f64>]) {
+fn print_matrix(rows: &[Vec<f64>]) -> Result<()> {
     for r in rows {
-        println!(
+        outln!(
             "  {}",
             r.iter()
                 .map(|v| format!("{:>12}", num(*v)))
                 .collect::<String>()
         );
     }
+    Ok(())
 }

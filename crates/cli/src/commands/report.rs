@@ -4,6 +4,7 @@
 //! atomically ([`report::document::writer::write`]): a failed run leaves the previous report
 //! (or nothing) in place. A progress bar is drawn on stderr when stderr is a terminal.
 
+use crate::output::outln;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use report::content::build::{ReportOptions, build_report};
@@ -43,7 +44,7 @@ pub fn run(scenario: &Scenario, out: &Path, quick: bool) -> Result<()> {
         b.finish_and_clear();
     }
     let figures = doc.figures().count();
-    println!(
+    outln!(
         "wrote {} ({} figures, {} files) in {:.1} s: open {}",
         written.dir.display(),
         figures,

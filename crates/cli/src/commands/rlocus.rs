@@ -6,19 +6,20 @@
 //! `k = K`, a positive-feedback one at `k = −K`.
 
 use crate::output::{complex, complex_list, num};
+use crate::output::{out, outln};
 use anyhow::{Context, Result, bail};
 use lti::rlocus::{GainSign, RootLocus};
 use report::content::locus_view::{LocusView, locus_figure, locus_of};
 use report::figures::Window;
-use scenario::Scenario;
+use scenario::{LoopId, Scenario};
 use std::path::Path;
 
 /// What `dualspin rlocus` was asked to do.
 pub struct Request<'a> {
-    /// The loop's name.
-    pub loop_name: Option<&'a str>,
-    /// `pos`, `neg` or `both`.
-    pub gain_sign: &'a str,
+    /// The loop.
+    pub loop_id: Option<LoopId>,
+    /// Which gains.
+    pub gain_sign: GainSign,
     /// Print JSON.
     pub json: bool,
     /// Write the locus as SVG here.
@@ -29,16 +30,6 @@ pub struct Request<'a> {
     pub all: bool,
     /// Directory for `--all`.
     pub out: Option<&'a Path>,
-}
-
-/// Parses `--gain-sign`.
-pub fn parse_sign(s: &str) -> Result<GainSign> {
-    Ok(match s {
-        "pos" | "positive" => GainSign::Positive,
-        "neg" | "negative" => GainSign::Negative,
-        "both" => GainSign::Both,
-        other => bail!("--gain-sign: unknown sign `{other}` (valid: pos, neg, both)"),
-    })
 }
 
 /// Parses `--zoom RE_MIN,RE_MAX,IM_MIN,IM_MAX`.
@@ -67,15 +58,15 @@ pub fn run(scenario: &Scenario, req: &Request<'_>) -> Result<()> {
         let dir = req.out.unwrap_or(Path::new("rlocus"));
         return all(scenario, dir);
     }
-    let Some(name) = req.loop_name else {
+    let Some(id) = req.loop_id else {
         bail!(
             "--loop: give a loop (longitudinal, lateral, directional), or --all for the paper's figure set"
         );
     };
-    let sign = parse_sign(req.gain_sign)?;
+    let sign = req.gain_sign;
     let window = req.zoom.map(parse_zoom).transpose()?;
     let lp = scenario
-        .loop_named(name)
+        .loop_named(id.name())
         .map_err(|e| anyhow::anyhow!("--loop: {e}"))?;
     let locus = locus_of(&lp, sign)?;
     let kd = lp.root_locus_gain();
@@ -98,12 +89,13 @@ pub fn run(scenario: &Scenario, req: &Request<'_>) -> Result<()> {
                 window,
             },
         )?;
-        write_atomic(path, &fig.to_svg()?)?;
+        sim::output::write_file(path, &fig.to_svg()?)
+            .with_context(|| format!("--svg {}", path.display()))?;
     }
     if req.json {
-        println!("{}", serde_json::to_string_pretty(&json(&locus, kd)?)?);
+        crate::output::print_json(&json(&locus, kd)?)?;
     } else {
-        print!("{}", table(&lp, &locus, kd)?);
+        out!("{}", table(&lp, &locus, kd)?);
     }
     Ok(())
 }
@@ -179,15 +171,6 @@ fn table(lp: &design::Loop, l: &RootLocus, kd: f64) -> Result<String> {
     Ok(out)
 }
 
-/// Writes `text` to `path` through a temporary file renamed into place.
-fn write_atomic(path: &Path, text: &str) -> Result<()> {
-    let tmp = path.with_extension(format!("tmp-{}", std::process::id()));
-    std::fs::write(&tmp, text).with_context(|| format!("--svg: writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path)
-        .with_context(|| format!("--svg: renaming to {}", path.display()))?;
-    Ok(())
-}
-
 /// The paper's root-locus figure set as `DIR/figNN.svg` plus `DIR/figNN.json` and an index.
 fn all(scenario: &Scenario, dir: &Path) -> Result<()> {
     let set = report::content::rlocus_set::root_locus_figures(scenario)?;
@@ -209,8 +192,8 @@ fn all(scenario: &Scenario, dir: &Path) -> Result<()> {
     let w = report::document::writer::write(&doc, dir)
         .with_context(|| format!("--out: writing {}", dir.display()))?;
     for f in &set.figures {
-        println!("{}: {} — {}", f.label, f.caption, f.note);
+        outln!("{}: {} — {}", f.label, f.caption, f.note);
     }
-    println!("wrote {} figures to {}", set.figures.len(), w.dir.display());
+    outln!("wrote {} figures to {}", set.figures.len(), w.dir.display());
     Ok(())
 }

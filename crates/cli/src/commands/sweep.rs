@@ -1,17 +1,20 @@
-//! `dualspin sweep`: the (e, i) grid in parallel (rayon), one CSV row of metrics per case, in
-//! grid order (e slowest). A case that fails to build stops the sweep with its message; a case
-//! that diverges is a row with `diverged = true`. When stderr is a terminal a progress bar
-//! there counts the samples of all cases (and the cases finished).
+//! `dualspin sweep`: the (e, i) grid of [`sim::Study`] runs in parallel (rayon), one CSV row of
+//! metrics per case, streamed in grid order (e slowest) as soon as a case and every earlier one
+//! are done ([`sim::sweep::run_ordered`]), so an interrupted sweep keeps its finished rows. A
+//! case whose run fails is a row with its error in the `error` column; a case that diverges is a
+//! row with `diverged = true`. Every case is built (and so validated) before any runs. When
+//! stderr is a terminal a progress bar there counts the samples of all cases.
 
 use crate::args::SweepArgs;
-use crate::commands::load;
-use crate::commands::simulate::build_case;
-use anyhow::{Context, Result, anyhow};
+use crate::commands::{load, study_error};
+use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use sim::closed_loop::report::{RunReport, run_with_metrics};
-use sim::closed_loop::run::sample_count;
-use sim::sweep::{grid, parse_range, run_parallel};
-use std::io::{IsTerminal, Write};
+use sim::closed_loop::report::RunReport;
+use sim::output::OutputFile;
+use sim::sweep::{grid, parse_range, run_ordered};
+use sim::{Study, StudyResult};
+use std::io::IsTerminal;
+use std::path::Path;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
@@ -32,7 +35,7 @@ fn progress_bar(total_samples: u64, cases: usize) -> Option<ProgressBar> {
 const COLUMNS: &str = "e,i_deg,angle,peak_deg,peak_time_s,damping_time_2pct_s,damping_time_1e_s,\
 transient_end_s,long_period_min_deg,long_period_max_deg,final_deg,max_abs_deg,diverged,\
 ns_max_abs_deg,ew_max_abs_deg,ns_after_transient_deg,ew_after_transient_deg,samples,integrator,\
-n_rhs,wall_s";
+n_rhs,wall_s,error";
 
 fn opt(v: Option<f64>) -> String {
     v.map_or(String::new(), |x| x.to_string())
@@ -42,7 +45,7 @@ fn row(e: f64, i: f64, r: &RunReport, wall_s: f64) -> String {
     let m = &r.metrics;
     let p = &r.pointing;
     format!(
-        "{e},{i},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{wall_s:.3}",
+        "{e},{i},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{wall_s:.3},",
         r.header.angle,
         m.peak_deg,
         m.peak_time_s,
@@ -64,6 +67,45 @@ fn row(e: f64, i: f64, r: &RunReport, wall_s: f64) -> String {
     )
 }
 
+/// A failed case: its coordinates, empty metrics and the error (quoted, commas kept).
+fn failed_row(e: f64, i: f64, error: &str) -> String {
+    let empty = COLUMNS.split(',').count() - 3;
+    format!(
+        "{e},{i}{}\"{}\"",
+        ",".repeat(empty + 1),
+        error.replace('"', "'")
+    )
+}
+
+/// Where the rows go: standard output or an [`OutputFile`] (renamed into place at the end).
+enum Rows {
+    Stdout,
+    File(OutputFile),
+}
+
+impl Rows {
+    fn open(out: Option<&Path>) -> Result<Self> {
+        Ok(match out {
+            None => Rows::Stdout,
+            Some(p) => {
+                Rows::File(OutputFile::create(p).with_context(|| format!("--out {}", p.display()))?)
+            }
+        })
+    }
+    fn line(&mut self, text: &str) -> Result<()> {
+        match self {
+            Rows::Stdout => crate::output::write_out(format_args!("{text}\n")),
+            Rows::File(f) => Ok(f.write_all(format!("{text}\n").as_bytes())?),
+        }
+    }
+    fn finish(self) -> Result<()> {
+        if let Rows::File(f) = self {
+            f.finish().context("--out")?;
+        }
+        Ok(())
+    }
+}
+
 /// Runs `dualspin sweep`.
 pub fn run(args: &SweepArgs) -> Result<()> {
     let scenario = load(args.run.scenario.as_deref())?;
@@ -77,17 +119,23 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     };
     let cases = grid(&e_values, &i_values);
     // Build every case first, so a bad argument fails before any work.
-    let built = cases
+    let studies = cases
         .iter()
-        .map(|&(e, i)| build_case(&args.run, &scenario, e, i))
-        .collect::<Result<Vec<_>>>()?;
-    let planned = built
-        .iter()
-        .map(|c| sample_count(&c.config))
-        .collect::<Result<Vec<_>, _>>()?;
-    let bar = progress_bar(planned.iter().sum(), built.len());
+        .map(|&(e, i)| {
+            Study::new(
+                &scenario,
+                args.run.loop_id,
+                &args.run.overrides(Some(e), Some(i)),
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(study_error)?;
+    let planned: Vec<u64> = studies.iter().map(Study::samples).collect();
+    let bar = progress_bar(planned.iter().sum(), studies.len());
     let finished = AtomicU64::new(0);
-    let results = run_parallel(&built, |k, case| {
+    let mut rows = Rows::open(args.out.as_deref())?;
+    rows.line(COLUMNS)?;
+    let run_case = |k: usize, study: &Study| {
         let t0 = Instant::now();
         // Samples of this case already counted on the bar.
         let counted = AtomicU64::new(0);
@@ -97,35 +145,26 @@ pub fn run(args: &SweepArgs) -> Result<()> {
                 b.inc(index.saturating_sub(before));
             }
         };
-        let r = run_with_metrics(
-            &case.closed_loop,
-            &case.orbit,
-            &case.config,
-            None,
-            &progress,
-        );
+        let r = study.run(None, &progress);
         if let Some(b) = &bar {
             b.inc(planned[k].saturating_sub(counted.load(Ordering::Relaxed)));
             let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
-            b.set_message(format!("{done}/{} cases", built.len()));
+            b.set_message(format!("{done}/{} cases", studies.len()));
         }
         r.map(|r| (r, t0.elapsed().as_secs_f64()))
+    };
+    let written = run_ordered(&studies, run_case, |k, r| {
+        let (e, i) = cases[k];
+        let text = match r {
+            Ok((StudyResult::Linear(report), wall)) => row(e, i, &report, wall),
+            Ok((other, wall)) => row(e, i, other.linear(), wall),
+            Err(err) => failed_row(e, i, &err.to_string()),
+        };
+        rows.line(&text)
     });
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    let mut text = String::from(COLUMNS);
-    text.push('\n');
-    for ((e, i), r) in cases.iter().zip(results) {
-        let (report, wall) = r.map_err(|err| anyhow!("case e = {e}, i = {i} deg: {err}"))?;
-        text += &row(*e, *i, &report, wall);
-        text.push('\n');
-    }
-    match &args.out {
-        Some(path) => {
-            std::fs::write(path, text).with_context(|| format!("--out {}", path.display()))?
-        }
-        None => std::io::stdout().write_all(text.as_bytes())?,
-    }
-    Ok(())
+    written?;
+    rows.finish()
 }

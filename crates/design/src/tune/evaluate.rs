@@ -44,60 +44,30 @@ use serde::Serialize;
 /// poles (0.1–30 1/s). `1e-2` sits a decade above the first and two below the second.
 pub const SLOW_MODE_RATE: f64 = 1e-2;
 
-/// What a design search maximises (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Criterion {
-    /// The paper's: smallest damping ratio of the movable fast modes (nutation, compensator).
-    NutationDamping,
-    /// The paper's, with no movable slow mode diverging.
-    StableNutationDamping,
-    /// Smallest damping ratio over every movable closed-loop mode.
-    AllModesDamping,
-    /// Slowest decay rate `−max Re λ` over every movable mode, 1/s.
-    DecayRate,
-}
-
-impl Criterion {
-    /// Every criterion, in report order.
-    pub const ALL: [Criterion; 4] = [
-        Criterion::NutationDamping,
-        Criterion::StableNutationDamping,
-        Criterion::AllModesDamping,
-        Criterion::DecayRate,
-    ];
-    /// Names used on the command line and in JSON.
-    pub const NAMES: [&'static str; 4] = [
-        "nutation_damping",
-        "stable_nutation_damping",
-        "all_modes_damping",
-        "decay_rate",
-    ];
-
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
-        Self::NAMES[self as usize]
-    }
-
-    /// Parses a name; `None` if unknown.
-    pub fn parse(s: &str) -> Option<Self> {
-        Self::NAMES
-            .iter()
-            .position(|n| *n == s)
-            .map(|i| Self::ALL[i])
+lti::choice! {
+    /// What a design search maximises (module docs).
+    pub enum Criterion("criterion") {
+        /// The paper's: smallest damping ratio of the movable fast modes (nutation, compensator).
+        NutationDamping = "nutation_damping",
+        /// The paper's, with no movable slow mode diverging.
+        StableNutationDamping = "stable_nutation_damping",
+        /// Smallest damping ratio over every movable closed-loop mode.
+        AllModesDamping = "all_modes_damping",
+        /// Slowest decay rate `−max Re λ` over every movable mode, 1/s.
+        DecayRate = "decay_rate",
     }
 }
 
-/// Where a pole sits relative to the imaginary axis ([`MARGINAL_TOL`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Stability {
-    /// `Re λ < −MARGINAL_TOL`.
-    Stable,
-    /// `|Re λ| ≤ MARGINAL_TOL`.
-    Marginal,
-    /// `Re λ > MARGINAL_TOL`.
-    Unstable,
+lti::choice! {
+    /// Where a pole sits relative to the imaginary axis ([`MARGINAL_TOL`]).
+    pub enum Stability("stability") {
+        /// `Re λ < −MARGINAL_TOL`.
+        Stable = "stable",
+        /// `|Re λ| ≤ MARGINAL_TOL`.
+        Marginal = "marginal",
+        /// `Re λ > MARGINAL_TOL`.
+        Unstable = "unstable",
+    }
 }
 
 impl Stability {

@@ -21,8 +21,8 @@
 //! it bounds what the all-modes criteria can reach.
 
 use crate::{DesignError, Loop};
-use model::states::DELTA_E;
 use lti::{Complex64, StateSpace};
+use model::states::DELTA_E;
 use nalgebra::DMatrix;
 
 /// A loop split into its structural modes and the reduced loop of its movable ones.

@@ -3,16 +3,16 @@
 use crate::{LtiError, Polynomial};
 use serde::Serialize;
 
-/// Which gains to sweep.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum GainSign {
-    /// `K >= 0`.
-    Positive,
-    /// `K <= 0`.
-    Negative,
-    /// Both halves, joined at the open-loop poles.
-    Both,
+crate::choice! {
+    /// Which signs of the gain: the halves of a root locus, or the gain signs a tuner searches.
+    pub enum GainSign("gain sign") {
+        /// `K >= 0` (also accepted: `pos`).
+        Positive = "positive" | "pos",
+        /// `K <= 0` (also accepted: `neg`).
+        Negative = "negative" | "neg",
+        /// Both halves, joined at the open-loop poles (also accepted: `either`).
+        Both = "both" | "either",
+    }
 }
 
 impl GainSign {

@@ -1,28 +1,17 @@
 //! The reference (stability) frame S and the orbit quantities the nonlinear model needs at one
 //! time.
 //!
-//! * [`StabilityFrame::Lvlh`]: the local-horizon frame of physics.md §1 (Z_S nadir, Y_S = +orbit
+//! * [`ReferenceFrame::Lvlh`]: the local-horizon frame of physics.md §1 (Z_S nadir, Y_S = +orbit
 //!   normal, X_S = Y_S × Z_S), turning at ν̇ about +Y_S ([`orbit::OrbitState::eci_from_lvlh`]).
-//! * [`StabilityFrame::Equatorial`]: spin axis kept parallel to Earth's pole (Y_S = +Z_ECI, Z_S
+//! * [`ReferenceFrame::Equatorial`]: spin axis kept parallel to Earth's pole (Y_S = +Z_ECI, Z_S
 //!   = nadir projected on the equator), turning at α̇ about +Y_S
 //!   ([`orbit::OrbitState::eci_from_equatorial_stability`], physics.md §5).
 //!
 //! Both coincide for an equatorial orbit (i = 0).
 
+pub use crate::frame::ReferenceFrame;
 use nalgebra::{Matrix3, Vector3};
 use orbit::OrbitState;
-use serde::{Deserialize, Serialize};
-
-/// Which stability frame the attitude angles are measured from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StabilityFrame {
-    /// Local vertical–local horizontal, orbit normal as spin axis (the paper's frame).
-    #[default]
-    Lvlh,
-    /// Spin axis parallel to Earth's pole, nadir projected on the equator.
-    Equatorial,
-}
 
 /// Orbit quantities at one time, in the form the right-hand side uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,10 +28,10 @@ pub struct OrbitSample {
 
 impl OrbitSample {
     /// The sample of `state` for `frame`.
-    pub fn new(state: &OrbitState, frame: StabilityFrame) -> Self {
+    pub fn new(state: &OrbitState, frame: ReferenceFrame) -> Self {
         let (eci_from_stability, frame_rate_rad_s) = match frame {
-            StabilityFrame::Lvlh => (state.eci_from_lvlh(), state.nu_dot_rad_s),
-            StabilityFrame::Equatorial => {
+            ReferenceFrame::Lvlh => (state.eci_from_lvlh(), state.nu_dot_rad_s),
+            ReferenceFrame::Equatorial => {
                 (state.eci_from_equatorial_stability(), state.alpha_dot_rad_s)
             }
         };

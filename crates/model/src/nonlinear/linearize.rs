@@ -24,6 +24,7 @@
 use super::attitude::EulerSequence;
 use super::frame::OrbitSample;
 use super::model::NonlinearModel;
+use crate::DualspinError;
 use crate::consistent::{ConsistentA, ConsistentB, ConsistentVector};
 use crate::paper_form::{PaperA, PaperB};
 use crate::states::{CONSISTENT_STATES, DELTA_E, DELTA_OMEGA, INPUTS, P, Q, R};
@@ -175,4 +176,53 @@ impl Linearization {
         let b6 = PaperB::from_fn(|i, j| self.b[(i, j)]);
         (a6, b6)
     }
+}
+
+/// The nonlinear model's Jacobian at the circular equatorial nominal of period `period_s`
+/// (3-2-1 angles, LVLH frame), checked against the consistent 7-state model: what
+/// `dualspin linearize` prints.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NominalJacobian {
+    /// The linearisation.
+    pub linearization: Linearization,
+    /// Eigenvalues of A, sorted by real then imaginary part.
+    pub eigenvalues: Vec<num_complex::Complex64>,
+    /// The largest |A_nl − A_consistent| (and the same for B) of a row, relative to that row's
+    /// largest entry of the consistent model's [A B], over all rows.
+    pub max_row_relative_difference_from_consistent_model: f64,
+}
+
+/// [`NominalJacobian`] of the vehicle `params` in a circular orbit of period `period_s`.
+pub fn nominal_jacobian(
+    params: &crate::params::PhysicalParams,
+    period_s: f64,
+) -> Result<NominalJacobian, DualspinError> {
+    let model = NonlinearModel::from_params(params)?;
+    let orbit = orbit::Orbit::from_period(
+        period_s,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        orbit::AnomalyAtEpoch::Mean(0.0),
+    )?;
+    let sample = OrbitSample::new(&orbit.state_at(0.0), crate::ReferenceFrame::Lvlh);
+    let seq = EulerSequence::Euler321;
+    let lin = linearize(&model, &sample, seq).ok_or(DualspinError::GimbalLock)?;
+    let consistent = crate::ConsistentModel::with_angles(params, seq.angles()).circular();
+    let mut worst = 0.0f64;
+    for i in 0..CONSISTENT_STATES {
+        let row_scale = consistent.a.row(i).amax().max(consistent.b.row(i).amax());
+        for j in 0..CONSISTENT_STATES {
+            worst = worst.max((lin.a[(i, j)] - consistent.a[(i, j)]).abs() / row_scale);
+        }
+        for j in 0..INPUTS {
+            worst = worst.max((lin.b[(i, j)] - consistent.b[(i, j)]).abs() / row_scale);
+        }
+    }
+    Ok(NominalJacobian {
+        eigenvalues: crate::modes::eigenvalues(&lin.a),
+        linearization: lin,
+        max_row_relative_difference_from_consistent_model: worst,
+    })
 }

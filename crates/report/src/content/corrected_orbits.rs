@@ -14,14 +14,14 @@ use super::tuned::TunedLoop;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{Series, TimeSeriesPlot};
-use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
+use model::nonlinear::{EulerSequence, NonlinearModel, ReferenceFrame};
 use model::states::{CONSISTENT_STATES, PHI, PSI, THETA};
-use model::timevarying::{PhysicalTimeVarying, ReferenceFrame};
+use model::timevarying::PhysicalTimeVarying;
 use orbit::Orbit;
 use rayon::prelude::*;
+use scenario::ReferenceInput;
 use scenario::Scenario;
 use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig};
-use sim::input::ReferenceInput;
 use sim::metrics::{AngleMetrics, Pointing};
 use sim::nonlinear::report::run_nonlinear_report;
 use sim::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup};
@@ -79,7 +79,7 @@ fn fly(sc: &Scenario, t: &TunedLoop, duration_s: f64, dt_s: f64) -> Result<Fligh
         model: NonlinearModel::from_params(params)
             .map_err(ReportError::model("nonlinear model"))?,
         orbit,
-        frame: StabilityFrame::Equatorial,
+        frame: ReferenceFrame::Equatorial,
         sequence: EulerSequence::Euler321,
     };
     let z0 = cl.equilibrium().unwrap_or_default();

@@ -10,10 +10,10 @@ use super::catalog::require_paper_figure;
 use crate::ReportError;
 use crate::document::Figure;
 use crate::figures::{Series, TimeSeriesPlot};
-use model::states::{DELTA_E, PHI, THETA};
 use lti::StateSpace;
 use lti::timeresp::{TimeGrid, doublet_response, impulse_response, step_response};
-use scenario::{InputSpec, ModelId, Scenario};
+use model::states::{DELTA_E, PHI, THETA};
+use scenario::{ModelId, ReferenceInput, Scenario};
 
 /// Time span and step of a response.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,27 +26,28 @@ pub struct Span {
 
 /// The doublet used when the scenario's input is `none`: 1 V, 1 s per half (the embedded
 /// scenario's own input).
-const FALLBACK: InputSpec = InputSpec::Doublet {
+const FALLBACK: ReferenceInput = ReferenceInput::Doublet {
     amplitude_v: 1.0,
     width_s: 1.0,
 };
 
 /// A human description of the input.
-pub fn input_text(input: InputSpec) -> String {
+pub fn input_text(input: &ReferenceInput) -> String {
     match effective(input) {
-        InputSpec::Impulse { area_v_s } => format!("impulse of {area_v_s} V·s on δe"),
-        InputSpec::Step { amplitude_v } => format!("step of {amplitude_v} V on δe"),
-        InputSpec::Doublet {
+        ReferenceInput::Impulse { area_v_s } => format!("impulse of {area_v_s} V·s on δe"),
+        ReferenceInput::Step { amplitude_v } => format!("step of {amplitude_v} V on δe"),
+        ReferenceInput::Doublet {
             amplitude_v,
             width_s,
         } => format!("doublet ±{amplitude_v} V, {width_s} s per half, on δe"),
-        InputSpec::None => unreachable!("effective() replaces None"),
+        ReferenceInput::Samples { points } => format!("{} samples on δe", points.len()),
+        ReferenceInput::None => unreachable!("effective() replaces None"),
     }
 }
 
-fn effective(input: InputSpec) -> InputSpec {
+fn effective(input: &ReferenceInput) -> &ReferenceInput {
     match input {
-        InputSpec::None => FALLBACK,
+        ReferenceInput::None => &FALLBACK,
         other => other,
     }
 }
@@ -55,25 +56,32 @@ fn effective(input: InputSpec) -> InputSpec {
 pub fn angle_response_deg(
     sys: &StateSpace,
     output: usize,
-    input: InputSpec,
+    input: &ReferenceInput,
     span: Span,
 ) -> Result<(Vec<f64>, Vec<f64>), ReportError> {
     let grid =
         TimeGrid::until(span.duration_s, span.dt_s).map_err(ReportError::lti("time grid"))?;
     let resp = match effective(input) {
-        InputSpec::Impulse { area_v_s } => impulse_response(sys, DELTA_E, &grid).map(|mut r| {
-            r.y *= area_v_s;
+        ReferenceInput::Impulse { area_v_s } => {
+            impulse_response(sys, DELTA_E, &grid).map(|mut r| {
+                r.y *= *area_v_s;
+                r
+            })
+        }
+        ReferenceInput::Step { amplitude_v } => step_response(sys, DELTA_E, &grid).map(|mut r| {
+            r.y *= *amplitude_v;
             r
         }),
-        InputSpec::Step { amplitude_v } => step_response(sys, DELTA_E, &grid).map(|mut r| {
-            r.y *= amplitude_v;
-            r
-        }),
-        InputSpec::Doublet {
+        ReferenceInput::Doublet {
             amplitude_v,
             width_s,
-        } => doublet_response(sys, DELTA_E, amplitude_v, width_s, &grid),
-        InputSpec::None => unreachable!("effective() replaces None"),
+        } => doublet_response(sys, DELTA_E, *amplitude_v, *width_s, &grid),
+        ReferenceInput::Samples { .. } => {
+            return Err(ReportError::Unsupported {
+                what: "open-loop responses to sampled inputs (use a doublet, step or impulse)",
+            });
+        }
+        ReferenceInput::None => unreachable!("effective() replaces None"),
     }
     .map_err(ReportError::lti("time response"))?;
     let y: Vec<f64> = resp.output(output).iter().map(|v| v.to_degrees()).collect();
@@ -93,7 +101,7 @@ fn peak(y: &[f64]) -> f64 {
 /// Figs 2–3 (θ_S) and 14–15 (φ_S): open-loop responses of Eq. 2 (no gravity gradient) and
 /// Eq. 6 (with), Eq. 6 shown with the physically consistent model for comparison.
 pub fn open_loop_figures(sc: &Scenario, span: Span) -> Result<Vec<Figure>, ReportError> {
-    let input = sc.simulation.input;
+    let input = &sc.simulation.input;
     let eq2 = sc.plant(ModelId::PaperEq2)?;
     let eq6 = sc.plant(ModelId::PaperEq6)?;
     let phys = sc.plant(ModelId::Physical)?;

@@ -17,10 +17,10 @@
 
 use super::ClosedLoop;
 use crate::SimError;
-use crate::input::ReferenceInput;
 use lti::StateSpace;
 use lti::timeresp::Discretized;
 use nalgebra::DMatrix;
+use scenario::ReferenceInput;
 
 /// Largest augmented dimension with a compile-time specialised loop; larger ones use the
 /// general loop.

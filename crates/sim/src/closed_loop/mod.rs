@@ -35,10 +35,11 @@ pub use run::{InitialState, Integrator, IntegratorInfo, RunConfig, RunInfo, Samp
 
 use crate::SimError;
 use design::{Compensator, Loop, SensedState};
+use lti::{FeedbackSign, StateSpace};
+use model::ModelId;
 use model::timevarying::{
     MAX_STATES, PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame, TimeVaryingModel, Variation,
 };
-use lti::{FeedbackSign, StateSpace};
 use nalgebra::DMatrix;
 use orbit::OrbitRates;
 
@@ -54,10 +55,10 @@ pub enum AttitudeModel {
 }
 
 impl TimeVaryingModel for AttitudeModel {
-    fn name(&self) -> &'static str {
+    fn model_id(&self) -> ModelId {
         match self {
-            AttitudeModel::Paper(m) => m.name(),
-            AttitudeModel::Physical(m) => m.name(),
+            AttitudeModel::Paper(m) => m.model_id(),
+            AttitudeModel::Physical(m) => m.model_id(),
         }
     }
     fn frame(&self) -> ReferenceFrame {
@@ -99,14 +100,12 @@ impl TimeVaryingModel for AttitudeModel {
     }
 }
 
-/// A loop closed around a time-varying plant (module docs).
+/// A loop closed around a time-varying plant (module docs): the [`design::Loop`] around the
+/// model's nominal plant, the model, and the precomputed closed-loop matrices.
 #[derive(Debug, Clone)]
 pub struct ClosedLoop {
-    name: String,
+    design: Loop,
     model: AttitudeModel,
-    sensed: SensedState,
-    compensator: Compensator,
-    feedback: FeedbackSign,
     nominal: StateSpace,
     n_plant: usize,
     /// A_cl0, column-major n × n.
@@ -128,31 +127,44 @@ impl ClosedLoop {
         feedback: FeedbackSign,
     ) -> Result<Self, SimError> {
         let plant = model.nominal()?;
-        let lp = Loop::new(
+        let design = Loop::new(
             name,
-            model.name(),
+            model.model_id().name(),
             plant,
             sensed,
-            compensator.clone(),
+            compensator,
             feedback,
         )?;
-        let nominal = lp.closed_loop()?;
+        Self::around(model, design)
+    }
+
+    /// Closes the loop `lp` (its compensator, sensed state and sign) around `model`, whose
+    /// nominal plant replaces `lp`'s.
+    pub fn from_loop(model: AttitudeModel, lp: &Loop) -> Result<Self, SimError> {
+        Self::new(
+            lp.name(),
+            model,
+            lp.sensed(),
+            lp.compensator().clone(),
+            lp.feedback(),
+        )
+    }
+
+    fn around(model: AttitudeModel, design: Loop) -> Result<Self, SimError> {
+        let nominal = design.closed_loop()?;
         let n = nominal.n_states();
         let n_plant = model.n_states();
         let a0 = nominal.a().as_slice().to_vec();
         let b_ref = nominal.b().column(0).iter().copied().collect();
         let b_dn = nominal.b().column(1).iter().copied().collect();
-        let comp = StateSpace::from_tf(&compensator.tf()?)?;
+        let comp = StateSpace::from_tf(&design.compensator().tf()?)?;
         let comp_c = comp.c().row(0).iter().copied().collect();
         let comp_d = comp.d()[(0, 0)];
         debug_assert_eq!(n, n_plant + comp.n_states());
         Ok(Self {
-            name: name.to_string(),
             entries: model.varying_entries().to_vec(),
+            design,
             model,
-            sensed,
-            compensator,
-            feedback,
             nominal,
             n_plant,
             a0,
@@ -163,9 +175,13 @@ impl ClosedLoop {
         })
     }
 
+    /// The loop (around the model's nominal plant).
+    pub fn design_loop(&self) -> &Loop {
+        &self.design
+    }
     /// The loop's name.
     pub fn name(&self) -> &str {
-        &self.name
+        self.design.name()
     }
     /// The plant model.
     pub fn model(&self) -> &AttitudeModel {
@@ -173,15 +189,15 @@ impl ClosedLoop {
     }
     /// The sensed state.
     pub fn sensed(&self) -> SensedState {
-        self.sensed
+        self.design.sensed()
     }
     /// The compensator.
     pub fn compensator(&self) -> &Compensator {
-        &self.compensator
+        self.design.compensator()
     }
     /// The feedback sign.
     pub fn feedback(&self) -> FeedbackSign {
-        self.feedback
+        self.design.feedback()
     }
     /// The nominal (circular equatorial) closed loop: inputs [δe_ref, δn], states [x, x_C].
     pub fn nominal(&self) -> &StateSpace {
@@ -200,8 +216,8 @@ impl ClosedLoop {
     pub fn delta_e_v(&self, z: &[f64], delta_e_ref_v: f64) -> f64 {
         let xc = &z[self.n_plant..];
         let v: f64 = self.comp_c.iter().zip(xc).map(|(c, x)| c * x).sum::<f64>()
-            + self.comp_d * z[self.sensed.index()];
-        delta_e_ref_v + self.feedback.factor() * v
+            + self.comp_d * z[self.sensed().index()];
+        delta_e_ref_v + self.feedback().factor() * v
     }
 
     /// The nominal bias embedded in the closed-loop state (zero in the compensator rows).

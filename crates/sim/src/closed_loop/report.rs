@@ -10,6 +10,8 @@ use crate::SimError;
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig, Pointing};
 use crate::output::CsvWriter;
 use design::SensedState;
+use lti::FeedbackSign;
+use model::ModelId;
 use model::states::{PHI, PSI, THETA};
 use model::timevarying::TimeVaryingModel;
 use orbit::Orbit;
@@ -18,16 +20,16 @@ use serde::Serialize;
 /// What a run was (recorded in every output).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RunHeader {
-    /// Plant model name.
-    pub model: &'static str,
+    /// The plant model.
+    pub model: ModelId,
     /// Reference frame of the angles.
     pub frame: model::timevarying::ReferenceFrame,
     /// Loop name.
     pub loop_name: String,
     /// Sensed state.
-    pub sensed: &'static str,
+    pub sensed: SensedState,
     /// Feedback sign.
-    pub feedback: &'static str,
+    pub feedback: FeedbackSign,
     /// Compensator gain.
     pub gain: f64,
     /// The angle the metrics are taken on.
@@ -115,14 +117,11 @@ pub fn csv_columns(cl: &ClosedLoop) -> Vec<String> {
 /// The header of a run.
 pub fn header(cl: &ClosedLoop, orbit: &Orbit, cfg: &RunConfig) -> RunHeader {
     RunHeader {
-        model: cl.model().name(),
+        model: cl.model().model_id(),
         frame: cl.model().frame(),
         loop_name: cl.name().to_string(),
-        sensed: cl.sensed().name(),
-        feedback: match cl.feedback().factor() < 0.0 {
-            true => "negative",
-            false => "positive",
-        },
+        sensed: cl.sensed(),
+        feedback: cl.feedback(),
         gain: cl.compensator().gain(),
         angle: loop_angle(cl.sensed()).1,
         e: orbit.eccentricity(),
@@ -139,7 +138,7 @@ pub fn header_lines(h: &RunHeader, integrator: &super::Integrator) -> Vec<String
     vec![
         "dualspin closed-loop simulation".into(),
         format!(
-            "model {} (frame {:?}), loop {} ({}-feedback, {} sign, gain {})",
+            "model {} (frame {}), loop {} ({}-feedback, {} sign, gain {})",
             h.model, h.frame, h.loop_name, h.sensed, h.feedback, h.gain
         ),
         format!(

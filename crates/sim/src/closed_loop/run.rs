@@ -29,10 +29,10 @@ use super::ClosedLoop;
 use super::exact::run_exact;
 use super::varying::{OrbitSource, VaryingClosedLoop};
 use crate::SimError;
-use crate::input::ReferenceInput;
 use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, Magnus4, Output, Stats};
 use model::timevarying::{ReferenceFrame, TimeVaryingModel, Variation};
 use orbit::Orbit;
+use scenario::ReferenceInput;
 use serde::Serialize;
 
 /// Relative tolerance of DOP853 runs by default (the peer comparison's scipy setting).

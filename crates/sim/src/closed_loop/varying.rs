@@ -12,11 +12,11 @@
 
 use super::ClosedLoop;
 use super::orbit_table::{DEFAULT_NODES, OrbitTable, PeriodicTable, TABLE_MAX_E};
-use crate::input::ReferenceInput;
 use crate::integrate::{LinearTimeVarying, OdeSystem};
 use model::timevarying::{MAX_STATES, MAX_VARYING, TimeVaryingModel, Variation};
 use nalgebra::DMatrix;
 use orbit::{Orbit, OrbitRates, Propagator};
+use scenario::ReferenceInput;
 
 /// Where the orbit's rates come from.
 #[derive(Debug, Clone)]

@@ -16,7 +16,7 @@
 //! and the frame rates ν̇ = |r × v|/R², α̇ = (r × v)_z/ρ² with the constant angular momentum.
 //! Nodes are computed on demand and kept in a small direct-mapped cache, so any time order works.
 
-use model::nonlinear::{OrbitSample, StabilityFrame};
+use model::nonlinear::{OrbitSample, ReferenceFrame};
 use nalgebra::{Matrix3, Vector3};
 use orbit::{Orbit, Propagator};
 
@@ -36,7 +36,7 @@ struct Node {
 #[derive(Debug, Clone)]
 pub struct OrbitCache {
     propagator: Propagator,
-    frame: StabilityFrame,
+    frame: ReferenceFrame,
     nodes: [Option<Node>; SLOTS],
     mu_km3_s2: f64,
     normal_eci: Vector3<f64>,
@@ -47,7 +47,7 @@ pub struct OrbitCache {
 
 impl OrbitCache {
     /// An evaluator for `orbit` with angles measured from `frame`.
-    pub fn new(orbit: Orbit, frame: StabilityFrame) -> Self {
+    pub fn new(orbit: Orbit, frame: ReferenceFrame) -> Self {
         let mut propagator = Propagator::new(orbit);
         let st = propagator.state_at(0.0);
         let h = st.position_eci_km.cross(&st.velocity_eci_km_s);
@@ -108,7 +108,7 @@ impl OrbitCache {
             let radius = r.norm();
             let r_hat = r / radius;
             let (eci_from_stability, rate) = match self.frame {
-                StabilityFrame::Lvlh => {
+                ReferenceFrame::Lvlh => {
                     let z = -r_hat;
                     let y = self.normal_eci;
                     (
@@ -116,7 +116,7 @@ impl OrbitCache {
                         self.h_km2_s.norm() / (radius * radius),
                     )
                 }
-                StabilityFrame::Equatorial => {
+                ReferenceFrame::Equatorial => {
                     let rho2 = r.x * r.x + r.y * r.y;
                     let rho = rho2.sqrt();
                     let z = Vector3::new(-r.x / rho, -r.y / rho, 0.0);
@@ -147,7 +147,7 @@ mod tests {
     fn interpolation_matches_the_exact_orbit() {
         // The paper's most eccentric case, e = 0.2, i = 30°, around perigee and apogee.
         let orbit = Orbit::paper(0.2, 30f64.to_radians()).expect("valid");
-        for frame in [StabilityFrame::Lvlh, StabilityFrame::Equatorial] {
+        for frame in [ReferenceFrame::Lvlh, ReferenceFrame::Equatorial] {
             let mut cache = OrbitCache::new(orbit, frame);
             for k in 0..400 {
                 let t = -50.0 + 0.37 * k as f64 + if k % 2 == 0 { 0.0 } else { 3612.8 };

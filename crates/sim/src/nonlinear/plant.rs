@@ -14,7 +14,7 @@ use design::SensedState;
 use model::nonlinear::attitude::inertial_from_body;
 use model::nonlinear::model::{QUAT, RATE};
 use model::nonlinear::{
-    EulerSequence, NONLINEAR_STATES, NonlinearModel, NonlinearState, OrbitSample, StabilityFrame,
+    EulerSequence, NONLINEAR_STATES, NonlinearModel, NonlinearState, OrbitSample, ReferenceFrame,
 };
 use nalgebra::Matrix3;
 use orbit::Orbit;
@@ -29,7 +29,7 @@ pub struct NonlinearSetup {
     /// The orbit (its epoch is t = 0).
     pub orbit: Orbit,
     /// The stability frame the angles are measured from.
-    pub frame: StabilityFrame,
+    pub frame: ReferenceFrame,
     /// The Euler sequence of the angles.
     pub sequence: EulerSequence,
 }

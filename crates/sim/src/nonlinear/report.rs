@@ -12,19 +12,19 @@ use super::plant::NonlinearSetup;
 use super::run::{NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear_from};
 use crate::SimError;
 use crate::closed_loop::report::AllAngles;
-use crate::input::ReferenceInput;
 use crate::metrics::{AngleTracker, MetricsConfig, Pointing};
 use design::Loop;
-use model::ConsistentModel;
 use model::states::{CONSISTENT_STATES, DELTA_E, P, PHI, PSI, THETA};
+use model::{ConsistentModel, ModelId};
 use nalgebra::SVector;
+use scenario::ReferenceInput;
 use serde::Serialize;
 
 /// A finished nonlinear run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct NonlinearReport {
-    /// "nonlinear".
-    pub model: &'static str,
+    /// [`ModelId::Nonlinear`].
+    pub model: ModelId,
     /// Loop name ("open loop" without one).
     pub loop_name: String,
     /// Eccentricity.
@@ -92,7 +92,7 @@ pub fn run_nonlinear_report(
     let orbit = &setup.orbit;
     let nut_max = traj.nutation_rad.iter().fold(0.0f64, |a, v| a.max(*v));
     let report = NonlinearReport {
-        model: "nonlinear",
+        model: ModelId::Nonlinear,
         loop_name: lp.map_or("open loop".to_string(), |l| l.name().to_string()),
         e: orbit.eccentricity(),
         i_deg: orbit.inclination_rad().to_degrees(),

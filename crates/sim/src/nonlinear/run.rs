@@ -39,6 +39,18 @@ pub enum NonlinearIntegrator {
     },
 }
 
+impl NonlinearIntegrator {
+    /// A short description for output headers (`dop853 (rtol 1e-12, atol 1e-14)`, `rk4 (step 0.01 s)`).
+    pub fn describe(&self) -> String {
+        match self {
+            NonlinearIntegrator::Rk4 { step_s } => format!("rk4 (step {step_s} s)"),
+            NonlinearIntegrator::Dop853 { rtol, atol } => {
+                format!("dop853 (rtol {rtol:e}, atol {atol:e})")
+            }
+        }
+    }
+}
+
 impl Default for NonlinearIntegrator {
     /// DOP853 at rtol 1e-12, atol 1e-14. The attitude lives in the quaternion, whose components
     /// are O(1), so rtol is in effect an *absolute* attitude tolerance per step: at physics.md's

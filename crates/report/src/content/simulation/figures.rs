@@ -109,9 +109,9 @@ pub(super) fn loop_figures(
     let a = lf.angle;
     let y_label = format!("{} (deg)", lf.symbol);
     let model = sc.loops.get(lf.name).map_or("?", |l| l.model.name());
-    // The runs apply the scenario's input as it is (runs::reference_input): `none` means none.
-    let input = match sc.simulation.input {
-        scenario::InputSpec::None => "no reference input (δn only)".to_string(),
+    // The runs apply the scenario's input as it is (the scenario.s input): `none` means none.
+    let input = match &sc.simulation.input {
+        scenario::ReferenceInput::None => "no reference input (δn only)".to_string(),
         other => crate::content::responses::input_text(other),
     };
     // Fig a: eccentricity at i = 30°, short.

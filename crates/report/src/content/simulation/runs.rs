@@ -8,12 +8,12 @@ use design::Compensator;
 use model::states::{PHI, PSI, THETA};
 use model::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
 use orbit::{AnomalyAtEpoch, Orbit};
-use scenario::{InputSpec, LoopSpec, ModelId, Scenario};
+use scenario::ReferenceInput;
+use scenario::{LoopSpec, ModelId, Scenario};
 use sim::SimError;
 use sim::closed_loop::{
     AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, RunInfo, simulate,
 };
-use sim::input::ReferenceInput;
 use sim::metrics::{AngleMetrics, AngleTracker, MetricsConfig};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -76,21 +76,6 @@ impl RunResult {
     }
 }
 
-pub(super) fn reference_input(sc: &Scenario) -> ReferenceInput {
-    match sc.simulation.input {
-        InputSpec::None => ReferenceInput::None,
-        InputSpec::Impulse { area_v_s } => ReferenceInput::Impulse { area_v_s },
-        InputSpec::Step { amplitude_v } => ReferenceInput::Step { amplitude_v },
-        InputSpec::Doublet {
-            amplitude_v,
-            width_s,
-        } => ReferenceInput::Doublet {
-            amplitude_v,
-            width_s,
-        },
-    }
-}
-
 pub(super) struct Settings {
     pub(super) short_s: f64,
     pub(super) short_dt_s: f64,
@@ -137,7 +122,7 @@ pub(super) fn run(
         ModelId::PaperEq6 => {
             AttitudeModel::Paper(PaperTimeVarying::new(&elements, n0, mu).map_err(model_err)?)
         }
-        ModelId::Physical => AttitudeModel::Physical(
+        ModelId::Physical | ModelId::Nonlinear => AttitudeModel::Physical(
             PhysicalTimeVarying::new(&sc.spacecraft.physical, ReferenceFrame::Equatorial)
                 .map_err(model_err)?,
         ),
@@ -164,7 +149,7 @@ pub(super) fn run(
         input: if rs.long {
             ReferenceInput::None
         } else {
-            reference_input(sc)
+            sc.simulation.input.clone()
         },
         integrator: Integrator::Auto,
         initial: InitialState::Zero,

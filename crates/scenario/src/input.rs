@@ -13,11 +13,48 @@
 //! Piecewise-constant inputs switch exactly at their [`ReferenceInput::breakpoints`]; the
 //! integrators restart there instead of stepping across a discontinuity.
 
-use crate::SimError;
+use crate::ScenarioError;
 use std::path::Path;
 
-/// δe_ref(t), V.
+lti::choice! {
+    /// The kinds of reference input a scenario file or a flag can name (a CSV file of samples is
+    /// the other source, [`InputChoice::File`]).
+    pub enum InputKind("input") {
+        /// δe_ref ≡ 0.
+        None = "none",
+        /// An impulse of the given area at t = 0.
+        Impulse = "impulse",
+        /// A step at t = 0.
+        Step = "step",
+        /// A doublet: +A on [0, w), −A on [w, 2w).
+        Doublet = "doublet",
+    }
+}
+
+/// Where a run's reference input comes from: a kind (with the amplitude and width given
+/// elsewhere), or a `t,value` CSV file ([`ReferenceInput::from_csv_file`]). Parsed from text as
+/// a kind's name, anything else being a file path.
 #[derive(Debug, Clone, PartialEq)]
+pub enum InputChoice {
+    /// A kind.
+    Kind(InputKind),
+    /// A CSV file of samples.
+    File(std::path::PathBuf),
+}
+
+impl std::str::FromStr for InputChoice {
+    type Err = std::convert::Infallible;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Ok(match InputKind::parse(s) {
+            Some(k) => InputChoice::Kind(k),
+            None => InputChoice::File(s.into()),
+        })
+    }
+}
+
+/// δe_ref(t), V. Serialised with its `kind` (`none`, `impulse`, `step`, `doublet`, `samples`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
 pub enum ReferenceInput {
     /// No reference input.
     None,
@@ -39,16 +76,19 @@ pub enum ReferenceInput {
         width_s: f64,
     },
     /// Samples (t_s, value_v), strictly increasing in time, at least one.
-    Samples(Vec<(f64, f64)>),
+    Samples {
+        /// The samples (t_s, value_v).
+        points: Vec<(f64, f64)>,
+    },
 }
 
 impl ReferenceInput {
     /// Checks the parameters: finite amplitudes, a positive doublet width, sorted finite samples.
-    pub fn validate(&self) -> Result<(), SimError> {
+    pub fn validate(&self) -> Result<(), ScenarioError> {
         let bad = |what: &'static str, expected: &'static str, found: String| {
-            Err(SimError::InvalidArgument {
-                what,
-                expected,
+            Err(ScenarioError::OutOfRange {
+                field: what.to_string(),
+                expected: expected.to_string(),
                 found,
             })
         };
@@ -77,7 +117,7 @@ impl ReferenceInput {
                     Ok(())
                 }
             }
-            ReferenceInput::Samples(s) => {
+            ReferenceInput::Samples { points: s } => {
                 if s.is_empty() {
                     return bad("input samples", "at least one sample", "none".into());
                 }
@@ -99,8 +139,8 @@ impl ReferenceInput {
     /// Reads `t,value` samples from a CSV file: one sample per line, blank lines and lines
     /// starting with `#` skipped, and a first line that does not parse as numbers taken as a
     /// header.
-    pub fn from_csv_file(path: &Path) -> Result<Self, SimError> {
-        let text = std::fs::read_to_string(path).map_err(|e| SimError::Io {
+    pub fn from_csv_file(path: &Path) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::InputIo {
             path: path.display().to_string(),
             reason: e.to_string(),
         })?;
@@ -124,7 +164,7 @@ impl ReferenceInput {
                 Some(s) => samples.push(s),
                 None if samples.is_empty() && i == 0 => continue,
                 None => {
-                    return Err(SimError::InputFile {
+                    return Err(ScenarioError::InputFile {
                         path: p,
                         line: i + 1,
                         reason: format!("expected `t,value` (two numbers), found `{line}`"),
@@ -132,13 +172,46 @@ impl ReferenceInput {
                 }
             }
         }
-        let input = ReferenceInput::Samples(samples);
-        input.validate().map_err(|e| SimError::InputFile {
+        let input = ReferenceInput::Samples { points: samples };
+        input.validate().map_err(|e| ScenarioError::InputFile {
             path: p,
             line: 0,
             reason: e.to_string(),
         })?;
         Ok(input)
+    }
+
+    /// The input of `kind` with amplitude `amplitude` (V, or V·s for an impulse) and half-width
+    /// `width_s` (doublets only).
+    pub fn of_kind(kind: InputKind, amplitude: f64, width_s: f64) -> Self {
+        match kind {
+            InputKind::None => ReferenceInput::None,
+            InputKind::Impulse => ReferenceInput::Impulse {
+                area_v_s: amplitude,
+            },
+            InputKind::Step => ReferenceInput::Step {
+                amplitude_v: amplitude,
+            },
+            InputKind::Doublet => ReferenceInput::Doublet {
+                amplitude_v: amplitude,
+                width_s,
+            },
+        }
+    }
+
+    /// The kind, amplitude and width of a kind-described input (`None` for samples); the
+    /// amplitude is 1 and the width 1 s where the kind has none.
+    pub fn kind_parts(&self) -> Option<(InputKind, f64, f64)> {
+        Some(match self {
+            ReferenceInput::None => (InputKind::None, 1.0, 1.0),
+            ReferenceInput::Impulse { area_v_s } => (InputKind::Impulse, *area_v_s, 1.0),
+            ReferenceInput::Step { amplitude_v } => (InputKind::Step, *amplitude_v, 1.0),
+            ReferenceInput::Doublet {
+                amplitude_v,
+                width_s,
+            } => (InputKind::Doublet, *amplitude_v, *width_s),
+            ReferenceInput::Samples { .. } => return None,
+        })
     }
 
     /// A short description for output headers.
@@ -151,7 +224,7 @@ impl ReferenceInput {
                 amplitude_v,
                 width_s,
             } => format!("doublet {amplitude_v} V, {width_s} s per half"),
-            ReferenceInput::Samples(s) => format!("{} samples from file", s.len()),
+            ReferenceInput::Samples { points: s } => format!("{} samples from file", s.len()),
         }
     }
 
@@ -167,14 +240,16 @@ impl ReferenceInput {
     pub fn breakpoints(&self) -> Vec<f64> {
         match self {
             ReferenceInput::Doublet { width_s, .. } => vec![*width_s, 2.0 * width_s],
-            ReferenceInput::Samples(s) => s.iter().map(|(t, _)| *t).filter(|t| *t > 0.0).collect(),
+            ReferenceInput::Samples { points: s } => {
+                s.iter().map(|(t, _)| *t).filter(|t| *t > 0.0).collect()
+            }
             _ => Vec::new(),
         }
     }
 
     /// Whether the input is constant between breakpoints (everything but samples).
     pub fn is_piecewise_constant(&self) -> bool {
-        !matches!(self, ReferenceInput::Samples(_))
+        !matches!(self, ReferenceInput::Samples { points: _ })
     }
 
     /// δe_ref at `t_s` (for t ≥ 0; the right limit at a breakpoint). The impulse's Dirac part is
@@ -201,7 +276,7 @@ impl ReferenceInput {
                     -amplitude_v
                 }
             }
-            ReferenceInput::Samples(s) => interpolate(s, t_s),
+            ReferenceInput::Samples { points: s } => interpolate(s, t_s),
         }
     }
 
@@ -209,7 +284,7 @@ impl ReferenceInput {
     /// ends at a breakpoint.
     pub fn value_before(&self, t_s: f64) -> f64 {
         match self {
-            ReferenceInput::Samples(s) => interpolate(s, t_s),
+            ReferenceInput::Samples { points: s } => interpolate(s, t_s),
             _ => self.value_at(t_s - 1e-9 * t_s.abs().max(1.0)),
         }
     }
@@ -251,7 +326,9 @@ mod tests {
 
     #[test]
     fn samples_interpolate_and_hold() {
-        let s = ReferenceInput::Samples(vec![(1.0, 2.0), (3.0, 6.0)]);
+        let s = ReferenceInput::Samples {
+            points: vec![(1.0, 2.0), (3.0, 6.0)],
+        };
         assert_eq!(s.value_at(0.0), 2.0);
         assert_eq!(s.value_at(2.0), 4.0);
         assert_eq!(s.value_at(10.0), 6.0);
@@ -268,11 +345,13 @@ mod tests {
             .is_err()
         );
         assert!(
-            ReferenceInput::Samples(vec![(1.0, 0.0), (1.0, 1.0)])
-                .validate()
-                .is_err()
+            ReferenceInput::Samples {
+                points: vec![(1.0, 0.0), (1.0, 1.0)],
+            }
+            .validate()
+            .is_err()
         );
         let missing = ReferenceInput::from_csv_file(Path::new("/nonexistent/input.csv"));
-        assert!(matches!(missing, Err(SimError::Io { .. })));
+        assert!(matches!(missing, Err(ScenarioError::InputIo { .. })));
     }
 }

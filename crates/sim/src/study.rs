@@ -1,0 +1,468 @@
+//! A study: one closed-loop run of a scenario's loop, built and validated in one place.
+//!
+//! [`Study::new`] takes a validated [`Scenario`], the loop and [`Overrides`] (eccentricity,
+//! inclination, duration, output step, input, model, frame, integrator, tolerances, initial
+//! state), checks every override once, naming it ([`SimError::InvalidOverride`]'s `field` is
+//! the [`Overrides`] field), and builds the orbit, the plant and the closed loop. [`Study::run`]
+//! runs it on the model it names:
+//! * `paper_eq2`, `paper_eq6`, `physical`: the linear (time-invariant or time-varying) closed
+//!   loop, with metrics, optional streaming CSV and progress ([`run_with_metrics`]);
+//! * `nonlinear`: the nonlinear platform–rotor closed loop ([`run_nonlinear_report`]), side by
+//!   side with its linear twin (the same loop on the physical model, same frame and settings).
+//!
+//! `dualspin simulate`, `sweep` and the report build their runs here and nowhere else.
+//!
+//! Defaults (an override left `None`): e and i from the scenario's orbit; the scenario's
+//! duration, step and input; model `paper_eq6` (the paper's simulation model, Eq. 6 with its
+//! time-varying terms); frame `equatorial`; integrator `auto`; DOP853 tolerances
+//! [`DEFAULT_RTOL`]/[`DEFAULT_ATOL`]; Magnus step [`MAGNUS_STEP_S`]; initial state
+//! `equilibrium`.
+
+use crate::SimError;
+use crate::closed_loop::report::{RunReport, csv_columns, header, header_lines, run_with_metrics};
+use crate::closed_loop::run::{DEFAULT_ATOL, DEFAULT_RTOL, MAGNUS_STEP_S, sample_count};
+use crate::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig};
+use crate::nonlinear::report::{NonlinearReport, run_nonlinear_report};
+use crate::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup};
+use crate::output::CsvWriter;
+use design::Loop;
+use model::consistent::ConsistentVector;
+use model::nonlinear::{EulerSequence, NonlinearModel};
+use model::states::CONSISTENT_STATES;
+use model::timevarying::{PaperTimeVarying, PhysicalTimeVarying};
+use model::{ModelId, ReferenceFrame};
+use orbit::Orbit;
+use scenario::{InputChoice, LoopId, ReferenceInput, Scenario};
+use serde::Serialize;
+use std::path::Path;
+
+lti::choice! {
+    /// Which integrator a study uses (the linear runs: [`Integrator`]; the nonlinear runs:
+    /// [`NonlinearIntegrator`]).
+    pub enum IntegratorKind("integrator") {
+        /// Chosen by the run: exact for time-invariant linear runs, else DOP853.
+        Auto = "auto",
+        /// Exact zero-/first-order-hold discretisation (time-invariant linear runs).
+        Exact = "exact",
+        /// Adaptive DOP853 with dense output (`rtol`, `atol`).
+        Dop853 = "dop853",
+        /// 4th-order Magnus with an exact exponential (linear runs, `magnus_step_s`).
+        Magnus4 = "magnus4",
+        /// Classical RK4 at the fixed step min(dt, 0.01 s) (nonlinear runs).
+        Rk4 = "rk4",
+    }
+}
+
+lti::choice! {
+    /// Where a study starts.
+    pub enum InitialKind("initial state") {
+        /// The nominal closed loop's equilibrium (balances the physical model's roll bias).
+        Equilibrium = "equilibrium",
+        /// The nominal, z = 0.
+        Zero = "zero",
+    }
+}
+
+/// The duration of a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Span {
+    /// Seconds.
+    Seconds(f64),
+    /// Orbital periods.
+    Orbits(f64),
+}
+
+/// What a study changes in the scenario (module docs: `None` keeps the default).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Overrides {
+    /// Eccentricity, 0 ≤ e < 1.
+    pub e: Option<f64>,
+    /// Inclination, deg, in [0, 180].
+    pub i_deg: Option<f64>,
+    /// Duration (field names in errors: `duration_s` or `orbits`).
+    pub span: Option<Span>,
+    /// Output step, s.
+    pub dt_s: Option<f64>,
+    /// The reference input's kind or file.
+    pub input: Option<InputChoice>,
+    /// Input amplitude, V (V·s for an impulse).
+    pub amplitude_v: Option<f64>,
+    /// Half-width of a doublet, s.
+    pub width_s: Option<f64>,
+    /// The model.
+    pub model: Option<ModelId>,
+    /// The reference frame (physical and nonlinear models).
+    pub frame: Option<ReferenceFrame>,
+    /// The integrator.
+    pub integrator: Option<IntegratorKind>,
+    /// DOP853 relative tolerance.
+    pub rtol: Option<f64>,
+    /// DOP853 absolute tolerance.
+    pub atol: Option<f64>,
+    /// Largest Magnus 4 step, s.
+    pub magnus_step_s: Option<f64>,
+    /// The initial state.
+    pub initial: Option<InitialKind>,
+}
+
+/// The nonlinear part of a nonlinear study.
+#[derive(Debug, Clone)]
+struct NonlinearPlan {
+    setup: NonlinearSetup,
+    design: Loop,
+    run: NonlinearRun,
+}
+
+/// A validated, built run (module docs).
+#[derive(Debug, Clone)]
+pub struct Study {
+    loop_id: LoopId,
+    model: ModelId,
+    frame: ReferenceFrame,
+    e: f64,
+    i_deg: f64,
+    orbit: Orbit,
+    config: RunConfig,
+    linear: ClosedLoop,
+    nonlinear: Option<NonlinearPlan>,
+}
+
+/// What a study produced.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum StudyResult {
+    /// A linear run.
+    Linear(RunReport),
+    /// A nonlinear run and its linear twin on the physical model.
+    Nonlinear {
+        /// The nonlinear run.
+        nonlinear: Box<NonlinearReport>,
+        /// The same loop on the linear physical model.
+        linear: RunReport,
+    },
+}
+
+impl StudyResult {
+    /// The report of the run on the study's own model: the linear run, or the nonlinear run's
+    /// linear twin for a nonlinear study (see [`StudyResult::Nonlinear`] for the nonlinear one).
+    pub fn linear(&self) -> &RunReport {
+        match self {
+            StudyResult::Linear(r) => r,
+            StudyResult::Nonlinear { linear, .. } => linear,
+        }
+    }
+
+    /// Whether the run (either run, for a nonlinear study) diverged.
+    pub fn diverged(&self) -> bool {
+        match self {
+            StudyResult::Linear(r) => r.diverged,
+            StudyResult::Nonlinear { nonlinear, linear } => nonlinear.diverged || linear.diverged,
+        }
+    }
+}
+
+fn invalid(field: &'static str, expected: impl Into<String>, found: impl ToString) -> SimError {
+    SimError::InvalidOverride {
+        field,
+        expected: expected.into(),
+        found: found.to_string(),
+    }
+}
+
+fn positive(field: &'static str, v: f64) -> Result<f64, SimError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(invalid(field, "a positive finite number", v))
+    }
+}
+
+impl Study {
+    /// Validates `overrides` against `scenario` and builds the run of loop `loop_id`.
+    pub fn new(scenario: &Scenario, loop_id: LoopId, o: &Overrides) -> Result<Self, SimError> {
+        let e = o.e.unwrap_or(scenario.orbit.e);
+        if !(e.is_finite() && (0.0..1.0).contains(&e)) {
+            return Err(invalid("e", "an eccentricity 0 <= e < 1", e));
+        }
+        let i_deg = o.i_deg.unwrap_or(scenario.orbit.i_deg);
+        if !(i_deg.is_finite() && (0.0..=180.0).contains(&i_deg)) {
+            return Err(invalid("i_deg", "an inclination in [0, 180] deg", i_deg));
+        }
+        let orbit = scenario.orbit_at(e, i_deg)?;
+        let model = o.model.unwrap_or(ModelId::PaperEq6);
+        let frame = o.frame.unwrap_or(ReferenceFrame::Equatorial);
+        let spec = scenario.loops.of(loop_id);
+        // The linear loop: the model itself, or the nonlinear model's twin on `physical`.
+        let elements = scenario.spacecraft.paper_elements;
+        let (n0, mu) = (orbit.mean_motion_rad_s(), orbit.mu_km3_s2());
+        let plant = match model {
+            ModelId::PaperEq2 => AttitudeModel::Paper(PaperTimeVarying::new(
+                &elements.without_gravity_gradient(),
+                n0,
+                mu,
+            )?),
+            ModelId::PaperEq6 => AttitudeModel::Paper(PaperTimeVarying::new(&elements, n0, mu)?),
+            ModelId::Physical | ModelId::Nonlinear => AttitudeModel::Physical(
+                PhysicalTimeVarying::new(&scenario.spacecraft.physical, frame)?,
+            ),
+        };
+        let linear = ClosedLoop::new(
+            loop_id.name(),
+            plant,
+            spec.sensed,
+            spec.compensator.clone(),
+            spec.feedback,
+        )?;
+        let duration_s = match o.span {
+            Some(Span::Seconds(d)) => positive("duration_s", d)?,
+            Some(Span::Orbits(n)) => positive("orbits", n)? * orbit.period_s(),
+            None => scenario.simulation.duration_s,
+        };
+        let dt_s = positive("dt_s", o.dt_s.unwrap_or(scenario.simulation.dt_s))?;
+        if dt_s > duration_s {
+            return Err(invalid(
+                "dt_s",
+                format!("an output step at most the duration {duration_s} s"),
+                dt_s,
+            ));
+        }
+        let input = reference_input(&scenario.simulation.input, o)?;
+        let rtol = positive("rtol", o.rtol.unwrap_or(DEFAULT_RTOL))?;
+        let atol = positive("atol", o.atol.unwrap_or(DEFAULT_ATOL))?;
+        let kind = o.integrator.unwrap_or(IntegratorKind::Auto);
+        let integrator = match (kind, model) {
+            (IntegratorKind::Auto | IntegratorKind::Rk4, ModelId::Nonlinear) => Integrator::Auto,
+            (IntegratorKind::Auto, _) => Integrator::Auto,
+            (IntegratorKind::Exact, ModelId::Nonlinear)
+            | (IntegratorKind::Magnus4, ModelId::Nonlinear) => {
+                return Err(invalid(
+                    "integrator",
+                    "auto, dop853 or rk4 with the nonlinear model",
+                    kind,
+                ));
+            }
+            (IntegratorKind::Rk4, _) => {
+                return Err(invalid(
+                    "integrator",
+                    "auto, exact, dop853 or magnus4 with a linear model (rk4 is for the nonlinear model)",
+                    kind,
+                ));
+            }
+            (IntegratorKind::Exact, _) => Integrator::Exact,
+            (IntegratorKind::Dop853, _) => Integrator::Dop853 { rtol, atol },
+            (IntegratorKind::Magnus4, _) => Integrator::Magnus4 {
+                step_s: positive("magnus_step_s", o.magnus_step_s.unwrap_or(MAGNUS_STEP_S))?,
+            },
+        };
+        let initial = match o.initial.unwrap_or(InitialKind::Equilibrium) {
+            InitialKind::Equilibrium => InitialState::Equilibrium,
+            InitialKind::Zero => InitialState::Zero,
+        };
+        let config = RunConfig {
+            duration_s,
+            dt_s,
+            input,
+            integrator,
+            initial,
+        };
+        sample_count(&config)?;
+        let nonlinear = match model {
+            ModelId::Nonlinear => Some(NonlinearPlan {
+                setup: NonlinearSetup {
+                    model: NonlinearModel::from_params(&scenario.spacecraft.physical)?,
+                    orbit,
+                    frame,
+                    sequence: EulerSequence::Euler321,
+                },
+                design: scenario.build_loop(loop_id.name(), spec)?,
+                run: NonlinearRun {
+                    duration_s,
+                    integrator: match kind {
+                        IntegratorKind::Rk4 => NonlinearIntegrator::Rk4 {
+                            step_s: dt_s.min(0.01),
+                        },
+                        IntegratorKind::Dop853 => NonlinearIntegrator::Dop853 { rtol, atol },
+                        _ => NonlinearIntegrator::default(),
+                    },
+                    output_step_s: dt_s,
+                },
+            }),
+            _ => None,
+        };
+        Ok(Self {
+            loop_id,
+            model,
+            frame,
+            e,
+            i_deg,
+            orbit,
+            config,
+            linear,
+            nonlinear,
+        })
+    }
+
+    /// The loop.
+    pub fn loop_id(&self) -> LoopId {
+        self.loop_id
+    }
+    /// The model.
+    pub fn model(&self) -> ModelId {
+        self.model
+    }
+    /// The reference frame.
+    pub fn frame(&self) -> ReferenceFrame {
+        self.frame
+    }
+    /// Eccentricity.
+    pub fn e(&self) -> f64 {
+        self.e
+    }
+    /// Inclination as given, deg (the orbit holds radians, whose conversion back would print 30°
+    /// as 29.999999999999996).
+    pub fn i_deg(&self) -> f64 {
+        self.i_deg
+    }
+    /// The orbit.
+    pub fn orbit(&self) -> &Orbit {
+        &self.orbit
+    }
+    /// The linear run's settings (duration, step, input, integrator, initial state).
+    pub fn config(&self) -> &RunConfig {
+        &self.config
+    }
+    /// The linear closed loop (for a nonlinear study, its twin on the physical model).
+    pub fn closed_loop(&self) -> &ClosedLoop {
+        &self.linear
+    }
+    /// Output samples the run will emit.
+    pub fn samples(&self) -> u64 {
+        sample_count(&self.config).expect("validated in Study::new")
+    }
+
+    /// The CSV columns of this study's time series.
+    pub fn csv_columns(&self) -> Vec<String> {
+        match self.nonlinear {
+            None => csv_columns(&self.linear),
+            Some(_) => NONLINEAR_COLUMNS.iter().map(|c| c.to_string()).collect(),
+        }
+    }
+
+    /// Header lines for a CSV file of this study.
+    pub fn csv_header_lines(&self) -> Vec<String> {
+        let mut h = header(&self.linear, &self.orbit, &self.config);
+        h.i_deg = self.i_deg;
+        match &self.nonlinear {
+            None => header_lines(&h, &self.config.integrator),
+            Some(plan) => vec![
+                "dualspin nonlinear simulation".into(),
+                format!(
+                    "loop {}, frame {}, e = {}, i = {} deg, input {}",
+                    self.loop_id, self.frame, self.e, self.i_deg, h.input
+                ),
+                format!("integrator {}", plan.run.integrator.describe()),
+            ],
+        }
+    }
+
+    /// Creates the CSV writer of this study's time series at `path` (written to a temporary
+    /// file, renamed into place by [`CsvWriter::finish`]).
+    pub fn csv_writer(&self, path: &Path) -> Result<CsvWriter, SimError> {
+        CsvWriter::create(path, &self.csv_header_lines(), &self.csv_columns())
+    }
+
+    /// Runs the study, writing every sample to `csv` if given and calling `progress(k)` with
+    /// the sample index now and then (linear runs).
+    pub fn run(
+        &self,
+        csv: Option<&mut CsvWriter>,
+        progress: &dyn Fn(u64),
+    ) -> Result<StudyResult, SimError> {
+        let Some(plan) = &self.nonlinear else {
+            let mut r = run_with_metrics(&self.linear, &self.orbit, &self.config, csv, progress)?;
+            r.header.i_deg = self.i_deg;
+            return Ok(StudyResult::Linear(r));
+        };
+        // The same initial state as the linear twin: its closed-loop equilibrium [x, x_C]
+        // (which balances the roll bias) or zero.
+        let z0 = match self.config.initial {
+            InitialState::Zero => Vec::new(),
+            _ => self.linear.equilibrium().unwrap_or_default(),
+        };
+        let mut x0 = ConsistentVector::zeros();
+        for (k, v) in z0.iter().take(CONSISTENT_STATES).enumerate() {
+            x0[k] = *v;
+        }
+        let xc0 = z0.get(CONSISTENT_STATES..).unwrap_or(&[]);
+        let (mut nl, traj) = run_nonlinear_report(
+            &plan.setup,
+            Some(&plan.design),
+            &self.config.input,
+            &x0,
+            xc0,
+            &plan.run,
+        )?;
+        let mut linear = run_with_metrics(&self.linear, &self.orbit, &self.config, None, &|_| {})?;
+        nl.i_deg = self.i_deg;
+        linear.header.i_deg = self.i_deg;
+        if let Some(w) = csv {
+            let mut row = [0.0; NONLINEAR_COLUMNS.len()];
+            for k in 0..traj.t_s.len() {
+                let s = &traj.states[k];
+                row[0] = traj.t_s[k];
+                for i in 0..CONSISTENT_STATES {
+                    row[1 + i] = if (3..6).contains(&i) {
+                        s[i].to_degrees()
+                    } else {
+                        s[i]
+                    };
+                }
+                row[8] = traj.nutation_rad[k].to_degrees();
+                row[9] = traj.delta_e_v[k];
+                w.row(&row)?;
+            }
+        }
+        Ok(StudyResult::Nonlinear {
+            nonlinear: Box::new(nl),
+            linear,
+        })
+    }
+}
+
+/// The columns of a nonlinear study's CSV file.
+const NONLINEAR_COLUMNS: [&str; 10] = [
+    "t_s",
+    "p_rad_s",
+    "q_rad_s",
+    "r_rad_s",
+    "phi_deg",
+    "theta_deg",
+    "psi_deg",
+    "delta_omega_rad_s",
+    "nutation_deg",
+    "delta_e_v",
+];
+
+/// The reference input: the scenario's, with the kind or file, amplitude and width overridden.
+fn reference_input(scenario: &ReferenceInput, o: &Overrides) -> Result<ReferenceInput, SimError> {
+    let (kind, amp, width) = scenario
+        .kind_parts()
+        .unwrap_or((scenario::InputKind::None, 1.0, 1.0));
+    let amp = o.amplitude_v.unwrap_or(amp);
+    if !amp.is_finite() {
+        return Err(invalid("amplitude_v", "a finite number", amp));
+    }
+    let width = positive("width_s", o.width_s.unwrap_or(width))?;
+    let input = match &o.input {
+        None => ReferenceInput::of_kind(kind, amp, width),
+        Some(InputChoice::Kind(k)) => ReferenceInput::of_kind(*k, amp, width),
+        Some(InputChoice::File(path)) => ReferenceInput::from_csv_file(path).map_err(|e| {
+            invalid(
+                "input",
+                "none, impulse, step, doublet, or a readable `t,value` CSV file",
+                format!("{} ({e})", path.display()),
+            )
+        })?,
+    };
+    Ok(input)
+}
