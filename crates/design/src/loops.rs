@@ -9,6 +9,7 @@
 //! inputs stay `[δe_ref, δn]`, its outputs the plant's states, its states `[x, x_C]`.
 
 use crate::{Compensator, DesignError, SensedState};
+use lti::rlocus::{GainSign, RootLocus, RootLocusOptions};
 use lti::{FeedbackSign, Polynomial, StateSpace, TransferFunction};
 use model::states::DELTA_E;
 
@@ -103,6 +104,18 @@ impl Loop {
         let g = self.plant_tf()?;
         let (cn, cd) = self.compensator.unit_polynomials();
         Ok((g.num().mul(&cn), g.den().mul(&cd)))
+    }
+
+    /// The root locus `1 + k·C0(s)·G(s) = 0` of this loop over the gains `sign` (the engine's
+    /// default resolution, [`RootLocusOptions::default`]). This loop sits at
+    /// [`Loop::root_locus_gain`].
+    pub fn root_locus(&self, sign: GainSign) -> Result<RootLocus, DesignError> {
+        let (n, d) = self.root_locus_open_loop()?;
+        let options = RootLocusOptions {
+            sign,
+            ..RootLocusOptions::default()
+        };
+        Ok(RootLocus::compute(&n, &d, &options)?)
     }
 
     /// The root-locus parameter `k` of `1 + k·C0(s)·G(s) = 0` at which this loop sits:

@@ -1,8 +1,40 @@
 //! dualspin: the attitude stability system of a prolate dual-spin satellite in an inclined
-//! elliptical orbit (Palapa B2R, after Muliadi, Jenie & Budiyono).
+//! elliptical orbit (Palapa B2R, a Hughes HS-376, after Muliadi, Jenie & Budiyono).
 //!
-//! This is the crate to depend on: it re-exports the library crates and gathers what a first
-//! program needs in [`prelude`].
+//! This is the crate to depend on. It re-exports the library crates (each also usable alone),
+//! gathers what a first program needs in [`prelude`], and has one error type, [`Error`], into
+//! which every library crate's error converts (so `?` works across them).
+//!
+//! | module | what |
+//! |---|---|
+//! | [`lti`] | polynomials, transfer functions, state space, time responses, root locus |
+//! | [`orbit`] | Keplerian orbits, Kepler's equation, frames |
+//! | [`model`] | the satellite: the paper's matrices, the consistent and nonlinear models |
+//! | [`design`] | compensators, loops, classical design, the tuner |
+//! | [`scenario`] | the validated TOML scenario (the paper's embedded) |
+//! | [`sim`] | integrators, closed-loop runs, [`sim::Study`], sweeps |
+//! | [`report`] | figures (SVG) and documents |
+//!
+//! Conventions (docs/physics.md): stability axes Z nadir, Y = +orbit normal (spin axis),
+//! X = Y × Z; states x = [p q r φ θ ψ (δΩ)], inputs u = [δe (V), δn (rad/s)]; negative feedback
+//! means δe = δe_ref − C(s)·y, and the root-locus parameter of 1 + k·C0(s)·G(s) = 0 is k = K
+//! (negative) or −K (positive feedback).
+//!
+//! # Example: the paper's θ-loop, its closed-loop poles and a 500 s run
+//! ```
+//! use dualspin::prelude::*;
+//!
+//! # fn main() -> dualspin::Result<()> {
+//! let scenario = Scenario::paper_default();
+//! let lp = scenario.loop_named("longitudinal")?;
+//! let poles = lp.closed_loop()?.poles()?;
+//! assert_eq!(poles.len(), 7);
+//! let study = Study::new(&scenario, LoopId::Longitudinal, &Overrides::default())?;
+//! let run = study.run(None, &|_| {})?;
+//! assert!(!run.diverged());
+//! # Ok(())
+//! # }
+//! ```
 
 pub use design;
 pub use lti;
@@ -11,3 +43,44 @@ pub use orbit;
 pub use report;
 pub use scenario;
 pub use sim;
+
+/// What a first program needs: `use dualspin::prelude::*;`.
+pub mod prelude {
+    pub use crate::{Error, Result};
+    pub use design::{Compensator, Loop, SensedState};
+    pub use lti::rlocus::{GainSign, RootLocus};
+    pub use lti::{Complex64, FeedbackSign, Polynomial, StateSpace, TransferFunction};
+    pub use model::{ModelId, ReferenceFrame};
+    pub use orbit::Orbit;
+    pub use scenario::{InputChoice, InputKind, LoopId, ReferenceInput, Scenario};
+    pub use sim::{InitialKind, IntegratorKind, Overrides, Span, Study, StudyResult};
+}
+
+/// Any dualspin error: one variant per library crate, each converted by `?`.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Linear systems.
+    #[error(transparent)]
+    Lti(#[from] lti::LtiError),
+    /// Orbits.
+    #[error(transparent)]
+    Orbit(#[from] orbit::OrbitError),
+    /// The satellite models.
+    #[error(transparent)]
+    Model(#[from] model::DualspinError),
+    /// Design.
+    #[error(transparent)]
+    Design(#[from] design::DesignError),
+    /// Scenarios.
+    #[error(transparent)]
+    Scenario(#[from] scenario::ScenarioError),
+    /// Simulation.
+    #[error(transparent)]
+    Sim(#[from] sim::SimError),
+    /// Figures and documents.
+    #[error(transparent)]
+    Report(#[from] report::ReportError),
+}
+
+/// `Result` with [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;

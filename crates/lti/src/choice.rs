@@ -1,6 +1,6 @@
 //! Named choices: one enum per concept, one name per variant, used everywhere.
 //!
-//! [`choice!`](crate::choice) defines a fieldless enum whose variants each carry one stable
+//! [`choice!`](crate::choice!) defines a fieldless enum whose variants each carry one stable
 //! `snake_case` name (and optional aliases accepted on input). From that single table it derives
 //! `ALL`, `NAMES`, `name()`, `parse()`, `Display`, `FromStr` (whose error, [`UnknownChoice`],
 //! lists the valid names), serde `Serialize`/`Deserialize` by name, and, with this crate's
