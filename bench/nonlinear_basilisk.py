@@ -9,7 +9,7 @@ Usage:  python3 bench/nonlinear_basilisk.py [--orbits N] [--skip-rust] [--skip-b
 2. Times dualspin: `cargo bench -p sim --bench nonlinear` (criterion; release build). The
    open-loop group is the comparable case; the closed-loop group is issue 5's target workload.
 3. Times Basilisk on the comparable open-loop case, in a subprocess inside the venv: a rigid hub
-   with the total inertia J = [[J_x,0,0],[0,I_Y+I_S,I_YZ],[0,I_YZ,J_z]] (physics.md section 3
+   with the total inertia J = [[J_x,0,0],[0,I_Y+I_S,I_YZ],[0,I_YZ,J_z]] (docs/physics.md section 3
    dimensional example; Basilisk's balanced wheels expect the hub inertia to include the wheel's
    spin inertia) and one balanced reaction wheel as the rotor (spin axis +Y,
    J_s = I_S = 353.16 kg m^2, 55.0 rpm relative to the hub, zero motor torque: a free rotor),
@@ -38,7 +38,7 @@ VENV = ROOT / "bench" / ".venv"
 PY = VENV / "bin" / "python"
 PERIOD_S = 7225.67
 
-# physics.md section 3 dimensional example (crates/scenario/src/default.toml).
+# docs/physics.md section 3 dimensional example (crates/scenario/src/default.toml).
 JX, JZ, IY, IS, IYZ = 548.0559373, 506.5541542, 142.1103752, 353.1572322, 17.54019666
 OMEGA_R0 = 5.759474292
 

@@ -1,12 +1,12 @@
 """Reference data for crates/dualspin: identification, paper-form and consistent 7-state models.
 
 Independent of the Rust code. The 7-state model is *not* typed in from the hand derivation: it is
-the sympy Jacobian of the nonlinear platform-rotor equations (physics.md section 6) written out
+the sympy Jacobian of the nonlinear platform-rotor equations (docs/physics.md section 6) written out
 with exact Euler-angle rotations, so it checks the Rust formulas of
 crates/dualspin/src/consistent.rs term by term.
 
-Conventions (physics.md section 1): stability axes S with Z_S to nadir, Y_S = +orbit normal (spin
-and pitch axis), X_S = Y_S x Z_S (against the velocity). S rotates at nu_dot about +Y_S.
+Conventions (docs/physics.md section 1): stability axes S with Z_S to nadir, Y_S = +orbit normal
+(spin and pitch axis), X_S = Y_S x Z_S (against the velocity). S rotates at nu_dot about +Y_S.
 Body B from S by the 3-2-1 (yaw psi, pitch theta, roll phi) rotation C_BS = R1(phi) R2(theta)
 R3(psi) (frame rotations); the 1-2-3 and pitch-first 2-1-3 sequences for the kinematic rows.
 States x = [p q r phi theta psi dOmega]: p, q, r perturbations of the platform's inertial body rate
@@ -21,7 +21,7 @@ Nonlinear model:
   J = [[Jx, 0, 0], [0, I_Y + I_S, I_YZ], [0, I_YZ, Jz]].
 
 Outputs (dualspin_consistent.json):
-* printed matrices and the identification of physics.md section 3 (my own arithmetic);
+* printed matrices and the identification of docs/physics.md section 3 (my own arithmetic);
 * the symbolic reduction check (n0 = 0, w2 = 0, dH_Y = 0) against the paper-form rows;
 * A, B, bias of the 7-state model (3-2-1 angles) for the identified parameters (Jz = 1 normalisation),
   circular orbit of period 7225.67 s, w2 = n0^2, and its eigenvalues (numpy);
@@ -221,7 +221,7 @@ def nutation(a):
     return float(max(ev.imag))
 
 
-# readings of the rotor rate (physics.md 4.12), in orbit with rotor spinning along +Y_S:
+# readings of the rotor rate (docs/physics.md 4.12), in orbit with rotor spinning along +Y_S:
 #  relative: h_rel = I_S Omega_R0 = h;  inertial-fixed: h_rel = h - I_S w_y;  against: n0 -> -n0
 v_inertial = dict(vals)
 v_inertial[H] = h - i_s * N0

@@ -4,7 +4,7 @@ Run: tests/oracles/.venv/bin/python tests/oracles/lti_ss.py   (python-control 0.
 Writes tests/oracles/lti_ss.json.
 
 Reference system: the paper's Eq. 2 with Eq. 3 (states p q r phi theta psi, inputs de dn) and the
-theta loop de = de_ref - K(s) theta with K(s) = -29800 (s + 0.498)/(s + 1) (physics.md 4.10).
+theta loop de = de_ref - K(s) theta with K(s) = -29800 (s + 0.498)/(s + 1) (docs/physics.md 4.10).
 Zeros are computed independently of crates/lti's pencil reduction: as the finite generalized
 eigenvalues of the Rosenbrock pencil by QZ (scipy.linalg.eig), cross-checked against the roots of
 python-control's ss2tf numerator.
@@ -70,8 +70,8 @@ out["theta_loop_damp"] = {
     "zeta": [float(z) if np.isfinite(z) else None for z in np.asarray(zeta)[order]],
 }
 
-# p loop with positive feedback (physics.md 4.10: de = +1.5e6 (s+4.1)/((s+25.9)(s+2.63)) p), on
-# this A (Eq. 2 without gravity-gradient terms, so the slow poles differ from physics.md's).
+# p loop with positive feedback (docs/physics.md 4.10: de = +1.5e6 (s+4.1)/((s+25.9)(s+2.63)) p), on
+# this A (Eq. 2 without gravity-gradient terms, so the slow poles differ from docs/physics.md's).
 C_p = np.array([[1.0, 0, 0, 0, 0, 0]])
 Kp = ct.tf([1.5e6, 1.5e6 * 4.1], np.polymul([1, 25.9], [1, 2.63]))
 clp = ct.feedback(ct.ss(A, B[:, [0]], C_p, [[0.0]]), Kp, sign=+1)

@@ -1,7 +1,7 @@
-"""Reference nutation frequencies of the torque-free dual-spin vehicle (physics.md section 4.12).
+"""Reference nutation frequencies of the torque-free dual-spin vehicle (docs/physics.md 4.12).
 
 Independent of the Rust code: numpy eigenvalues of the linearised gyrostat equations and a scipy
-DOP853 nonlinear simulation, for the dimensional example of physics.md section 3 (values from
+DOP853 nonlinear simulation, for the dimensional example of docs/physics.md section 3 (values from
 crates/scenario/src/default.toml, the same set as dualspin::dimensional_example()).
 
 Model (motor off, no gravity gradient): the rotor is free, so its inertial axial momentum
@@ -14,7 +14,7 @@ Cases (platform pitch rate w_y = +n0, the orbit rate):
 * relative: rotor rate relative to the platform Omega = Omega_R0 (h_rel = I_S Omega_R0 = h);
 * inertial_along: rotor inertial momentum h, spinning with the orbit rate: Omega = Omega_R0 - n0;
 * inertial_against: rotor inertial momentum h, spinning against it: Omega = -Omega_R0 - n0.
-physics.md quotes 3.86857, 3.86798 and 3.86925 rad/s; the script asserts them to 5e-6.
+docs/physics.md quotes 3.86857, 3.86798 and 3.86925 rad/s; the script asserts them to 5e-6.
 
 Writes nonlinear_nutation.json.
 """

@@ -1,5 +1,5 @@
 //! `dualspin design`, end to end on the built binary: JSON keys, the paper's numbers
-//! (physics.md §4.10 and tests/oracles/design_paper.json), the tuner's output and exit codes.
+//! (docs/physics.md §4.10 and tests/oracles/design_paper.json), the tuner's output and exit codes.
 
 use std::process::{Command, Output};
 

@@ -46,7 +46,7 @@ fn linearize_json_equals_the_consistent_model() {
             );
         }
     }
-    // Eigenvalues (physics.md §5): the nutation pair −1.48e−6 ± 3.8686j and the undamped
+    // Eigenvalues (docs/physics.md §5): the nutation pair −1.48e−6 ± 3.8686j and the undamped
     // orbital roll–yaw pair ±8.696e−4j.
     let eig: Vec<(f64, f64)> = v["eigenvalues"]
         .as_array()

@@ -3,7 +3,8 @@
 //!   −0.4819, −0.5210 (Figs 6–9) to the chosen −0.498 (Fig. 10, Eq. 4), gain −29800 (Eq. 5),
 //!   negative feedback `δe = δe_ref − C(s) θ`;
 //! - lateral, p-feedback on Eq. 6: `1.5e6 (s + 4.1)/((s + 25.9)(s + 2.63))` (Eq. 7–8), positive
-//!   feedback `δe = δe_ref + C(s) p` (the sign under which it damps nutation, physics.md §4.10);
+//!   feedback `δe = δe_ref + C(s) p` (the sign under which it damps nutation,
+//!   docs/physics.md §4.10);
 //! - directional, r-feedback on Eq. 6: `3e5` (Eq. 9), negative feedback.
 //!
 //! For each loop: the printed design evaluated on its loop (every mode, the slow ones and the

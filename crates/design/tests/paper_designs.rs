@@ -1,6 +1,6 @@
 //! The paper's designs reproduced, against tests/oracles/design_paper.json (numpy eigenvalues on
-//! dense gain grids, see tests/oracles/design_paper.py), physics.md §4.10's printed poles and the
-//! root-locus engine's analytic breakaway gain.
+//! dense gain grids, see tests/oracles/design_paper.py), docs/physics.md §4.10's printed poles and
+//! the root-locus engine's analytic breakaway gain.
 
 use design::paper_designs::{LONGITUDINAL_SWEEP_ZEROS, paper_design, sweep_zeros_for};
 use design::tune::{Stability, Verdict};
@@ -193,7 +193,7 @@ fn directional_best_gain_is_the_breakaway_gain() {
 
 #[test]
 fn slow_modes_and_verdicts_follow_physics_note() {
-    // physics.md §4.10: θ-loop 0, 0 left; p-loop +1.17e-3 (and −2.78e-3, 0, 0); r-loop
+    // docs/physics.md §4.10: θ-loop 0, 0 left; p-loop +1.17e-3 (and −2.78e-3, 0, 0); r-loop
     // −1.46e-3, 0, +9.7e-7, +4.88e-4.
     let s = Scenario::paper_default();
     let lon = paper_design(&s.loop_named("longitudinal").unwrap(), &[]).unwrap();

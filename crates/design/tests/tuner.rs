@@ -350,7 +350,7 @@ fn physical_model_designs_recompute_and_beat_the_paper_gains() {
 #[test]
 fn corrected_designs_on_the_physical_model_have_no_divergence() {
     // Part 3: the paper's criterion with no slow mode diverging, on the consistent model. The
-    // paper's own lateral and directional designs diverge there (physics.md §5: the consistent
+    // paper's own lateral and directional designs diverge there (docs/physics.md §5: the consistent
     // model has no divergence of its own, the loops create it); the tuned ones do not.
     for name in ["longitudinal", "lateral", "directional"] {
         let lp = on_model(name, ModelId::Physical);

@@ -109,7 +109,7 @@ fn coefficients_spanning_1e_minus_28_to_1e1() {
 
 #[test]
 fn paper_loop_like_roots_with_coefficients_down_to_1e_minus_30() {
-    // A closed-loop set of the kind physics.md §4.10 reports (r-loop and p-loop): roots from
+    // A closed-loop set of the kind docs/physics.md §4.10 reports (r-loop and p-loop): roots from
     // 1e-13 to 26 rad/s in magnitude, both half planes, two exact zeros. The constant term of the
     // nonzero part is 26 * 14.96 * 1.46e-3 * 4.88e-4 * 9.7e-7 * 3e-8 * 1e-13 ≈ 8.1e-31.
     let roots = [

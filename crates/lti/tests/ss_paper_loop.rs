@@ -65,7 +65,7 @@ fn plant_all_states(o: &Oracle) -> StateSpace {
 const THETA: usize = 4;
 const DE: usize = 0;
 
-/// K(s) = -29800 (s + 0.498) / (s + 1) (physics.md §4.10).
+/// K(s) = -29800 (s + 0.498) / (s + 1) (docs/physics.md §4.10).
 fn k_theta() -> TransferFunction {
     TransferFunction::from_descending(&[-29800.0, -29800.0 * 0.498], &[1.0, 1.0]).unwrap()
 }
@@ -140,7 +140,7 @@ fn theta_loop_poles_by_state_space() {
     let poles = cl.poles().unwrap();
     assert_close(&poles, &cx(&o.theta_loop_poles), 1e-6, 1e-9);
     assert_close(&poles, &cx(&o.two_input_loop_poles), 1e-6, 1e-9);
-    // physics.md §4.10 printed values (4-5 significant figures).
+    // docs/physics.md §4.10 printed values (4-5 significant figures).
     let printed = [
         Complex64::new(-0.5063, 0.0),
         Complex64::new(-0.1265, 3.8336),
@@ -313,9 +313,9 @@ fn positive_feedback_channel_equals_negative_with_negated_compensator() {
 
 #[test]
 fn p_loop_with_positive_feedback() {
-    // physics.md §4.10: δe = +1.5e6 (s + 4.1)/((s + 25.9)(s + 2.63)) p damps nutation. With
-    // this A (no gravity-gradient terms) the slow poles differ from physics.md's; the fast ones
-    // match its printed −25.76, −2.242, −0.2618 ± 3.2513j.
+    // docs/physics.md §4.10: δe = +1.5e6 (s + 4.1)/((s + 25.9)(s + 2.63)) p damps nutation. With
+    // this A (no gravity-gradient terms) the slow poles differ from docs/physics.md's; the fast
+    // ones match its printed −25.76, −2.242, −0.2618 ± 3.2513j.
     let o = oracle();
     let k = TransferFunction::zpk(
         &[Complex64::new(-4.1, 0.0)],

@@ -1,4 +1,4 @@
-//! The consistent 7-state linear model in orbit (physics.md §5, re-derived).
+//! The consistent 7-state linear model in orbit (docs/physics.md §5, re-derived).
 //!
 //! x = [p q r φ θ ψ δΩ], u = [δe δn] ([`crate::states`]).
 //!
@@ -8,14 +8,15 @@
 //! platform inertial rate (0, n0, 0) in body axes, rotor rate Ω_R0 **relative to the platform**
 //! (h = I_S Ω_R0), μ/R³ = w2 = n0². Point-mass Earth, no disturbance torque.
 //!
-//! # Equations linearised (physics.md §6)
+//! # Equations linearised (docs/physics.md §6)
 //! ```text
 //! [ J       I_S ŷ ] [ω̇]   [ −ω × (J ω + I_S Ω ŷ) + T_gg ]      T_gg = 3 w2 ĉ × J ĉ,
 //! [ I_S ŷᵀ  I_S  ] [Ω̇] = [  b (e − K_V Ω) − c Ω          ]      ĉ = C_BS (0,0,1) ≈ (−θ, φ, 1)
 //! ω_B/S = ω − C_BS (0, ν̇, 0)  ⇒  φ̇ = p − c_φψ ψ,  θ̇ = q + δn,  ψ̇ = r + c_ψφ φ,   δn = n0 − ν̇
 //! ```
-//! with (c_φψ, c_ψφ) from the chosen [`AttitudeAngles`] (default 3-2-1: (ν̇, n0); physics.md's
-//! linearised form: (ν̇, ν̇)); all equal n0 in a circular orbit ([`crate::kinematics`]).
+//! with (c_φψ, c_ψφ) from the chosen [`AttitudeAngles`] (default 3-2-1: (ν̇, n0); the linearised
+//! DCM form of docs/physics.md §1.3: (ν̇, ν̇)); all equal n0 in a circular orbit
+//! ([`crate::kinematics`]).
 //! Linearising about the nominal (J_y = I_Y + I_S, Δ = I_Y J_z − I_YZ², h = I_S Ω_R0):
 //! ```text
 //! ṗ  = [−2 I_YZ n0 q + (h + n0(J_y − J_z)) r + 3w2 (J_z − J_y) φ − (n0² + 3w2) I_YZ] / J_x
@@ -41,11 +42,11 @@
 //! [`ConsistentModel::a_about_reference`] and [`ConsistentModel::bias_about_reference`] (next
 //! section) for eccentric orbits.
 //!
-//! Differences from physics.md §5: about the circular nominal the kinematic rows for an elliptic
-//! orbit depend on the angle definition (physics.md uses ν̇ in both; exact only for the
-//! linearised-DCM approximation). About the frame-following reference they are physics.md's
-//! (ν̇ in both) for every Euler sequence, but physics.md's gyroscopic entries keep n0 where the
-//! reference has ν̇, and its roll bias lacks the +I_YZ δn²/J_x term.
+//! Differences from the reconstruction note (docs/physics.md §9, item 3): about the circular
+//! nominal the kinematic rows for an elliptic orbit depend on the angle definition (the note used
+//! ν̇ in both; exact only for the linearised-DCM approximation). About the frame-following
+//! reference they are the note's (ν̇ in both) for every Euler sequence, but the note's gyroscopic
+//! entries kept n0 where the reference has ν̇, and its roll bias lacked the +I_YZ δn²/J_x term.
 //!
 //! Eigenvalues for the reconstructed parameters (period 7225.67 s): −4.2565e−4,
 //! −2.7079e−4 ± 5.9885e−4j, −1.4811e−6 ± 3.868568j, ±8.69558e−4j (the orbital roll–yaw mode).

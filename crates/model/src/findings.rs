@@ -1,11 +1,12 @@
-//! The audited contradictions of the paper's model, as data (physics.md §4, re-verified).
+//! The audited contradictions of the paper's model, as data (docs/physics.md §4, re-verified).
 //!
 //! Every number is computed here from the printed matrices ([`crate::paper`]), the reconstructed
 //! parameters ([`crate::identify`]) and our models ([`crate::paper_form`],
 //! [`crate::consistent`]); none is typed in. Axes: Z_S nadir, Y_S = +orbit normal, X_S = Y_S × Z_S.
 //! `relative_difference` is |paper − ours| / max(|paper|, |ours|), in [0, 2] (2 = opposite sign).
 //!
-//! Verified values (physics.md agrees unless noted):
+//! Verified values (docs/physics.md §4 gives each; §9 lists where the reconstruction note
+//! differed):
 //! * F1: printed formulas with positive h, b, k give A22 = +9.7138e−4 (anti-damping).
 //! * F2: A33 printed −1.1912e−6, structure requires +1.19122e−6; the nutation real part of Eq. 2
 //!   moves from −2.6714e−6 to −1.4802e−6.
@@ -20,11 +21,13 @@
 //!   −4.836e−4 ± 6.547e−4j becomes −4.256e−4 and −2.708e−4 ± 5.988e−4j with δΩ kept.
 //! * F9: rotor-rate reading: in orbit the nutation frequency is 3.868568 rad/s with Ω_R0 relative
 //!   to the platform, 3.867984 with the rotor's inertial momentum fixed at h (n0 = 0 paper
-//!   form: 3.868616). Physics.md's "3.86925 against the orbit rate" is the inertial-fixed
-//!   reading with the rotor spinning against the orbit rate; the relative reading against the
-//!   orbit rate gives 3.868663 (tests/oracles/dualspin_consistent.json).
-//! * F10 (new, disagrees with physics.md §1): the paper's δn·angle terms (+δnψ in φ̇, −δnφ in
-//!   ψ̇) match no Euler sequence; 3-2-1 angles have no δn·φ term in ψ̇ ([`crate::kinematics`]).
+//!   form: 3.868616). The reconstruction note's "3.86925 against the orbit rate" is the
+//!   inertial-fixed reading with the rotor spinning against the orbit rate (docs/physics.md §9);
+//!   the relative reading against the orbit rate gives 3.868663
+//!   (tests/oracles/dualspin_consistent.json).
+//! * F10 (new; the reconstruction note disagreed, docs/physics.md §9): the paper's δn·angle terms
+//!   (+δnψ in φ̇, −δnφ in ψ̇) match no Euler sequence; 3-2-1 angles have no δn·φ term in ψ̇
+//!   ([`crate::kinematics`]).
 
 use crate::DualspinError;
 use crate::consistent::ConsistentModel;

@@ -2,7 +2,7 @@
 //!
 //! # Torque (point-mass Earth)
 //! T_gg = 3 (μ/R³) ĉ × J ĉ, with ĉ the unit nadir vector in platform body axes and J the total
-//! inertia (physics.md §6; Hughes, *Spacecraft Attitude Dynamics*, gravitational torques).
+//! inertia (docs/physics.md §6; Hughes, *Spacecraft Attitude Dynamics*, gravitational torques).
 //! For a small rotation Θ = (φ, θ, ψ) of the body from a reference frame in which the nadir is ĉ₀,
 //! ĉ = C ĉ₀ ≈ ĉ₀ + [ĉ₀×] Θ, so T ≈ T₀ + K Θ with
 //! ```text
@@ -12,19 +12,19 @@
 //! K = 3w2 [[J_z − J_y, 0, 0], [0, J_z − J_x, 0], [0, −I_YZ, 0]] (columns φ, θ, ψ): the entries of
 //! [`crate::consistent`] and [`crate::params::GravityGradientCoeffs::textbook`].
 //!
-//! # Inclined orbit, equatorially referenced S frame (physics.md §5)
+//! # Inclined orbit, equatorially referenced S frame (docs/physics.md §5)
 //! Spin axis kept parallel to Earth's polar axis: Y_S = +pole (the +orbit normal at i = 0), Z_S the
 //! nadir's projection on the equatorial plane, X_S = Y_S × Z_S. At geocentric latitude β
 //! (sin β = R_Z,I / R, north positive) the nadir is −R̂, so in S
 //! ```text
 //! ĉ₀ = (0, −sin β, cos β)
 //! ```
-//! physics.md writes ĉ₀ = (0, sβ, cβ) with sβ = sin β = R_Z,I/R, which points the nadir north of
-//! the equator for a satellite north of it: its formulas hold with sβ = −sin β (the terms odd in
-//! β change sign: T₀ₓ's (J_z − J_y) sβ cβ, K_xx's I_YZ sin 2β, K_yθ's I_YZ sβ, K_zθ's
-//! (J_x − J_y) sβ, and K_yψ, K_zψ). [`inclined_nadir`] uses the physical sign; the tests check
-//! physics.md's closed forms with that substitution and the stiffness against a finite difference
-//! of the exact torque.
+//! The reconstruction note (docs/physics.md §9, item 1) wrote ĉ₀ = (0, sβ, cβ) with
+//! sβ = sin β = R_Z,I/R, which points the nadir north of the equator for a satellite north of it:
+//! its formulas hold with sβ = −sin β (the terms odd in β change sign: T₀ₓ's (J_z − J_y) sβ cβ,
+//! K_xx's I_YZ sin 2β, K_yθ's I_YZ sβ, K_zθ's (J_x − J_y) sβ, and K_yψ, K_zψ), which is how
+//! docs/physics.md §5.5 writes them. [`inclined_nadir`] uses the physical sign; the tests check
+//! those closed forms and the stiffness against a finite difference of the exact torque.
 
 use crate::params::PhysicalParams;
 use nalgebra::{Matrix3, Vector3};
@@ -135,7 +135,7 @@ mod tests {
         let w2 = 1.0;
         let beta: f64 = 0.4;
         let (t0, k) = linearised(&j, &inclined_nadir(beta), w2);
-        // physics.md §5 formulas with sβ = −sin β, cβ = cos β.
+        // docs/physics.md §5 formulas with sβ = −sin β, cβ = cos β.
         let (s, c) = (-beta.sin(), beta.cos());
         let (s2, c2) = (2.0 * s * c, c * c - s * s);
         let tol = 1e-12 * j.norm();
@@ -147,7 +147,8 @@ mod tests {
         let kzt = 3.0 * c * ((jx - jy) * s - iyz * c);
         assert!((k[(2, 1)] - kzt).abs() < tol);
         assert!((k[(2, 2)] + s / c * kzt).abs() < tol);
-        // With physics.md's literal sign (sβ = +sin β) the roll bias differs: the sign matters.
+        // With the reconstruction note's literal sign (sβ = +sin β, docs/physics.md §9) the roll
+        // bias differs: the sign matters.
         let lit = 3.0 * ((jz - jy) * beta.sin() * c - iyz * c2);
         assert!((t0[0] - lit).abs() > 1e-3 * t0[0].abs());
     }

@@ -1,4 +1,5 @@
-//! Recovering Palapa B2R's grouped parameters from the paper's printed numbers (physics.md §3).
+//! Recovering Palapa B2R's grouped parameters from the paper's printed numbers
+//! (docs/physics.md §3).
 //!
 //! Axes as in [`crate::params`]: Z nadir, Y = +orbit normal (spin/pitch), X = Y × Z; I_YZ and h
 //! come out positive (rotor spinning along +Y, the sense of the orbit rate).
@@ -33,7 +34,7 @@ use crate::params::{GravityGradientCoeffs, ParamValues, PhysicalParams};
 use serde::Serialize;
 
 /// Rotor momentum of the dimensional example, N·m·s: Smay (1981) gives about 1500 ft·lbf·s for
-/// the Hughes gyrostat class (1500 × 1.35582 = 2033.7, rounded as in physics.md §3).
+/// the Hughes gyrostat class (1500 × 1.35582 = 2033.7, rounded as in docs/physics.md §3).
 pub const EXAMPLE_ROTOR_MOMENTUM_NMS: f64 = 2034.0;
 
 /// How to read the printed A35 formula when identifying G_Y, G_Z.
@@ -130,7 +131,7 @@ pub fn identify_from_paper() -> Result<Identification, DualspinError> {
     identify(&EQ6, paper_mean_motion_rad_s(), A35Reading::Corrected)
 }
 
-/// The dimensional example of physics.md §3: the reconstructed set scaled so that the rotor
+/// The dimensional example of docs/physics.md §3: the reconstructed set scaled so that the rotor
 /// momentum is h = [`EXAMPLE_ROTOR_MOMENTUM_NMS`] (J_z ≈ 506.5 kg·m², J_x ≈ 548 kg·m²,
 /// I_Y ≈ 142 kg·m², I_S ≈ 353 kg·m², I_YZ ≈ 17.5 kg·m², b ≈ 0.0725 N·m/V, k ≈ 0.098 N·m·s/rad).
 pub fn dimensional_example() -> Result<PhysicalParams, DualspinError> {

@@ -12,15 +12,15 @@
 //! 3-2-1, R1(φ)R2(θ)R3(ψ)                  p − ν̇ ψ       r + n0 φ
 //! 1-2-3, R3(ψ)R2(θ)R1(φ)                  p − n0 ψ      r + ν̇ φ
 //! pitch first 2-1-3, R3(ψ)R1(φ)R2(θ)      p − n0 ψ      r + n0 φ
-//! linearised DCM, Θ̇ ≈ ω_B/S               p − ν̇ ψ       r + ν̇ φ     (physics.md §5; the paper's
-//!                                                                      δn terms, Eq. 1)
+//! linearised DCM, Θ̇ ≈ ω_B/S               p − ν̇ ψ       r + ν̇ φ     (docs/physics.md §5; the
+//!                                                                      paper's δn terms, Eq. 1)
 //! ```
 //! All four agree in a circular orbit (ν̇ = n0) and to first order in δn. The products are second
 //! order (δn·angle), but δn is not small in an eccentric orbit (|δn| up to 0.53 n0 at e = 0.2), so
 //! a time-varying linear model must use the same angles as the simulation it is compared with.
 //! The paper's pair (+δnψ in φ̇, −δnφ in ψ̇) is the linearised-DCM form, which matches **no**
-//! Euler sequence (finding F10): physics.md's "the paper's δn parts are exactly those of the
-//! correct kinematics" holds only for that approximation.
+//! Euler sequence (finding F10): the reconstruction note's "the paper's δn parts are exactly those
+//! of the correct kinematics" (docs/physics.md §9) holds only for that approximation.
 
 use serde::{Deserialize, Serialize};
 
@@ -37,7 +37,7 @@ pub enum AttitudeAngles {
     /// Pitch first, 2-1-3: C_BS = R3(ψ) R1(φ) R2(θ). Roll and yaw are measured in the pitched
     /// frame, so the kinematics see only the platform's pitch rate n0.
     PitchFirst213,
-    /// Linearised direction-cosine form Θ̇ = ω_B/S with C_BS ≈ I − [Θ×] (physics.md §5 and the
+    /// Linearised direction-cosine form Θ̇ = ω_B/S with C_BS ≈ I − [Θ×] (docs/physics.md §5 and the
     /// paper's Eq. 1 δn terms).
     LinearizedDcm,
 }

@@ -1,7 +1,7 @@
 //! The dual-spin satellite (Palapa B2R, HS-376 class): parameters, the paper's model, consistent
 //! linear models, time-varying terms, nonlinear equations of motion.
 //!
-//! # Axes and signs (physics.md §1)
+//! # Axes and signs (docs/physics.md §1)
 //! Stability axes S: Z_S points to nadir, Y_S = **+orbit normal** (the rotor's spin axis and the
 //! pitch axis), X_S = Y_S × Z_S (against the velocity). S rotates at ν̇ about +Y_S. Platform
 //! body axes coincide with S at the nominal. The paper's drift rate is δn = n0 − ν̇.

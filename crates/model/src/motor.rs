@@ -1,4 +1,4 @@
-//! The despin motor's separate constants and their identifiable combinations (physics.md §1).
+//! The despin motor's separate constants and their identifiable combinations (docs/physics.md §1).
 //!
 //! Torque on the rotor about +Y (the platform receives the opposite torque):
 //! ```text
@@ -8,7 +8,7 @@
 //! with Ω the rotor rate relative to the platform (the back-EMF and bearing friction see the
 //! relative rate). At the nominal Ω = Ω_R0 the torque vanishes for e0 = Ω_R0 (K_V + c/b) = k Ω_R0/b.
 //! Only b and k enter the models ([`crate::params::PhysicalParams`]); N, K_V, R_dc and c are not
-//! separately identifiable from the paper (physics.md §3 gives one consistent split: c = 0,
+//! separately identifiable from the paper (docs/physics.md §3 gives one consistent split: c = 0,
 //! N = K_V = 1.352 N·m/A, R_dc = 18.7 Ω for the dimensional example).
 
 use crate::DualspinError;
@@ -90,7 +90,7 @@ mod tests {
 
     #[test]
     fn physics_note_split_reproduces_b_and_k() {
-        // physics.md §3: c = 0, N = K_V = 1.352, R_dc = 18.7 Ω give b ≈ 0.0725, k ≈ 0.0980
+        // docs/physics.md §3: c = 0, N = K_V = 1.352, R_dc = 18.7 Ω give b ≈ 0.0725, k ≈ 0.0980
         // (the note rounds; within 0.5 % of its values).
         let m = DespinMotor {
             torque_const_nm_per_a: 1.352,

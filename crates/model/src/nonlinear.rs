@@ -1,4 +1,4 @@
-//! The nonlinear dual-spin model (physics.md §6): platform attitude quaternion, platform
+//! The nonlinear dual-spin model (docs/physics.md §6): platform attitude quaternion, platform
 //! inertial rate and relative rotor rate; coupled platform–rotor equations with the despin
 //! motor's electrical model and the full gravity-gradient torque of the Keplerian orbit; Euler
 //! angles relative to a chosen stability frame; nutation angle; linearisation; energy-sink

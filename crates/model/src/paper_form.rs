@@ -5,7 +5,7 @@
 //! platform–rotor equations with the rotor rate eliminated by δH_Y = 0,
 //! δΩ = −[(I_Y+I_S) q + I_YZ r]/I_S, plus the paper's gravity-gradient entries.
 //!
-//! # Element formulas with physically consistent signs (physics.md §2, re-derived)
+//! # Element formulas with physically consistent signs (docs/physics.md §2, re-derived)
 //! With h = I_S Ω_R0, b = N/R_dc, k = N K_V/R_dc + c, f = (I_Y+I_S)/I_S, Δ = I_Y J_z − I_YZ²:
 //! ```text
 //! A13 = h/J_x                      A14 = −G_X/J_x
@@ -207,8 +207,8 @@ impl PaperElements {
         b
     }
 
-    /// Paper-fidelity time-varying form (physics.md §5): the gravity-gradient entries scaled by
-    /// `w2_over_n0sq` = (μ/R³)/n0², δn in rows 4 and 6 of A; B unchanged (δn drives θ̇).
+    /// Paper-fidelity time-varying form (docs/physics.md §5): the gravity-gradient entries scaled
+    /// by `w2_over_n0sq` = (μ/R³)/n0², δn in rows 4 and 6 of A; B unchanged (δn drives θ̇).
     pub fn time_varying(&self, w2_over_n0sq: f64, delta_n_rad_s: f64) -> (PaperA, PaperB) {
         let e = self.with_gravity_gradient_scaled(w2_over_n0sq);
         (e.a_matrix(delta_n_rad_s), e.b_matrix())

@@ -1,6 +1,6 @@
 //! Physical parameters of the dual-spin vehicle, in the identifiable grouped form.
 //!
-//! # Axes and inertias (physics.md §1, §6)
+//! # Axes and inertias (docs/physics.md §1, §6)
 //! Platform body axes coincide with the stability axes S at the nominal: Z nadir, Y = +orbit
 //! normal (the rotor's spin axis and the pitch axis), X = Y × Z (against the velocity).
 //! The total inertia in platform axes (constant, the rotor being axisymmetric) is
@@ -12,20 +12,20 @@
 //! for Palapa B2R). Δ = I_Y J_z − I_YZ² (the paper's Δ_I = I_Y I_Z + I_Y I_T − I_YZ²).
 //! I_T cannot be separated from I_X, I_Z by the linear model, so only J_x, J_z are stored.
 //!
-//! # Rotor rate reading (physics.md §4.12)
+//! # Rotor rate reading (docs/physics.md §4.12)
 //! `rotor_rate_rel_platform_rad_s` is Ω_R0, the rotor rate **relative to the platform** (what a
 //! despin-motor tachometer measures and what the back-EMF depends on). The rotor momentum used
 //! in every model is h = I_S Ω_R0. A rotor whose *inertial* axial momentum is given instead
 //! converts with [`rotor_rate_rel_from_inertial_momentum`]: Ω_R0 = h_inertial / I_S − ω_y.
 //!
-//! # Motor (physics.md §1)
+//! # Motor (docs/physics.md §1)
 //! Torque on the rotor (the platform receives −T_m): T_m = b (e − K_V Ω) − c Ω with
 //! b = N / R_dc and k = N K_V / R_dc + c; linearised δT_m = b δe − k δΩ. Only b and k are
 //! identifiable.
 //!
 //! # Gravity-gradient coefficients as the paper uses them
 //! The paper's G_X, G_Y, G_Z (N·m/rad) enter as the torque T = −(G_X φ, G_Y θ, G_Z θ)
-//! (physics.md §2). Their textbook values for a circular orbit with μ/R³ = w2 follow from
+//! (docs/physics.md §2). Their textbook values for a circular orbit with μ/R³ = w2 follow from
 //! T_gg = 3 w2 ĉ × J ĉ linearised about ĉ = (0, 0, 1):
 //! G_X = 3 w2 (J_y − J_z), G_Y = 3 w2 (J_x − J_z), G_Z = 3 w2 I_YZ, with J_y = I_Y + I_S the
 //! *total* spin-axis inertia ([`GravityGradientCoeffs::textbook`]).
@@ -279,7 +279,7 @@ impl TryFrom<ParamValues> for PhysicalParams {
 
 /// Ω_R0 (relative to the platform) for a rotor whose inertial axial momentum is
 /// `h_inertial_nms` = I_S (Ω_R0 + ω_y) while the platform spins at `platform_rate_rad_s` = ω_y
-/// about Y (physics.md §4.12): Ω_R0 = h_inertial / I_S − ω_y.
+/// about Y (docs/physics.md §4.12): Ω_R0 = h_inertial / I_S − ω_y.
 pub fn rotor_rate_rel_from_inertial_momentum(
     h_inertial_nms: f64,
     is_rotor_kgm2: f64,

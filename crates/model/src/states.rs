@@ -1,7 +1,7 @@
 //! State and input names and indices of the linear models.
 //!
 //! Paper form (6 states, Muliadi–Jenie–Budiyono Eq. 1): x = [p q r φ_S θ_S ψ_S].
-//! Consistent model (7 states, physics.md §5): x = [p q r φ θ ψ δΩ].
+//! Consistent model (7 states, docs/physics.md §5): x = [p q r φ θ ψ δΩ].
 //! Both: u = [δe δn].
 //!
 //! * p, q, r (rad/s): perturbations of the platform's inertial angular rate, in platform body

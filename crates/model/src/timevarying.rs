@@ -20,18 +20,18 @@
 //! A14(t) = A14 · w2(t)/n0²,  A25(t) = A25 · w2(t)/n0²,  A35(t) = A35 · w2(t)/n0²   (G ∝ μ/R³)
 //! A46(t) = +δn(t),  A64(t) = −δn(t)          (Eq. 1 rows 4 and 6: φ̇ = p + δn ψ, ψ̇ = r − δn φ)
 //! B52 = 1: θ̇ = q + δn(t)                    (Eq. 1, second input)
-//! δn(t) = n0 − ν̇(t), n0 the mean motion (physics.md §4.7: zero mean, no secular drift)
+//! δn(t) = n0 − ν̇(t), n0 the mean motion (docs/physics.md §4.7: zero mean, no secular drift)
 //! ```
 //! with the printed elements (A14, A25, A35 as printed are the circular values at w2 = n0²).
 //! **Inclination:** R_ZI enters only through R = |(R_XI, R_YI, R_ZI)|, the satellite's distance,
 //! which for a Keplerian orbit is R = a(1 − e cos E) whatever the inclination; ν̇ = V_θ/R likewise.
 //! In the LVLH frame with a point-mass Earth the inclination therefore has **no effect**
-//! (physics.md §4.9): the model here uses R from Kepler's equation, and the paper's reported
+//! (docs/physics.md §4.9): the model here uses R from Kepler's equation, and the paper's reported
 //! inclination effects (1e-8 to 1e-12 deg) are at the level of the rounding of |R_I| computed from
 //! its components. [`PaperTimeVarying::eval_from_position`] evaluates the literal form
 //! R = |R_I| from the ECI position for checking that claim.
 //!
-//! # Physically consistent ([`PhysicalTimeVarying`]; physics.md §5, [`crate::consistent`])
+//! # Physically consistent ([`PhysicalTimeVarying`]; docs/physics.md §5, [`crate::consistent`])
 //! 7 states x = [p q r φ θ ψ δΩ], linearised about the **frame-following reference** of the
 //! eccentric orbit ([`ConsistentModel::a_about_reference`], derived in [`crate::consistent`]):
 //! body on S, platform pitching at the frame rate (q_ref = −δn(t)), rotor carrying the axial
@@ -53,9 +53,9 @@
 //!   Z_S = the nadir projected on the equator, and turns at α̇(t) about Y_S. The nadir in S is
 //!   ĉ₀ = (0, −sin β, cos β) at geocentric latitude β (sin β = R_ZI/R), so the gravity-gradient
 //!   torque is T ≈ T₀(β) + K(β) Θ ([`crate::gravity_gradient`], which also documents the sign
-//!   correction of physics.md's ĉ₀ = (0, sβ, cβ)). The frame rate α̇ replaces ν̇ in the reference
-//!   and δn = n0 − α̇ drives θ̇ (physics.md §5 "fully consistent version"). At i = 0 (β ≡ 0,
-//!   α̇ = ν̇) this is exactly the LVLH model.
+//!   correction of the reconstruction note's ĉ₀ = (0, sβ, cβ), docs/physics.md §9). The frame rate
+//!   α̇ replaces ν̇ in the reference and δn = n0 − α̇ drives θ̇ (docs/physics.md §5 "fully
+//!   consistent version"). At i = 0 (β ≡ 0, α̇ = ν̇) this is exactly the LVLH model.
 //!
 //! Torques map to rates as in [`crate::consistent`]: with J' = [[J_x, 0, 0], [0, I_Y, I_YZ],
 //! [0, I_YZ, J_z]] (the platform's inertia about its own spin axis, the rotor's spin inertia taken

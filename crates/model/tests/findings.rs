@@ -99,8 +99,8 @@ fn findings_values_match_independent_sources() {
         close(f.paper_value, printed, 1e-15, id);
         close(f.our_value, num(&o["textbook_gg"][key]), 1e-9, id);
     }
-    // physics.md §4.4: no single scale factor (of either sign) maps the printed entries onto the
-    // textbook ones: the three ratios differ pairwise by more than a factor 2.
+    // docs/physics.md §4.4: no single scale factor (of either sign) maps the printed entries onto
+    // the textbook ones: the three ratios differ pairwise by more than a factor 2.
     let ratios: Vec<f64> = ["F4a", "F4b", "F4c"]
         .iter()
         .map(|id| get(&all, id).paper_value / get(&all, id).our_value)

@@ -8,7 +8,7 @@ fn motor_damping_is_a_platform_sink_that_damps_the_prolate_vehicle() {
     let p = dimensional_example().expect("identifies");
     let es = passive_energy_sink(&p, p.motor_damping_nms_per_rad()).expect("analyses");
     // Prolate: J_y/J_t = 495.268/sqrt(548.056·506.554) = 495.268/526.896 = 0.9400
-    // (physics.md §3 quotes 0.904 with J_x alone as J_t).
+    // (docs/physics.md §3 quotes 0.904 with J_x alone as J_t).
     assert!(es.prolate);
     assert!(
         (es.inertia_ratio - 0.9400).abs() < 1e-4,
@@ -17,7 +17,7 @@ fn motor_damping_is_a_platform_sink_that_damps_the_prolate_vehicle() {
     );
     assert_eq!(es.modes.len(), 1, "one nutation mode");
     let m = es.modes[0];
-    // physics.md §5 prints the consistent model's nutation pair −1.48e-6 ± 3.8686j.
+    // docs/physics.md §5 prints the consistent model's nutation pair −1.48e-6 ± 3.8686j.
     assert!((m.eigenvalue.im - 3.8686).abs() < 1e-4);
     assert!((m.eigenvalue.re + 1.48e-6).abs() < 0.01e-6);
     // The energy-sink estimate (quasi-rigid, first order in k) equals the eigenvalue's real part

@@ -128,7 +128,7 @@ fn paper_reduction_gives_the_paper_form_rows() {
     assert_close("A6", &a6, &want_a, &row_scales(&want_a));
     assert_close("B6", &b6, &want_b, &row_scales(&want_b));
     // Against the paper's printed Eq. 2 (5 significant digits, so 1e-4 relative), every entry
-    // but A33, printed with the wrong sign (physics.md §4.2).
+    // but A33, printed with the wrong sign (docs/physics.md §4.2).
     let printed = model::paper::EQ2;
     let reduced = PaperElements {
         a13: a6[(0, 2)],

@@ -140,8 +140,8 @@ fn identification_matches_oracle_arithmetic() {
 
 #[test]
 fn identification_matches_physics_note_table() {
-    // physics.md §3, printed there to 4-5 significant digits: tolerance half a unit in the last
-    // printed digit.
+    // docs/physics.md §3, printed there to 4-5 significant digits: tolerance half a unit in the
+    // last printed digit.
     let id = identify_from_paper().expect("identifies");
     let p = &id.params;
     close(p.iyz_platform_kgm2(), 0.034626, 2e-5, "I_YZ/J_z");
@@ -233,7 +233,7 @@ fn textbook_gravity_gradient_matches_section_4_4_table() {
     close(e.a14, num(&tb["a14"]), 1e-12, "A14");
     close(e.a25, num(&tb["a25"]), 1e-12, "A25");
     close(e.a35, num(&tb["a35"]), 1e-12, "A35");
-    // physics.md §4.4 table (3 significant digits).
+    // docs/physics.md §4.4 table (3 significant digits).
     close(e.a14, 4.67e-8, 2e-3, "A14 table");
     close(e.a25, -6.56e-7, 2e-3, "A25 table");
     close(e.a35, -5.58e-8, 2e-3, "A35 table");
@@ -266,7 +266,7 @@ fn paper_eigenvalues_match_oracle() {
         1e-9,
         "Eq. 6, A33 corrected",
     );
-    // The pitch divergence of Eq. 6 (physics.md §4.4: +4.89e-4 1/s).
+    // The pitch divergence of Eq. 6 (docs/physics.md §4.4: +4.89e-4 1/s).
     let z = most_unstable(&EQ6.a_matrix(0.0));
     close(z.re, 4.8936e-4, 1e-4, "Eq. 6 divergence");
     assert!(z.im.abs() < 1e-12);
@@ -321,7 +321,7 @@ fn consistent_model_matches_sympy_jacobian() {
         );
     }
     same_spectrum(&eigenvalues(&lin.a), &eig_list(&c["eig"]), 1e-10, "7-state");
-    // physics.md §5 values to the printed digits.
+    // docs/physics.md §5 values to the printed digits.
     let ev = eigenvalues(&lin.a);
     let near = |z: Complex64| ev.iter().map(|e| (e - z).norm()).fold(f64::MAX, f64::min);
     assert!(near(Complex64::new(-4.26e-4, 0.0)) < 5e-7);
@@ -420,7 +420,7 @@ fn rotor_rate_reading_relative_to_platform() {
         2e-6,
         "physics.md 3.86798",
     );
-    // The difference is about I_S n0 / J_t (physics.md: 5.8e-4 rad/s).
+    // The difference is about I_S n0 / J_t (docs/physics.md: 5.8e-4 rad/s).
     let diff = highest_frequency(&m.a).im - highest_frequency(&mi.a).im;
     close(diff, 5.84e-4, 1e-2, "reading difference");
 }
@@ -429,8 +429,8 @@ fn rotor_rate_reading_relative_to_platform() {
 fn dimensional_example_matches_physics_note() {
     let p = model::dimensional_example().expect("scales");
     close(p.rotor_momentum_rel_nms(), 2034.0, 1e-12, "h");
-    // physics.md §3 to its printed digits: within one unit of the last printed digit (the note
-    // truncates some values, e.g. J_z = 506.5 printed as 506).
+    // The reconstruction note's rounded values (docs/physics.md §3 prints more digits): within one
+    // unit of the last digit the note printed (it truncated some, e.g. J_z = 506.5 as 506).
     let within = |got: f64, want: f64, unit: f64, what: &str| {
         assert!(
             (got - want).abs() <= unit,

@@ -2,7 +2,7 @@
 //!
 //! Units: km, s, rad throughout; μ in km³/s².
 //!
-//! # Relations used (Vallado 4th ed. ch. 1–2; Curtis ch. 2–3; physics.md §5)
+//! # Relations used (Vallado 4th ed. ch. 1–2; Curtis ch. 2–3; docs/physics.md §5)
 //! * mean motion `n = sqrt(μ/a³)`, period `T = 2π/n` (Kepler's third law; Vallado §1.3,
 //!   Curtis §2.9); from a period, `a = (μ/n²)^(1/3)`.
 //! * semi-latus rectum `p = a(1-e²)`, computed as `a(1-e)(1+e)`.
@@ -285,7 +285,7 @@ impl Orbit {
     pub fn mu_km3_s2(&self) -> f64 {
         self.mu_km3_s2
     }
-    /// Mean motion n0 = 2π/T, rad/s (physics.md §4.7: the paper's n0).
+    /// Mean motion n0 = 2π/T, rad/s (docs/physics.md §4.7: the paper's n0).
     pub fn mean_motion_rad_s(&self) -> f64 {
         self.n_rad_s
     }

@@ -4,7 +4,7 @@
 //! # Equations and sources
 //! * Kepler's equation `M = E - e sin E` (Vallado, *Fundamentals of Astrodynamics and
 //!   Applications*, 4th ed., §2.2; Curtis, *Orbital Mechanics for Engineering Students*,
-//!   §3.4; physics.md §5).
+//!   §3.4; docs/physics.md §5).
 //! * True anomaly from eccentric anomaly by the half-angle form
 //!   `tan(ν/2) = sqrt((1+e)/(1-e)) tan(E/2)` (Vallado §2.2; Curtis §3.4), evaluated as
 //!   `ν = 2 atan2(sqrt(1+e) sin(E/2), sqrt(1-e) cos(E/2))`. This form has no division and no

@@ -11,11 +11,11 @@
 //!   the orbit normal r × v (Vallado §2.6; Curtis §4.5). ECI from perifocal is the 3-1-3
 //!   rotation `C = R3(-Ω) R1(-i) R3(-ω)` ([`Orbit::eci_from_perifocal`]), with
 //!   `R1`, `R3` the frame rotations of Vallado eq. 3-15.
-//! * **LVLH stability frame** (S, physics.md §1): Z_S to nadir, Y_S = +orbit normal,
+//! * **LVLH stability frame** (S, docs/physics.md §1): Z_S to nadir, Y_S = +orbit normal,
 //!   X_S = Y_S × Z_S (against the velocity in a circular orbit); it turns at ν̇ about +Y_S
 //!   ([`OrbitState::eci_from_lvlh`]). Note this is *not* the Vallado RSW/Curtis LVLH
 //!   ordering.
-//! * **Equatorial stability frame** (physics.md §5, spin axis kept parallel to the pole):
+//! * **Equatorial stability frame** (docs/physics.md §5, spin axis kept parallel to the pole):
 //!   Y_S = +Z_ECI, Z_S = nadir projected on the equator; it turns at
 //!   α̇ = sqrt(μp) cos i/(R² cos²β) about +Y_S ([`OrbitState::eci_from_equatorial_stability`]).
 //!

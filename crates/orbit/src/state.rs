@@ -4,14 +4,15 @@
 //! Units: km, s, rad. Time `t_s` is measured from the orbit's epoch.
 //!
 //! # Formulas (E from Kepler's equation; `1 - e cos E` evaluated without cancellation)
-//! * `R = a(1 - e cos E) = p/(1 + e cos ν)` (Vallado §2.2; Curtis §2.9, §3.4; physics.md §5).
+//! * `R = a(1 - e cos E) = p/(1 + e cos ν)` (Vallado §2.2; Curtis §2.9, §3.4; docs/physics.md §5).
 //! * `cos ν = (cos E - e)/(1 - e cos E)`, `sin ν = sqrt(1-e²) sin E/(1 - e cos E)`
 //!   (Vallado §2.2).
 //! * `V_θ = h/R = sqrt(μ/p)(1 + e cos ν)`, `V_r = sqrt(μ/p) e sin ν` (Curtis §2.6–2.7).
-//! * `ν̇ = h/R² = n0 (1 + e cos ν)²/(1-e²)^{3/2} = n0 sqrt(1-e²)/(1 - e cos E)²` (physics.md §5).
-//! * `w2 = μ/R³ = n0²(1 + e cos ν)³/(1-e²)³ = n0²/(1 - e cos E)³` (physics.md §5).
+//! * `ν̇ = h/R² = n0 (1 + e cos ν)²/(1-e²)^{3/2} = n0 sqrt(1-e²)/(1 - e cos E)²`
+//!   (docs/physics.md §5).
+//! * `w2 = μ/R³ = n0²(1 + e cos ν)³/(1-e²)³ = n0²/(1 - e cos E)³` (docs/physics.md §5).
 //! * `δn = n0 - ν̇`, with n0 the mean motion, so δn has zero mean over an orbit
-//!   (physics.md §4.7; the paper's δn = n - n0 with its sign convention).
+//!   (docs/physics.md §4.7; the paper's δn = n - n0 with its sign convention).
 //! * argument of latitude `u = ω + ν`; `R_ZI = R sin i sin u` (the ECI Z component of the
 //!   position); `sin β = R_ZI/R` (β = geocentric latitude).
 //! * perifocal position `a(cos E - e, sqrt(1-e²) sin E, 0)` and velocity
@@ -20,7 +21,7 @@
 //!   [`crate::Orbit::eci_from_perifocal`].
 //! * frame rate of the equatorially referenced stability frame (its Y axis along the
 //!   pole; the rate of the satellite's right ascension α):
-//!   `α̇ = h_z/(x² + y²) = sqrt(μp) cos i/(R² cos²β)` (physics.md §5). It is singular over
+//!   `α̇ = h_z/(x² + y²) = sqrt(μp) cos i/(R² cos²β)` (docs/physics.md §5). It is singular over
 //!   the poles, which only an orbit with i = 90° reaches.
 //! * derivatives from the conserved `h = R²ν̇` and `h_z = ρ²α̇` (ρ² = x² + y²):
 //!   `ν̈ = -2ν̇ V_r/R`, `α̈ = -2α̇ (x ẋ + y ẏ)/ρ²`.
@@ -99,7 +100,7 @@ pub struct OrbitRates {
 
 impl OrbitState {
     /// Columns X_S, Y_S, Z_S (in ECI) of the orbit-referenced (LVLH) stability frame of
-    /// physics.md §1: Z_S = nadir = -R/|R|, Y_S = +orbit normal, X_S = Y_S × Z_S (against
+    /// docs/physics.md §1: Z_S = nadir = -R/|R|, Y_S = +orbit normal, X_S = Y_S × Z_S (against
     /// the velocity in a circular orbit). This is C_IS, mapping S coordinates to ECI. The
     /// frame rotates relative to ECI at ν̇ about +Y_S.
     pub fn eci_from_lvlh(&self) -> Matrix3<f64> {
@@ -110,7 +111,7 @@ impl OrbitState {
     }
 
     /// Columns X_S, Y_S, Z_S (in ECI) of the equatorially referenced stability frame
-    /// (spin axis parallel to the pole, physics.md §5): Y_S = +Z_ECI (the pole),
+    /// (spin axis parallel to the pole, docs/physics.md §5): Y_S = +Z_ECI (the pole),
     /// Z_S = -(x, y, 0)/sqrt(x² + y²) (nadir projected on the equator), X_S = Y_S × Z_S.
     /// It rotates at α̇ about +Y_S. In these axes the nadir unit vector is
     /// (0, -sin β, cos β). Undefined (NaN) exactly over a pole.

@@ -1,4 +1,4 @@
-//! Orbit construction: the paper's orbit numbers (physics.md §4.8), constructors, validation.
+//! Orbit construction: the paper's orbit numbers (docs/physics.md §4.8), constructors, validation.
 
 use std::f64::consts::PI;
 
@@ -8,7 +8,7 @@ use orbit::{
 
 #[test]
 fn paper_orbit_is_1700_km_circular_and_84_km_perigee_at_e_0_2() {
-    // physics.md §4.8: T = 7225.67 s is a circular orbit at 1700.0 km altitude,
+    // docs/physics.md §4.8: T = 7225.67 s is a circular orbit at 1700.0 km altitude,
     // a = 8078.1 km; with e = 0.2 the perigee altitude is 84 km.
     let circ = Orbit::paper(0.0, 0.0).expect("valid");
     assert!((circ.semi_major_axis_km() - 8078.1).abs() < 0.05);

@@ -1,4 +1,4 @@
-//! State at time t: physics.md §5 ranges for e = 0.2, zero-mean δn, conservation laws,
+//! State at time t: docs/physics.md §5 ranges for e = 0.2, zero-mean δn, conservation laws,
 //! consistency of rates with finite differences, frames, and the warm-started propagator.
 
 use nalgebra::Vector3;
@@ -18,7 +18,7 @@ fn inclined(e: f64) -> Orbit {
 
 #[test]
 fn e_0_2_ranges_match_physics_md() {
-    // physics.md §5, e = 0.2: ν̇/n0 in [0.680, 1.531], w2/n0² in [0.579, 1.953],
+    // docs/physics.md §5, e = 0.2: ν̇/n0 in [0.680, 1.531], w2/n0² in [0.579, 1.953],
     // |ν - M| <= 23.0°. Printed to 3-4 digits: tolerance 5e-4 (resp. 0.05°).
     let o = Orbit::paper(0.2, 0.0).expect("valid");
     let n0 = o.mean_motion_rad_s();
@@ -291,7 +291,7 @@ fn warm_start_needs_almost_no_iterations_in_time_stepping_loops() {
 
 #[test]
 fn equatorial_frame_angle_departs_from_argument_of_latitude_by_at_most_4_1_deg_at_i_30() {
-    // physics.md §5: |α - u| up to 4.1° at i = 30°, α measured from the node. Closed form:
+    // docs/physics.md §5: |α - u| up to 4.1° at i = 30°, α measured from the node. Closed form:
     // tan(α - Ω) = cos i tan u, maximal departure atan(1/sqrt(cos i)) - atan(sqrt(cos i)) = 4.117°.
     let o = inclined(0.2);
     let c = 30f64.to_radians().cos();

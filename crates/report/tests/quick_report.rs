@@ -1,6 +1,6 @@
 //! The `--quick` report end to end through the library: every figure the issue lists, each
 //! with the paper's label and caption; every claim with a verdict; values checked against
-//! independent numbers (the paper's printed design, physics.md's eigenvalues).
+//! independent numbers (the paper's printed design, docs/physics.md's eigenvalues).
 
 use report::content::build::{ReportOptions, build_report};
 use report::content::claims::Verdict;
@@ -117,7 +117,7 @@ fn every_claim_has_a_verdict_backed_by_a_number() {
             r
         );
     }
-    // The lateral design leaves the slow divergence +1.17e-3 1/s (physics.md §4.10).
+    // The lateral design leaves the slow divergence +1.17e-3 1/s (docs/physics.md §4.10).
     let lateral = claims
         .rows
         .iter()
@@ -128,7 +128,7 @@ fn every_claim_has_a_verdict_backed_by_a_number() {
 
 #[test]
 fn the_three_loops_on_one_actuator_match_physics_md() {
-    // physics.md §4.10: closing all three loops at once on δe is unstable, +0.76 ± 2.51j.
+    // docs/physics.md §4.10: closing all three loops at once on δe is unstable, +0.76 ± 2.51j.
     let p = report::content::audit::shared_actuator_poles(
         &Scenario::paper_default(),
         scenario::ModelId::PaperEq6,
@@ -145,7 +145,7 @@ fn the_three_loops_on_one_actuator_match_physics_md() {
 fn the_zero_sweep_finds_the_papers_gain() {
     // Eq. 5 prints −29800 for the zero −0.498; the gain that maximises the smallest fast-mode
     // damping ratio on Fig. 10's locus lies within 1 % of it, and its ζ is at least the
-    // design's: physics.md's design poles −0.1208 ± 3.8977j have ζ = 0.1208/3.8996 = 0.03098.
+    // design's: docs/physics.md's design poles −0.1208 ± 3.8977j have ζ = 0.1208/3.8996 = 0.03098.
     let set = report::content::rlocus_set::root_locus_figures(&Scenario::paper_default()).unwrap();
     let p = set.sweep.iter().find(|p| p.zero == -0.498).unwrap();
     assert!((p.best_k / -29800.0 - 1.0).abs() < 0.01, "{}", p.best_k);

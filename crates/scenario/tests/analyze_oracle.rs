@@ -72,7 +72,7 @@ fn open_and_closed_loop_poles_match_the_oracle() {
 
 #[test]
 fn verdicts_name_every_unstable_pole() {
-    // physics.md §4.10: the lateral loop keeps +1.17e-3, the directional loop +9.7e-7 and
+    // docs/physics.md §4.10: the lateral loop keeps +1.17e-3, the directional loop +9.7e-7 and
     // +4.88e-4; the longitudinal loop has only its two integrators.
     let a = Scenario::paper_default().analyze().unwrap();
     let unstable = |name: &str| -> Vec<f64> {

@@ -200,7 +200,7 @@ fn wrong_shapes_are_named() {
 
 #[test]
 fn the_three_loops_on_one_actuator_are_unstable() {
-    // physics.md §4.10: closing all three printed loops at once on δe of Eq. 6 is unstable,
+    // docs/physics.md §4.10: closing all three printed loops at once on δe of Eq. 6 is unstable,
     // rightmost pair +0.76 ± 2.51j (two printed digits, so 0.005 absolute).
     let p = Scenario::paper_default()
         .shared_actuator_poles(ModelId::PaperEq6)

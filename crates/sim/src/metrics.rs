@@ -382,7 +382,7 @@ pub const POINTING_BUDGET_DEG: f64 = 0.047;
 
 /// Pointing errors against the budget. Roll φ maps to the N–S error and pitch θ to the E–W
 /// error; yaw ψ is a rotation about the antenna boresight and is **not** a pointing error
-/// (physics.md §4.11).
+/// (docs/physics.md §4.11).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Pointing {
     /// The budget, deg.

@@ -130,7 +130,7 @@ fn turning_points(t: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
 fn simulated_decay_rate_is_the_dominant_closed_loop_pole() {
     let orbit = Orbit::paper(0.0, 0.0).unwrap();
     let cl = paper_loop("lateral", &orbit);
-    // The dominant oscillatory pole of the lateral loop: −0.2618 ± 3.2513j (physics.md §4.10).
+    // The dominant oscillatory pole of the lateral loop: −0.2618 ± 3.2513j (docs/physics.md §4.10).
     let poles = cl.nominal().poles().unwrap();
     let dominant = poles
         .iter()

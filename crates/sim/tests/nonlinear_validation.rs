@@ -120,8 +120,8 @@ fn torque_free_nutation_frequency_matches_the_closed_forms_of_physics_md() {
     }
 }
 
-/// The paper's three loops (Eq. 5, 8, 9) with their damping signs (physics.md §4.10), closed on
-/// the consistent model of `p`.
+/// The paper's three loops (Eq. 5, 8, 9) with their damping signs (docs/physics.md §4.10), closed
+/// on the consistent model of `p`.
 fn paper_loops(p: &PhysicalParams) -> Vec<Loop> {
     let plant = ConsistentModel::new(p)
         .circular_state_space()
@@ -268,7 +268,8 @@ fn directional_loop_drives_pitch_under_the_roll_bias() {
     // The consistent model's roll torque bias −(n0² + 3w2) I_YZ/J_x holds φ at an offset whose
     // equilibrium needs r = −n0 φ ≠ 0; the paper's r loop (δe = −3e5 r) answers with a steady
     // armature voltage, the motor torque accelerates the platform in pitch, and θ runs away in
-    // both models (physics.md §4.10 shows the loop's slow unstable pair, +7.6e-4 ± 6.1e-4j here).
+    // both models (docs/physics.md §4.10 and §5.6 show the loop's slow unstable modes,
+    // +7.6e-4 ± 6.1e-4j here).
     let p = dimensional_example().expect("identifies");
     let s = setup(&p, NonlinearOptions::default());
     let directional = paper_loops(&p).remove(2);
@@ -290,7 +291,7 @@ fn directional_loop_drives_pitch_under_the_roll_bias() {
 
 #[test]
 fn inclination_has_no_effect_in_lvlh_axes() {
-    // physics.md §4.9: with an LVLH reference and a point-mass Earth the attitude motion does
+    // docs/physics.md §4.9: with an LVLH reference and a point-mass Earth the attitude motion does
     // not see the inclination. The nonlinear runs at i = 0 and i = 30° (e = 0.2, the paper's
     // longitudinal loop) agree to the integrator's tolerance (1e-12 rad/s and rad: the orbit
     // frame differs only by a constant rotation, so only rounding separates them).

@@ -10,8 +10,8 @@ use crate::{Complex64, LtiError, Polynomial};
 /// coefficients — about `1e-12` relative for simple roots of the paper's loops, and
 /// `eps^(1/2) ≈ 1.5e-8` for a double root — and stay below the smallest distance between
 /// physically distinct roots in those loops: poles `0` and `+9.7e-7` of the r-loop
-/// (physics.md §4.10) differ by `9.7e-7`, ten times this tolerance. Below magnitude 1 the test is
-/// absolute, so roots closer than `1e-7` to each other near the origin are *not* distinguished:
+/// (docs/physics.md §4.10) differ by `9.7e-7`, ten times this tolerance. Below magnitude 1 the test
+/// is absolute, so roots closer than `1e-7` to each other near the origin are *not* distinguished:
 /// pass a smaller `tol` for such data.
 pub const MINREAL_DEFAULT_TOL: f64 = 1e-7;
 

@@ -1,11 +1,12 @@
 //! The reference (stability) frame S and the orbit quantities the nonlinear model needs at one
 //! time.
 //!
-//! * [`StabilityFrame::Lvlh`]: the local-horizon frame of physics.md §1 (Z_S nadir, Y_S = +orbit
-//!   normal, X_S = Y_S × Z_S), turning at ν̇ about +Y_S ([`orbit::OrbitState::eci_from_lvlh`]).
+//! * [`StabilityFrame::Lvlh`]: the local-horizon frame of docs/physics.md §1 (Z_S nadir,
+//!   Y_S = +orbit normal, X_S = Y_S × Z_S), turning at ν̇ about +Y_S
+//!   ([`orbit::OrbitState::eci_from_lvlh`]).
 //! * [`StabilityFrame::Equatorial`]: spin axis kept parallel to Earth's pole (Y_S = +Z_ECI, Z_S
 //!   = nadir projected on the equator), turning at α̇ about +Y_S
-//!   ([`orbit::OrbitState::eci_from_equatorial_stability`], physics.md §5).
+//!   ([`orbit::OrbitState::eci_from_equatorial_stability`], docs/physics.md §5).
 //!
 //! Both coincide for an equatorial orbit (i = 0).
 

@@ -10,8 +10,8 @@
 //! # Nominal and bias
 //! The nominal is x = 0, u = 0: body on S, ω = (0, n0, 0), Ω = Ω_R0. It is **not** an
 //! equilibrium: f(0) is the constant roll torque bias −(n0² + 3w2) I_YZ / J_x in the ṗ row
-//! (physics.md §4.5), returned as [`Linearization::bias`], so ẋ ≈ A x + B u + bias — the affine
-//! form of [`crate::ConsistentModel`].
+//! (docs/physics.md §4.5), returned as [`Linearization::bias`], so ẋ ≈ A x + B u + bias — the
+//! affine form of [`crate::ConsistentModel`].
 //!
 //! # Step-size control
 //! Ridders' method (Numerical Recipes 3rd ed. §5.7, `dfridr`): central differences at steps
@@ -161,7 +161,7 @@ pub fn linearize(
 
 impl Linearization {
     /// The paper's reduction: δΩ eliminated with δH_Y = 0, δΩ = −[(I_Y+I_S) q + I_YZ r]/I_S
-    /// (for n0 = 0 without gravity gradient this gives the paper-form rows, physics.md §2).
+    /// (for n0 = 0 without gravity gradient this gives the paper-form rows, docs/physics.md §2).
     pub fn eliminate_rotor_rate(
         &self,
         jy_total_kgm2: f64,

@@ -1,10 +1,10 @@
-//! The nonlinear platform–rotor equations of motion (physics.md §6).
+//! The nonlinear platform–rotor equations of motion (docs/physics.md §6).
 //!
 //! # State (8 numbers, [`NonlinearState`] indices)
 //! x = [q0 q1 q2 q3 | ω_x ω_y ω_z | Ω]: the platform attitude quaternion `q_inertial_from_body`
 //! (scalar first, Hamilton, R(q) = C_IB; [`super::attitude`]), the platform's inertial angular
 //! rate ω in platform body axes (rad/s) and the rotor rate Ω relative to the platform (rad/s,
-//! about +Y; the rate the despin motor's back-EMF sees, physics.md §4.12 "relative" reading).
+//! about +Y; the rate the despin motor's back-EMF sees, docs/physics.md §4.12 "relative" reading).
 //!
 //! # Equations
 //! With J the total inertia in platform axes (constant: the rotor is axisymmetric about Y),
@@ -12,7 +12,7 @@
 //! ```text
 //! [ J       I_S ŷ ] [ω̇]   [ −ω × H + T_gg ]
 //! [ I_S ŷᵀ  I_S  ] [Ω̇] = [  T_m           ]        T_m = b (e − K_V Ω) − c Ω   ([`crate::motor`])
-//! T_gg = 3 (μ/R³) ĉ × J ĉ,   ĉ = C_BI R_I/|R|        (Hughes 1986 §8.1; physics.md §6)
+//! T_gg = 3 (μ/R³) ĉ × J ĉ,   ĉ = C_BI R_I/|R|        (Hughes 1986 §8.1; docs/physics.md §6)
 //! q̇ = ½ q ⊗ (0, ω) + κ (1 − |q|²) q
 //! ```
 //! The 4×4 mass matrix is solved by eliminating Ω̇ = T_m/I_S − ω̇_y, which leaves
@@ -131,7 +131,7 @@ impl NonlinearModel {
         }
     }
 
-    /// The model with the c = 0 split of physics.md §3 ([`split_motor`]) and default options.
+    /// The model with the c = 0 split of docs/physics.md §3 ([`split_motor`]) and default options.
     /// Errors if k = 0 (no back-EMF constant can be split off).
     pub fn from_params(params: &PhysicalParams) -> Result<Self, DualspinError> {
         let motor = split_motor(params, 0.0)?;

@@ -1,11 +1,11 @@
 //! A split of the identifiable motor constants b, k into the despin motor's physical constants
 //! ([`crate::motor::DespinMotor`]: N, K_V, R_dc, c).
 //!
-//! Only b = N/R_dc and k = N K_V/R_dc + c are identifiable (physics.md §3). [`split_motor`]
+//! Only b = N/R_dc and k = N K_V/R_dc + c are identifiable (docs/physics.md §3). [`split_motor`]
 //! chooses the bearing friction c (0 ≤ c < k) and N = K_V (in SI units an ideal machine's torque
 //! constant in N·m/A and back-EMF constant in V·s/rad are the same number), so
 //! K_V = N = (k − c)/b and R_dc = N/b. For the paper's vehicle with c = 0: N = K_V = 1.352,
-//! R_dc = 18.7 Ω (physics.md §3). The motor torque on the rotor is then
+//! R_dc = 18.7 Ω (docs/physics.md §3). The motor torque on the rotor is then
 //! T_m = b (e − K_V Ω) − c Ω = b e − k Ω whatever c, so the split changes no trajectory; it fixes
 //! the armature current and how the dissipation divides between winding and bearing.
 
@@ -58,7 +58,7 @@ mod tests {
     fn split_reproduces_b_and_k_and_physics_md_numbers() {
         let p = dimensional_example().expect("example identifies");
         let m = split_motor(&p, 0.0).expect("c = 0 valid");
-        // physics.md §3 quotes N = K_V = 1.352 and R_dc = 18.7 Ω (3-4 digits).
+        // docs/physics.md §3 quotes N = K_V = 1.352 and R_dc = 18.7 Ω (3-4 digits).
         assert!((m.torque_const_nm_per_a - 1.352).abs() < 1e-3);
         assert!((m.resistance_ohm - 18.7).abs() < 0.05);
         // Round trip of the grouped parameters: rounding only (1e-14 relative).

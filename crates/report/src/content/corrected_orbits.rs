@@ -6,7 +6,7 @@
 //! closed loop's equilibrium (which balances the roll torque bias), no reference input.
 //!
 //! The pointing errors are roll (N–S) and pitch (E–W) against the paper's 0.047° budget; yaw is
-//! rotation about the boresight and not a pointing error (physics.md §4.11).
+//! rotation about the boresight and not a pointing error (docs/physics.md §4.11).
 
 use super::fmt::num;
 use super::simulation::{POINTING_BUDGET_DEG, record_angles, scenario_orbit};

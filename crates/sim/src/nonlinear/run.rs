@@ -1,7 +1,7 @@
 //! Running the nonlinear closed loop: integrator choice, output sampling, trajectory.
 //!
 //! Integrators ([`crate::integrate`]):
-//! * [`NonlinearIntegrator::Rk4`]: fixed step (physics.md §6 suggests 5–10 ms; the paper's
+//! * [`NonlinearIntegrator::Rk4`]: fixed step (docs/physics.md §6 suggests 5–10 ms; the paper's
 //!   Simulink runs and Basilisk use fixed steps). Output every `output_step_s` (rounded to a
 //!   multiple of the step).
 //! * [`NonlinearIntegrator::Dop853`]: Hairer's 8(5,3) pair with error control and dense output
@@ -41,10 +41,11 @@ pub enum NonlinearIntegrator {
 
 impl Default for NonlinearIntegrator {
     /// DOP853 at rtol 1e-12, atol 1e-14. The attitude lives in the quaternion, whose components
-    /// are O(1), so rtol is in effect an *absolute* attitude tolerance per step: at physics.md's
-    /// rtol 1e-10 the attitude error of a 200 s run reaches 1e-8 rad (1 % of a 1e-6 rad pitch
-    /// response, against 3e-12 rad at 1e-12), too much for the 1e-8 rad long-period motions the
-    /// paper reports. 8th order makes the 100× tighter tolerance cost only ~1.8× the steps.
+    /// are O(1), so rtol is in effect an *absolute* attitude tolerance per step: at the rtol 1e-10
+    /// once suggested (docs/physics.md §6.6, §9) the attitude error of a 200 s run reaches 1e-8
+    /// rad (1 % of a 1e-6 rad pitch response, against 3e-12 rad at 1e-12), too much for the 1e-8
+    /// rad long-period motions the paper reports. 8th order makes the 100× tighter tolerance cost
+    /// only ~1.8× the steps.
     fn default() -> Self {
         NonlinearIntegrator::Dop853 {
             rtol: 1e-12,
