@@ -55,6 +55,19 @@ pub enum Command {
     /// The paper's classical design of one loop reproduced (criterion, every closed-loop mode,
     /// best gain, the longitudinal zero sweep) and, with --tune, the automatic tuner's design.
     Design(DesignArgs),
+    /// A shell completion script for dualspin on standard output (e.g. `dualspin completions
+    /// bash > /etc/bash_completion.d/dualspin`).
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// The manual pages of dualspin and each subcommand (roff), written into DIR (the
+    /// repository keeps them in docs/cli/).
+    Manpages {
+        /// Output directory (created if missing; only dualspin*.1 files are written).
+        dir: PathBuf,
+    },
     /// Scenario files.
     Scenario {
         /// What to do with scenarios.

@@ -3,6 +3,7 @@
 mod analyze;
 mod design;
 mod linearize;
+pub mod manpages;
 mod report;
 mod rlocus;
 mod simulate;
@@ -47,6 +48,24 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),
         Command::Linearize { scenario, json } => linearize::run(&load(scenario.as_deref())?, json),
+        Command::Completions { shell } => {
+            let mut cmd = <Cli as clap::CommandFactory>::command();
+            let mut text = Vec::new();
+            clap_complete::generate(shell, &mut cmd, "dualspin", &mut text);
+            out!("{}", String::from_utf8_lossy(&text));
+            Ok(())
+        }
+        Command::Manpages { dir } => {
+            let pages = manpages::pages()?;
+            std::fs::create_dir_all(&dir).with_context(|| format!("DIR {}", dir.display()))?;
+            for (name, roff) in &pages {
+                let path = dir.join(name);
+                sim::output::write_file(&path, roff)
+                    .with_context(|| format!("writing {}", path.display()))?;
+            }
+            outln!("wrote {} manual pages to {}", pages.len(), dir.display());
+            Ok(())
+        }
         Command::Scenario { action } => match action {
             ScenarioAction::Show => {
                 out!("{}", scenario::DEFAULT_TOML);

@@ -253,7 +253,12 @@ pub fn findings() -> Result<Vec<Finding>, DualspinError> {
             "coefficient of dn*phi in psi' (dimensionless): paper Eq. 1 vs 3-2-1 angles",
             dn_phi_coefficient_in_psi_rate(|dn| EQ6.a_matrix(dn)),
             dn_phi_coefficient_in_psi_rate(|dn| ConsistentModel::new(&p).a(w2, n0 - dn)),
-            "theta' = q + dn is zeroth order, so the Euler-rate kinematics add dn*angle products              whose coefficients depend on the sequence: 3-2-1 gives phi' = p - nu_dot psi, psi' =              r + n0 phi; 1-2-3 gives p - n0 psi, r + nu_dot phi; pitch-first 2-1-3 gives n0 in              both. The paper's (and physics.md's) nu_dot in both rows is the linearised-DCM              approximation. The products are second order but dn reaches 0.53 n0 at e = 0.2, so              a time-varying model must use the simulation's angles (AttitudeAngles).",
+            "theta' = q + dn is zeroth order, so the Euler-rate kinematics add dn*angle products \
+             whose coefficients depend on the sequence: 3-2-1 gives phi' = p - nu_dot psi, psi' = \
+             r + n0 phi; 1-2-3 gives p - n0 psi, r + nu_dot phi; pitch-first 2-1-3 gives n0 in \
+             both. The paper's (and the reconstruction note's, docs/physics.md §9) nu_dot in both \
+             rows is the linearised-DCM approximation. The products are second order but dn reaches 0.53 n0 at e = 0.2, so \
+             a time-varying model must use the simulation's angles (model::AttitudeAngles).",
         ),
     ])
 }
