@@ -79,6 +79,7 @@ mod features;
 mod options;
 mod polish;
 mod query;
+mod refine;
 mod sweep;
 
 pub use crate::Cancellation;
@@ -87,6 +88,7 @@ pub use data::{
     LocusPoint, RealAxisSegments, RealSegment, View,
 };
 pub use options::{GainSign, RootLocusOptions};
+pub use refine::{REGION_MAX_INSERT, REGION_STEP_FRACTION, Region};
 
 use crate::{LtiError, Polynomial};
 use num_complex::Complex64;

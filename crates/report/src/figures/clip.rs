@@ -1,6 +1,8 @@
 //! Clipping polylines to a rectangle (Liang–Barsky), so a figure draws only what lies inside
 //! its window and a zoom never shows lines spilling over the axes.
 
+use lti::rlocus::Region;
+
 /// An axis-aligned window in data coordinates, `min < max` on both axes.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Window {
@@ -57,6 +59,17 @@ impl Window {
         let (x0, x1) = grow(x0, x1);
         let (y0, y1) = grow(y0, y1);
         Self::new(x0, x1, y0, y1)
+    }
+
+    /// The same rectangle as a region of the s-plane (x real, y imaginary part), for
+    /// [`lti::rlocus::RootLocus::refined_in`].
+    pub fn region(&self) -> Region {
+        Region {
+            re_min: self.x_min,
+            re_max: self.x_max,
+            im_min: self.y_min,
+            im_max: self.y_max,
+        }
     }
 
     /// Whether `p` lies inside (boundary included).
@@ -120,32 +133,11 @@ pub fn clip_polyline(points: &[[f64; 2]], window: &Window) -> Vec<Vec<[f64; 2]>>
     out
 }
 
-/// Liang–Barsky: the part of segment `a`–`b` inside `w`, or `None`.
+/// Liang–Barsky ([`Region::segment_parameters`]): the part of segment `a`–`b` inside `w`, or
+/// `None`.
 fn clip_segment(a: [f64; 2], b: [f64; 2], w: &Window) -> Option<([f64; 2], [f64; 2])> {
+    let (t0, t1) = w.region().segment_parameters(a, b)?;
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
-    for (p, q) in [
-        (-dx, a[0] - w.x_min),
-        (dx, w.x_max - a[0]),
-        (-dy, a[1] - w.y_min),
-        (dy, w.y_max - a[1]),
-    ] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return None;
-            }
-        } else {
-            let r = q / p;
-            if p < 0.0 {
-                t0 = t0.max(r);
-            } else {
-                t1 = t1.min(r);
-            }
-            if t0 > t1 {
-                return None;
-            }
-        }
-    }
     let at = |t: f64| {
         if t == 0.0 {
             a
