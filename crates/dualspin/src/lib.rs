@@ -4,6 +4,7 @@
 //! This is the crate to depend on: it re-exports the library crates and gathers what a first
 //! program needs in [`prelude`].
 
+pub use audit;
 pub use design;
 pub use lti;
 pub use model;

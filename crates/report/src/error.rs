@@ -57,45 +57,12 @@ pub enum ReportError {
         #[source]
         source: lti::LtiError,
     },
-    /// A loop or compensator computation failed.
-    #[error("{what}: {source}")]
-    Design {
-        /// What was being computed.
-        what: String,
-        /// The cause.
-        #[source]
-        source: design::DesignError,
-    },
+    /// The audit's computation failed.
+    #[error("audit: {0}")]
+    Audit(#[from] audit::AuditError),
     /// The scenario could not be built or analysed.
     #[error("scenario: {0}")]
     Scenario(#[from] scenario::ScenarioError),
-    /// A satellite-model computation failed.
-    #[error("{what}: {source}")]
-    Model {
-        /// What was being computed.
-        what: String,
-        /// The cause.
-        #[source]
-        source: model::DualspinError,
-    },
-    /// A simulation failed to start (bad settings or model).
-    #[error("{what}: {source}")]
-    Sim {
-        /// Which run.
-        what: String,
-        /// The cause.
-        #[source]
-        source: sim::SimError,
-    },
-    /// An orbit could not be built.
-    #[error("{what}: {source}")]
-    Orbit {
-        /// Which orbit.
-        what: String,
-        /// The cause.
-        #[source]
-        source: orbit::OrbitError,
-    },
     /// JSON serialisation of a figure's data failed.
     #[error("serialising {what}: {reason}")]
     Serialize {
@@ -113,12 +80,6 @@ impl ReportError {
         move |source| ReportError::Lti { what, source }
     }
 
-    /// A [`ReportError::Design`] naming what was computed.
-    pub fn design(what: impl Into<String>) -> impl FnOnce(design::DesignError) -> Self {
-        let what = what.into();
-        move |source| ReportError::Design { what, source }
-    }
-
     /// A [`ReportError::Serialize`] naming what was serialised.
     pub fn serialize(what: impl Into<String>) -> impl FnOnce(serde_json::Error) -> Self {
         let what = what.into();
@@ -126,11 +87,5 @@ impl ReportError {
             what,
             reason: e.to_string(),
         }
-    }
-
-    /// A [`ReportError::Model`] naming what was computed.
-    pub fn model(what: impl Into<String>) -> impl FnOnce(model::DualspinError) -> Self {
-        let what = what.into();
-        move |source| ReportError::Model { what, source }
     }
 }

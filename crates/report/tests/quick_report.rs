@@ -1,9 +1,10 @@
 //! The `--quick` report end to end through the library: every figure the issue lists, each
 //! with the paper's label and caption; every claim with a verdict; values checked against
-//! independent numbers (the paper's printed design, physics.md's eigenvalues).
+//! independent numbers (the paper's printed design, physics.md's eigenvalues). The verdict
+//! threshold and the shared-actuator poles are computed by the audit crate and tested there
+//! (`crates/audit/tests/audit_values.rs`).
 
 use report::content::build::{ReportOptions, build_report};
-use report::content::claims::Verdict;
 use report::{Block, Document};
 use scenario::Scenario;
 
@@ -127,21 +128,6 @@ fn every_claim_has_a_verdict_backed_by_a_number() {
 }
 
 #[test]
-fn the_three_loops_on_one_actuator_match_physics_md() {
-    // physics.md §4.10: closing all three loops at once on δe is unstable, +0.76 ± 2.51j.
-    let p = report::content::audit::shared_actuator_poles(
-        &Scenario::paper_default(),
-        scenario::ModelId::PaperEq6,
-    )
-    .unwrap();
-    let worst = p[0];
-    assert!(
-        (worst.re - 0.76).abs() < 0.005 && (worst.im.abs() - 2.51).abs() < 0.005,
-        "{worst}"
-    );
-}
-
-#[test]
 fn the_zero_sweep_finds_the_papers_gain() {
     // Eq. 5 prints −29800 for the zero −0.498; the gain that maximises the smallest fast-mode
     // damping ratio on Fig. 10's locus lies within 1 % of it, and its ζ is at least the
@@ -159,13 +145,6 @@ fn the_zero_sweep_finds_the_papers_gain() {
             "fig18", "fig19", "fig20", "fig21", "fig24", "fig25", "fig26"
         ]
     );
-}
-
-#[test]
-fn verdicts_follow_the_stated_threshold() {
-    use report::content::claims::compare;
-    assert_eq!(compare(60.0, 57.0, "s"), Verdict::Reproduced);
-    assert!(matches!(compare(25.0, 15.3, "s"), Verdict::Differs(w) if w.contains("-39 %")));
 }
 
 #[test]

@@ -7,8 +7,9 @@
 
 use crate::output::{complex, complex_list, num};
 use anyhow::{Context, Result, bail};
+use audit::loci::{GainPoint, locus_of};
 use lti::rlocus::{GainSign, RootLocus};
-use report::content::locus_view::{LocusView, locus_figure, locus_of};
+use report::content::locus_view::{LocusView, locus_figure, marker};
 use report::figures::Window;
 use scenario::Scenario;
 use std::path::Path;
@@ -82,7 +83,10 @@ pub fn run(scenario: &Scenario, req: &Request<'_>) -> Result<()> {
     if let Some(path) = req.svg {
         let mut marked = Vec::new();
         if sign.contains_gain(kd) {
-            marked.push((format!("design k = {}", num(kd)), kd));
+            marked.push(marker(
+                format!("design k = {}", num(kd)),
+                &GainPoint::at(&locus, kd)?,
+            ));
         }
         let fig = locus_figure(
             &locus,

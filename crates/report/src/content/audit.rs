@@ -1,33 +1,36 @@
-//! Part 2, the audit: the model's internal consistency (the findings, each computed by
+//! Part 2, the audit laid out: the model's internal consistency (the findings, each computed by
 //! `model::findings`), the loops' sign conventions, every unstable or marginal mode of each
-//! published design, and the three loops closed together on the single actuator δe.
+//! published design, and the three loops closed together on the single actuator δe, all
+//! computed by [`audit::published`].
 
 use super::fmt::{complex, duration, num, poles, zeta};
 use super::locus_view::DAMPING_RAYS;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{GainMarker, PoleMapFigure, Window};
+use audit::published::{PublishedAudit, SharedActuator};
 use design::analysis::PoleIssue;
 use lti::Complex64;
+use scenario::ModelId;
 use scenario::analysis::ScenarioAnalysis;
-use scenario::{ModelId, Scenario};
 
-/// The closed-loop poles with all three loops of the scenario on the single actuator δe of
-/// `model` ([`Scenario::shared_actuator_poles`]), rightmost first.
-pub fn shared_actuator_poles(sc: &Scenario, model: ModelId) -> Result<Vec<Complex64>, ReportError> {
-    let mut p = sc.shared_actuator_poles(model)?;
-    p.sort_by(|a, b| b.re.total_cmp(&a.re).then(a.im.total_cmp(&b.im)));
-    Ok(p)
+/// The table label of a model of the shared-actuator table.
+fn model_label(m: ModelId) -> &'static str {
+    match m {
+        ModelId::PaperEq6 => "paper Eq. 6",
+        ModelId::PaperEq2 => "paper Eq. 2",
+        ModelId::Physical => "consistent 7-state model",
+    }
 }
 
-/// The audit section.
-pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, ReportError> {
+/// The audit section: `p` laid out, with the loops alone from `a` in the pole map.
+pub fn audit_section(a: &ScenarioAnalysis, p: &PublishedAudit) -> Result<Section, ReportError> {
     let mut s = Section::new(2, "part-2", "Part 2 — Audit");
     s.paragraph(
         "Conventions (dualspin everywhere): stability axes Z_S to nadir, Y_S the orbit normal and spin axis, X_S = Y_S × Z_S; states x = [p q r φ θ ψ] (rad/s, rad), inputs [δe (V), δn (rad/s)]. A loop feeds one sensed state y back into the armature voltage: negative feedback δe = δe_ref − C(s)·y, positive δe = δe_ref + C(s)·y; its root locus 1 + k·C0(s)·G(s) = 0 sits at k = K (negative) or k = −K (positive). A closed-loop pole is unstable when Re λ > 1e-12 1/s and marginal when |Re λ| ≤ 1e-12 1/s (design::analysis::MARGINAL_TOL).",
     );
     let mut rows = Vec::new();
-    for f in &a.findings {
+    for f in &p.findings {
         rows.push(vec![
             f.id.to_string(),
             f.title.to_string(),
@@ -59,28 +62,19 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
     });
 
     let mut rows = Vec::new();
-    for (name, l) in &a.loops {
+    let stable = |s: bool| if s { "stable" } else { "NOT stable" }.to_string();
+    for l in &p.loop_signs {
         rows.push(vec![
-            name.to_string(),
+            l.loop_name.clone(),
             format!("{}-feedback on {}", l.sensed.name(), l.model),
-            num(l.compensator.gain()),
-            l.closed.feedback.name().into(),
+            num(l.printed_gain),
+            l.used.name().into(),
             num(l.root_locus_gain),
-            zeta(l.closed.min_oscillatory_damping),
-            if l.closed.stable {
-                "stable"
-            } else {
-                "NOT stable"
-            }
-            .into(),
-            zeta(l.other_sign.min_oscillatory_damping),
-            if l.other_sign.stable {
-                "stable"
-            } else {
-                "NOT stable"
-            }
-            .into(),
-            l.nutation_damping_sign.name().into(),
+            zeta(l.with_sign_used.min_oscillatory_damping),
+            stable(l.with_sign_used.stable),
+            zeta(l.with_other_sign.min_oscillatory_damping),
+            stable(l.with_other_sign.stable),
+            l.damps_nutation.name().into(),
         ]);
     }
     s.paragraph("Sign conventions: the paper prints its gains without one consistent feedback convention. For each loop the sign that damps nutation (the larger smallest oscillatory damping ratio of the two signs) is the one the scenario uses; the other sign is shown for comparison.");
@@ -105,24 +99,21 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
     });
 
     let mut rows = Vec::new();
-    for (name, l) in &a.loops {
-        for f in &l.closed.flagged {
-            let (kind, t2) = match f.issue {
-                PoleIssue::Unstable { time_to_double_s } => {
-                    ("unstable", duration(time_to_double_s))
-                }
-                PoleIssue::Marginal => ("marginal", "-".into()),
-            };
-            rows.push(vec![
-                name.to_string(),
-                complex(f.pole),
-                kind.into(),
-                t2,
-                if f.reachable_from_input { "yes" } else { "no" }.into(),
-                if f.visible_to_sensor { "yes" } else { "no" }.into(),
-                f.cause.clone(),
-            ]);
-        }
+    for m in &p.flagged {
+        let f = &m.flagged;
+        let (kind, t2) = match f.issue {
+            PoleIssue::Unstable { time_to_double_s } => ("unstable", duration(time_to_double_s)),
+            PoleIssue::Marginal => ("marginal", "-".into()),
+        };
+        rows.push(vec![
+            m.loop_name.clone(),
+            complex(f.pole),
+            kind.into(),
+            t2,
+            if f.reachable_from_input { "yes" } else { "no" }.into(),
+            if f.visible_to_sensor { "yes" } else { "no" }.into(),
+            f.cause.clone(),
+        ]);
     }
     s.paragraph("Every unstable or marginal closed-loop mode of each published design, with the loop's own sign. Reachability and visibility are PBH tests of the closed loop against δe_ref and the sensed state (tolerance 1e-10).");
     s.table(Table {
@@ -143,21 +134,32 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
     });
 
     // The three loops on one actuator.
-    let eq6 = shared_actuator_poles(sc, ModelId::PaperEq6)?;
-    let eq2 = shared_actuator_poles(sc, ModelId::PaperEq2)?;
-    let phys = shared_actuator_poles(sc, ModelId::Physical)?;
+    let of = |m: ModelId| -> Result<&SharedActuator, ReportError> {
+        p.shared_actuator
+            .iter()
+            .find(|s| s.model == m)
+            .ok_or_else(|| ReportError::BadFigureData {
+                figure: "shared-actuator".into(),
+                problem: format!("no poles of {}", m.name()),
+            })
+    };
+    let (eq6, eq2, phys) = (
+        &of(ModelId::PaperEq6)?.poles,
+        &of(ModelId::PaperEq2)?.poles,
+        &of(ModelId::Physical)?.poles,
+    );
     let worst = |p: &[Complex64]| p.first().copied().unwrap_or_default();
     s.paragraph(format!(
         "The paper designs and simulates each loop alone, but the three controllers drive the same armature voltage δe. Closing all three at once (θ-, p- and r-feedback with the scenario's compensators and signs, each added with StateSpace::feedback_channel_tf) gives, on Eq. 6, the rightmost pole {} ({}); on Eq. 2 {}; on the consistent model {}. The combined loop is {} on the paper's own model.",
-        complex(worst(&eq6)),
-        if worst(&eq6).re > 0.0 {
-            format!("doubling every {}", duration(std::f64::consts::LN_2 / worst(&eq6).re))
+        complex(worst(eq6)),
+        if worst(eq6).re > 0.0 {
+            format!("doubling every {}", duration(std::f64::consts::LN_2 / worst(eq6).re))
         } else {
             "stable".into()
         },
-        complex(worst(&eq2)),
-        complex(worst(&phys)),
-        if worst(&eq6).re > design::analysis::MARGINAL_TOL { "unstable" } else { "not unstable" }
+        complex(worst(eq2)),
+        complex(worst(phys)),
+        if worst(eq6).re > design::analysis::MARGINAL_TOL { "unstable" } else { "not unstable" }
     ));
     s.table(Table {
         id: "shared-actuator".into(),
@@ -165,16 +167,16 @@ pub fn audit_section(sc: &Scenario, a: &ScenarioAnalysis) -> Result<Section, Rep
         header: ["model", "closed-loop poles (1/s), rightmost first"]
             .map(String::from)
             .to_vec(),
-        rows: vec![
-            vec!["paper Eq. 6".into(), poles(&eq6)],
-            vec!["paper Eq. 2".into(), poles(&eq2)],
-            vec!["consistent 7-state model".into(), poles(&phys)],
-        ],
+        rows: p
+            .shared_actuator
+            .iter()
+            .map(|s| vec![model_label(s.model).into(), poles(&s.poles)])
+            .collect(),
     });
     let xy = |v: &[Complex64]| v.iter().map(|z| [z.re, z.im]).collect::<Vec<_>>();
     let mut sets = vec![GainMarker {
         label: "all three loops on δe (Eq. 6)".into(),
-        poles: xy(&eq6),
+        poles: xy(eq6),
     }];
     for (name, l) in &a.loops {
         sets.push(GainMarker {

@@ -2,11 +2,17 @@
 //! (corrected design), with a progress callback per step.
 
 use super::catalog::{FigureKind, PAPER_FIGURES};
-use super::claims::{Claim, claims_table, linear_claims};
+use super::claims::claims_table;
 use super::responses::{Span, open_loop_figures};
 use super::{audit, corrected, diagrams, header, rlocus_set};
 use crate::ReportError;
 use crate::document::{Block, Document, Figure, Section};
+use ::audit::claims::{linear_claims, simulation_claims};
+use ::audit::corrected::CorrectedDesign;
+use ::audit::loci::PaperLoci;
+use ::audit::published::PublishedAudit;
+use ::audit::runs::SimulationRuns;
+use ::audit::{AuditOptions, Claim};
 use scenario::Scenario;
 
 /// What kind of report to build.
@@ -17,6 +23,11 @@ pub struct ReportOptions {
 }
 
 impl ReportOptions {
+    /// The audit's options: a quick report audits quickly.
+    pub fn audit(&self) -> AuditOptions {
+        AuditOptions { quick: self.quick }
+    }
+
     /// The open-loop response span: one orbit at 0.25 s (6 samples per nutation period), or
     /// 600 s for a quick report.
     pub fn response_span(&self, sc: &Scenario) -> Span {
@@ -57,7 +68,8 @@ pub fn build_report(
     let span = options.response_span(sc);
     let mut figures: Vec<Figure> = open_loop_figures(sc, span)?;
     tick(progress);
-    let set = rlocus_set::root_locus_figures(sc)?;
+    let loci = PaperLoci::of(sc)?;
+    let set = rlocus_set::locus_figures(&loci)?;
     figures.extend(set.figures.iter().cloned());
     tick(progress);
     for (name, numbers) in [
@@ -68,15 +80,17 @@ pub fn build_report(
         figures.extend(diagrams::diagrams_of(&sc.loop_named(name)?, numbers)?);
     }
     tick(progress);
-    let sims = super::simulation::simulation_figures(sc, options)?;
+    let runs = SimulationRuns::of(sc, &options.audit())?;
+    let sims = super::simulation::simulation_figures(sc, &runs)?;
     figures.extend(sims.figures);
     tick(progress);
-    let mut claims: Vec<Claim> = linear_claims(sc, &analysis, &set)?;
-    claims.extend(sims.claims);
-    let audit = audit::audit_section(sc, &analysis)?;
+    let mut claims: Vec<Claim> = linear_claims(sc, &analysis, &loci)?;
+    claims.extend(simulation_claims(&runs)?);
+    let audit = audit::audit_section(&analysis, &PublishedAudit::of(sc, &analysis)?)?;
     tick(progress);
+    let corrected_design = CorrectedDesign::of(sc, &options.audit())?;
     let (corrected, corrected_integrators) =
-        corrected::corrected_section(sc, &analysis, options.quick)?;
+        corrected::corrected_section(sc, &analysis, &corrected_design)?;
     progress(total, total, "done");
 
     let mut sections = vec![intro(sc)];

@@ -1,41 +1,19 @@
 //! Part 3, the corrected design: the physically consistent 7-state model (textbook gravity
 //! gradient, orbit-rate coupling, rotor rate kept as a state) and the loops closed around it.
 //!
-//! The scenario's compensators (the paper's designs, with the signs that damp nutation) are
-//! first evaluated on the consistent model as they are. Re-tuned designs are added by the
-//! caller when a tuner is available (`tuned` rows), so this module only reports.
+//! The scenario's compensators (the paper's designs, with the signs that damp nutation)
+//! evaluated on the consistent model as they are, then re-tuned and flown: all computed by
+//! [`audit::corrected`]; this module lays them out.
 
 use super::fmt::{complex, duration, num, poles, zeta};
 use super::locus_view::DAMPING_RAYS;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{GainMarker, PoleMapFigure, Window};
-use design::Loop;
+use audit::corrected::CorrectedDesign;
 use design::analysis::{ClosedLoop, PoleIssue};
 use scenario::analysis::ScenarioAnalysis;
 use scenario::{ModelId, Scenario};
-
-/// The scenario's loops rebuilt around the consistent model (same sensor, compensator, sign).
-pub fn consistent_loops(sc: &Scenario) -> Result<Vec<Loop>, ReportError> {
-    let plant = sc.plant(ModelId::Physical)?;
-    sc.loops
-        .iter()
-        .into_iter()
-        .map(|(name, spec)| {
-            Loop::new(
-                name,
-                ModelId::Physical.name(),
-                plant.clone(),
-                spec.sensed,
-                spec.compensator.clone(),
-                spec.feedback,
-            )
-            .map_err(ReportError::design(format!(
-                "{name} on the consistent model"
-            )))
-        })
-        .collect()
-}
 
 /// A row per flagged pole of a closed loop.
 pub fn flagged_rows(name: &str, c: &ClosedLoop) -> Vec<Vec<String>> {
@@ -64,7 +42,7 @@ pub fn flagged_rows(name: &str, c: &ClosedLoop) -> Vec<Vec<String>> {
 pub fn corrected_section(
     sc: &Scenario,
     a: &ScenarioAnalysis,
-    quick: bool,
+    corrected: &CorrectedDesign,
 ) -> Result<(Section, Vec<String>), ReportError> {
     let mut s = Section::new(2, "part-3", "Part 3 — Corrected design");
     s.paragraph(format!(
@@ -112,17 +90,11 @@ pub fn corrected_section(
                 .collect(),
         });
     }
-    let loops = consistent_loops(sc)?;
     let mut rows = Vec::new();
     let mut flagged = Vec::new();
     let mut sets = Vec::new();
-    for l in &loops {
-        let c = l
-            .closed_loop_analysis()
-            .map_err(ReportError::design(format!(
-                "{} on the consistent model",
-                l.name()
-            )))?;
+    for cl in &corrected.consistent {
+        let (l, c) = (&cl.lp, &cl.closed);
         rows.push(vec![
             l.name().to_string(),
             super::diagrams::compensator_text(l),
@@ -131,7 +103,7 @@ pub fn corrected_section(
             zeta(c.min_oscillatory_damping),
             if c.stable { "stable" } else { "NOT stable" }.into(),
         ]);
-        flagged.extend(flagged_rows(l.name(), &c));
+        flagged.extend(flagged_rows(l.name(), c));
         sets.push(GainMarker {
             label: format!("{} (paper compensator)", l.name()),
             poles: c.closed_loop_poles.iter().map(|z| [z.re, z.im]).collect(),
@@ -174,9 +146,8 @@ pub fn corrected_section(
         wn_circles_rad_s: vec![1.0, 2.0, 4.0],
         window: Window::new(-3.5, 1.0, -5.0, 5.0).expect("finite, ordered bounds"),
     };
-    let tuned = super::tuned::tune_loops(&loops, quick)?;
-    super::tuned::tuned_blocks(&mut s, &tuned)?;
-    for t in &tuned {
+    super::tuned::tuned_blocks(&mut s, corrected)?;
+    for t in &corrected.tuned {
         sets.push(GainMarker {
             label: format!("{} (tuned)", t.paper.name()),
             poles: t
@@ -202,6 +173,6 @@ pub fn corrected_section(
             contents: data,
         }],
     });
-    let integrators = super::corrected_orbits::orbit_blocks(sc, &tuned, quick, &mut s)?;
+    let integrators = super::corrected_orbits::orbit_blocks(&corrected.flights, &mut s)?;
     Ok((s, integrators))
 }

@@ -1,149 +1,48 @@
-//! Part 3's orbit check: the re-tuned loops flown in the paper's evaluation orbit (e = 0.2,
-//! i = 30°, spin axis parallel to the pole: equatorially referenced stability axes) for ten
-//! orbits (quick: one), on the consistent linear time-varying model (`sim::closed_loop`) and on
-//! the nonlinear model (`sim::nonlinear`: quaternion attitude, rotor rate, full gravity
-//! gradient of the Kepler orbit; DOP853 at rtol 1e-12, atol 1e-14), both from the linear
-//! closed loop's equilibrium (which balances the roll torque bias), no reference input.
+//! Part 3's orbit check laid out: the re-tuned loops flown in the paper's evaluation orbit
+//! (computed by [`audit::flights`]: e = 0.2, i = 30°, spin axis parallel to the pole, on the
+//! consistent linear time-varying and the nonlinear model, from the closed loop's
+//! equilibrium, no reference input).
 //!
 //! The pointing errors are roll (N–S) and pitch (E–W) against the paper's 0.047° budget; yaw is
 //! rotation about the boresight and not a pointing error (physics.md §4.11).
 
 use super::fmt::num;
-use super::simulation::{POINTING_BUDGET_DEG, record_angles, scenario_orbit};
-use super::tuned::TunedLoop;
+use super::simulation::POINTING_BUDGET_DEG;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{Series, TimeSeriesPlot};
-use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
-use model::states::{CONSISTENT_STATES, PHI, PSI, THETA};
-use model::timevarying::{PhysicalTimeVarying, ReferenceFrame};
-use orbit::Orbit;
-use rayon::prelude::*;
-use scenario::Scenario;
-use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig};
-use sim::input::ReferenceInput;
+use audit::flights::{EVALUATION_E as E, EVALUATION_I_DEG as I_DEG, Flight, Flights};
+use sim::closed_loop::RunInfo;
 use sim::metrics::{AngleMetrics, Pointing};
-use sim::nonlinear::report::run_nonlinear_report;
-use sim::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup};
 
-/// The evaluation orbit of the paper (Section 6).
-const E: f64 = 0.2;
-/// Inclination, deg.
-const I_DEG: f64 = 30.0;
-
-struct Flight {
-    name: String,
-    t_s: Vec<f64>,
-    linear_deg: [Vec<f64>; 3],
-    nonlinear_deg: [Vec<f64>; 3],
-    linear: [AngleMetrics; 3],
-    nonlinear: [AngleMetrics; 3],
-    nonlinear_nutation_max_deg: f64,
-    linear_method: String,
-}
-
-fn orbit(sc: &Scenario) -> Result<Orbit, ReportError> {
-    scenario_orbit(sc, E, I_DEG, "evaluation orbit")
-}
-
-fn fly(sc: &Scenario, t: &TunedLoop, duration_s: f64, dt_s: f64) -> Result<Flight, ReportError> {
-    let name = t.paper.name().to_string();
-    let sim_err = |what: &str| {
-        let what = format!("{name}: {what}");
-        move |source| ReportError::Sim { what, source }
-    };
-    let orbit = orbit(sc)?;
-    let params = &sc.spacecraft.physical;
-    let model = AttitudeModel::Physical(
-        PhysicalTimeVarying::new(params, ReferenceFrame::Equatorial)
-            .map_err(ReportError::model("consistent time-varying model"))?,
-    );
-    let comp = t.tuned.evaluation.compensator.clone();
-    let cl = ClosedLoop::new(
-        &name,
-        model,
-        t.paper.sensed(),
-        comp.clone(),
-        t.paper.feedback(),
+/// The linear simulator's method and tolerances, as the header lists them.
+fn linear_method(info: &RunInfo) -> String {
+    let i = &info.integrator;
+    format!(
+        "{}{}",
+        i.method,
+        i.rtol.map_or(String::new(), |r| format!(
+            " rtol {r:e} atol {:e}",
+            i.atol.unwrap_or(0.0)
+        ))
     )
-    .map_err(sim_err("linear closed loop"))?;
-    let cfg = RunConfig {
-        duration_s,
-        dt_s,
-        input: ReferenceInput::None,
-        integrator: Integrator::Auto,
-        initial: InitialState::Equilibrium,
-    };
-    let rec = record_angles(&cl, &orbit, &cfg).map_err(sim_err("linear run"))?;
-    let setup = NonlinearSetup {
-        model: NonlinearModel::from_params(params)
-            .map_err(ReportError::model("nonlinear model"))?,
-        orbit,
-        frame: StabilityFrame::Equatorial,
-        sequence: EulerSequence::Euler321,
-    };
-    let z0 = cl.equilibrium().unwrap_or_default();
-    let mut x0 = model::consistent::ConsistentVector::zeros();
-    for (k, v) in z0.iter().take(CONSISTENT_STATES).enumerate() {
-        x0[k] = *v;
-    }
-    let xc0 = z0.get(CONSISTENT_STATES..).unwrap_or(&[]);
-    let lp = t.paper.with_compensator(comp);
-    let run = NonlinearRun {
-        duration_s,
-        integrator: NonlinearIntegrator::default(),
-        output_step_s: dt_s,
-    };
-    let (nl, traj) = run_nonlinear_report(&setup, Some(&lp), &ReferenceInput::None, &x0, xc0, &run)
-        .map_err(sim_err("nonlinear run"))?;
-    let nonlinear_deg =
-        [PHI, THETA, PSI].map(|i| traj.states.iter().map(|s| s[i].to_degrees()).collect());
-    Ok(Flight {
-        name,
-        t_s: rec.t_s,
-        linear_deg: rec.angles_deg,
-        nonlinear_deg,
-        linear: rec.metrics,
-        nonlinear: [nl.angles.phi, nl.angles.theta, nl.angles.psi],
-        nonlinear_nutation_max_deg: nl.nutation_angle_max_deg,
-        linear_method: format!(
-            "{}{}",
-            rec.info.integrator.method,
-            rec.info.integrator.rtol.map_or(String::new(), |r| format!(
-                " rtol {r:e} atol {:e}",
-                rec.info.integrator.atol.unwrap_or(0.0)
-            ))
-        ),
-    })
 }
 
 fn after(m: &AngleMetrics) -> f64 {
     m.long_period_min_deg.abs().max(m.long_period_max_deg.abs())
 }
 
-/// Flies the tuned loops and appends the results to the corrected-design section.
-pub fn orbit_blocks(
-    sc: &Scenario,
-    tuned: &[TunedLoop],
-    quick: bool,
-    s: &mut Section,
-) -> Result<Vec<String>, ReportError> {
-    let duration_s = if quick {
-        sc.orbit.period_s
-    } else {
-        10.0 * sc.orbit.period_s
-    };
-    let dt_s = if quick { 5.0 } else { 2.0 };
-    let flights: Vec<Flight> = tuned
-        .par_iter()
-        .map(|t| fly(sc, t, duration_s, dt_s))
-        .collect::<Result<_, _>>()?;
+/// Appends the flights of the tuned loops to the corrected-design section; returns the
+/// integrators used, for the header.
+pub fn orbit_blocks(fl: &Flights, s: &mut Section) -> Result<Vec<String>, ReportError> {
+    let (duration_s, dt_s) = (fl.duration_s, fl.dt_s);
+    let flights: &[Flight] = &fl.flights;
     s.paragraph(format!(
         "The re-tuned loops flown for {} s in the paper's evaluation orbit (e = {E}, i = {I_DEG}°, spin axis parallel to the pole) with no reference input, on the consistent linear time-varying model and on the nonlinear model, both starting from the closed loop's equilibrium. Pointing errors: roll → N–S, pitch → E–W, budget {POINTING_BUDGET_DEG}°.",
         num(duration_s)
     ));
     let mut rows = Vec::new();
-    for f in &flights {
+    for f in flights {
         for (model, m) in [
             ("linear time-varying", &f.linear),
             ("nonlinear", &f.nonlinear),
@@ -192,11 +91,7 @@ pub fn orbit_blocks(
     });
     let within: Vec<&str> = flights
         .iter()
-        .filter(|f| {
-            !f.nonlinear.iter().any(|m| m.diverged)
-                && Pointing::from_metrics(&f.nonlinear[0], &f.nonlinear[1])
-                    .within_budget_after_transient
-        })
+        .filter(|f| f.nonlinear_within_budget())
         .map(|f| f.name.as_str())
         .collect();
     s.paragraph(format!(
@@ -254,7 +149,10 @@ pub fn orbit_blocks(
             data: vec![DataFile { name: format!("{id}.csv"), contents: plot.to_csv() }],
         });
     }
-    let mut methods: Vec<String> = flights.iter().map(|f| f.linear_method.clone()).collect();
+    let mut methods: Vec<String> = flights
+        .iter()
+        .map(|f| linear_method(&f.linear_info))
+        .collect();
     methods.sort();
     methods.dedup();
     Ok(vec![format!(

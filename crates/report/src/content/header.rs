@@ -2,7 +2,7 @@
 //! tolerances, so a report says how it was made.
 
 use super::fmt::num;
-use super::rlocus_set::FAST_WN_RAD_S;
+use audit::loci::FAST_WN_RAD_S;
 use lti::rlocus::RootLocusOptions;
 use scenario::Scenario;
 

@@ -1,4 +1,5 @@
-//! The `dualspin report` content: computed from a scenario, handed to the figure builders.
+//! The `dualspin report` content: the audit's data ([`audit`]) laid out with the figure
+//! builders.
 
 pub mod audit;
 pub mod build;
@@ -7,7 +8,8 @@ pub mod claims;
 pub mod corrected;
 pub mod corrected_orbits;
 pub mod diagrams;
-pub mod fmt;
+/// Number formats (the audit's, shared so tables and claims read alike).
+pub use ::audit::fmt;
 pub mod header;
 pub mod locus_view;
 pub mod responses;

@@ -2,7 +2,9 @@
 //! loops: full loci, the longitudinal zero sweep, and the zoom windows, each with the gain that
 //! maximises the smallest fast-mode damping ratio and the design gain's closed-loop poles.
 //!
-//! Sign convention: see [`super::locus_view`]. The paper's `K_θ < 0`, `K_p > 0`, `K_r > 0` are
+//! The loci, gains and closed-loop poles come computed ([`audit::loci::PaperLoci`]); this
+//! module chooses windows and markers and writes the notes. Sign convention: see
+//! [`audit::loci`]. The paper's `K_θ < 0`, `K_p > 0`, `K_r > 0` are
 //! drawn as the half of the locus in which its printed design sits.
 //!
 //! This module holds the shared helpers (windows, markers, notes); the figures of each loop
@@ -13,40 +15,15 @@ mod lateral;
 mod longitudinal;
 
 use super::catalog::{figure_id, require_paper_figure};
-use super::locus_view::{LocusView, locus_figure, xy};
+use super::locus_view::{LocusView, locus_figure, marker, xy};
 use crate::ReportError;
 use crate::document::Figure;
-use crate::figures::{LocusFigure, Window};
-use design::Loop;
-use design::paper_designs::LONGITUDINAL_SWEEP_ZEROS;
+use crate::figures::{GainMarker, LocusFigure, Window};
+pub use audit::loci::SweepPoint;
+use audit::loci::{FastModes, PaperLoci, StudiedLocus};
 use lti::Complex64;
-use lti::damp::smallest_damping_above;
 use lti::rlocus::{GainSign, RootLocus};
 use scenario::Scenario;
-
-/// Modes with `|s|` above this (rad/s) are the fast ones the paper tunes (nutation near
-/// 3.87 rad/s, compensator poles 0.5–26 rad/s); the orbital and drift modes are below 0.01.
-pub const FAST_WN_RAD_S: f64 = 0.05;
-
-/// The longitudinal zero sweep of Figs 6–10: figure number and compensator zero (the paper's
-/// zeros, [`LONGITUDINAL_SWEEP_ZEROS`], in figure order), with the pole at −1.
-pub const ZERO_SWEEP: [(u32, f64); 5] = {
-    let z = LONGITUDINAL_SWEEP_ZEROS;
-    [(6, z[0]), (7, z[1]), (8, z[2]), (9, z[3]), (10, z[4])]
-};
-
-/// One root-locus result of the set, for the claims table and the CLI.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct SweepPoint {
-    /// Figure number.
-    pub figure: u32,
-    /// Compensator zero, 1/s.
-    pub zero: f64,
-    /// The gain `k` maximising the smallest fast-mode damping ratio.
-    pub best_k: f64,
-    /// That damping ratio.
-    pub best_zeta: f64,
-}
 
 /// The figure set and the zero-sweep results.
 #[derive(Debug, Clone)]
@@ -55,14 +32,6 @@ pub struct LocusSet {
     pub figures: Vec<Figure>,
     /// Best gain and damping of each zero of the sweep.
     pub sweep: Vec<SweepPoint>,
-}
-
-fn half_of(k: f64) -> GainSign {
-    if k < 0.0 {
-        GainSign::Negative
-    } else {
-        GainSign::Positive
-    }
 }
 
 fn fmt_k(k: f64) -> String {
@@ -97,18 +66,22 @@ fn figure(
     Ok(paper.drawn(note, fig.to_svg()?, "json", contents))
 }
 
-/// Closed-loop poles at `k` with `|s| > FAST_WN_RAD_S`, and the smallest damping among them.
-fn fast_modes(locus: &RootLocus, k: f64) -> Result<(Vec<Complex64>, f64), ReportError> {
-    let poles = locus
-        .closed_loop_poles(k)
-        .map_err(ReportError::lti(format!("closed-loop poles at k = {k}")))?;
-    // The upper half-plane only: a conjugate has the same damping ratio.
-    let fast: Vec<Complex64> = poles
-        .into_iter()
-        .filter(|p| p.norm() > FAST_WN_RAD_S && p.im >= 0.0)
-        .collect();
-    let zeta = smallest_damping_above(&fast, FAST_WN_RAD_S);
-    Ok((fast, zeta))
+/// The fast modes of `studied` at the gain `k` (one of its studied gains).
+fn fast_modes(studied: &StudiedLocus, k: f64) -> Result<(Vec<Complex64>, f64), ReportError> {
+    let FastModes {
+        poles,
+        smallest_zeta,
+    } = studied.point(k)?.fast_modes();
+    Ok((poles, smallest_zeta))
+}
+
+/// The marker of the poles of `studied` at the gain `k` (one of its studied gains).
+fn gain_marker(
+    studied: &StudiedLocus,
+    label: impl Into<String>,
+    k: f64,
+) -> Result<GainMarker, ReportError> {
+    Ok(marker(label, studied.point(k)?))
 }
 
 fn modes_text(poles: &[Complex64]) -> String {
@@ -165,31 +138,43 @@ fn branch_points(
 /// The figure of a zoom: the locus refined inside `window` and drawn there (the full view
 /// when there is no window).
 fn zoom_figure(
-    _l: &Loop,
     full: &RootLocus,
     window: Option<Window>,
     view: LocusView,
-) -> Result<(LocusFigure, RootLocus), ReportError> {
-    let fig = locus_figure(full, &LocusView { window, ..view })?;
-    Ok((fig, full.clone()))
+) -> Result<LocusFigure, ReportError> {
+    locus_figure(full, &LocusView { window, ..view })
 }
 
-/// The whole root-locus figure set of the scenario's loops.
+/// The whole root-locus figure set of the scenario's loops ([`PaperLoci::of`], then
+/// [`locus_figures`]).
 pub fn root_locus_figures(sc: &Scenario) -> Result<LocusSet, ReportError> {
-    let mut figures = Vec::new();
-    let mut sweep = Vec::new();
-    longitudinal::longitudinal(sc, &mut figures, &mut sweep)?;
-    lateral::lateral(sc, &mut figures)?;
-    directional::directional(sc, &mut figures)?;
-    Ok(LocusSet { figures, sweep })
+    locus_figures(&PaperLoci::of(sc)?)
 }
 
-fn best_marker(
-    locus: &RootLocus,
-    half: GainSign,
-) -> Result<Option<(String, f64, f64)>, ReportError> {
-    Ok(locus
-        .best_damping_gain(half, FAST_WN_RAD_S)
-        .map_err(ReportError::lti("best-damping gain"))?
-        .map(|(k, z)| (format!("best min ζ = {z:.4} at k = {}", fmt_k(k)), k, z)))
+/// The figure set drawn from the computed loci.
+pub fn locus_figures(loci: &PaperLoci) -> Result<LocusSet, ReportError> {
+    let mut figures = Vec::new();
+    longitudinal::longitudinal(&loci.longitudinal, &mut figures)?;
+    lateral::lateral(&loci.lateral, &mut figures)?;
+    directional::directional(&loci.directional, &mut figures)?;
+    Ok(LocusSet {
+        figures,
+        sweep: loci.sweep(),
+    })
+}
+
+/// The best-gain marker of `studied`, with its gain and damping ratio.
+fn best_marker(studied: &StudiedLocus) -> Result<Option<(GainMarker, f64, f64)>, ReportError> {
+    match studied.best {
+        Some(b) => Ok(Some((
+            gain_marker(
+                studied,
+                format!("best min ζ = {:.4} at k = {}", b.zeta, fmt_k(b.k)),
+                b.k,
+            )?,
+            b.k,
+            b.zeta,
+        ))),
+        None => Ok(None),
+    }
 }

@@ -1,7 +1,6 @@
-//! Part 3's re-tuned loops: the automatic tuner (`design::tune`) applied to each loop on the
-//! physically consistent model, seeded with the paper's compensator so the result matches or
-//! beats it, for the corrected criterion (the smallest damping ratio of the fast modes, with no
-//! movable slow mode diverging: [`Criterion::StableNutationDamping`]).
+//! Part 3's re-tuned loops laid out ([`audit::corrected`]: the automatic tuner applied to each
+//! loop on the physically consistent model, seeded with the paper's compensator, for the
+//! smallest damping ratio of the fast modes with no movable slow mode diverging).
 //!
 //! Every closed-loop mode is reported, the structural ones (integrators no compensator on the
 //! channel can move) included, and the verdict covers all poles.
@@ -10,54 +9,8 @@ use super::diagrams::compensator_text;
 use super::fmt::{complex, num, poles, zeta};
 use crate::ReportError;
 use crate::document::{Section, Table};
-use design::Loop;
-use design::tune::{Criterion, LoopStructure, TuneOptions, TunedDesign, Verdict, tune};
-
-/// One loop's tuning.
-#[derive(Debug, Clone)]
-pub struct TunedLoop {
-    /// The loop (the consistent model with the paper's compensator).
-    pub paper: Loop,
-    /// The tuner's result.
-    pub tuned: TunedDesign,
-}
-
-/// The search settings: the tuner's defaults, or a quarter of the global points and two local
-/// starts for a quick report (a smoke test of the same code path).
-fn options(paper: &Loop, quick: bool) -> TuneOptions {
-    let mut o = TuneOptions {
-        seeds: vec![paper.compensator().clone()],
-        ..TuneOptions::default()
-    };
-    if quick {
-        o.global_points /= 4;
-        o.local_starts = 2;
-        o.local.max_evals = 400;
-        o.local.max_restarts = 1;
-    }
-    o
-}
-
-/// Tunes every loop of `loops` (the consistent-model loops of [`super::corrected`]).
-pub fn tune_loops(loops: &[Loop], quick: bool) -> Result<Vec<TunedLoop>, ReportError> {
-    loops
-        .iter()
-        .map(|l| {
-            let structure = LoopStructure::like(l.compensator());
-            let tuned = tune(
-                l,
-                &structure,
-                Criterion::StableNutationDamping,
-                &options(l, quick),
-            )
-            .map_err(ReportError::design(format!("tuning the {} loop", l.name())))?;
-            Ok(TunedLoop {
-                paper: l.clone(),
-                tuned,
-            })
-        })
-        .collect()
-}
+use audit::corrected::CorrectedDesign;
+use design::tune::Verdict;
 
 fn verdict_text(v: &Verdict) -> String {
     match v {
@@ -74,18 +27,12 @@ fn verdict_text(v: &Verdict) -> String {
 }
 
 /// Appends the tuned designs to the corrected-design section.
-pub fn tuned_blocks(s: &mut Section, tuned: &[TunedLoop]) -> Result<(), ReportError> {
+pub fn tuned_blocks(s: &mut Section, corrected: &CorrectedDesign) -> Result<(), ReportError> {
     s.paragraph("Re-tuned on the consistent model by the automatic tuner (design::tune: Halton global search, then Nelder–Mead from the best points and from the paper's design as a seed), same structure and feedback sign as the paper's compensator, maximising the smallest damping ratio of the fast modes subject to no movable slow mode diverging. A seeded search never ends below its seed on this criterion.");
     let mut rows = Vec::new();
-    for t in tuned {
+    for (t, paper) in corrected.tuned.iter().zip(&corrected.consistent) {
         let e = &t.tuned.evaluation;
-        let paper_eval = t
-            .paper
-            .closed_loop_analysis()
-            .map_err(ReportError::design(format!(
-                "{} on the consistent model",
-                t.paper.name()
-            )))?;
+        let paper_eval = &paper.closed;
         rows.push(vec![
             t.paper.name().to_string(),
             compensator_text(&t.paper),

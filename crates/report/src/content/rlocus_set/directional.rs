@@ -1,25 +1,28 @@
 //! The directional (r-feedback) figures: Figs 24–26.
 
 use super::{
-    FAST_WN_RAD_S, best_marker, branch_points, fast_modes, figure, fmt_k, fmt_s, frame, half_of,
-    modes_text, zoom_figure,
+    best_marker, branch_points, fast_modes, figure, fmt_k, fmt_s, frame, gain_marker, modes_text,
+    zoom_figure,
 };
 use crate::ReportError;
-use crate::content::locus_view::{LocusView, locus_figure, locus_of, paper_gain_to_k, xy};
+use crate::content::locus_view::{LocusView, locus_figure, xy};
 use crate::document::Figure;
-use design::Loop;
+use audit::loci::FAST_WN_RAD_S;
+use audit::loci::paper::DirectionalLoci;
 use lti::Complex64;
-use lti::rlocus::GainSign;
-use scenario::Scenario;
 
-pub(super) fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportError> {
-    let dir: Loop = sc.loop_named("directional")?;
-    let kd = dir.root_locus_gain();
+pub(super) fn directional(
+    loci: &DirectionalLoci,
+    figures: &mut Vec<Figure>,
+) -> Result<(), ReportError> {
+    let dir = &loci.lp;
+    let studied = &loci.compensated;
+    let kd = studied.design_k.unwrap_or_default();
     let name = dir.name().to_string();
-    let half = half_of(paper_gain_to_k(1.0, dir.feedback()));
-    let locus = locus_of(&dir, GainSign::Both)?;
-    let design = (format!("design k = {}", fmt_k(kd)), kd);
-    let (fast, z) = fast_modes(&locus, kd)?;
+    let half = loci.half;
+    let locus = &studied.locus;
+    let design = gain_marker(studied, format!("design k = {}", fmt_k(kd)), kd)?;
+    let (fast, z) = fast_modes(studied, kd)?;
     let mut note = format!(
         "r/δe of {} with C0 = 1, k ≥ 0; design k = {} (Eq. 9): nutation poles {} (ζ {z:.4}).",
         dir.model(),
@@ -27,15 +30,15 @@ pub(super) fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<()
         modes_text(&fast)
     );
     let mut marked = vec![design.clone()];
-    if let Some((label, k, zb)) = best_marker(&locus, half)? {
+    if let Some((best, k, zb)) = best_marker(studied)? {
         note += &format!(
             " The smallest fast-mode ζ is largest, {zb:.4}, at k = {}.",
             fmt_k(k)
         );
-        marked.push((label, k));
+        marked.push(best);
     }
     let fig = locus_figure(
-        &locus,
+        locus,
         &LocusView {
             title: "Fig. 24: r-feedback, K_r > 0".into(),
             sign: half,
@@ -43,7 +46,7 @@ pub(super) fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<()
             window: None,
         },
     )?;
-    figures.push(figure(24, &fig, &locus, note, &name)?);
+    figures.push(figure(24, &fig, locus, note, &name)?);
     // Fig. 25: the slow region with its critical gains.
     let slow = 0.05;
     let mut pts: Vec<[f64; 2]> = locus
@@ -77,18 +80,14 @@ pub(super) fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<()
         ));
     }
     critical.sort_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
-    let slow_poles: Vec<Complex64> = locus
-        .closed_loop_poles(kd)
-        .map_err(ReportError::lti("directional design poles"))?
-        .into_iter()
-        .filter(|p| p.norm() < slow)
-        .collect();
+    let slow_poles: Vec<Complex64> = studied.point(kd)?.slower_than(slow);
     pts.extend(slow_poles.iter().map(|p| xy(*p)));
     let mut marked = vec![design.clone()];
-    marked.extend(critical.iter().take(3).cloned());
-    let (fig, zl) = zoom_figure(
-        &dir,
-        &locus,
+    for (label, k) in critical.iter().take(3) {
+        marked.push(gain_marker(studied, label.clone(), *k)?);
+    }
+    let fig = zoom_figure(
+        locus,
         frame(&pts, 1e-3),
         LocusView {
             title: "Fig. 25: r-feedback, slow modes and critical gains (zoom)".into(),
@@ -120,7 +119,7 @@ pub(super) fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<()
             modes_text(&closed_unstable)
         }
     );
-    figures.push(figure(25, &fig, &zl, note, &name)?);
+    figures.push(figure(25, &fig, locus, note, &name)?);
     // Fig. 26: the nutation pair's breakaway point.
     let bp = locus
         .breakaway_points
@@ -129,13 +128,13 @@ pub(super) fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<()
         .max_by(|a, b| a.s.norm().total_cmp(&b.s.norm()));
     let (window, marked, note) = match bp {
         Some(b) => {
-            let mut pts = branch_points(&locus, half, 1.2 * b.gain.abs(), |s| s.norm() > 1.0);
+            let mut pts = branch_points(locus, half, 1.2 * b.gain.abs(), |s| s.norm() > 1.0);
             pts.push(xy(b.s));
             (
                 frame(&pts, 0.5),
                 vec![
                     design.clone(),
-                    (format!("breakaway k = {}", fmt_k(b.gain)), b.gain),
+                    gain_marker(studied, format!("breakaway k = {}", fmt_k(b.gain)), b.gain)?,
                 ],
                 format!(
                     "The nutation pair meets the real axis at s = {} with k = {} ({:.3} times the design gain): beyond it the pair splits into two real poles.",
@@ -151,9 +150,8 @@ pub(super) fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<()
             "No breakaway point on the fast branches.".into(),
         ),
     };
-    let (fig, zl) = zoom_figure(
-        &dir,
-        &locus,
+    let fig = zoom_figure(
+        locus,
         window,
         LocusView {
             title: "Fig. 26: r-feedback, breakaway gain (zoom)".into(),
@@ -162,6 +160,6 @@ pub(super) fn directional(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<()
             window: None,
         },
     )?;
-    figures.push(figure(26, &fig, &zl, note, &name)?);
+    figures.push(figure(26, &fig, locus, note, &name)?);
     Ok(())
 }

@@ -1,23 +1,21 @@
 //! The lateral (p-feedback) figures: Figs 17–21.
 
-use super::{fast_modes, figure, fmt_k, fmt_s, frame, half_of, modes_text, zoom_figure};
+use super::{fast_modes, figure, fmt_k, fmt_s, frame, gain_marker, modes_text, zoom_figure};
 use crate::ReportError;
-use crate::content::locus_view::{LocusView, locus_figure, locus_of, paper_gain_to_k, xy};
+use crate::content::locus_view::{LocusView, locus_figure, xy};
 use crate::document::Figure;
-use design::Compensator;
-use lti::Complex64;
-use lti::rlocus::{GainSign, RootLocus};
-use scenario::Scenario;
+use audit::loci::paper::LateralLoci;
+use audit::loci::{StudiedLocus, half_of};
+use lti::rlocus::GainSign;
 
-pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), ReportError> {
-    let lat = sc.loop_named("lateral")?;
-    let kd = lat.root_locus_gain();
+pub(super) fn lateral(loci: &LateralLoci, figures: &mut Vec<Figure>) -> Result<(), ReportError> {
+    let lat = &loci.lp;
+    let studied = &loci.compensated;
+    let kd = studied.design_k.unwrap_or_default();
     let name = lat.name().to_string();
-    let pos_paper = half_of(paper_gain_to_k(1.0, lat.feedback()));
-    let neg_paper = half_of(paper_gain_to_k(-1.0, lat.feedback()));
-    let plain = lat
-        .with_compensator(Compensator::gain_only(1.0).map_err(ReportError::design("unit gain"))?);
-    let l0 = locus_of(&plain, GainSign::Both)?;
+    let pos_paper = loci.positive_half;
+    let neg_paper = loci.negative_half;
+    let l0 = &loci.uncompensated.locus;
     for (number, half, which) in [(17, pos_paper, "K_p > 0"), (18, neg_paper, "K_p < 0")] {
         let mut note = format!(
             "p/δe of {} with C0 = 1, the half of 1 + k·G = 0 where the paper's {which} sits (k {} 0).",
@@ -28,9 +26,9 @@ pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), Re
                 "≥"
             }
         );
-        note += &divergence_note(&l0, half)?;
+        note += &divergence_note(&loci.uncompensated, half)?;
         let fig = locus_figure(
-            &l0,
+            l0,
             &LocusView {
                 title: format!("Fig. {number}: p-feedback, uncompensated, {which}"),
                 sign: half,
@@ -38,21 +36,13 @@ pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), Re
                 window: None,
             },
         )?;
-        figures.push(figure(number, &fig, &l0, note, &name)?);
+        figures.push(figure(number, &fig, l0, note, &name)?);
     }
-    let locus = locus_of(&lat, GainSign::Both)?;
+    let locus = &studied.locus;
     let half = half_of(kd);
-    let design = (format!("design k = {}", fmt_k(kd)), kd);
-    let (fast, z) = fast_modes(&locus, kd)?;
-    let all = locus
-        .closed_loop_poles(kd)
-        .map_err(ReportError::lti("lateral design poles"))?;
-    let worst = all
-        .iter()
-        .copied()
-        .fold(Complex64::new(f64::NEG_INFINITY, 0.0), |a, b| {
-            if b.re > a.re { b } else { a }
-        });
+    let design = gain_marker(studied, format!("design k = {}", fmt_k(kd)), kd)?;
+    let (fast, z) = fast_modes(studied, kd)?;
+    let worst = studied.point(kd)?.rightmost();
     let note = format!(
         "Eq. 7/8 compensator (s+4.1)/((s+25.9)(s+2.63)) on p/δe of {}; design k = {} (the paper's 1.5e6 as positive feedback). Fast poles {} (smallest ζ {z:.4}); but the rightmost closed-loop pole is {}: the design leaves a slow real divergence.",
         lat.model(),
@@ -61,7 +51,7 @@ pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), Re
         fmt_s(worst)
     );
     let fig = locus_figure(
-        &locus,
+        locus,
         &LocusView {
             title: "Fig. 19: p-feedback, compensated, K_p > 0".into(),
             sign: half,
@@ -69,7 +59,7 @@ pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), Re
             window: None,
         },
     )?;
-    figures.push(figure(19, &fig, &locus, note, &name)?);
+    figures.push(figure(19, &fig, locus, note, &name)?);
     // Fig. 20: critical gains of the drawn half (breakaways and jω crossings).
     let mut critical: Vec<(String, f64)> = locus
         .imaginary_axis_crossings
@@ -97,9 +87,11 @@ pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), Re
     critical.sort_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
     let list: Vec<String> = critical.iter().map(|c| c.0.clone()).collect();
     let mut marked = vec![design.clone()];
-    marked.extend(critical.iter().take(4).cloned());
+    for (label, k) in critical.iter().take(4) {
+        marked.push(gain_marker(studied, label.clone(), *k)?);
+    }
     let fig = locus_figure(
-        &locus,
+        locus,
         &LocusView {
             title: "Fig. 20: p-feedback, compensated, critical gains".into(),
             sign: half,
@@ -111,7 +103,7 @@ pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), Re
         "Critical gains of the drawn half, by magnitude: {}. The four smallest are marked.",
         list.join("; ")
     );
-    figures.push(figure(20, &fig, &locus, note, &name)?);
+    figures.push(figure(20, &fig, locus, note, &name)?);
     // Fig. 21: the jω crossing that bounds the gain, zoomed.
     let crossing = locus
         .imaginary_axis_crossings
@@ -132,7 +124,7 @@ pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), Re
                 frame(&pts, 2.0 * c.omega.max(1e-3)),
                 vec![
                     design.clone(),
-                    (format!("crossing k = {}", fmt_k(c.gain)), c.gain),
+                    gain_marker(studied, format!("crossing k = {}", fmt_k(c.gain)), c.gain)?,
                 ],
                 format!(
                     "Upper gain margin: a pair crosses the jω axis at ω = {:.4e} rad/s with k = {}, {:.3} times the design gain ({:.2} dB). It is a margin of a loop that is already unstable: the slow real pole {} stays in the right half-plane at the design gain.",
@@ -150,9 +142,8 @@ pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), Re
             "No jω crossing beyond the design gain.".into(),
         ),
     };
-    let (fig, zl) = zoom_figure(
-        &lat,
-        &locus,
+    let fig = zoom_figure(
+        locus,
         window,
         LocusView {
             title: "Fig. 21: p-feedback, compensated, gain margin".into(),
@@ -161,20 +152,21 @@ pub(super) fn lateral(sc: &Scenario, figures: &mut Vec<Figure>) -> Result<(), Re
             window: None,
         },
     )?;
-    figures.push(figure(21, &fig, &zl, note, &name)?);
+    figures.push(figure(21, &fig, locus, note, &name)?);
     Ok(())
 }
 
 /// Where the uncompensated p-loop's real divergence pole and nutation pair go in `half`.
-fn divergence_note(locus: &RootLocus, half: GainSign) -> Result<String, ReportError> {
-    let crossing = locus
+fn divergence_note(studied: &StudiedLocus, half: GainSign) -> Result<String, ReportError> {
+    let crossing = studied
+        .locus
         .imaginary_axis_crossings
         .iter()
         .find(|c| half.contains_gain(c.gain) && c.omega == 0.0);
     Ok(match crossing {
         Some(c) => {
             let k = 2.0 * c.gain;
-            let (fast, z) = fast_modes(locus, k)?;
+            let (fast, z) = fast_modes(studied, k)?;
             format!(
                 " The real divergence pole crosses the origin at k = {}; at twice that gain the fast poles are {} (smallest ζ {z:.3e}).",
                 fmt_k(c.gain),

@@ -2,30 +2,26 @@
 //! Figs 11–12.
 
 use super::{
-    SweepPoint, ZERO_SWEEP, best_marker, breakaway_window, fast_modes, figure, fmt_k, fmt_s, frame,
-    half_of, modes_text, zoom_figure,
+    best_marker, breakaway_window, fast_modes, figure, fmt_k, fmt_s, frame, gain_marker,
+    modes_text, zoom_figure,
 };
 use crate::ReportError;
-use crate::content::locus_view::{LocusView, locus_figure, locus_of, paper_gain_to_k, xy};
+use crate::content::locus_view::{LocusView, locus_figure, xy};
 use crate::document::Figure;
-use design::Compensator;
+use audit::loci::DESIGN_ZERO_FIGURE;
+use audit::loci::paper::LongitudinalLoci;
 use lti::rlocus::GainSign;
-use scenario::Scenario;
 
 pub(super) fn longitudinal(
-    sc: &Scenario,
+    loci: &LongitudinalLoci,
     figures: &mut Vec<Figure>,
-    sweep: &mut Vec<SweepPoint>,
 ) -> Result<(), ReportError> {
-    let lon = sc.loop_named("longitudinal")?;
-    let kd = lon.root_locus_gain();
+    let lon = &loci.lp;
     // The paper's K_θ < 0 in the sign convention of its printed design.
-    let half = half_of(paper_gain_to_k(-1.0, lon.feedback()));
+    let half = loci.half;
     let name = lon.name().to_string();
 
-    let plain = lon
-        .with_compensator(Compensator::gain_only(1.0).map_err(ReportError::design("unit gain"))?);
-    let l5 = locus_of(&plain, GainSign::Both)?;
+    let l5 = &loci.uncompensated.locus;
     let mut marked = Vec::new();
     let mut note = format!(
         "θ_S/δe of {} with C0 = 1, half k {} 0 of 1 + k·G = 0.",
@@ -36,15 +32,15 @@ pub(super) fn longitudinal(
             "≥"
         }
     );
-    if let Some((label, k, z)) = best_marker(&l5, half)? {
+    if let Some((best, k, z)) = best_marker(&loci.uncompensated)? {
         note += &format!(
             " Without a compensator the best smallest fast-mode damping ratio is only {z:.3e} (at k = {}): the nutation branches stay on the imaginary axis, which is why the paper adds a compensator.",
             fmt_k(k)
         );
-        marked.push((label, k));
+        marked.push(best);
     }
     let fig = locus_figure(
-        &l5,
+        l5,
         &LocusView {
             title: "Fig. 5: θ_S-feedback, uncompensated".into(),
             sign: half,
@@ -52,40 +48,38 @@ pub(super) fn longitudinal(
             window: None,
         },
     )?;
-    figures.push(figure(5, &fig, &l5, note, &name)?);
+    figures.push(figure(5, &fig, l5, note, &name)?);
 
     let mut design_locus = None;
-    for (number, zero) in ZERO_SWEEP {
-        let comp =
-            Compensator::real(kd, &[zero], &[-1.0]).map_err(ReportError::design("zero sweep"))?;
-        let l = lon.with_compensator(comp);
-        let locus = locus_of(&l, GainSign::Both)?;
+    for sw in &loci.sweep {
+        let (number, zero) = (sw.figure, sw.zero);
+        let studied = &sw.locus;
+        let locus = &studied.locus;
+        let kd = studied.design_k.unwrap_or_default();
         let mut marked = Vec::new();
         let mut note = format!("C0 = (s{:+})/(s+1) on θ_S/δe of {}.", -zero, lon.model());
-        if number == 10 {
-            let (fast, z) = fast_modes(&locus, kd)?;
-            marked.push((format!("design k = {}", fmt_k(kd)), kd));
+        if number == DESIGN_ZERO_FIGURE {
+            let (fast, z) = fast_modes(studied, kd)?;
+            marked.push(gain_marker(
+                studied,
+                format!("design k = {}", fmt_k(kd)),
+                kd,
+            )?);
             note += &format!(
                 " Design gain k = {} (Eq. 5): fast closed-loop poles {} (smallest ζ {z:.4}).",
                 fmt_k(kd),
                 modes_text(&fast)
             );
         }
-        if let Some((label, k, z)) = best_marker(&locus, half)? {
+        if let Some((best, k, z)) = best_marker(studied)? {
             note += &format!(
                 " The gain that maximises the smallest fast-mode damping ratio: k = {}, ζ = {z:.4}.",
                 fmt_k(k)
             );
-            marked.push((label, k));
-            sweep.push(SweepPoint {
-                figure: number,
-                zero,
-                best_k: k,
-                best_zeta: z,
-            });
+            marked.push(best);
         }
         let fig = locus_figure(
-            &locus,
+            locus,
             &LocusView {
                 title: format!("Fig. {number}: θ_S-feedback, C0 = (s{:+})/(s+1)", -zero),
                 sign: half,
@@ -93,15 +87,22 @@ pub(super) fn longitudinal(
                 window: None,
             },
         )?;
-        figures.push(figure(number, &fig, &locus, note, &name)?);
-        if number == 10 {
-            design_locus = Some((l, locus));
+        figures.push(figure(number, &fig, locus, note, &name)?);
+        if number == DESIGN_ZERO_FIGURE {
+            design_locus = Some(studied);
         }
     }
-    let (l10, locus) = design_locus.expect("the zero sweep ends with Fig. 10, the design's zero");
-    let design = (format!("design k = {}", fmt_k(kd)), kd);
+    let Some(studied) = design_locus else {
+        return Err(ReportError::BadFigureData {
+            figure: "Figs 11–12".into(),
+            problem: "the zero sweep has no design zero".into(),
+        });
+    };
+    let locus = &studied.locus;
+    let kd = studied.design_k.unwrap_or_default();
+    let design = gain_marker(studied, format!("design k = {}", fmt_k(kd)), kd)?;
     // Fig. 11: the upper harmonic poles and zeros with the design's harmonic pairs.
-    let (fast, _) = fast_modes(&locus, kd)?;
+    let (fast, _) = fast_modes(studied, kd)?;
     let mut pts: Vec<[f64; 2]> = fast.iter().filter(|p| p.im > 0.5).map(|p| xy(*p)).collect();
     pts.extend(
         locus
@@ -111,9 +112,8 @@ pub(super) fn longitudinal(
             .filter(|p| p.im > 0.5)
             .map(|p| xy(*p)),
     );
-    let (fig, zl) = zoom_figure(
-        &l10,
-        &locus,
+    let fig = zoom_figure(
+        locus,
         frame(&pts, 0.05),
         LocusView {
             title: "Fig. 11: harmonic (nutation) branches, upper half".into(),
@@ -148,7 +148,7 @@ pub(super) fn longitudinal(
                 .collect::<Vec<_>>()
         )
     );
-    figures.push(figure(11, &fig, &zl, note, &name)?);
+    figures.push(figure(11, &fig, locus, note, &name)?);
     // Fig. 12: the breakaway point of the drawn half nearest the origin.
     let bp = locus
         .breakaway_points
@@ -157,7 +157,7 @@ pub(super) fn longitudinal(
         .min_by(|a, b| a.s.norm().total_cmp(&b.s.norm()));
     let (window, note) = match bp {
         Some(b) => (
-            breakaway_window(&locus, b.s),
+            breakaway_window(locus, b.s),
             format!(
                 "Breakaway point of the drawn half at s = {} with k = {}: the slow real poles coalesce there and leave the real axis; the compensator pole −1 moves to the zero {}.",
                 fmt_s(b.s),
@@ -177,12 +177,16 @@ pub(super) fn longitudinal(
             "This half of the locus has no breakaway point.".to_string(),
         ),
     };
-    let marked = bp
-        .map(|b| vec![(format!("breakaway k = {}", fmt_k(b.gain)), b.gain)])
-        .unwrap_or_default();
-    let (fig, zl) = zoom_figure(
-        &l10,
-        &locus,
+    let marked = match bp {
+        Some(b) => vec![gain_marker(
+            studied,
+            format!("breakaway k = {}", fmt_k(b.gain)),
+            b.gain,
+        )?],
+        None => Vec::new(),
+    };
+    let fig = zoom_figure(
+        locus,
         window,
         LocusView {
             title: "Fig. 12: coalescence / breakaway point".into(),
@@ -191,6 +195,6 @@ pub(super) fn longitudinal(
             window: None,
         },
     )?;
-    figures.push(figure(12, &fig, &zl, note, &name)?);
+    figures.push(figure(12, &fig, locus, note, &name)?);
     Ok(())
 }

@@ -1,20 +1,18 @@
 //! The simulation figures of each loop (Figs 29–32, 34–37, 39–42) from its runs.
 
-use super::SimulationResults;
-use super::claims::{ClaimRuns, claims};
-use super::runs::{RunResult, RunSpec, Settings, find};
 use crate::ReportError;
 use crate::content::catalog::require_paper_figure;
 use crate::content::fmt::num;
 use crate::document::Figure;
-use crate::figures::{TimeSeriesPlot, Window};
+use crate::figures::{Series, TimeSeriesPlot, Window};
+use audit::runs::{LoopRuns, RunResult, RunSpec, Settings};
 use scenario::Scenario;
 use sim::metrics::AngleMetrics;
 
+/// The paper's figure numbers and angle symbol of one loop's simulations.
 pub(super) struct LoopFigures {
     pub(super) name: &'static str,
     pub(super) numbers: [u32; 4],
-    pub(super) angle: usize,
     pub(super) symbol: &'static str,
 }
 
@@ -22,22 +20,28 @@ pub(super) const LOOPS: [LoopFigures; 3] = [
     LoopFigures {
         name: "longitudinal",
         numbers: [29, 30, 31, 32],
-        angle: 1,
         symbol: "θ_S",
     },
     LoopFigures {
         name: "lateral",
         numbers: [34, 35, 36, 37],
-        angle: 0,
         symbol: "φ_S",
     },
     LoopFigures {
         name: "directional",
         numbers: [39, 40, 41, 42],
-        angle: 2,
         symbol: "ψ_S",
     },
 ];
+
+/// The curve of `angle` (deg) of a run against time.
+fn series(r: &RunResult, angle: usize, name: String) -> Series {
+    Series {
+        name,
+        x: r.recorded.t_s.clone(),
+        y: r.recorded.angles_deg[angle].clone(),
+    }
+}
 
 pub(super) fn figure(
     number: u32,
@@ -63,7 +67,7 @@ fn angle_plot(
         y_label: y_label.to_string(),
         series: runs
             .iter()
-            .map(|r| r.series(angle, label(&r.spec)))
+            .map(|r| series(r, angle, label(&r.spec)))
             .collect(),
         window,
     }
@@ -73,7 +77,7 @@ fn angle_plot(
 /// so the orbit-driven oscillation is visible under the start-up transient (which the window
 /// cuts; its peak is in the note). `None` when a run diverged or the ranges are degenerate.
 pub(super) fn long_window(runs: &[&RunResult], angle: usize, t_end_s: f64) -> Option<Window> {
-    if runs.iter().any(|r| r.metrics[angle].diverged) {
+    if runs.iter().any(|r| r.recorded.metrics[angle].diverged) {
         return None;
     }
     let (lo, hi) = runs
@@ -102,11 +106,12 @@ pub(super) fn metrics_text(m: &AngleMetrics) -> String {
 pub(super) fn loop_figures(
     sc: &Scenario,
     lf: &LoopFigures,
-    runs: &[RunResult],
+    lr: &LoopRuns,
     st: &Settings,
-    out: &mut SimulationResults,
+    out: &mut Vec<Figure>,
 ) -> Result<(), ReportError> {
-    let a = lf.angle;
+    let a = lr.lp.angle;
+    let find = |e: f64, i_deg: f64, long: bool| lr.find(e, i_deg, long, false);
     let y_label = format!("{} (deg)", lf.symbol);
     let model = sc.loops.get(lf.name).map_or("?", |l| l.model.name());
     // The runs apply the scenario's input as it is (runs::reference_input): `none` means none.
@@ -117,7 +122,7 @@ pub(super) fn loop_figures(
     // Fig a: eccentricity at i = 30°, short.
     let short_e: Vec<&RunResult> = [0.0, 0.1, 0.2]
         .iter()
-        .map(|e| find(runs, *e, 30.0, false, false))
+        .map(|e| find(*e, 30.0, false))
         .collect::<Result<_, _>>()?;
     let plot = angle_plot(
         format!(
@@ -130,8 +135,8 @@ pub(super) fn loop_figures(
         |s| format!("e = {}", s.e),
         None,
     );
-    let m = &short_e[2].metrics[a];
-    out.figures.push(figure(
+    let m = &short_e[2].recorded.metrics[a];
+    out.push(figure(
         lf.numbers[0],
         &plot,
         format!(
@@ -143,7 +148,7 @@ pub(super) fn loop_figures(
     // Fig b: eccentricity at i = 30°, long, drift only.
     let long_e: Vec<&RunResult> = [0.0, 0.1, 0.2]
         .iter()
-        .map(|e| find(runs, *e, 30.0, true, false))
+        .map(|e| find(*e, 30.0, true))
         .collect::<Result<_, _>>()?;
     let plot = angle_plot(
         format!(
@@ -156,8 +161,8 @@ pub(super) fn loop_figures(
         |s| format!("e = {}", s.e),
         long_window(&long_e, a, st.long_s),
     );
-    let ml = &long_e[2].metrics[a];
-    out.figures.push(figure(
+    let ml = &long_e[2].recorded.metrics[a];
+    out.push(figure(
         lf.numbers[1],
         &plot,
         format!(
@@ -168,9 +173,9 @@ pub(super) fn loop_figures(
     // Fig c: inclination at e = 0.2, short.
     let short_i: Vec<&RunResult> = [0.0, 15.0, 30.0]
         .iter()
-        .map(|i| find(runs, 0.2, *i, false, false))
+        .map(|i| find(0.2, *i, false))
         .collect::<Result<_, _>>()?;
-    let di_short = short_i[2].max_diff(short_i[0], a);
+    let (di_short, di_long) = lr.inclination_effect_deg()?;
     let plot = angle_plot(
         format!(
             "Fig. {}: {}, inclination at e = 0.2, {} s",
@@ -182,7 +187,7 @@ pub(super) fn loop_figures(
         |s| format!("i = {}°", s.i_deg),
         None,
     );
-    out.figures.push(figure(
+    out.push(figure(
         lf.numbers[2],
         &plot,
         format!(
@@ -193,9 +198,8 @@ pub(super) fn loop_figures(
     // Fig d: inclination at e = 0.2, long.
     let long_i: Vec<&RunResult> = [0.0, 30.0]
         .iter()
-        .map(|i| find(runs, 0.2, *i, true, false))
+        .map(|i| find(0.2, *i, true))
         .collect::<Result<_, _>>()?;
-    let di_long = long_i[1].max_diff(long_i[0], a);
     let plot = angle_plot(
         format!(
             "Fig. {}: {}, inclination at e = 0.2, {:.0} s",
@@ -207,24 +211,14 @@ pub(super) fn loop_figures(
         |s| format!("i = {}°", s.i_deg),
         long_window(&long_i, a, st.long_s),
     );
-    out.figures.push(figure(
+    out.push(figure(
         lf.numbers[3],
         &plot,
         format!(
             "Drift input only, e = 0.2. Largest difference between i = 30° and i = 0°: {} deg. i = 30°: {}.",
             num(di_long),
-            metrics_text(&long_i[1].metrics[a])
+            metrics_text(&long_i[1].recorded.metrics[a])
         ),
     )?);
-    let open = find(runs, 0.2, 30.0, true, true)?;
-    let measured = ClaimRuns {
-        short_e0: short_e[0],
-        short_e2: short_e[2],
-        long_e2: long_e[2],
-        open,
-        di_short,
-        di_long,
-    };
-    claims(lf, &measured, out);
     Ok(())
 }

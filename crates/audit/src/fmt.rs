@@ -1,4 +1,4 @@
-//! Number formatting for the report's tables and notes.
+//! Number formatting of measured values (claims) and of the report's tables and notes.
 
 use lti::Complex64;
 

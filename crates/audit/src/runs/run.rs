@@ -1,0 +1,182 @@
+//! One run of the simulations: its settings and its result.
+
+use super::Settings;
+use super::record::{RecordedAngles, record_angles, scenario_orbit};
+use crate::AuditError;
+use design::Compensator;
+use model::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
+use scenario::{InputSpec, LoopSpec, ModelId, Scenario};
+use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig};
+use sim::input::ReferenceInput;
+
+/// Which run: orbit, short (scenario's input) or long (drift only), closed or open loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSpec {
+    /// Eccentricity.
+    pub e: f64,
+    /// Inclination, deg.
+    pub i_deg: f64,
+    /// The long, drift-only run.
+    pub long: bool,
+    /// The open loop (C = 0).
+    pub open_loop: bool,
+}
+
+/// One run's recorded angles and metrics.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// Which run.
+    pub spec: RunSpec,
+    /// φ, θ, ψ (deg) with their metrics and the simulator's settings.
+    pub recorded: RecordedAngles,
+}
+
+impl RunResult {
+    /// The angle `angle` (deg) at the first output time not before `t_s` (the last one when
+    /// the run is shorter; NaN for an empty run).
+    pub fn value_at(&self, angle: usize, t_s: f64) -> f64 {
+        let t = &self.recorded.t_s;
+        let k = t
+            .partition_point(|x| *x < t_s)
+            .min(t.len().saturating_sub(1));
+        self.recorded.angles_deg[angle]
+            .get(k)
+            .copied()
+            .unwrap_or(f64::NAN)
+    }
+
+    /// The long-period range of an angle: the metrics' range after the transient when there is
+    /// one, else (no decaying transient, e.g. the open loop) the whole run's range.
+    pub fn long_range(&self, angle: usize) -> (f64, f64) {
+        let m = &self.recorded.metrics[angle];
+        if m.transient_end_s.is_some() {
+            (m.long_period_min_deg, m.long_period_max_deg)
+        } else {
+            self.recorded.angles_deg[angle]
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(*v), b.max(*v))
+                })
+        }
+    }
+
+    /// Largest |difference| of an angle between two runs on the same grid.
+    pub fn max_diff(&self, other: &RunResult, angle: usize) -> f64 {
+        self.recorded.angles_deg[angle]
+            .iter()
+            .zip(&other.recorded.angles_deg[angle])
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// The last output time, s (0 for an empty run).
+    pub fn end_s(&self) -> f64 {
+        self.recorded.t_s.last().copied().unwrap_or(0.0)
+    }
+}
+
+/// The scenario's reference input as the simulator's.
+pub fn reference_input(sc: &Scenario) -> ReferenceInput {
+    match sc.simulation.input {
+        InputSpec::None => ReferenceInput::None,
+        InputSpec::Impulse { area_v_s } => ReferenceInput::Impulse { area_v_s },
+        InputSpec::Step { amplitude_v } => ReferenceInput::Step { amplitude_v },
+        InputSpec::Doublet {
+            amplitude_v,
+            width_s,
+        } => ReferenceInput::Doublet {
+            amplitude_v,
+            width_s,
+        },
+    }
+}
+
+/// One run of the loop `name` (`spec`) with the settings `st`.
+pub fn run(
+    sc: &Scenario,
+    name: &str,
+    spec: &LoopSpec,
+    rs: RunSpec,
+    st: &Settings,
+) -> Result<RunResult, AuditError> {
+    let what = format!("{name} run e = {}, i = {}°", rs.e, rs.i_deg);
+    let orbit = scenario_orbit(sc, rs.e, rs.i_deg, what.clone())?;
+    let n0 = orbit.mean_motion_rad_s();
+    let mu = orbit.mu_km3_s2();
+    let elements = sc.spacecraft.paper_elements;
+    let model_err = AuditError::model(what.clone());
+    let model = match spec.model {
+        ModelId::PaperEq2 => AttitudeModel::Paper(
+            PaperTimeVarying::new(&elements.without_gravity_gradient(), n0, mu)
+                .map_err(model_err)?,
+        ),
+        ModelId::PaperEq6 => {
+            AttitudeModel::Paper(PaperTimeVarying::new(&elements, n0, mu).map_err(model_err)?)
+        }
+        ModelId::Physical => AttitudeModel::Physical(
+            PhysicalTimeVarying::new(&sc.spacecraft.physical, ReferenceFrame::Equatorial)
+                .map_err(model_err)?,
+        ),
+    };
+    let compensator = if rs.open_loop {
+        Compensator::gain_only(0.0).map_err(AuditError::design("open loop"))?
+    } else {
+        spec.compensator.clone()
+    };
+    let cl = ClosedLoop::new(name, model, spec.sensed, compensator, spec.feedback)
+        .map_err(AuditError::sim(what.clone()))?;
+    let (duration_s, dt_s) = if rs.long {
+        (st.long_s, st.long_dt_s)
+    } else {
+        (st.short_s, st.short_dt_s)
+    };
+    let cfg = RunConfig {
+        duration_s,
+        dt_s,
+        input: if rs.long {
+            ReferenceInput::None
+        } else {
+            reference_input(sc)
+        },
+        integrator: Integrator::Auto,
+        initial: InitialState::Zero,
+    };
+    let recorded = record_angles(&cl, &orbit, &cfg).map_err(AuditError::sim(what))?;
+    Ok(RunResult { spec: rs, recorded })
+}
+
+/// Every run of one loop, in a fixed order (module docs of [`super`]).
+pub fn run_specs() -> Vec<RunSpec> {
+    let mut v = Vec::new();
+    for long in [false, true] {
+        for e in [0.0, 0.1, 0.2] {
+            v.push(RunSpec {
+                e,
+                i_deg: 30.0,
+                long,
+                open_loop: false,
+            });
+        }
+        v.push(RunSpec {
+            e: 0.2,
+            i_deg: 0.0,
+            long,
+            open_loop: false,
+        });
+        if !long {
+            v.push(RunSpec {
+                e: 0.2,
+                i_deg: 15.0,
+                long,
+                open_loop: false,
+            });
+        }
+    }
+    v.push(RunSpec {
+        e: 0.2,
+        i_deg: 30.0,
+        long: true,
+        open_loop: true,
+    });
+    v
+}
