@@ -25,6 +25,9 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Every claim of the paper's Sections 5–7: value measured, method, verdict (reproduced,
+    /// differs, contradicted, not_measured); --json for {"claims": [...]}.
+    Claims(crate::commands::claims::ClaimsArgs),
     /// Closed-loop simulation of one loop in an (inclined, elliptical) orbit: metrics of the
     /// loop's attitude angle, optionally the full time series as CSV.
     Simulate(SimulateArgs),

@@ -1,6 +1,7 @@
 //! Dispatch of the subcommands.
 
 mod analyze;
+pub(crate) mod claims;
 mod design;
 mod linearize;
 mod report;
@@ -18,6 +19,7 @@ use std::path::Path;
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Analyze { scenario, json } => analyze::run(&load(scenario.as_deref())?, json),
+        Command::Claims(a) => claims::run(&a),
         Command::Report(a) => report::run(&load(a.scenario.as_deref())?, &a.out, a.quick),
         Command::Rlocus(a) => rlocus::run(
             &load(a.scenario.as_deref())?,
