@@ -39,6 +39,38 @@ fn range_verdict(paper: (f64, f64), r: &RunResult, angle: usize, why_div: &str) 
     }
 }
 
+/// The words of a claim.
+struct ClaimText<'a> {
+    id: &'static str,
+    section: &'a str,
+    claim: &'a str,
+    paper: &'a str,
+}
+
+/// A claimed long-period range `range` (deg) against the long run `r` ([`range_verdict`]).
+fn range_claim(
+    text: ClaimText<'_>,
+    measured: String,
+    range: (f64, f64),
+    r: &RunResult,
+    angle: usize,
+) -> Claim {
+    Claim {
+        id: text.id,
+        section: text.section.into(),
+        claim: text.claim.into(),
+        paper: text.paper.into(),
+        measured,
+        method: "10-orbit closed-loop simulation, e = 0.2, i = 30°, no reference input; range after the transient (sim::metrics)".into(),
+        assessment: range_verdict(
+            range,
+            r,
+            angle,
+            "the loop leaves a slow real pole in the right half-plane (Part 2), so the orbit-driven response grows without bound",
+        ),
+    }
+}
+
 /// A claimed 2 % damping time `paper_s` against the run's metrics `m`.
 fn damping_time_claim(
     id: &'static str,
@@ -107,8 +139,6 @@ pub(super) fn simulation_claims(lr: &LoopRuns, out: &mut Vec<Claim>) -> Result<(
     let m = &short_e2.recorded.metrics[a];
     let om = &open.recorded.metrics[a];
     let how_short = "closed-loop simulation, e = 0.2, i = 30°, the scenario's reference input; envelope 2 % damping time of the angle (sim::metrics)";
-    let how_long = "10-orbit closed-loop simulation, e = 0.2, i = 30°, no reference input; range after the transient (sim::metrics)";
-    let lp_why = "the loop leaves a slow real pole in the right half-plane (Part 2), so the orbit-driven response grows without bound";
     let pointing =
         Pointing::from_metrics(&long_e2.recorded.metrics[0], &long_e2.recorded.metrics[1]);
     match lr.lp.name {
@@ -141,15 +171,18 @@ pub(super) fn simulation_claims(lr: &LoopRuns, out: &mut Vec<Claim>) -> Result<(
                     "",
                 ),
             });
-            out.push(Claim {
-                id: "C18",
-                section: "6.1.1".into(),
-                claim: "Over 10 orbits the long-period θ_S oscillation stays between −2e-6 and +6e-6 deg".into(),
-                paper: "[−2e-6, 6e-6] deg".into(),
-                measured: range_text(long_e2, a),
-                method: how_long.into(),
-                assessment: range_verdict((-2e-6, 6e-6), long_e2, a, lp_why),
-            });
+            out.push(range_claim(
+                ClaimText {
+                    id: "C18",
+                    section: "6.1.1",
+                    claim: "Over 10 orbits the long-period θ_S oscillation stays between −2e-6 and +6e-6 deg",
+                    paper: "[−2e-6, 6e-6] deg",
+                },
+                range_text(long_e2, a),
+                (-2e-6, 6e-6),
+                long_e2,
+                a,
+            ));
             out.push(Claim {
                 id: "C19",
                 section: "6.1.2; 7".into(),
@@ -188,15 +221,18 @@ pub(super) fn simulation_claims(lr: &LoopRuns, out: &mut Vec<Claim>) -> Result<(
                 m,
                 how_short,
             ));
-            out.push(Claim {
-                id: "C22",
-                section: "6.2.1; 7".into(),
-                claim: "The long-period φ_S oscillation is reduced from −4e-3…+6e-3 deg (open loop) to −1.5e-3…+1.5e-3 deg".into(),
-                paper: "open [−4e-3, 6e-3], closed [−1.5e-3, 1.5e-3] deg".into(),
-                measured: format!("open loop {}; closed loop {}", range_text(open, a), range_text(long_e2, a)),
-                method: how_long.into(),
-                assessment: range_verdict((-1.5e-3, 1.5e-3), long_e2, a, lp_why),
-            });
+            out.push(range_claim(
+                ClaimText {
+                    id: "C22",
+                    section: "6.2.1; 7",
+                    claim: "The long-period φ_S oscillation is reduced from −4e-3…+6e-3 deg (open loop) to −1.5e-3…+1.5e-3 deg",
+                    paper: "open [−4e-3, 6e-3], closed [−1.5e-3, 1.5e-3] deg",
+                },
+                format!("open loop {}; closed loop {}", range_text(open, a), range_text(long_e2, a)),
+                (-1.5e-3, 1.5e-3),
+                long_e2,
+                a,
+            ));
             out.push(inclination_claim(
                 "C23",
                 "6.2.2; 7",
@@ -225,15 +261,18 @@ pub(super) fn simulation_claims(lr: &LoopRuns, out: &mut Vec<Claim>) -> Result<(
                     Assessment::not_measured("needs the full (500 s) run")
                 },
             });
-            out.push(Claim {
-                id: "C25",
-                section: "6.3.1; 7".into(),
-                claim: "The long-period ψ_S oscillation stays within −5.5e-3…+1.6e-3 deg (Section 7: −6e-3…+2e-3 deg)".into(),
-                paper: "[−5.5e-3, 1.6e-3] deg".into(),
-                measured: range_text(long_e2, a),
-                method: how_long.into(),
-                assessment: range_verdict((-5.5e-3, 1.6e-3), long_e2, a, lp_why),
-            });
+            out.push(range_claim(
+                ClaimText {
+                    id: "C25",
+                    section: "6.3.1; 7",
+                    claim: "The long-period ψ_S oscillation stays within −5.5e-3…+1.6e-3 deg (Section 7: −6e-3…+2e-3 deg)",
+                    paper: "[−5.5e-3, 1.6e-3] deg",
+                },
+                range_text(long_e2, a),
+                (-5.5e-3, 1.6e-3),
+                long_e2,
+                a,
+            ));
             out.push(inclination_claim(
                 "C26",
                 "6.3.2; 7",
