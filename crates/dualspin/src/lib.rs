@@ -36,6 +36,7 @@
 //! # }
 //! ```
 
+pub use audit;
 pub use design;
 pub use lti;
 pub use model;
