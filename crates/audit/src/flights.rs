@@ -7,21 +7,16 @@
 //! bias), no reference input.
 //!
 //! The pointing errors are roll (N–S) and pitch (E–W) against the paper's 0.047° budget; yaw is
-//! rotation about the boresight and not a pointing error (physics.md §4.11).
+//! rotation about the boresight and not a pointing error (docs/physics.md §4.11).
 
 use crate::corrected::TunedLoop;
-use crate::runs::{record_angles, scenario_orbit};
 use crate::{AuditError, AuditOptions};
-use model::nonlinear::{EulerSequence, NonlinearModel, ReferenceFrame};
-use model::states::{CONSISTENT_STATES, PHI, PSI, THETA};
-use model::timevarying::PhysicalTimeVarying;
+use model::{ModelId, ReferenceFrame};
 use rayon::prelude::*;
-use scenario::ReferenceInput;
-use scenario::Scenario;
-use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, RunInfo};
+use scenario::{InputChoice, InputKind, LoopId, Scenario};
+use sim::closed_loop::RunInfo;
 use sim::metrics::{AngleMetrics, Pointing};
-use sim::nonlinear::report::run_nonlinear_report;
-use sim::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup};
+use sim::{InitialKind, Overrides, Span, Study};
 
 /// The evaluation orbit's eccentricity (the paper's Section 6).
 pub const EVALUATION_E: f64 = 0.2;
@@ -95,52 +90,29 @@ pub fn fly_all(
 
 fn fly(sc: &Scenario, t: &TunedLoop, duration_s: f64, dt_s: f64) -> Result<Flight, AuditError> {
     let name = t.paper.name().to_string();
-    let sim_err = |what: &str| AuditError::sim(format!("{name}: {what}"));
-    let orbit = scenario_orbit(sc, EVALUATION_E, EVALUATION_I_DEG, "evaluation orbit")?;
-    let params = &sc.spacecraft.physical;
-    let model = AttitudeModel::Physical(
-        PhysicalTimeVarying::new(params, ReferenceFrame::Equatorial)
-            .map_err(AuditError::model("consistent time-varying model"))?,
-    );
-    let comp = t.tuned.evaluation.compensator.clone();
-    let cl = ClosedLoop::new(
-        &name,
-        model,
-        t.paper.sensed(),
-        comp.clone(),
-        t.paper.feedback(),
-    )
-    .map_err(sim_err("linear closed loop"))?;
-    let cfg = RunConfig {
-        duration_s,
-        dt_s,
-        input: ReferenceInput::None,
-        integrator: Integrator::Auto,
-        initial: InitialState::Equilibrium,
+    let loop_id =
+        LoopId::parse(&name).ok_or_else(|| AuditError::MissingLoop { name: name.clone() })?;
+    // The nonlinear study runs the same loop on the physical model beside it (its linear twin),
+    // both from that twin's closed-loop equilibrium.
+    let overrides = Overrides {
+        e: Some(EVALUATION_E),
+        i_deg: Some(EVALUATION_I_DEG),
+        span: Some(Span::Seconds(duration_s)),
+        dt_s: Some(dt_s),
+        input: Some(InputChoice::Kind(InputKind::None)),
+        model: Some(ModelId::Nonlinear),
+        frame: Some(ReferenceFrame::Equatorial),
+        initial: Some(InitialKind::Equilibrium),
+        compensator: Some(t.tuned.evaluation.compensator.clone()),
+        ..Overrides::default()
     };
-    let rec = record_angles(&cl, &orbit, &cfg).map_err(sim_err("linear run"))?;
-    let setup = NonlinearSetup {
-        model: NonlinearModel::from_params(params).map_err(AuditError::model("nonlinear model"))?,
-        orbit,
-        frame: ReferenceFrame::Equatorial,
-        sequence: EulerSequence::Euler321,
-    };
-    let z0 = cl.equilibrium().unwrap_or_default();
-    let mut x0 = model::consistent::ConsistentVector::zeros();
-    for (k, v) in z0.iter().take(CONSISTENT_STATES).enumerate() {
-        x0[k] = *v;
-    }
-    let xc0 = z0.get(CONSISTENT_STATES..).unwrap_or(&[]);
-    let lp = t.paper.with_compensator(comp);
-    let run = NonlinearRun {
-        duration_s,
-        integrator: NonlinearIntegrator::default(),
-        output_step_s: dt_s,
-    };
-    let (nl, traj) = run_nonlinear_report(&setup, Some(&lp), &ReferenceInput::None, &x0, xc0, &run)
-        .map_err(sim_err("nonlinear run"))?;
-    let nonlinear_deg =
-        [PHI, THETA, PSI].map(|i| traj.states.iter().map(|s| s[i].to_degrees()).collect());
+    let recorded = Study::new(sc, loop_id, &overrides)
+        .and_then(|study| study.record())
+        .map_err(AuditError::sim(format!("{name}: flight")))?;
+    let rec = recorded.linear;
+    let (nl, nonlinear_deg) = recorded
+        .nonlinear
+        .expect("a nonlinear study records its nonlinear run");
     Ok(Flight {
         name,
         t_s: rec.t_s,

@@ -16,11 +16,10 @@
 //! [`RunInfo`](sim::closed_loop::RunInfo). Runs are independent and run in parallel (rayon).
 //! Angles are φ, θ, ψ in degrees (`deg = rad · 180/π`), indexed 0, 1, 2.
 
-mod record;
 mod run;
 
-pub use record::{RecordedAngles, record_angles, scenario_orbit};
 pub use run::{RunResult, RunSpec, run, run_specs};
+pub use sim::study::RecordedAngles;
 
 use crate::{AuditError, AuditOptions};
 use rayon::prelude::*;

@@ -167,6 +167,7 @@ impl RunArgs {
             atol: self.atol,
             magnus_step_s: self.magnus_step,
             initial: Some(self.initial),
+            compensator: None,
         }
     }
 }

@@ -21,14 +21,17 @@
 use crate::SimError;
 use crate::closed_loop::report::{RunReport, csv_columns, header, header_lines, run_with_metrics};
 use crate::closed_loop::run::{DEFAULT_ATOL, DEFAULT_RTOL, MAGNUS_STEP_S, sample_count};
-use crate::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig};
+use crate::closed_loop::{
+    AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, RunInfo, simulate,
+};
+use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig};
 use crate::nonlinear::report::{NonlinearReport, run_nonlinear_report};
 use crate::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup};
 use crate::output::CsvWriter;
-use design::Loop;
+use design::{Compensator, Loop};
 use model::consistent::ConsistentVector;
 use model::nonlinear::{EulerSequence, NonlinearModel};
-use model::states::CONSISTENT_STATES;
+use model::states::{CONSISTENT_STATES, PHI, PSI, THETA};
 use model::timevarying::{PaperTimeVarying, PhysicalTimeVarying};
 use model::{ModelId, ReferenceFrame};
 use orbit::Orbit;
@@ -103,6 +106,9 @@ pub struct Overrides {
     pub magnus_step_s: Option<f64>,
     /// The initial state.
     pub initial: Option<InitialKind>,
+    /// The loop's compensator replaced (its sensed state and sign kept); the open loop is
+    /// `Compensator::gain_only(0.0)`.
+    pub compensator: Option<Compensator>,
 }
 
 /// The nonlinear part of a nonlinear study.
@@ -191,7 +197,10 @@ impl Study {
         let orbit = scenario.orbit_at(e, i_deg)?;
         let model = o.model.unwrap_or(ModelId::PaperEq6);
         let frame = o.frame.unwrap_or(ReferenceFrame::Equatorial);
-        let spec = scenario.loops.of(loop_id);
+        let mut spec = scenario.loops.of(loop_id).clone();
+        if let Some(c) = &o.compensator {
+            spec.compensator = c.clone();
+        }
         // The linear loop: the model itself, or the nonlinear model's twin on `physical`.
         let elements = scenario.spacecraft.paper_elements;
         let (n0, mu) = (orbit.mean_motion_rad_s(), orbit.mu_km3_s2());
@@ -274,7 +283,7 @@ impl Study {
                     frame,
                     sequence: EulerSequence::Euler321,
                 },
-                design: scenario.build_loop(loop_id.name(), spec)?,
+                design: scenario.build_loop(loop_id.name(), &spec)?,
                 run: NonlinearRun {
                     duration_s,
                     integrator: match kind {
@@ -383,23 +392,13 @@ impl Study {
             r.header.i_deg = self.i_deg;
             return Ok(StudyResult::Linear(r));
         };
-        // The same initial state as the linear twin: its closed-loop equilibrium [x, x_C]
-        // (which balances the roll bias) or zero.
-        let z0 = match self.config.initial {
-            InitialState::Zero => Vec::new(),
-            _ => self.linear.equilibrium().unwrap_or_default(),
-        };
-        let mut x0 = ConsistentVector::zeros();
-        for (k, v) in z0.iter().take(CONSISTENT_STATES).enumerate() {
-            x0[k] = *v;
-        }
-        let xc0 = z0.get(CONSISTENT_STATES..).unwrap_or(&[]);
+        let (x0, xc0) = self.nonlinear_start();
         let (mut nl, traj) = run_nonlinear_report(
             &plan.setup,
             Some(&plan.design),
             &self.config.input,
             &x0,
-            xc0,
+            &xc0,
             &plan.run,
         )?;
         let mut linear = run_with_metrics(&self.linear, &self.orbit, &self.config, None, &|_| {})?;
@@ -426,6 +425,92 @@ impl Study {
             nonlinear: Box::new(nl),
             linear,
         })
+    }
+}
+
+/// A run's roll, pitch and yaw (φ, θ, ψ) in degrees at the output times, with their metrics:
+/// what a figure of the run needs.
+#[derive(Debug, Clone)]
+pub struct RecordedAngles {
+    /// Output times, s.
+    pub t_s: Vec<f64>,
+    /// φ, θ, ψ at `t_s`, deg.
+    pub angles_deg: [Vec<f64>; 3],
+    /// Metrics of φ, θ, ψ.
+    pub metrics: [AngleMetrics; 3],
+    /// The simulator's settings and work.
+    pub info: RunInfo,
+}
+
+/// A study's runs with their angle series kept ([`Study::record`]).
+#[derive(Debug, Clone)]
+pub struct Recorded {
+    /// The linear run (for a nonlinear study, its twin on the physical model).
+    pub linear: RecordedAngles,
+    /// For a nonlinear study: its report and φ, θ, ψ (deg) at the same output times.
+    pub nonlinear: Option<(NonlinearReport, [Vec<f64>; 3])>,
+}
+
+impl Study {
+    /// Runs the study keeping every output sample's angles (memory: three f64 per sample and
+    /// run, bounded by the sample count [`Study::new`] checked).
+    pub fn record(&self) -> Result<Recorded, SimError> {
+        let mc = MetricsConfig::new(self.config.duration_s);
+        let mut trackers = [
+            AngleTracker::new(mc),
+            AngleTracker::new(mc),
+            AngleTracker::new(mc),
+        ];
+        let mut t_s = Vec::new();
+        let mut angles_deg: [Vec<f64>; 3] = Default::default();
+        let info = simulate(&self.linear, &self.orbit, &self.config, |s| {
+            t_s.push(s.t_s);
+            for (j, idx) in [PHI, THETA, PSI].into_iter().enumerate() {
+                let v = s.z[idx].to_degrees();
+                angles_deg[j].push(v);
+                trackers[j].push(s.t_s, v);
+            }
+        })?;
+        let linear = RecordedAngles {
+            t_s,
+            angles_deg,
+            metrics: trackers.map(|t| t.finish()),
+            info,
+        };
+        let nonlinear = match &self.nonlinear {
+            None => None,
+            Some(plan) => {
+                let (x0, xc0) = self.nonlinear_start();
+                let (nl, traj) = run_nonlinear_report(
+                    &plan.setup,
+                    Some(&plan.design),
+                    &self.config.input,
+                    &x0,
+                    &xc0,
+                    &plan.run,
+                )?;
+                let deg = [PHI, THETA, PSI]
+                    .map(|i| traj.states.iter().map(|s| s[i].to_degrees()).collect());
+                let mut nl = nl;
+                nl.i_deg = self.i_deg;
+                Some((nl, deg))
+            }
+        };
+        Ok(Recorded { linear, nonlinear })
+    }
+
+    /// The nonlinear run's start: the linear twin's closed-loop equilibrium [x, x_C] (which
+    /// balances the roll bias) or zero, as the plant state and the compensator state.
+    fn nonlinear_start(&self) -> (ConsistentVector, Vec<f64>) {
+        let z0 = match self.config.initial {
+            InitialState::Zero => Vec::new(),
+            _ => self.linear.equilibrium().unwrap_or_default(),
+        };
+        let mut x0 = ConsistentVector::zeros();
+        for (k, v) in z0.iter().take(CONSISTENT_STATES).enumerate() {
+            x0[k] = *v;
+        }
+        (x0, z0.get(CONSISTENT_STATES..).unwrap_or(&[]).to_vec())
     }
 }
 

@@ -1,12 +1,11 @@
 //! One run of the simulations: its settings and its result.
 
+use super::RecordedAngles;
 use super::Settings;
-use super::record::{RecordedAngles, record_angles, scenario_orbit};
 use crate::AuditError;
 use design::Compensator;
-use model::timevarying::{PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame};
-use scenario::{LoopSpec, ModelId, ReferenceInput, Scenario};
-use sim::closed_loop::{AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig};
+use scenario::{InputChoice, InputKind, LoopId, LoopSpec, Scenario};
+use sim::{InitialKind, Overrides, Span, Study};
 
 /// Which run: orbit, short (scenario's input) or long (drift only), closed or open loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -83,48 +82,34 @@ pub fn run(
     st: &Settings,
 ) -> Result<RunResult, AuditError> {
     let what = format!("{name} run e = {}, i = {}°", rs.e, rs.i_deg);
-    let orbit = scenario_orbit(sc, rs.e, rs.i_deg, what.clone())?;
-    let n0 = orbit.mean_motion_rad_s();
-    let mu = orbit.mu_km3_s2();
-    let elements = sc.spacecraft.paper_elements;
-    let model_err = AuditError::model(what.clone());
-    let model = match spec.model {
-        ModelId::PaperEq2 => AttitudeModel::Paper(
-            PaperTimeVarying::new(&elements.without_gravity_gradient(), n0, mu)
-                .map_err(model_err)?,
-        ),
-        ModelId::PaperEq6 => {
-            AttitudeModel::Paper(PaperTimeVarying::new(&elements, n0, mu).map_err(model_err)?)
-        }
-        ModelId::Physical | ModelId::Nonlinear => AttitudeModel::Physical(
-            PhysicalTimeVarying::new(&sc.spacecraft.physical, ReferenceFrame::Equatorial)
-                .map_err(model_err)?,
-        ),
-    };
-    let compensator = if rs.open_loop {
-        Compensator::gain_only(0.0).map_err(AuditError::design("open loop"))?
-    } else {
-        spec.compensator.clone()
-    };
-    let cl = ClosedLoop::new(name, model, spec.sensed, compensator, spec.feedback)
-        .map_err(AuditError::sim(what.clone()))?;
+    let loop_id = LoopId::parse(name).ok_or_else(|| AuditError::MissingLoop {
+        name: name.to_string(),
+    })?;
     let (duration_s, dt_s) = if rs.long {
         (st.long_s, st.long_dt_s)
     } else {
         (st.short_s, st.short_dt_s)
     };
-    let cfg = RunConfig {
-        duration_s,
-        dt_s,
-        input: if rs.long {
-            ReferenceInput::None
+    let overrides = Overrides {
+        e: Some(rs.e),
+        i_deg: Some(rs.i_deg),
+        span: Some(Span::Seconds(duration_s)),
+        dt_s: Some(dt_s),
+        // The long runs are driven by the orbit alone; the short ones by the scenario's input.
+        input: rs.long.then_some(InputChoice::Kind(InputKind::None)),
+        model: Some(spec.model),
+        initial: Some(InitialKind::Zero),
+        compensator: if rs.open_loop {
+            Some(Compensator::gain_only(0.0).map_err(AuditError::design("open loop"))?)
         } else {
-            sc.simulation.input.clone()
+            None
         },
-        integrator: Integrator::Auto,
-        initial: InitialState::Zero,
+        ..Overrides::default()
     };
-    let recorded = record_angles(&cl, &orbit, &cfg).map_err(AuditError::sim(what))?;
+    let recorded = Study::new(sc, loop_id, &overrides)
+        .and_then(|study| study.record())
+        .map_err(AuditError::sim(what))?
+        .linear;
     Ok(RunResult { spec: rs, recorded })
 }
 
