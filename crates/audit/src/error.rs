@@ -51,6 +51,12 @@ pub enum AuditError {
         #[source]
         source: scenario::ScenarioError,
     },
+    /// The scenario asks for something the audit cannot compute.
+    #[error("unsupported: {what}")]
+    Unsupported {
+        /// What.
+        what: &'static str,
+    },
     /// The scenario lacks a loop the audit needs.
     #[error("the scenario has no {name} loop")]
     MissingLoop {

@@ -34,6 +34,7 @@ pub mod flights;
 pub mod fmt;
 pub mod loci;
 pub mod published;
+pub mod responses;
 pub mod runs;
 pub mod verdict;
 

@@ -5,12 +5,6 @@ use std::path::PathBuf;
 /// Errors from drawing figures, computing report content and writing documents.
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
-    /// The scenario asks for something this report cannot draw.
-    #[error("unsupported: {what}")]
-    Unsupported {
-        /// What.
-        what: &'static str,
-    },
     /// A figure's data cannot be drawn (empty, non-finite or inconsistent).
     #[error("figure {figure}: {problem}")]
     BadFigureData {
