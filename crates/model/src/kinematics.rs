@@ -22,24 +22,32 @@
 //! Euler sequence (finding F10): the reconstruction note's "the paper's δn parts are exactly those
 //! of the correct kinematics" (docs/physics.md §9) holds only for that approximation.
 
-use serde::{Deserialize, Serialize};
+pub use crate::nonlinear::EulerSequence;
 
-/// The attitude angles (φ, θ, ψ) of the body relative to the stability axes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+/// The attitude angles (φ, θ, ψ) of the body relative to the stability axes: an exact Euler
+/// (Tait–Bryan) sequence, the one type the nonlinear model also uses, or the linearised
+/// direction-cosine form of the paper's Eq. 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum AttitudeAngles {
-    /// 3-2-1 (yaw ψ, then pitch θ, then roll φ): C_BS = R1(φ) R2(θ) R3(ψ). The default: the
-    /// aerospace standard, and the sequence of the sympy oracle.
-    #[default]
-    Euler321,
-    /// 1-2-3 (roll φ, then pitch θ, then yaw ψ): C_BS = R3(ψ) R2(θ) R1(φ).
-    Euler123,
-    /// Pitch first, 2-1-3: C_BS = R3(ψ) R1(φ) R2(θ). Roll and yaw are measured in the pitched
-    /// frame, so the kinematics see only the platform's pitch rate n0.
-    PitchFirst213,
-    /// Linearised direction-cosine form Θ̇ = ω_B/S with C_BS ≈ I − [Θ×] (docs/physics.md §5 and the
-    /// paper's Eq. 1 δn terms).
+    /// An exact sequence ([`EulerSequence`]; the default is 3-2-1, the aerospace standard and
+    /// the sequence of the sympy oracle). [`EulerSequence::PitchFirst213`] measures roll and yaw
+    /// in the pitched frame, so the kinematics see only the platform's pitch rate n0.
+    Euler(EulerSequence),
+    /// Linearised direction-cosine form Θ̇ = ω_B/S with C_BS ≈ I − [Θ×] (docs/physics.md §5 and
+    /// the paper's Eq. 1 δn terms); not an exact parametrisation.
     LinearizedDcm,
+}
+
+impl Default for AttitudeAngles {
+    fn default() -> Self {
+        AttitudeAngles::Euler(EulerSequence::default())
+    }
+}
+
+impl From<EulerSequence> for AttitudeAngles {
+    fn from(seq: EulerSequence) -> Self {
+        AttitudeAngles::Euler(seq)
+    }
 }
 
 impl AttitudeAngles {
@@ -47,20 +55,28 @@ impl AttitudeAngles {
     /// for mean motion `n0_rad_s` and frame rate `nu_dot_rad_s` (module docs table).
     pub fn frame_rate_coefficients(self, n0_rad_s: f64, nu_dot_rad_s: f64) -> (f64, f64) {
         match self {
-            AttitudeAngles::Euler321 => (nu_dot_rad_s, n0_rad_s),
-            AttitudeAngles::Euler123 => (n0_rad_s, nu_dot_rad_s),
-            AttitudeAngles::PitchFirst213 => (n0_rad_s, n0_rad_s),
+            AttitudeAngles::Euler(EulerSequence::Euler321) => (nu_dot_rad_s, n0_rad_s),
+            AttitudeAngles::Euler(EulerSequence::Euler123) => (n0_rad_s, nu_dot_rad_s),
+            AttitudeAngles::Euler(EulerSequence::PitchFirst213) => (n0_rad_s, n0_rad_s),
             AttitudeAngles::LinearizedDcm => (nu_dot_rad_s, nu_dot_rad_s),
         }
     }
 
     /// All variants, for iteration.
     pub const ALL: [AttitudeAngles; 4] = [
-        AttitudeAngles::Euler321,
-        AttitudeAngles::Euler123,
-        AttitudeAngles::PitchFirst213,
+        AttitudeAngles::Euler(EulerSequence::Euler321),
+        AttitudeAngles::Euler(EulerSequence::Euler123),
+        AttitudeAngles::Euler(EulerSequence::PitchFirst213),
         AttitudeAngles::LinearizedDcm,
     ];
+
+    /// The exact sequence, or `None` for the linearised form.
+    pub fn sequence(self) -> Option<EulerSequence> {
+        match self {
+            AttitudeAngles::Euler(s) => Some(s),
+            AttitudeAngles::LinearizedDcm => None,
+        }
+    }
 }
 
 #[cfg(test)]

@@ -103,8 +103,8 @@ proptest! {
 fn only_the_linearised_dcm_angles_have_no_exact_sequence() {
     use model::AttitudeAngles;
     for a in AttitudeAngles::ALL {
-        match EulerSequence::from_angles(a) {
-            Some(s) => assert_eq!(s.angles(), a),
+        match a.sequence() {
+            Some(s) => assert_eq!(AttitudeAngles::from(s), a),
             None => assert_eq!(a, AttitudeAngles::LinearizedDcm),
         }
     }

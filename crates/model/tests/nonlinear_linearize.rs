@@ -61,7 +61,7 @@ fn jacobian_equals_the_consistent_model_for_every_euler_sequence() {
     let sample = circular_sample(n0, 1234.5, ReferenceFrame::Lvlh);
     for seq in EulerSequence::ALL {
         let lin = linearize(&model, &sample, seq).expect("nominal far from gimbal lock");
-        let cm = ConsistentModel::with_angles(&p, seq.angles()).circular();
+        let cm = ConsistentModel::with_angles(&p, seq.into()).circular();
         assert_close("A", &lin.a, &cm.a, &row_scales(&cm.a));
         assert_close("B", &lin.b, &cm.b, &row_scales(&cm.b));
         // The bias: −(n0² + 3 n0²) I_YZ/J_x in ṗ, zero elsewhere (row scale: the bias itself).

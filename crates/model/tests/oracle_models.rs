@@ -7,6 +7,7 @@ use model::AttitudeAngles;
 use model::consistent::ConsistentModel;
 use model::identify::{A35Reading, identify, identify_from_paper, paper_mean_motion_rad_s};
 use model::modes::{eigenvalues, highest_frequency, most_unstable};
+use model::nonlinear::EulerSequence;
 use model::paper::{EQ2, EQ6};
 use model::paper_form::{PaperElements, PaperGravityGradient};
 use model::params::{ParamValues, PhysicalParams, rotor_rate_rel_from_inertial_momentum};
@@ -338,9 +339,12 @@ fn consistent_model_matches_sympy_jacobian() {
     matrix_close(&a, &tv["a"], "A(w2, nu_dot), 3-2-1");
     // Kinematic rows (φ, θ, ψ) for each sequence the oracle derived.
     for (angles, key) in [
-        (AttitudeAngles::Euler321, "euler321"),
-        (AttitudeAngles::Euler123, "euler123"),
-        (AttitudeAngles::PitchFirst213, "pitch_first_213"),
+        (AttitudeAngles::Euler(EulerSequence::Euler321), "euler321"),
+        (AttitudeAngles::Euler(EulerSequence::Euler123), "euler123"),
+        (
+            AttitudeAngles::Euler(EulerSequence::PitchFirst213),
+            "pitch_first_213",
+        ),
     ] {
         let a = ConsistentModel::with_angles(&id.params, angles).a(
             num(&tv["w2_over_n0sq"]) * n0 * n0,

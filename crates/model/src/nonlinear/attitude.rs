@@ -24,7 +24,6 @@
 //! solved for the angle rates. Singular at b = ±90° (gimbal lock), far from this vehicle's
 //! small angles.
 
-use crate::kinematics::AttitudeAngles;
 use nalgebra::{Matrix3, Quaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -48,26 +47,6 @@ impl EulerSequence {
         EulerSequence::Euler123,
         EulerSequence::PitchFirst213,
     ];
-
-    /// The exact sequence behind a linear model's angle choice; `None` for
-    /// [`AttitudeAngles::LinearizedDcm`], which is not an exact parametrisation.
-    pub fn from_angles(angles: AttitudeAngles) -> Option<Self> {
-        match angles {
-            AttitudeAngles::Euler321 => Some(EulerSequence::Euler321),
-            AttitudeAngles::Euler123 => Some(EulerSequence::Euler123),
-            AttitudeAngles::PitchFirst213 => Some(EulerSequence::PitchFirst213),
-            AttitudeAngles::LinearizedDcm => None,
-        }
-    }
-
-    /// The matching angle choice of the linear models.
-    pub fn angles(self) -> AttitudeAngles {
-        match self {
-            EulerSequence::Euler321 => AttitudeAngles::Euler321,
-            EulerSequence::Euler123 => AttitudeAngles::Euler123,
-            EulerSequence::PitchFirst213 => AttitudeAngles::PitchFirst213,
-        }
-    }
 
     /// Axes (i, j, k), 0-based, of C = R_i(a) R_j(b) R_k(c), and which of (φ, θ, ψ) (indices
     /// 0, 1, 2) are a, b, c.

@@ -209,7 +209,7 @@ pub fn nominal_jacobian(
     let sample = OrbitSample::new(&orbit.state_at(0.0), crate::ReferenceFrame::Lvlh);
     let seq = EulerSequence::Euler321;
     let lin = linearize(&model, &sample, seq).ok_or(DualspinError::GimbalLock)?;
-    let consistent = crate::ConsistentModel::with_angles(params, seq.angles()).circular();
+    let consistent = crate::ConsistentModel::with_angles(params, seq.into()).circular();
     let mut worst = 0.0f64;
     for i in 0..CONSISTENT_STATES {
         let row_scale = consistent.a.row(i).amax().max(consistent.b.row(i).amax());

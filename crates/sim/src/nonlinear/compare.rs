@@ -48,7 +48,7 @@ impl<F: Fn(f64) -> f64> LinearClosedLoop<F> {
         reference: F,
     ) -> Self {
         let m =
-            ConsistentModel::with_angles(setup.model.params(), setup.sequence.angles()).circular();
+            ConsistentModel::with_angles(setup.model.params(), setup.sequence.into()).circular();
         let a = std::array::from_fn(|i| std::array::from_fn(|j| m.a[(i, j)]));
         let b_e = std::array::from_fn(|i| m.b[(i, DELTA_E)]);
         let bias = std::array::from_fn(|i| m.bias[i]);

@@ -68,7 +68,7 @@ pub fn run_nonlinear_report(
     run: &NonlinearRun,
 ) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
     input.validate()?;
-    let b = ConsistentModel::with_angles(setup.model.params(), setup.sequence.angles()).b();
+    let b = ConsistentModel::with_angles(setup.model.params(), setup.sequence.into()).b();
     let area = input.impulse_area_v_s();
     let mut start = *x0;
     for i in 0..CONSISTENT_STATES {
