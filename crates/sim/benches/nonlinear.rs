@@ -18,11 +18,11 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use design::{Compensator, Loop, SensedState};
+use lti::FeedbackSign;
 use model::nonlinear::{
     EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
 };
 use model::{ConsistentModel, dimensional_example};
-use lti::FeedbackSign;
 use nalgebra::SVector;
 use orbit::Orbit;
 use sim::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup, simulate_nonlinear};

@@ -63,6 +63,20 @@ pub enum SimError {
         /// What is wrong with it.
         reason: String,
     },
+    /// The Floquet analysis ([`crate::floquet`]) did not converge: `stage` names the step
+    /// (the periodic orthogonal iteration, or a cluster's Schur form), `spread` the largest
+    /// spread of ln|λ| left inside one cluster (NaN when not applicable).
+    #[error(
+        "Floquet multipliers: {stage} did not converge after {iterations} iterations (largest cluster spread of ln|λ|: {spread})"
+    )]
+    FloquetNoConvergence {
+        /// The step that did not converge.
+        stage: &'static str,
+        /// Iterations (period sweeps, or QR iterations) spent.
+        iterations: usize,
+        /// The largest spread of ln|λ| inside one cluster at the end.
+        spread: f64,
+    },
     /// An error of the orbit crate.
     #[error(transparent)]
     Orbit(#[from] orbit::OrbitError),

@@ -2,6 +2,7 @@
 
 pub mod closed_loop;
 pub mod error;
+pub mod floquet;
 pub mod input;
 pub mod integrate;
 pub mod metrics;

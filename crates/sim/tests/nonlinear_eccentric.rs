@@ -11,9 +11,9 @@
 //! should be linearised about the trimmed equilibrium (φ_eq ≠ 0), not the nominal.
 
 use design::{Compensator, Loop, SensedState};
+use lti::FeedbackSign;
 use model::nonlinear::{EulerSequence, NonlinearModel, StabilityFrame};
 use model::{ConsistentModel, dimensional_example};
-use lti::FeedbackSign;
 use nalgebra::SVector;
 use orbit::{Orbit, Propagator};
 use sim::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, OdeSystem, Output};

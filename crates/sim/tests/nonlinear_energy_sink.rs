@@ -2,12 +2,12 @@
 //! open motor circuit, and what the DANDE loops change.
 
 use design::{Compensator, Loop, SensedState};
+use lti::{FeedbackSign, StateSpace, TransferFunction};
 use model::nonlinear::{
     EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
     closed_loop_energy_sink, passive_energy_sink, split_motor,
 };
 use model::{ConsistentModel, dimensional_example};
-use lti::{FeedbackSign, StateSpace, TransferFunction};
 use nalgebra::{DVector, SVector};
 use orbit::Orbit;
 use sim::nonlinear::{

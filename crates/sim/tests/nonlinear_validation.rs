@@ -3,11 +3,11 @@
 //! amplitude, and closed-loop nutation against the linear closed-loop eigenvalues.
 
 use design::{Compensator, Loop, SensedState};
+use lti::FeedbackSign;
 use model::nonlinear::{
     EulerSequence, MotorDrive, NonlinearModel, NonlinearOptions, StabilityFrame,
 };
 use model::{ConsistentModel, PhysicalParams, dimensional_example};
-use lti::FeedbackSign;
 use nalgebra::SVector;
 use orbit::Orbit;
 use sim::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, OdeSystem, Output};

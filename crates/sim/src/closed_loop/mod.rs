@@ -35,10 +35,10 @@ pub use run::{InitialState, Integrator, IntegratorInfo, RunConfig, RunInfo, Samp
 
 use crate::SimError;
 use design::{Compensator, Loop, SensedState};
+use lti::{FeedbackSign, StateSpace};
 use model::timevarying::{
     MAX_STATES, PaperTimeVarying, PhysicalTimeVarying, ReferenceFrame, TimeVaryingModel, Variation,
 };
-use lti::{FeedbackSign, StateSpace};
 use nalgebra::DMatrix;
 use orbit::OrbitRates;
 

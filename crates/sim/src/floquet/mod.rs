@@ -1,0 +1,216 @@
+//! Floquet stability of periodic linear systems, for closed loops in elliptical orbits.
+//!
+//! # The equations
+//! In an orbit of eccentricity e > 0 (or in the equatorial frame at i > 0) the closed loop
+//! `ż = A(t) z` ([`crate::closed_loop`]) has `A(t + T) = A(t)` with T the orbital period. Its
+//! transition matrix over one period, the **monodromy** `M = Φ(T, 0)`, decides stability
+//! (Floquet's theorem: `Φ(t, 0) = P(t) e^(F t)` with P T-periodic): the **multipliers** λ are
+//! the eigenvalues of M, the **characteristic exponents** `μ = ln(λ) / T` (1/s) the
+//! eigenvalues of F. The loop is asymptotically stable iff every |λ| < 1 (Re μ < 0). μ is
+//! defined modulo `i 2π/T`; each exponent is reported on the branch nearest the eigenvalue of
+//! the circular-orbit loop it continues ([`modes`]): at e = 0 (and in LVLH frames) A is
+//! constant and the exponents *are* the closed-loop poles.
+//!
+//! # The numerical problem and the algorithm
+//! Over T = 7225.67 s the paper's lateral loop has multipliers from e^-186000 (its compensator
+//! pole at −25.8 1/s) through e^-1900 (the damped nutation) to e^+8.4 (its slow divergence):
+//! one integrated Φ(T) keeps nothing below 1e-16 of the largest. So M is never formed:
+//! 1. **Transition matrices** of K equal intervals, `Φ_k = Φ(kh, (k−1)h)`, h = T/K, each one
+//!    4th-order Magnus step with an exact exponential ([`transition`], in parallel). The step
+//!    obeys `h ≤ max_step_s` (accuracy of the time variation: 1 s resolves the orbit-rate
+//!    variation to below the target, tested by halving) and `h·ρ ≤ stiffness_limit` with ρ the
+//!    largest |Re| of an eigenvalue of A(t) (so no factor spans more than e^24 and its
+//!    smallest modulus keeps its accuracy).
+//! 2. **Periodic orthogonal iteration** on the factored product with deflation into clusters
+//!    ([`periodic_qr`], after Bojanczyk–Golub–Van Dooren 1992): ln λ as sums of logarithms of
+//!    the triangular factors' diagonals; the multipliers the iteration cannot separate (complex
+//!    pairs, equal moduli) from each cluster's scaled product.
+//!
+//! # Accuracy (stated and tested)
+//! Target: every exponent to 1e-6 relative or 1e-10 1/s absolute, whichever is larger.
+//! Sources of error: the Magnus step's truncation of the *variation* of A(t) (none for
+//! constant A); the factors' rounding (O(ε/h) absolute in μ, ×e^(ρh) for the fastest mode
+//! relative to its own size); the clusters (ε e^12/T). Tests (`crates/sim/tests/floquet.rs`):
+//! constant systems (exponents = eigenvalues, any period, to 1e-12 relative), a triangular
+//! periodic system (the period means of the diagonal, closed form), the Mathieu equation's
+//! stability boundaries against Abramowitz & Stegun Table 20.1, the paper's loops at e = 0
+//! against their closed-loop poles and at e = 0.2 against an independent scipy computation
+//! (`tests/oracles/floquet_paper.py`: QR re-orthonormalised variational equations).
+//!
+//! # API
+//! [`PeriodicSystem`] (dimension, period, A(t)) is the one input: [`ConstantSystem`],
+//! [`PeriodicFn`], [`ClosedLoopPeriodic`] implement it. [`spectrum`] returns the multipliers'
+//! logarithms ([`Spectrum`]); [`modes::FloquetAnalysis`] pairs them with circular-orbit poles
+//! and classifies; [`closed_loop_floquet`] does both for a [`ClosedLoop`] in an [`Orbit`];
+//! [`chart::stability_chart`] over many orbits in parallel.
+
+pub mod chart;
+pub mod modes;
+pub mod periodic_qr;
+pub mod system;
+pub mod transition;
+
+pub use chart::{ChartPoint, stability_chart};
+pub use modes::{FloquetAnalysis, FloquetMode, MARGINAL_TOL, Stability};
+pub use system::{ClosedLoopPeriodic, ConstantSystem, PeriodicFn, PeriodicSystem};
+
+use crate::SimError;
+use crate::closed_loop::ClosedLoop;
+use lti::Complex64;
+use nalgebra::DMatrix;
+use orbit::Orbit;
+
+/// Settings of the Floquet computation (module docs give the reasons for each default).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FloquetOptions {
+    /// Longest interval h, s. Default 4 s: in a circular orbit the variation turns by
+    /// n0·h = 3.5e-3 rad per step, and [`closed_loop_floquet`] divides it by ν̇_max/n0 =
+    /// √(1+e)/(1−e)^(3/2) (the perigee rate) in an eccentric one; halving h then moves the
+    /// paper loops' exponents at e = 0.2 by < 1e-3 of the tolerance (tested). Systems with
+    /// faster variation (Mathieu: unit frequency) need a smaller step.
+    pub max_step_s: f64,
+    /// Largest h·ρ, ρ = max |Re λ(A(t))|: a factor then spans at most e^20 in modulus, which
+    /// bounds the fastest mode's relative error by ~ε e^20/(ρh) ≈ 5e-9 (observed on the
+    /// lateral loop's −25.76: 2e-10; 3e-7 at a limit of 24 before balancing).
+    pub stiffness_limit: f64,
+    /// Most period sweeps of orthogonal iteration before giving up (the paper's loops need 2–4).
+    pub max_periods: usize,
+}
+
+impl Default for FloquetOptions {
+    fn default() -> Self {
+        Self {
+            max_step_s: 4.0,
+            stiffness_limit: 20.0,
+            max_periods: 64,
+        }
+    }
+}
+
+/// Largest number of intervals per period (memory: K n² values twice, 2·1e6·100·8 B = 1.6 GB
+/// at n = 10 would be too much; 2e5 intervals are 320 MB at n = 10).
+pub const MAX_INTERVALS: usize = 200_000;
+
+/// The multipliers of a periodic system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spectrum {
+    /// The period T, s.
+    pub period_s: f64,
+    /// Intervals K of the factored monodromy.
+    pub intervals: usize,
+    /// Interval length h = T/K, s.
+    pub step_s: f64,
+    /// Period sweeps of orthogonal iteration used.
+    pub sweeps: usize,
+    /// Sizes of the decoupled clusters.
+    pub clusters: Vec<usize>,
+    /// ln λ of each multiplier (real part ln|λ|, imaginary part arg λ ∈ (−π, π]), by
+    /// decreasing |λ|.
+    pub log_multipliers: Vec<Complex64>,
+}
+
+impl Spectrum {
+    /// The multipliers λ = e^(ln λ) (underflow to 0 below e^-745, overflow to ∞ above e^709:
+    /// use [`Self::log_multipliers`] for those).
+    pub fn multipliers(&self) -> Vec<Complex64> {
+        self.log_multipliers.iter().map(|l| l.exp()).collect()
+    }
+    /// The exponents on the principal branch, `ln λ / T` with Im in (−π/T, π/T].
+    pub fn principal_exponents(&self) -> Vec<Complex64> {
+        self.log_multipliers
+            .iter()
+            .map(|l| l / self.period_s)
+            .collect()
+    }
+}
+
+/// ρ = the largest |Re λ(A(t))| at four instants of the period (t = 0, T/4, T/2, 3T/4), 1/s.
+fn stiffness<S: PeriodicSystem>(sys: &S) -> f64 {
+    let n = sys.dim();
+    let mut s = sys.clone();
+    let mut a = DMatrix::zeros(n, n);
+    let t = sys.period_s();
+    let mut rho: f64 = 0.0;
+    for q in 0..4 {
+        s.a_at(q as f64 * t / 4.0, &mut a);
+        let ev = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 1000 * n)
+            .map(|sc| sc.complex_eigenvalues());
+        rho = match ev {
+            Some(ev) => ev.iter().fold(rho, |r, l| r.max(l.re.abs())),
+            // No Schur form: the 1-norm bounds every |λ|.
+            None => rho.max(a.column_iter().map(|c| c.abs().sum()).fold(0.0, f64::max)),
+        };
+    }
+    rho
+}
+
+/// The number of intervals for `sys` under `opts` (module docs).
+pub fn intervals_for<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Result<usize, SimError> {
+    for (what, v) in [
+        ("max_step_s", opts.max_step_s),
+        ("stiffness_limit", opts.stiffness_limit),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(SimError::InvalidArgument {
+                what,
+                expected: "a finite number > 0",
+                found: v.to_string(),
+            });
+        }
+    }
+    let rho = stiffness(sys);
+    let h = if rho > 0.0 {
+        opts.max_step_s.min(opts.stiffness_limit / rho)
+    } else {
+        opts.max_step_s
+    };
+    let k = (sys.period_s() / h).ceil().max(1.0);
+    if k.is_nan() || k > MAX_INTERVALS as f64 {
+        return Err(SimError::InvalidArgument {
+            what: "intervals per period",
+            expected: "at most 200000 (period / step)",
+            found: format!("{k}"),
+        });
+    }
+    Ok(k as usize)
+}
+
+/// The Floquet multipliers of `sys` (module docs).
+pub fn spectrum<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Result<Spectrum, SimError> {
+    system::validate(sys)?;
+    let k = intervals_for(sys, opts)?;
+    let tr = transition::transitions(&system::Balanced::new(sys), k);
+    if tr.data.iter().any(|v| !v.is_finite()) {
+        return Err(SimError::NonFiniteState {
+            t_s: sys.period_s(),
+        });
+    }
+    let logs = periodic_qr::log_multipliers(&tr, opts)?;
+    Ok(Spectrum {
+        period_s: sys.period_s(),
+        intervals: k,
+        step_s: tr.step_s,
+        sweeps: logs.sweeps,
+        clusters: logs.clusters,
+        log_multipliers: logs.log_multipliers,
+    })
+}
+
+/// The Floquet analysis of the closed loop `cl` in `orbit`, each exponent paired with the
+/// pole of the nominal (circular equatorial) loop it continues.
+pub fn closed_loop_floquet(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    opts: &FloquetOptions,
+) -> Result<FloquetAnalysis, SimError> {
+    let sys = ClosedLoopPeriodic::new(cl, *orbit);
+    let e = orbit.eccentricity();
+    let perigee_rate = (1.0 + e).sqrt() / (1.0 - e).powf(1.5);
+    let opts = FloquetOptions {
+        max_step_s: opts.max_step_s / perigee_rate,
+        ..*opts
+    };
+    let sp = spectrum(&sys, &opts)?;
+    let poles = cl.nominal().poles()?;
+    FloquetAnalysis::pair(&sp, &poles)
+}

@@ -1,0 +1,172 @@
+//! Exponents paired with the circular-orbit poles they continue, and the verdict.
+//!
+//! # Pairing
+//! μ is defined modulo `i ω_T`, ω_T = 2π/T. Each multiplier is matched to one pole p of the
+//! circular loop (greedily, closest pair first) by the distance
+//! `|Re μ − Re p| + |Im μ − Im p| mod ω_T` (the imaginary difference wrapped to (−ω_T/2, ω_T/2]),
+//! and its exponent is put on the branch `Im μ = (arg λ + 2π m)/T` nearest Im p. At e = 0 the
+//! multipliers are `e^(pT)`, so this returns the poles themselves (to rounding).
+//!
+//! # Verdict ([`Stability`])
+//! `MARGINAL_TOL = 1e-10` 1/s, the accuracy floor of the exponents (module docs of
+//! [`super`]): an exponent with `Re μ > MARGINAL_TOL` is unstable (doubling time ln 2 / Re μ),
+//! `|Re μ| ≤ MARGINAL_TOL` marginal (the loops' integrators, the orbital roll–yaw mode), else
+//! stable. The slowest genuine divergence of the paper's loops (+9.7e-7 1/s) is 1e4 times above.
+
+use super::Spectrum;
+use crate::SimError;
+use lti::Complex64;
+use serde::Serialize;
+
+/// |Re μ| at most this (1/s) is marginal (module docs).
+pub const MARGINAL_TOL: f64 = 1e-10;
+
+/// Stable, marginal or unstable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stability {
+    /// Every Re μ < −[`MARGINAL_TOL`].
+    Stable,
+    /// No Re μ > [`MARGINAL_TOL`], some within ±[`MARGINAL_TOL`].
+    Marginal,
+    /// Some Re μ > [`MARGINAL_TOL`].
+    Unstable,
+}
+
+impl Stability {
+    /// The verdict of an exponent's real part.
+    pub fn of(re_exponent: f64) -> Self {
+        if re_exponent > MARGINAL_TOL {
+            Stability::Unstable
+        } else if re_exponent >= -MARGINAL_TOL {
+            Stability::Marginal
+        } else {
+            Stability::Stable
+        }
+    }
+}
+
+/// One Floquet multiplier, its exponent and the circular-orbit pole it continues.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FloquetMode {
+    /// λ, `[re, im]` (0 below e^-745).
+    #[serde(serialize_with = "lti::serde_complex::one")]
+    pub multiplier: Complex64,
+    /// ln|λ| (exact where λ underflows).
+    pub ln_abs_multiplier: f64,
+    /// μ = ln(λ)/T on the branch nearest the circular pole, 1/s, `[re, im]`.
+    #[serde(serialize_with = "lti::serde_complex::one")]
+    pub exponent: Complex64,
+    /// The pole of the circular-orbit loop this mode continues, `[re, im]`.
+    #[serde(serialize_with = "lti::serde_complex::one")]
+    pub circular_pole: Complex64,
+    /// The verdict of this exponent.
+    pub stability: Stability,
+    /// ln 2 / Re μ when unstable, s.
+    pub doubling_time_s: Option<f64>,
+}
+
+/// The Floquet analysis of one system: every mode and the verdict.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FloquetAnalysis {
+    /// The period T, s.
+    pub period_s: f64,
+    /// Intervals of the factored monodromy.
+    pub intervals: usize,
+    /// Interval length, s.
+    pub step_s: f64,
+    /// Orthogonal-iteration sweeps used.
+    pub sweeps: usize,
+    /// The modes, by increasing Re μ then Im μ (the pole order of `lti`).
+    pub modes: Vec<FloquetMode>,
+    /// The verdict: the worst of the modes'.
+    pub stability: Stability,
+    /// The largest Re μ, 1/s.
+    pub max_real_exponent: f64,
+}
+
+/// `x` wrapped to (−w/2, w/2].
+fn wrap(x: f64, w: f64) -> f64 {
+    x - w * (x / w).round()
+}
+
+impl FloquetAnalysis {
+    /// Pairs `sp`'s multipliers with `circular` poles (module docs); the counts must agree.
+    pub fn pair(sp: &Spectrum, circular: &[Complex64]) -> Result<Self, SimError> {
+        let n = sp.log_multipliers.len();
+        if circular.len() != n {
+            return Err(SimError::Dimension {
+                what: "circular-orbit poles",
+                expected: n,
+                found: circular.len(),
+            });
+        }
+        let t = sp.period_s;
+        let w = std::f64::consts::TAU / t;
+        let principal: Vec<Complex64> = sp.log_multipliers.iter().map(|l| l / t).collect();
+        let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(n * n);
+        for (i, mu) in principal.iter().enumerate() {
+            for (j, p) in circular.iter().enumerate() {
+                let d = (mu.re - p.re).abs() + wrap(mu.im - p.im, w).abs();
+                pairs.push((d, i, j));
+            }
+        }
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+        let mut pole_of = vec![usize::MAX; n];
+        let mut taken = vec![false; n];
+        for (_, i, j) in pairs {
+            if pole_of[i] == usize::MAX && !taken[j] {
+                pole_of[i] = j;
+                taken[j] = true;
+            }
+        }
+        let mut modes: Vec<FloquetMode> = sp
+            .log_multipliers
+            .iter()
+            .zip(&principal)
+            .zip(&pole_of)
+            .map(|((l, mu), &j)| {
+                let p = circular[j];
+                let im = mu.im + w * ((p.im - mu.im) / w).round();
+                let exponent = Complex64::new(mu.re, im);
+                let stability = Stability::of(mu.re);
+                FloquetMode {
+                    multiplier: l.exp(),
+                    ln_abs_multiplier: l.re,
+                    exponent,
+                    circular_pole: p,
+                    stability,
+                    doubling_time_s: (stability == Stability::Unstable)
+                        .then(|| std::f64::consts::LN_2 / mu.re),
+                }
+            })
+            .collect();
+        modes.sort_by(|a, b| {
+            a.exponent
+                .re
+                .total_cmp(&b.exponent.re)
+                .then(a.exponent.im.total_cmp(&b.exponent.im))
+        });
+        let max_real_exponent = modes
+            .iter()
+            .map(|m| m.exponent.re)
+            .fold(f64::NEG_INFINITY, f64::max);
+        Ok(Self {
+            period_s: t,
+            intervals: sp.intervals,
+            step_s: sp.step_s,
+            sweeps: sp.sweeps,
+            stability: Stability::of(max_real_exponent),
+            max_real_exponent,
+            modes,
+        })
+    }
+
+    /// The unstable modes, fastest first.
+    pub fn unstable(&self) -> impl Iterator<Item = &FloquetMode> {
+        self.modes
+            .iter()
+            .rev()
+            .filter(|m| m.stability == Stability::Unstable)
+    }
+}

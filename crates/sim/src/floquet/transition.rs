@@ -1,0 +1,81 @@
+//! The transition matrices `Φ_k = Φ(t_k, t_(k−1))` of K equal intervals of one period.
+//!
+//! Each is one step of the 4th-order Magnus method with an exact exponential (the homogeneous
+//! form of [`Magnus4`](crate::integrate::Magnus4), same nodes and formula):
+//! ```text
+//! t_(1,2) = t_(k−1) + (1/2 ∓ √3/6) h,   Ω = (h/2)(A1 + A2) + (√3/12) h² [A2, A1],   Φ_k = e^Ω
+//! ```
+//! exact for constant `A` whatever `h`, local error O(h⁵) in the variation of `A(t)` only.
+//! The intervals are independent, so they are computed in parallel (rayon, chunks of
+//! [`CHUNK`] intervals, one copy of the system and one exponential workspace per chunk).
+
+use super::system::PeriodicSystem;
+use crate::integrate::expm::Expm;
+use nalgebra::DMatrix;
+use rayon::prelude::*;
+
+/// Intervals per parallel task: large enough that the per-task setup (a copy of the system,
+/// the workspace) is negligible, small enough to balance two to eight cores.
+pub const CHUNK: usize = 256;
+
+/// The K transition matrices of one period, column-major `n × n` each, interval k at
+/// `k·n² .. (k+1)·n²`.
+#[derive(Debug, Clone)]
+pub struct Transitions {
+    /// Dimension n.
+    pub n: usize,
+    /// Number of intervals K.
+    pub intervals: usize,
+    /// Interval length h = T/K, s.
+    pub step_s: f64,
+    /// The matrices.
+    pub data: Vec<f64>,
+}
+
+impl Transitions {
+    /// Φ_k as a slice (column-major).
+    pub fn factor(&self, k: usize) -> &[f64] {
+        let nn = self.n * self.n;
+        &self.data[k * nn..(k + 1) * nn]
+    }
+}
+
+/// The transition matrices of `intervals` equal intervals of one period of `sys`.
+pub fn transitions<S: PeriodicSystem>(sys: &S, intervals: usize) -> Transitions {
+    let n = sys.dim();
+    let nn = n * n;
+    let h = sys.period_s() / intervals as f64;
+    let mut data = vec![0.0; intervals * nn];
+    data.par_chunks_mut(CHUNK * nn)
+        .enumerate()
+        .for_each(|(c, out)| {
+            let mut s = sys.clone();
+            let mut a1 = DMatrix::zeros(n, n);
+            let mut a2 = DMatrix::zeros(n, n);
+            let mut omega = DMatrix::zeros(n, n);
+            let mut phi = DMatrix::zeros(n, n);
+            let mut expm = Expm::new(n);
+            let d = 3f64.sqrt() / 6.0;
+            let k_comm = 3f64.sqrt() / 12.0 * h * h;
+            for (j, slot) in out.chunks_exact_mut(nn).enumerate() {
+                let k = c * CHUNK + j;
+                // t_(k−1) = k·h exactly from the index (no accumulated rounding of t).
+                let t0 = k as f64 * h;
+                s.a_at(t0 + (0.5 - d) * h, &mut a1);
+                s.a_at(t0 + (0.5 + d) * h, &mut a2);
+                omega.copy_from(&a1);
+                omega += &a2;
+                omega *= 0.5 * h;
+                omega.gemm(k_comm, &a2, &a1, 1.0);
+                omega.gemm(-k_comm, &a1, &a2, 1.0);
+                expm.exp_into(&omega, &mut phi);
+                slot.copy_from_slice(phi.as_slice());
+            }
+        });
+    Transitions {
+        n,
+        intervals,
+        step_s: h,
+        data,
+    }
+}

@@ -1,0 +1,234 @@
+//! Floquet multipliers and exponents (`sim::floquet`) against closed forms, published values
+//! and an independent oracle.
+//!
+//! Accuracy target (issue 10): every exponent to 1e-6 relative or 1e-10 1/s absolute,
+//! whichever is larger ([`tol`]); the tests check that bound unless a tighter one is stated.
+
+mod common;
+use common::paper_loop;
+
+use lti::Complex64;
+use nalgebra::DMatrix;
+use orbit::{AnomalyAtEpoch, Orbit};
+use sim::floquet::{
+    ConstantSystem, FloquetAnalysis, FloquetOptions, PeriodicFn, Stability, closed_loop_floquet,
+    spectrum,
+};
+
+/// The issue's accuracy: 1e-6 relative or 1e-10 1/s absolute, whichever is larger.
+fn tol(reference: Complex64) -> f64 {
+    (1e-6 * reference.norm()).max(1e-10)
+}
+
+fn paper_orbit(e: f64) -> Orbit {
+    Orbit::from_period(7225.67, e, 0.0, 0.0, 0.0, AnomalyAtEpoch::Mean(0.0)).expect("valid")
+}
+
+/// Every mode's exponent equals its paired reference to [`tol`]; returns the worst error
+/// relative to its tolerance.
+fn assert_modes_match(a: &FloquetAnalysis, what: &str) -> f64 {
+    let mut worst: f64 = 0.0;
+    for m in &a.modes {
+        let err = (m.exponent - m.circular_pole).norm();
+        assert!(
+            err <= tol(m.circular_pole),
+            "{what}: exponent {} vs {} (error {err:e})",
+            m.exponent,
+            m.circular_pole
+        );
+        worst = worst.max(err / tol(m.circular_pole));
+    }
+    worst
+}
+
+/// A real matrix with the given eigenvalues (complex ones as conjugate pairs, given once with
+/// Im > 0): block-diagonal Λ in a fixed, well-conditioned basis V (cond ≈ 3).
+fn with_eigenvalues(real: &[f64], pairs: &[(f64, f64)]) -> (DMatrix<f64>, Vec<Complex64>) {
+    let n = real.len() + 2 * pairs.len();
+    let mut l = DMatrix::zeros(n, n);
+    let mut ev = Vec::new();
+    for (i, &r) in real.iter().enumerate() {
+        l[(i, i)] = r;
+        ev.push(Complex64::new(r, 0.0));
+    }
+    for (k, &(re, im)) in pairs.iter().enumerate() {
+        let i = real.len() + 2 * k;
+        l[(i, i)] = re;
+        l[(i + 1, i + 1)] = re;
+        l[(i, i + 1)] = im;
+        l[(i + 1, i)] = -im;
+        ev.push(Complex64::new(re, im));
+        ev.push(Complex64::new(re, -im));
+    }
+    let v = DMatrix::from_fn(n, n, |i, j| {
+        if i == j {
+            1.0
+        } else {
+            0.3 * ((7 * i + 3 * j) as f64).sin()
+        }
+    });
+    let vinv = v.clone().try_inverse().expect("V is well conditioned");
+    (&v * l * vinv, ev)
+}
+
+/// A constant system: the exponents are the eigenvalues, for any period. The spectrum spans
+/// the paper loops' range (−25.8 … +1.2e-3, a nutation-like pair) and includes a double zero.
+#[test]
+fn constant_system_exponents_are_the_eigenvalues_for_any_period() {
+    let (a, ev) = with_eigenvalues(
+        &[-25.8, -2.24, -2.78e-3, 0.0, 1.17e-3],
+        &[(-0.26, 3.25), (-1.5e-6, 3.87)],
+    );
+    for period_s in [1.0, 100.0, 7225.67] {
+        let sys = ConstantSystem::new(a.clone(), period_s).expect("square");
+        let sp = spectrum(&sys, &FloquetOptions::default()).expect("converges");
+        let fa = FloquetAnalysis::pair(&sp, &ev).expect("same size");
+        let worst = assert_modes_match(&fa, &format!("T = {period_s}"));
+        // Observed: worst error 0.02 of the tolerance (T = 7225.67 s).
+        assert!(worst < 0.5, "T = {period_s}: {worst}");
+    }
+}
+
+/// An upper-triangular periodic system: the multipliers are exp(∫_0^T a_ii), so the exponents
+/// are the period means of the diagonal (closed form), whatever the periodic entries above
+/// it. Over T = 100 s the multipliers span e^-2500 … e^50, far outside f64 for one product.
+#[test]
+fn triangular_system_exponents_are_the_period_means_of_the_diagonal() {
+    let means = [-25.0, -2.0, -0.3, 0.0, 1e-3, 0.5];
+    let n = means.len();
+    let period_s = 100.0;
+    let w = std::f64::consts::TAU / period_s;
+    let sys = PeriodicFn::new(n, period_s, move |t: f64, a: &mut DMatrix<f64>| {
+        a.fill(0.0);
+        for i in 0..n {
+            a[(i, i)] = means[i] + (0.5 + 0.1 * i as f64) * (w * t + i as f64).cos();
+            for j in (i + 1)..n {
+                a[(i, j)] = 2.0 * (w * t * (j - i) as f64 + j as f64).sin() + 1.0;
+            }
+        }
+    });
+    // The diagonal varies at unit-ish rate over the step: 0.02 s keeps Magnus 4's error far
+    // below the tolerance.
+    let opts = FloquetOptions {
+        max_step_s: 0.02,
+        ..FloquetOptions::default()
+    };
+    let sp = spectrum(&sys, &opts).expect("converges");
+    let want: Vec<Complex64> = means.iter().map(|m| Complex64::new(*m, 0.0)).collect();
+    let fa = FloquetAnalysis::pair(&sp, &want).expect("same size");
+    assert_modes_match(&fa, "triangular");
+    assert!(sp.log_multipliers[n - 1].re < -2400.0);
+}
+
+/// The Mathieu equation x'' + (a − 2q cos 2t) x = 0 (period π): the boundaries of its first
+/// stability regions at q = 1 are the characteristic values a_0, b_1, a_1, b_2, a_2, from
+/// M. Abramowitz & I. A. Stegun, *Handbook of Mathematical Functions* (1964), Table 20.1
+/// (p. 748), q = 1: a_0 = −0.45513 860, b_1 = −0.11024 882, a_1 = 1.85910 807,
+/// b_2 = 3.91702 477, a_2 = 4.37130 098 (scipy.special.mathieu_a/b agree to all digits).
+/// Each boundary is located by bisection on the Floquet verdict between a stable and an
+/// unstable a; the table's rounding (5e-9) bounds the agreement.
+#[test]
+fn mathieu_stability_boundaries_match_the_published_table() {
+    let q = 1.0;
+    let growth = |a_param: f64| -> f64 {
+        let sys = PeriodicFn::new(
+            2,
+            std::f64::consts::PI,
+            move |t: f64, a: &mut DMatrix<f64>| {
+                a[(0, 0)] = 0.0;
+                a[(0, 1)] = 1.0;
+                a[(1, 0)] = -(a_param - 2.0 * q * (2.0 * t).cos());
+                a[(1, 1)] = 0.0;
+            },
+        );
+        // Unit-rate variation: π/512 per step puts Magnus 4's error near 1e-13.
+        let opts = FloquetOptions {
+            max_step_s: std::f64::consts::PI / 512.0,
+            ..FloquetOptions::default()
+        };
+        let sp = spectrum(&sys, &opts).expect("converges");
+        sp.log_multipliers[0].re
+    };
+    // ln|λ| > 1e-7: unstable (inside the stable regions |λ| = 1 to rounding, 1e-15).
+    let unstable = |a: f64| growth(a) > 1e-7;
+    let boundary = |mut stable: f64, mut unstab: f64| {
+        assert!(!unstable(stable) && unstable(unstab));
+        for _ in 0..40 {
+            let mid = 0.5 * (stable + unstab);
+            if unstable(mid) {
+                unstab = mid;
+            } else {
+                stable = mid;
+            }
+        }
+        0.5 * (stable + unstab)
+    };
+    for (name, table, stable, unstab) in [
+        ("a0", -0.455_138_60, -0.3, -0.6),
+        ("b1", -0.110_248_82, -0.3, 0.5),
+        ("a1", 1.859_108_07, 2.5, 1.0),
+        ("b2", 3.917_024_77, 3.5, 4.1),
+        ("a2", 4.371_300_98, 4.8, 4.1),
+    ] {
+        let found = boundary(stable, unstab);
+        assert!(
+            (found - table).abs() < 1e-8,
+            "{name}: {found} vs A&S {table}"
+        );
+    }
+}
+
+/// The paper's loops in the circular orbit (constant A): the exponents are the closed-loop
+/// poles of `ClosedLoop::nominal()` (what `dualspin analyze` prints).
+#[test]
+fn paper_loops_at_zero_eccentricity_have_their_closed_loop_poles() {
+    let o = paper_orbit(0.0);
+    for name in ["longitudinal", "lateral", "directional"] {
+        let cl = paper_loop(name, &o);
+        let a = closed_loop_floquet(&cl, &o, &FloquetOptions::default()).expect("converges");
+        let poles = cl.nominal().poles().expect("poles");
+        assert_eq!(a.modes.len(), poles.len());
+        assert_modes_match(&a, name);
+    }
+}
+
+/// Verdicts name the paper's divergences (analysis: +1.17e-3 for the lateral loop, +4.88e-4
+/// and +9.7e-7 for the directional one) and their doubling times.
+#[test]
+fn verdicts_name_the_unstable_exponents_with_their_doubling_times() {
+    let o = paper_orbit(0.2);
+    let cl = paper_loop("directional", &o);
+    let a = closed_loop_floquet(&cl, &o, &FloquetOptions::default()).expect("converges");
+    assert_eq!(a.stability, Stability::Unstable);
+    let fastest = a.unstable().next().expect("unstable");
+    assert!((fastest.circular_pole.re - 4.88e-4).abs() < 1e-6);
+    let t2 = fastest.doubling_time_s.expect("doubling time");
+    assert!((t2 - std::f64::consts::LN_2 / fastest.exponent.re).abs() < 1e-9 * t2);
+}
+
+/// Halving the interval (and tightening the stiffness limit) moves no exponent of the paper's
+/// loops at e = 0.2 by more than a small fraction of the tolerance: the Magnus steps resolve
+/// the orbit's variation.
+#[test]
+fn exponents_are_converged_in_the_interval_length() {
+    let o = paper_orbit(0.2);
+    let fine = FloquetOptions {
+        max_step_s: 0.5,
+        stiffness_limit: 10.0,
+        ..FloquetOptions::default()
+    };
+    for name in ["longitudinal", "lateral", "directional"] {
+        let cl = paper_loop(name, &o);
+        let a = closed_loop_floquet(&cl, &o, &FloquetOptions::default()).expect("converges");
+        let b = closed_loop_floquet(&cl, &o, &fine).expect("converges");
+        for (x, y) in a.modes.iter().zip(&b.modes) {
+            let err = (x.exponent - y.exponent).norm();
+            assert!(
+                err <= 0.1 * tol(y.exponent),
+                "{name}: {} vs {} ({err:e})",
+                x.exponent,
+                y.exponent
+            );
+        }
+    }
+}
