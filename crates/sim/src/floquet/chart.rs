@@ -47,14 +47,9 @@ pub fn chart_points(orbits: &[Orbit], analyses: &[FloquetAnalysis]) -> Vec<Chart
 /// The first eccentricity of a chart (in input order) whose verdict is worse than the first
 /// point's (stable → marginal or unstable, marginal → unstable), if any.
 pub fn first_worse(points: &[ChartPoint]) -> Option<f64> {
-    let rank = |s: Stability| match s {
-        Stability::Stable => 0,
-        Stability::Marginal => 1,
-        Stability::Unstable => 2,
-    };
-    let first = rank(points.first()?.stability);
+    let first = points.first()?.stability.severity();
     points
         .iter()
-        .find(|p| rank(p.stability) > first)
+        .find(|p| p.stability.severity() > first)
         .map(|p| p.e)
 }

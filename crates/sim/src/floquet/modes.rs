@@ -34,6 +34,10 @@ pub enum Stability {
 }
 
 impl Stability {
+    /// 0 stable, 1 marginal, 2 unstable: larger is worse.
+    pub fn severity(self) -> u8 {
+        self as u8
+    }
     /// The verdict of an exponent's real part.
     pub fn of(re_exponent: f64) -> Self {
         if re_exponent > MARGINAL_TOL {

@@ -75,6 +75,8 @@ struct Reflectors {
     v: Vec<f64>,
     tau: Vec<f64>,
     sign: Vec<f64>,
+    /// Workspace of [`Self::apply_right`].
+    w: Vec<f64>,
 }
 
 impl Reflectors {
@@ -84,13 +86,14 @@ impl Reflectors {
             v: vec![0.0; n * n],
             tau: vec![0.0; n],
             sign: vec![1.0; n],
+            w: vec![0.0; n],
         }
     }
 
     /// `m ← m · Q` (column-major `n × n`).
-    fn apply_right(&self, m: &mut [f64]) {
+    fn apply_right(&mut self, m: &mut [f64]) {
         let n = self.n;
-        let mut w = vec![0.0; n];
+        let w = &mut self.w;
         for j in 0..n.saturating_sub(1) {
             let tau = self.tau[j];
             if tau == 0.0 {

@@ -10,7 +10,7 @@
 //! [`CHUNK`] intervals, one copy of the system and one exponential workspace per chunk).
 
 use super::system::PeriodicSystem;
-use crate::integrate::expm::Expm;
+use crate::integrate::expm::{Expm, matmul};
 use nalgebra::DMatrix;
 use rayon::prelude::*;
 
@@ -54,6 +54,8 @@ pub fn transitions<S: PeriodicSystem>(sys: &S, intervals: usize) -> Transitions 
             let mut a2 = DMatrix::zeros(n, n);
             let mut omega = DMatrix::zeros(n, n);
             let mut phi = DMatrix::zeros(n, n);
+            let mut p12 = DMatrix::zeros(n, n);
+            let mut p21 = DMatrix::zeros(n, n);
             let mut expm = Expm::new(n);
             let d = 3f64.sqrt() / 6.0;
             let k_comm = 3f64.sqrt() / 12.0 * h * h;
@@ -66,8 +68,11 @@ pub fn transitions<S: PeriodicSystem>(sys: &S, intervals: usize) -> Transitions 
                 omega.copy_from(&a1);
                 omega += &a2;
                 omega *= 0.5 * h;
-                omega.gemm(k_comm, &a2, &a1, 1.0);
-                omega.gemm(-k_comm, &a1, &a2, 1.0);
+                matmul(&a2, &a1, &mut p21);
+                matmul(&a1, &a2, &mut p12);
+                for ((o, x), y) in omega.iter_mut().zip(p21.iter()).zip(p12.iter()) {
+                    *o += k_comm * (x - y);
+                }
                 expm.exp_into(&omega, &mut phi);
                 slot.copy_from_slice(phi.as_slice());
             }

@@ -78,9 +78,9 @@ impl Expm {
         };
         self.b.copy_from(a);
         self.b *= 0.5f64.powi(s);
-        self.b2.gemm(1.0, &self.b, &self.b, 0.0);
-        self.b4.gemm(1.0, &self.b2, &self.b2, 0.0);
-        self.b6.gemm(1.0, &self.b4, &self.b2, 0.0);
+        matmul(&self.b, &self.b, &mut self.b2);
+        matmul(&self.b2, &self.b2, &mut self.b4);
+        matmul(&self.b4, &self.b2, &mut self.b6);
         // U inner: b13 B6 + b11 B4 + b9 B2, times B6, + b7 B6 + b5 B4 + b3 B2 + b1 I; then B·.
         combo(
             &mut self.tmp,
@@ -90,7 +90,7 @@ impl Expm {
             &self.b2,
             0.0,
         );
-        self.u.gemm(1.0, &self.b6, &self.tmp, 0.0);
+        matmul(&self.b6, &self.tmp, &mut self.u);
         add_combo(
             &mut self.u,
             [B[7], B[5], B[3]],
@@ -99,7 +99,7 @@ impl Expm {
             &self.b2,
             B[1],
         );
-        self.tmp.gemm(1.0, &self.b, &self.u, 0.0);
+        matmul(&self.b, &self.u, &mut self.tmp);
         std::mem::swap(&mut self.u, &mut self.tmp);
         // V
         combo(
@@ -110,7 +110,7 @@ impl Expm {
             &self.b2,
             0.0,
         );
-        self.v.gemm(1.0, &self.b6, &self.tmp, 0.0);
+        matmul(&self.b6, &self.tmp, &mut self.v);
         add_combo(
             &mut self.v,
             [B[6], B[4], B[2]],
@@ -131,10 +131,45 @@ impl Expm {
         }
         solve_in_place(&mut self.tmp, out);
         for _ in 0..s {
-            self.tmp.gemm(1.0, out, out, 0.0);
+            matmul(out, out, &mut self.tmp);
             out.copy_from(&self.tmp);
         }
     }
+}
+
+/// `out = a b` for column-major `n × n` slices with n known at compile time: the column of
+/// `out` is accumulated in a local array (registers), the inner loop unrolls and vectorises.
+#[inline(always)]
+fn matmul_fixed<const N: usize>(a: &[f64], b: &[f64], out: &mut [f64]) {
+    for j in 0..N {
+        let mut acc = [0.0; N];
+        for k in 0..N {
+            let bkj = b[j * N + k];
+            let col: &[f64; N] = a[k * N..(k + 1) * N]
+                .try_into()
+                .expect("a is N × N, column-major");
+            for i in 0..N {
+                acc[i] += col[i] * bkj;
+            }
+        }
+        out[j * N..(j + 1) * N].copy_from_slice(&acc);
+    }
+}
+
+/// `out = a b` for square matrices of the same size (`out` distinct from both), dispatched on
+/// the dimension to [`matmul_fixed`] up to 12 (the closed loops' sizes), nalgebra's `gemm`
+/// above. Shared by the exponential and the Floquet transition matrices.
+pub(crate) fn matmul(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    let n = a.nrows();
+    macro_rules! dispatch {
+        ($($m:literal)*) => {
+            match n {
+                $($m => matmul_fixed::<$m>(a.as_slice(), b.as_slice(), out.as_mut_slice()),)*
+                _ => out.gemm(1.0, a, b, 0.0),
+            }
+        };
+    }
+    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12);
 }
 
 /// `m = c[0] x6 + c[1] x4 + c[2] x2 + d I`.
