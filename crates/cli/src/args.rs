@@ -50,6 +50,10 @@ pub enum Command {
     /// The paper's classical design of one loop reproduced (criterion, every closed-loop mode,
     /// best gain, the longitudinal zero sweep) and, with --tune, the automatic tuner's design.
     Design(DesignArgs),
+    /// Floquet stability of one loop in the elliptical orbit: the monodromy's multipliers, the
+    /// characteristic exponents paired with the circular-orbit poles, the verdict; over a range
+    /// of e, a stability chart (--svg).
+    Floquet(FloquetArgs),
     /// Scenario files.
     Scenario {
         /// What to do with scenarios.
@@ -227,6 +231,35 @@ pub struct DesignArgs {
     /// Largest |K| the tuner may use (default 1e9).
     #[arg(long)]
     pub max_gain: Option<f64>,
+    /// Print one JSON document instead of tables.
+    #[arg(long)]
+    pub json: bool,
+    /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+}
+
+/// `dualspin floquet`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct FloquetArgs {
+    /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback).
+    #[arg(long = "loop")]
+    pub loop_name: String,
+    /// Plant model: paper (Eq. 6, time-varying), paper_eq2 (no gravity gradient) or physical.
+    #[arg(long, default_value = "paper")]
+    pub model: String,
+    /// Reference frame of the physical model: equatorial or lvlh.
+    #[arg(long, default_value = "equatorial")]
+    pub frame: String,
+    /// Eccentricity: a value or start:stop:step, 0 <= e < 1 (default: the scenario's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub e: Option<String>,
+    /// Inclination, deg (default: the scenario's).
+    #[arg(long = "i-deg", allow_negative_numbers = true)]
+    pub i_deg: Option<f64>,
+    /// Write the stability chart (largest real exponent against e) as SVG to this file.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
     /// Print one JSON document instead of tables.
     #[arg(long)]
     pub json: bool,

@@ -2,6 +2,7 @@
 
 mod analyze;
 mod design;
+mod floquet;
 mod linearize;
 mod report;
 mod rlocus;
@@ -46,6 +47,7 @@ pub fn run(cli: Cli) -> Result<()> {
         ),
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),
+        Command::Floquet(args) => floquet::run(&args),
         Command::Linearize { scenario, json } => linearize::run(&load(scenario.as_deref())?, json),
         Command::Scenario { action } => match action {
             ScenarioAction::Show => {

@@ -83,6 +83,7 @@ pub fn build_report(
     sections.extend(part1(figures, &claims));
     sections.push(audit);
     sections.push(corrected);
+    sections.push(super::floquet::floquet_section(sc, options.quick)?);
     let mut integrators = vec![format!(
         "linear responses: exact zero-order-hold discretisation (lti::timeresp), step {} s over {} s",
         span.dt_s, span.duration_s

@@ -7,6 +7,7 @@ pub mod claims;
 pub mod corrected;
 pub mod corrected_orbits;
 pub mod diagrams;
+pub mod floquet;
 pub mod fmt;
 pub mod header;
 pub mod locus_view;

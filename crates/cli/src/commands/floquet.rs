@@ -1,0 +1,230 @@
+//! `dualspin floquet`: the Floquet multipliers and characteristic exponents of one loop in the
+//! elliptical orbit (`sim::floquet`), each exponent beside the circular-orbit pole it
+//! continues, and the verdict; over a range of e (`--e A:B:S`) one line per case, in parallel,
+//! and with `--svg` the stability chart.
+//!
+//! Each case is built by `simulate`'s `build_case` (the same loop, model, frame and orbit
+//! validation, with the same messages naming the flag); errors exit with code 2.
+
+use crate::args::{FloquetArgs, RunArgs};
+use crate::commands::load;
+use crate::commands::simulate::{Case, build_case};
+use crate::output::num;
+use anyhow::{Context, Result, anyhow, bail};
+use model::timevarying::TimeVaryingModel;
+use serde::Serialize;
+use sim::floquet::chart::chart_points;
+use sim::floquet::{FloquetAnalysis, FloquetOptions, Stability, closed_loop_floquet};
+use sim::sweep::{parse_range, run_parallel};
+
+/// Most cases one command may compute (a range typo guard: each case is ~0.1 s of work).
+pub const MAX_CASES: usize = 10_000;
+
+/// One case of the JSON output.
+#[derive(Debug, Serialize)]
+struct CaseJson<'a> {
+    #[serde(rename = "loop")]
+    loop_name: &'a str,
+    model: &'a str,
+    frame: &'a str,
+    e: f64,
+    i_deg: f64,
+    period_s: f64,
+    intervals: usize,
+    multipliers: Vec<[f64; 2]>,
+    ln_abs_multipliers: Vec<f64>,
+    exponents: Vec<[f64; 2]>,
+    circular_poles: Vec<[f64; 2]>,
+    stable: bool,
+    stability: Stability,
+    max_real_exponent: f64,
+    unstable: Vec<UnstableJson>,
+}
+
+#[derive(Debug, Serialize)]
+struct UnstableJson {
+    exponent: [f64; 2],
+    doubling_time_s: f64,
+    circular_pole: [f64; 2],
+}
+
+fn pair(z: lti::Complex64) -> [f64; 2] {
+    [z.re, z.im]
+}
+
+/// The run settings `build_case` needs, from this command's flags (the simulation-only ones
+/// at their defaults; they do not enter the Floquet analysis).
+fn run_args(args: &FloquetArgs) -> RunArgs {
+    RunArgs {
+        loop_name: args.loop_name.clone(),
+        model: args.model.clone(),
+        frame: args.frame.clone(),
+        duration: None,
+        orbits: None,
+        dt: None,
+        input: Some("none".into()),
+        amplitude: None,
+        width: None,
+        integrator: "auto".into(),
+        rtol: sim::closed_loop::run::DEFAULT_RTOL,
+        atol: sim::closed_loop::run::DEFAULT_ATOL,
+        magnus_step: sim::closed_loop::run::MAGNUS_STEP_S,
+        initial: "equilibrium".into(),
+        scenario: args.scenario.clone(),
+    }
+}
+
+fn verdict_line(a: &FloquetAnalysis) -> String {
+    match a.stability {
+        Stability::Stable => format!(
+            "stable: every Re μ < 0 (largest {} 1/s)",
+            num(a.max_real_exponent)
+        ),
+        Stability::Marginal => format!(
+            "marginal: no Re μ > {:e} 1/s, largest {} 1/s",
+            sim::floquet::MARGINAL_TOL,
+            num(a.max_real_exponent)
+        ),
+        Stability::Unstable => {
+            let parts: Vec<String> = a
+                .unstable()
+                .map(|m| {
+                    format!(
+                        "μ = {} 1/s (doubling time {}), continuing the circular-orbit pole {}",
+                        report::content::fmt::complex(m.exponent),
+                        report::content::fmt::duration(m.doubling_time_s.unwrap_or(f64::INFINITY)),
+                        report::content::fmt::complex(m.circular_pole)
+                    )
+                })
+                .collect();
+            format!("unstable: {}", parts.join("; "))
+        }
+    }
+}
+
+/// Runs `dualspin floquet`.
+pub fn run(args: &FloquetArgs) -> Result<()> {
+    let scenario = load(args.scenario.as_deref())?;
+    let e_values = match &args.e {
+        Some(s) => parse_range("--e", s)?,
+        None => vec![scenario.orbit.e],
+    };
+    if e_values.len() > MAX_CASES {
+        bail!(
+            "--e: {} cases requested, at most {MAX_CASES} (use a larger step)",
+            e_values.len()
+        );
+    }
+    let i_deg = args.i_deg.unwrap_or(scenario.orbit.i_deg);
+    let run = run_args(args);
+    // Build every case first, so a bad argument fails before any work.
+    let cases = e_values
+        .iter()
+        .map(|&e| build_case(&run, &scenario, e, i_deg))
+        .collect::<Result<Vec<Case>>>()?;
+    let opts = FloquetOptions::default();
+    let results = run_parallel(&cases, |_, c| {
+        closed_loop_floquet(&c.closed_loop, &c.orbit, &opts)
+    });
+    let analyses = cases
+        .iter()
+        .zip(results)
+        .map(|(c, r)| r.map_err(|err| anyhow!("case e = {}: {err}", c.orbit.eccentricity())))
+        .collect::<Result<Vec<_>>>()?;
+    let frame = match cases[0].closed_loop.model().frame() {
+        model::timevarying::ReferenceFrame::Lvlh => "lvlh",
+        model::timevarying::ReferenceFrame::Equatorial => "equatorial",
+    };
+    if let Some(path) = &args.svg {
+        let orbits: Vec<_> = cases.iter().map(|c| c.orbit).collect();
+        let plot = report::content::floquet::chart_plot(
+            &format!(
+                "Floquet stability chart: {} loop, {} model",
+                args.loop_name, args.model
+            ),
+            &[(args.loop_name.clone(), chart_points(&orbits, &analyses))],
+        );
+        let svg = plot.to_svg().context("--svg")?;
+        std::fs::write(path, svg).with_context(|| format!("--svg {}", path.display()))?;
+    }
+    if args.json {
+        let out: Vec<CaseJson> = cases
+            .iter()
+            .zip(&analyses)
+            .map(|(c, a)| CaseJson {
+                loop_name: &args.loop_name,
+                model: &args.model,
+                frame,
+                e: c.orbit.eccentricity(),
+                i_deg: c.i_deg,
+                period_s: a.period_s,
+                intervals: a.intervals,
+                multipliers: a.modes.iter().map(|m| pair(m.multiplier)).collect(),
+                ln_abs_multipliers: a.modes.iter().map(|m| m.ln_abs_multiplier).collect(),
+                exponents: a.modes.iter().map(|m| pair(m.exponent)).collect(),
+                circular_poles: a.modes.iter().map(|m| pair(m.circular_pole)).collect(),
+                stable: a.stability == Stability::Stable,
+                stability: a.stability,
+                max_real_exponent: a.max_real_exponent,
+                unstable: a
+                    .unstable()
+                    .map(|m| UnstableJson {
+                        exponent: pair(m.exponent),
+                        doubling_time_s: m.doubling_time_s.unwrap_or(f64::INFINITY),
+                        circular_pole: pair(m.circular_pole),
+                    })
+                    .collect(),
+            })
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({ "cases": out }))?
+        );
+        return Ok(());
+    }
+    if let [a] = analyses.as_slice() {
+        let c = &cases[0];
+        println!(
+            "dualspin floquet: {} loop on the {} model ({frame} frame), e = {}, i = {} deg, T = {} s ({} intervals of {} s, {} sweeps)",
+            args.loop_name,
+            args.model,
+            c.orbit.eccentricity(),
+            c.i_deg,
+            num(a.period_s),
+            a.intervals,
+            num(a.step_s),
+            a.sweeps
+        );
+        println!(
+            "\n{:>14} {:>24} {:>26} {:>26}",
+            "ln|λ|", "λ", "exponent μ (1/s)", "circular-orbit pole"
+        );
+        for m in &a.modes {
+            println!(
+                "{:>14} {:>24} {:>26} {:>26}",
+                num(m.ln_abs_multiplier),
+                report::content::fmt::complex(m.multiplier),
+                report::content::fmt::complex(m.exponent),
+                report::content::fmt::complex(m.circular_pole)
+            );
+        }
+        println!("\n{}", verdict_line(a));
+    } else {
+        println!(
+            "dualspin floquet: {} loop on the {} model ({frame} frame), i = {i_deg} deg, {} cases",
+            args.loop_name,
+            args.model,
+            analyses.len()
+        );
+        println!("\n{:>8} {:>14} {:>10}", "e", "max Re μ", "verdict");
+        for (c, a) in cases.iter().zip(&analyses) {
+            println!(
+                "{:>8} {:>14} {:>10}",
+                num(c.orbit.eccentricity()),
+                num(a.max_real_exponent),
+                format!("{:?}", a.stability).to_lowercase()
+            );
+        }
+    }
+    Ok(())
+}
