@@ -1,24 +1,8 @@
 //! `dualspin design`, end to end on the built binary: JSON keys, the paper's numbers
 //! (physics.md §4.10 and tests/oracles/design_paper.json), the tuner's output and exit codes.
 
-use std::process::{Command, Output};
-
-fn dualspin(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dualspin"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = dualspin(args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("one JSON document")
-}
+mod common;
+use common::{dualspin, json};
 
 #[test]
 fn longitudinal_json_has_the_paper_design_and_the_sweep() {

@@ -1,24 +1,8 @@
 //! `dualspin simulate` and `sweep` on the built binary: bad input is refused with a message
 //! naming the argument and exit code 2; good runs produce the documented JSON and CSV.
 
-use std::process::{Command, Output};
-
-fn dualspin(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dualspin"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn refused(args: &[&str], names: &str) {
-    let out = dualspin(args);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert!(
-        err.contains(names),
-        "{args:?}: message {err:?} should name {names}"
-    );
-}
+mod common;
+use common::{dualspin, refused};
 
 #[test]
 fn bad_arguments_exit_with_code_2_and_name_the_argument() {
