@@ -5,7 +5,7 @@
 //! whichever is larger ([`tol`]); the tests check that bound unless a tighter one is stated.
 
 mod common;
-use common::paper_loop;
+use common::{paper_loop, paper_loop_with};
 
 use lti::Complex64;
 use nalgebra::DMatrix;
@@ -231,4 +231,69 @@ fn exponents_are_converged_in_the_interval_length() {
             );
         }
     }
+}
+
+/// The paper's loop `name` on `model` ("paper": Eq. 6, "paper_eq2": no gravity gradient).
+fn paper_model_loop(name: &str, model: &str, o: &Orbit) -> sim::closed_loop::ClosedLoop {
+    let el = scenario::Scenario::paper_default()
+        .spacecraft
+        .paper_elements;
+    match model {
+        "paper" => paper_loop_with(name, &el, o),
+        "paper_eq2" => paper_loop_with(name, &el.without_gravity_gradient(), o),
+        other => panic!("oracle model {other}"),
+    }
+}
+
+/// At e = 0.2 against the independent oracle `tests/oracles/floquet_paper.py` (scipy: Hairer's
+/// DOP853 on the variational equations at rtol 1e-12, QR re-orthonormalisation every 0.5–2 s,
+/// the loops rebuilt from the model's documented formulas): every exponent to the issue's
+/// accuracy, the imaginary parts modulo 2π/T (the oracle gives the principal branch).
+/// Observed: the worst is the lateral loop's compensator pole, −25.763777100 against the
+/// oracle's −25.763776789 (0.012 of the tolerance; the oracle's own QR intervals span e^12.9);
+/// the other exponents agree to ~1e-15 1/s.
+#[test]
+fn paper_loops_at_e_0_2_match_the_independent_oracle() {
+    let oracle: serde_json::Value =
+        serde_json::from_str(include_str!("../../../tests/oracles/floquet_paper.json"))
+            .expect("oracle JSON");
+    let w = std::f64::consts::TAU / oracle["period_s"].as_f64().expect("period");
+    let mut worst: f64 = 0.0;
+    for case in oracle["cases"].as_array().expect("cases") {
+        let name = case["loop"].as_str().expect("loop");
+        let model = case["model"].as_str().expect("model");
+        let o = paper_orbit(case["e"].as_f64().expect("e"));
+        let cl = paper_model_loop(name, model, &o);
+        let a = closed_loop_floquet(&cl, &o, &FloquetOptions::default()).expect("converges");
+        let mut theirs: Vec<Complex64> = case["exponents"]
+            .as_array()
+            .expect("exponents")
+            .iter()
+            .map(|z| Complex64::new(z[0].as_f64().expect("re"), z[1].as_f64().expect("im")))
+            .collect();
+        for m in &a.modes {
+            let x = m.exponent;
+            let (k, err) = theirs
+                .iter()
+                .map(|p| {
+                    let p = Complex64::new(p.re, p.im + w * ((x.im - p.im) / w).round());
+                    (x - p).norm() / tol(p)
+                })
+                .enumerate()
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .expect("oracle has exponents");
+            assert!(
+                err <= 1.0,
+                "{name}/{model}: {x} vs oracle {} ({err} of the tolerance)",
+                theirs[k]
+            );
+            worst = worst.max(err);
+            theirs.remove(k);
+        }
+    }
+    println!("worst error against the oracle: {worst:.3e} of the tolerance");
+    assert!(
+        worst < 0.1,
+        "worst {worst} of the tolerance (observed 0.012)"
+    );
 }
