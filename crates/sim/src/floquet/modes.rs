@@ -12,6 +12,11 @@
 //! [`super`]): an exponent with `Re μ > MARGINAL_TOL` is unstable (doubling time ln 2 / Re μ),
 //! `|Re μ| ≤ MARGINAL_TOL` marginal (the loops' integrators, the orbital roll–yaw mode), else
 //! stable. The slowest genuine divergence of the paper's loops (+9.7e-7 1/s) is 1e4 times above.
+//! Caveat: m coincident multipliers forming a Jordan block are sensitive like ε^(1/m), so their
+//! exponents are only good to ~ε^(1/m)/T (2e-12 1/s for m = 2, 7e-10 for m = 3 at T = 7225.67
+//! s). The physical model's integrator and orbital roll–yaw mode (0, ±i n0, all multipliers 1
+//! at e = 0) form such a cluster: a verdict decided by |Re μ| within a few 1e-10 of zero there
+//! (e.g. +1.06e-10 1/s at e = 0.2, i = 30° in the equatorial frame) is at the accuracy floor.
 
 use super::Spectrum;
 use crate::SimError;
