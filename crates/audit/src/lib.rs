@@ -31,6 +31,7 @@ pub mod claims;
 pub mod corrected;
 pub mod error;
 pub mod flights;
+pub mod floquet;
 pub mod fmt;
 pub mod loci;
 pub mod published;

@@ -71,6 +71,10 @@ pub enum Command {
         /// Output directory (created if missing; only dualspin*.1 files are written).
         dir: PathBuf,
     },
+    /// Floquet stability of one loop in the elliptical orbit: the monodromy's multipliers, the
+    /// characteristic exponents paired with the circular-orbit poles, the verdict; over a range
+    /// of e, a stability chart (--svg).
+    Floquet(FloquetArgs),
     /// Scenario files.
     Scenario {
         /// What to do with scenarios.
@@ -307,6 +311,36 @@ pub struct DesignArgs {
     /// Largest |K| the tuner may use (default 1e9).
     #[arg(long)]
     pub max_gain: Option<f64>,
+    /// Print one JSON document instead of tables.
+    #[arg(long)]
+    pub json: bool,
+    /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+}
+
+/// `dualspin floquet`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct FloquetArgs {
+    /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback).
+    #[arg(long = "loop", value_enum)]
+    pub loop_id: LoopId,
+    /// Plant model: paper_eq6 (`paper`, Eq. 6 time-varying), paper_eq2 (no gravity gradient) or
+    /// physical (the nonlinear model has no Floquet analysis).
+    #[arg(long, value_enum, default_value_t = ModelId::PaperEq6)]
+    pub model: ModelId,
+    /// Reference frame of the physical model: equatorial or lvlh.
+    #[arg(long, value_enum, default_value_t = ReferenceFrame::Equatorial)]
+    pub frame: ReferenceFrame,
+    /// Eccentricity: a value or start:stop:step, 0 <= e < 1 (default: the scenario's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub e: Option<String>,
+    /// Inclination, deg (default: the scenario's).
+    #[arg(long = "i-deg", allow_negative_numbers = true)]
+    pub i_deg: Option<f64>,
+    /// Write the stability chart (largest real exponent against e) as SVG to this file.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
     /// Print one JSON document instead of tables.
     #[arg(long)]
     pub json: bool,

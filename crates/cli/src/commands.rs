@@ -3,6 +3,7 @@
 mod analyze;
 pub(crate) mod claims;
 mod design;
+mod floquet;
 mod linearize;
 pub mod manpages;
 mod report;
@@ -49,6 +50,7 @@ pub fn run(cli: Cli) -> Result<()> {
         ),
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),
+        Command::Floquet(args) => floquet::run(&args),
         Command::Linearize { scenario, json } => linearize::run(&load(scenario.as_deref())?, json),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();

@@ -71,6 +71,11 @@ lti::choice! {
 }
 
 impl Stability {
+    /// 0 stable, 1 marginal, 2 unstable: larger is worse.
+    pub fn severity(self) -> u8 {
+        self as u8
+    }
+
     /// The class of one pole.
     pub fn of(pole: Complex64) -> Self {
         if pole.re > MARGINAL_TOL {

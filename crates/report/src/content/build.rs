@@ -97,6 +97,8 @@ pub fn build_report(
     sections.extend(part1(figures, &claims));
     sections.push(audit);
     sections.push(corrected);
+    let charts = ::audit::floquet::paper_loop_charts(sc, options.quick)?;
+    sections.push(super::floquet::floquet_section(sc, &charts)?);
     let mut integrators = vec![format!(
         "linear responses: exact zero-order-hold discretisation (lti::timeresp), step {} s over {} s",
         span.dt_s, span.duration_s

@@ -10,6 +10,7 @@ pub mod corrected_orbits;
 pub mod diagrams;
 /// Number formats (the audit's, shared so tables and claims read alike).
 pub use ::audit::fmt;
+pub mod floquet;
 pub mod header;
 pub mod locus_view;
 pub mod responses;
