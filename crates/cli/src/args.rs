@@ -248,7 +248,8 @@ pub struct ReportArgs {
     /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
     #[arg(long)]
     pub scenario: Option<PathBuf>,
-    /// Output directory (replaced atomically).
+    /// Output directory (replaced atomically when dualspin wrote it; a non-empty directory it
+    /// did not write is refused).
     #[arg(long, default_value = "report")]
     pub out: PathBuf,
     /// A short smoke version: every figure, short simulation runs.

@@ -46,6 +46,21 @@ pub use scenario;
 pub use sim;
 
 /// What a first program needs: `use dualspin::prelude::*;`.
+///
+/// ```
+/// use dualspin::prelude::*;
+///
+/// # fn main() -> dualspin::Result<()> {
+/// // The paper's lateral loop: K (s + 4.1)/((s + 25.9)(s + 2.63)) on the roll rate, positive
+/// // feedback; its root locus and the closed-loop poles at the paper's gain.
+/// let lp = Scenario::paper_default().loop_named("lateral")?;
+/// let locus = lp.root_locus(GainSign::Both)?;
+/// let poles = locus.closed_loop_poles(lp.root_locus_gain())?;
+/// // The unstable real pole the paper's design keeps (docs/physics.md §4): +1.17e-3 1/s.
+/// assert!(poles.iter().any(|p| (p.re - 1.1721e-3).abs() < 1e-6 && p.im == 0.0));
+/// # Ok(())
+/// # }
+/// ```
 pub mod prelude {
     pub use crate::{Error, Result};
     pub use design::{Compensator, Loop, SensedState};
@@ -57,7 +72,20 @@ pub mod prelude {
     pub use sim::{InitialKind, IntegratorKind, Overrides, Span, Study, StudyResult};
 }
 
-/// Any dualspin error: one variant per library crate, each converted by `?`.
+/// Any dualspin error: one variant per library crate, each converted by `?`. Every message
+/// names the field or argument at fault:
+///
+/// ```
+/// use dualspin::prelude::*;
+///
+/// let bad = Study::new(
+///     &Scenario::paper_default(),
+///     LoopId::Lateral,
+///     &Overrides { e: Some(1.5), ..Overrides::default() },
+/// );
+/// let err = dualspin::Error::from(bad.unwrap_err());
+/// assert_eq!(err.to_string(), "e: expected an eccentricity 0 <= e < 1, found 1.5");
+/// ```
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// Linear systems.

@@ -2,6 +2,10 @@
 //! the target, which replaces the target only once every file is written. A failed run removes
 //! its temporary directory and leaves the target as it was (absent, or the previous report).
 //!
+//! Only a directory dualspin wrote is ever replaced: every output directory holds the marker
+//! file [`MARKER`], and an existing target without it (a thesis folder, the current directory)
+//! is refused unless it is empty, so no run can delete a user's files.
+//!
 //! Layout of the output directory:
 //! ```text
 //! DIR/index.html        the self-contained page
@@ -14,6 +18,15 @@ use super::{Document, html, markdown};
 use crate::ReportError;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
+
+/// The marker file in every directory dualspin writes (module docs).
+pub const MARKER: &str = ".dualspin-output";
+
+/// Whether `dir` may be replaced: it holds [`MARKER`], or it is empty.
+fn replaceable(dir: &Path) -> bool {
+    dir.join(MARKER).is_file()
+        || std::fs::read_dir(dir).is_ok_and(|mut entries| entries.next().is_none())
+}
 
 /// What was written.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,6 +51,12 @@ pub fn write(doc: &Document, dir: &Path) -> Result<Written, ReportError> {
         return Err(ReportError::BadOutputDir {
             path: dir.to_path_buf(),
             problem: "exists and is not a directory",
+        });
+    }
+    if dir.is_dir() && !replaceable(dir) {
+        return Err(ReportError::BadOutputDir {
+            path: dir.to_path_buf(),
+            problem: "exists, is not empty and was not written by dualspin (it has no .dualspin-output marker), so it is left alone: give a new directory name",
         });
     }
     std::fs::create_dir_all(&parent).map_err(io("create", &parent))?;
@@ -93,6 +112,15 @@ fn fill(doc: &Document, root: &Path) -> Result<Vec<PathBuf>, ReportError> {
     for d in [root.to_path_buf(), root.join("figures"), root.join("data")] {
         std::fs::create_dir_all(&d).map_err(io("create", &d))?;
     }
+    let marker = root.join(MARKER);
+    std::fs::write(
+        &marker,
+        format!(
+            "written by dualspin {}; the next run with this output directory replaces it\n",
+            env!("CARGO_PKG_VERSION")
+        ),
+    )
+    .map_err(io("write", &marker))?;
     let mut names = BTreeSet::new();
     let mut files = Vec::new();
     let mut put = |rel: PathBuf, contents: &str| -> Result<(), ReportError> {
@@ -195,11 +223,29 @@ mod tests {
     }
 
     #[test]
+    fn a_directory_without_the_marker_is_refused_and_kept() {
+        let root = tmp_root("user");
+        let out = root.join("thesis");
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::write(out.join("chapter.tex"), "mine").unwrap();
+        let err = write(&doc("fig02"), &out).unwrap_err();
+        assert!(matches!(err, ReportError::BadOutputDir { .. }), "{err}");
+        assert_eq!(
+            std::fs::read_to_string(out.join("chapter.tex")).unwrap(),
+            "mine"
+        );
+        assert!(leftovers(&root).is_empty(), "no temporary left behind");
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
     fn writes_every_file_and_replaces_an_old_report() {
         let root = tmp_root("ok");
         let out = root.join("report");
         std::fs::create_dir_all(&out).unwrap();
         std::fs::write(out.join("stale.txt"), "old").unwrap();
+        // An old report: dualspin's marker is in it (a directory without it is refused, below).
+        std::fs::write(out.join(MARKER), "").unwrap();
         let w = write(&doc("fig02"), &out).unwrap();
         let names: Vec<String> = w.files.iter().map(|p| p.display().to_string()).collect();
         assert_eq!(

@@ -1,0 +1,108 @@
+//! Nothing lost: output directories dualspin did not write are refused, symbolic links are
+//! followed (the link stays), a closed standard output ends quietly, a full one exits 2.
+
+use std::io::Read;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+
+fn dualspin(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_dualspin"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("dualspin-noloss-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn a_directory_dualspin_did_not_write_is_never_replaced() {
+    let root = temp_dir("dir");
+    let thesis = root.join("thesis");
+    std::fs::create_dir_all(&thesis).unwrap();
+    std::fs::write(thesis.join("chapter1.tex"), "my work").unwrap();
+    let o = dualspin(&["rlocus", "--all", "--out", thesis.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("was not written by dualspin"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(thesis.join("chapter1.tex")).unwrap(),
+        "my work"
+    );
+    // A fresh directory is written, marked, and may be replaced by the next run.
+    let figs = root.join("figs");
+    for _ in 0..2 {
+        let o = dualspin(&["rlocus", "--all", "--out", figs.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(figs.join(".dualspin-output").is_file());
+    }
+    std::fs::remove_dir_all(&root).unwrap();
+}
+
+#[cfg(unix)]
+#[test]
+fn an_svg_onto_a_symlink_replaces_the_target_and_keeps_the_link() {
+    let root = temp_dir("link");
+    let target = root.join("real.svg");
+    std::fs::write(&target, "old").unwrap();
+    let link = root.join("link.svg");
+    std::os::unix::fs::symlink("real.svg", &link).unwrap();
+    let o = dualspin(&[
+        "rlocus",
+        "--loop",
+        "lateral",
+        "--svg",
+        link.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert!(
+        std::fs::read_to_string(&target)
+            .unwrap()
+            .starts_with("<svg")
+    );
+    std::fs::remove_dir_all(&root).unwrap();
+}
+
+#[test]
+fn a_closed_stdout_ends_quietly_and_a_full_one_exits_2() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dualspin"))
+        .args(["rlocus", "--loop", "lateral", "--json"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 10];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    // The reader is gone (dropped): the rest of the output meets a broken pipe.
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    if std::path::Path::new("/dev/full").exists() {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_dualspin"))
+            .arg("analyze")
+            .stdout(full)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains("standard output") && !err.contains("panicked"),
+            "{err}"
+        );
+    }
+}
