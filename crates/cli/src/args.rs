@@ -150,6 +150,15 @@ pub struct RunArgs {
 }
 
 impl RunArgs {
+    /// The input files of the run: the scenario and a `--input` CSV file.
+    pub fn input_files(&self) -> [Option<&std::path::Path>; 2] {
+        let csv = match &self.input {
+            Some(InputChoice::File(p)) => Some(p.as_path()),
+            _ => None,
+        };
+        [self.scenario.as_deref(), csv]
+    }
+
     /// The study overrides these arguments give, for eccentricity `e` and inclination `i_deg`.
     pub fn overrides(&self, e: Option<f64>, i_deg: Option<f64>) -> Overrides {
         Overrides {

@@ -122,3 +122,25 @@ fn flag(field: &str) -> &str {
         other => other,
     }
 }
+
+/// Refuses an output path that is one of the run's input files (`--csv my.toml` with
+/// `--scenario my.toml` would replace the scenario it just read).
+pub fn refuse_input_as_output(
+    flag: &str,
+    output: &Path,
+    inputs: &[Option<&Path>],
+) -> anyhow::Result<()> {
+    let Ok(out) = std::fs::canonicalize(output) else {
+        return Ok(()); // does not exist yet: it is no input
+    };
+    for input in inputs.iter().flatten() {
+        if std::fs::canonicalize(input).is_ok_and(|i| i == out) {
+            anyhow::bail!(
+                "{flag} {}: that is an input of this run ({}); write the output elsewhere",
+                output.display(),
+                input.display()
+            );
+        }
+    }
+    Ok(())
+}

@@ -106,3 +106,28 @@ fn a_closed_stdout_ends_quietly_and_a_full_one_exits_2() {
         );
     }
 }
+
+#[test]
+fn an_output_that_is_an_input_of_the_run_is_refused() {
+    let root = temp_dir("same");
+    let toml = root.join("my.toml");
+    let shown = dualspin(&["scenario", "show"]);
+    std::fs::write(&toml, &shown.stdout).unwrap();
+    for args in [
+        vec!["simulate", "--loop", "lateral", "--duration", "1", "--csv"],
+        vec!["sweep", "--loop", "lateral", "--duration", "1", "--out"],
+    ] {
+        let mut a = args.clone();
+        a.push(toml.to_str().unwrap());
+        a.extend(["--scenario", toml.to_str().unwrap()]);
+        let o = dualspin(&a);
+        assert_eq!(o.status.code(), Some(2), "{a:?}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains("is an input of this run"));
+        assert_eq!(
+            std::fs::read(&toml).unwrap(),
+            shown.stdout,
+            "the scenario is intact"
+        );
+    }
+    std::fs::remove_dir_all(&root).unwrap();
+}

@@ -40,11 +40,12 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     )
     .map_err(study_error)?;
     let mut csv = match &args.csv {
-        Some(path) => Some(
+        Some(path) => Some({
+            crate::commands::refuse_input_as_output("--csv", path, &args.run.input_files())?;
             study
                 .csv_writer(path)
-                .with_context(|| format!("--csv {}", path.display()))?,
-        ),
+                .with_context(|| format!("--csv {}", path.display()))?
+        }),
         None => None,
     };
     let bar = progress_bar(study.samples());

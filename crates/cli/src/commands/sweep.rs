@@ -117,6 +117,9 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         Some(s) => parse_range("--i-deg", s)?,
         None => vec![scenario.orbit.i_deg],
     };
+    if let Some(out) = &args.out {
+        crate::commands::refuse_input_as_output("--out", out, &args.run.input_files())?;
+    }
     let cases = grid(&e_values, &i_values);
     // Build every case first, so a bad argument fails before any work.
     let studies = cases
