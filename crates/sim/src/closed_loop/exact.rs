@@ -45,12 +45,15 @@ fn matvec<const N: usize>(p: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
 const GRID_SNAP: f64 = 1e-9;
 
 /// Work counters of an exact run.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ExactStats {
     /// Steps taken on the grid.
     pub steps: u64,
     /// Steps split at an interior breakpoint.
     pub split_steps: u64,
+    /// The time of the first sample whose state was not finite (the run stopped there; that
+    /// sample and the later ones were not emitted), if one was.
+    pub non_finite_at_s: Option<f64>,
 }
 
 /// The augmented nominal closed loop `(A, b_ref)` and whether a bias state was added.
@@ -276,6 +279,10 @@ where
             }
             for (b, y) in ys.iter().enumerate() {
                 let kb = k + 1 + b as u64;
+                if !y.iter().all(|v| v.is_finite()) {
+                    stats.non_finite_at_s = Some(kb as f64 * dt_s);
+                    return Ok(());
+                }
                 let ub = if b + 1 == BLOCK { u_at(kb) } else { u };
                 sink(kb, kb as f64 * dt_s, &y[..n], ub);
             }
@@ -325,6 +332,10 @@ where
         stats.steps += 1;
         k += 1;
         u = u_next;
+        if !x.iter().all(|v| v.is_finite()) {
+            stats.non_finite_at_s = Some(k as f64 * dt_s);
+            return Ok(());
+        }
         sink(k, k as f64 * dt_s, &x[..n], u);
     }
     z.copy_from_slice(&x);
@@ -358,6 +369,10 @@ where
     let mut next_split = interior.iter().peekable();
     let mut u = u_at(0);
     for k in 0..n_samples {
+        if !z.iter().all(|v| v.is_finite()) {
+            stats.non_finite_at_s = Some(k as f64 * dt_s);
+            return Ok(());
+        }
         sink(k, k as f64 * dt_s, &z[..n], u);
         if k + 1 == n_samples {
             break;

@@ -259,6 +259,9 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
         info.samples = count;
         info.integrator.step_s = Some(cfg.dt_s);
         info.integrator.n_steps = stats.steps;
+        info.failure = stats
+            .non_finite_at_s
+            .map(|t_s| SimError::NonFiniteState { t_s }.to_string());
         return Ok(info);
     }
     let area = cfg.input.impulse_area_v_s();
