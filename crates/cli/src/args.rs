@@ -132,13 +132,14 @@ pub struct RunArgs {
     /// magnus4 (linear models) or rk4 (nonlinear model, fixed step min(--dt, 0.01 s)).
     #[arg(long, value_enum, default_value_t = IntegratorKind::Auto)]
     pub integrator: IntegratorKind,
-    /// DOP853 relative tolerance [default: 1e-10; nonlinear model: 1e-12 with auto].
+    /// DOP853 relative tolerance, 1e-14 to 1e-3 [default: 1e-10; nonlinear model: 1e-12 with
+    /// auto].
     #[arg(long, allow_negative_numbers = true)]
     pub rtol: Option<f64>,
-    /// DOP853 absolute tolerance [default: 1e-14].
+    /// DOP853 absolute tolerance, rad(/s), 1e-20 to 1e-8 [default: 1e-14].
     #[arg(long, allow_negative_numbers = true)]
     pub atol: Option<f64>,
-    /// Largest Magnus 4 step, s [default: 1].
+    /// Largest Magnus 4 step, s (at most 1e8 steps per run) [default: 1].
     #[arg(long, allow_negative_numbers = true)]
     pub magnus_step: Option<f64>,
     /// Initial state: equilibrium (balances the physical model's roll bias) or zero.

@@ -175,11 +175,43 @@ fn invalid(field: &'static str, expected: impl Into<String>, found: impl ToStrin
     }
 }
 
+/// DOP853 relative tolerances accepted: from 1e-14 (a few ulps of an O(1) state: tighter is
+/// rounding noise and an unbounded step count) to 1e-3 (looser turns a stable loop into a
+/// "divergence" of integration error; three digits is the least a metric can report).
+pub const RTOL_RANGE: (f64, f64) = (1e-14, 1e-3);
+/// DOP853 absolute tolerances accepted, rad(/s): from 1e-20 to 1e-8 (the paper reports
+/// long-period motions of 1e-8 deg ≈ 2e-10 rad; an absolute error of 1e-8 rad would hide them).
+pub const ATOL_RANGE: (f64, f64) = (1e-20, 1e-8);
+/// Most Magnus 4 steps a run may take (each a matrix exponential: 1e8 is hours of work).
+pub const MAX_MAGNUS_STEPS: f64 = 1e8;
+
+/// A number as a user reads it: plain, or in exponent form when it is very large or small
+/// (`1e308`, not 309 digits).
+fn show(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        v.to_string()
+    }
+}
+
+fn within(field: &'static str, v: f64, (lo, hi): (f64, f64)) -> Result<f64, SimError> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(invalid(
+            field,
+            format!("a value in [{lo:e}, {hi:e}]"),
+            show(v),
+        ))
+    }
+}
+
 fn positive(field: &'static str, v: f64) -> Result<f64, SimError> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(invalid(field, "a positive finite number", v))
+        Err(invalid(field, "a positive finite number", show(v)))
     }
 }
 
@@ -236,8 +268,8 @@ impl Study {
             ));
         }
         let input = reference_input(&scenario.simulation.input, o)?;
-        let rtol = positive("rtol", o.rtol.unwrap_or(DEFAULT_RTOL))?;
-        let atol = positive("atol", o.atol.unwrap_or(DEFAULT_ATOL))?;
+        let rtol = within("rtol", o.rtol.unwrap_or(DEFAULT_RTOL), RTOL_RANGE)?;
+        let atol = within("atol", o.atol.unwrap_or(DEFAULT_ATOL), ATOL_RANGE)?;
         let kind = o.integrator.unwrap_or(IntegratorKind::Auto);
         let integrator = match (kind, model) {
             (IntegratorKind::Auto | IntegratorKind::Rk4, ModelId::Nonlinear) => Integrator::Auto,
@@ -259,9 +291,20 @@ impl Study {
             }
             (IntegratorKind::Exact, _) => Integrator::Exact,
             (IntegratorKind::Dop853, _) => Integrator::Dop853 { rtol, atol },
-            (IntegratorKind::Magnus4, _) => Integrator::Magnus4 {
-                step_s: positive("magnus_step_s", o.magnus_step_s.unwrap_or(MAGNUS_STEP_S))?,
-            },
+            (IntegratorKind::Magnus4, _) => {
+                let step_s = positive("magnus_step_s", o.magnus_step_s.unwrap_or(MAGNUS_STEP_S))?;
+                if duration_s / step_s > MAX_MAGNUS_STEPS {
+                    return Err(invalid(
+                        "magnus_step_s",
+                        format!(
+                            "a step of at least {:e} s (at most {MAX_MAGNUS_STEPS:e} steps over {duration_s} s)",
+                            duration_s / MAX_MAGNUS_STEPS
+                        ),
+                        show(step_s),
+                    ));
+                }
+                Integrator::Magnus4 { step_s }
+            }
         };
         let initial = match o.initial.unwrap_or(InitialKind::Equilibrium) {
             InitialKind::Equilibrium => InitialState::Equilibrium,

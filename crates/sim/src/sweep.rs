@@ -43,6 +43,22 @@ pub fn parse_range(what: &'static str, text: &str) -> Result<Vec<f64>, SimError>
     }
 }
 
+/// Most cases a sweep grid may hold (checked before any is built: 1e5 cases of even a short run
+/// are hours of work, and the product of two long axes would not fit in memory).
+pub const MAX_GRID_CASES: usize = 100_000;
+
+/// Checks that the grid of `e_count × i_count` cases is at most [`MAX_GRID_CASES`].
+pub fn check_grid_size(e_count: usize, i_count: usize) -> Result<(), SimError> {
+    match e_count.checked_mul(i_count) {
+        Some(n) if n <= MAX_GRID_CASES => Ok(()),
+        _ => Err(SimError::InvalidArgument {
+            what: "--e × --i-deg",
+            expected: "at most 100000 cases (use larger steps)",
+            found: format!("{e_count} × {i_count} cases"),
+        }),
+    }
+}
+
 /// The grid of (e, i) pairs, e varying slowest.
 pub fn grid(e_values: &[f64], i_values: &[f64]) -> Vec<(f64, f64)> {
     e_values

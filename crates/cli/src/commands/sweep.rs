@@ -11,7 +11,7 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use sim::closed_loop::report::RunReport;
 use sim::output::OutputFile;
-use sim::sweep::{grid, parse_range, run_ordered};
+use sim::sweep::{check_grid_size, grid, parse_range, run_ordered};
 use sim::{Study, StudyResult};
 use std::io::IsTerminal;
 use std::path::Path;
@@ -120,6 +120,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     if let Some(out) = &args.out {
         crate::commands::refuse_input_as_output("--out", out, &args.run.input_files())?;
     }
+    check_grid_size(e_values.len(), i_values.len())?;
     let cases = grid(&e_values, &i_values);
     // Build every case first, so a bad argument fails before any work.
     let studies = cases
