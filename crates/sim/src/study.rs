@@ -26,7 +26,7 @@ use crate::closed_loop::{
 };
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig};
 use crate::nonlinear::report::{NonlinearReport, run_nonlinear_report};
-use crate::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup};
+use crate::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup, NonlinearTrajectory};
 use crate::output::CsvWriter;
 use design::{Compensator, Loop};
 use model::consistent::ConsistentVector;
@@ -435,17 +435,8 @@ impl Study {
             r.header.i_deg = self.i_deg;
             return Ok(StudyResult::Linear(r));
         };
-        let (x0, xc0) = self.nonlinear_start();
-        let (mut nl, traj) = run_nonlinear_report(
-            &plan.setup,
-            Some(&plan.design),
-            &self.config.input,
-            &x0,
-            &xc0,
-            &plan.run,
-        )?;
+        let (nl, traj) = self.run_nonlinear(plan)?;
         let mut linear = run_with_metrics(&self.linear, &self.orbit, &self.config, None, &|_| {})?;
-        nl.i_deg = self.i_deg;
         linear.header.i_deg = self.i_deg;
         if let Some(w) = csv {
             let mut row = [0.0; NONLINEAR_COLUMNS.len()];
@@ -523,23 +514,32 @@ impl Study {
         let nonlinear = match &self.nonlinear {
             None => None,
             Some(plan) => {
-                let (x0, xc0) = self.nonlinear_start();
-                let (nl, traj) = run_nonlinear_report(
-                    &plan.setup,
-                    Some(&plan.design),
-                    &self.config.input,
-                    &x0,
-                    &xc0,
-                    &plan.run,
-                )?;
+                let (nl, traj) = self.run_nonlinear(plan)?;
                 let deg = [PHI, THETA, PSI]
                     .map(|i| traj.states.iter().map(|s| s[i].to_degrees()).collect());
-                let mut nl = nl;
-                nl.i_deg = self.i_deg;
                 Some((nl, deg))
             }
         };
         Ok(Recorded { linear, nonlinear })
+    }
+
+    /// The nonlinear run of `plan` from [`Self::nonlinear_start`], its header inclination the
+    /// user's degrees.
+    fn run_nonlinear(
+        &self,
+        plan: &NonlinearPlan,
+    ) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
+        let (x0, xc0) = self.nonlinear_start();
+        let (mut nl, traj) = run_nonlinear_report(
+            &plan.setup,
+            Some(&plan.design),
+            &self.config.input,
+            &x0,
+            &xc0,
+            &plan.run,
+        )?;
+        nl.i_deg = self.i_deg;
+        Ok((nl, traj))
     }
 
     /// The nonlinear run's start: the linear twin's closed-loop equilibrium [x, x_C] (which

@@ -32,12 +32,9 @@ pub fn run(a: &ClaimsArgs) -> Result<()> {
     let sc = super::load(a.scenario.as_deref()).context("--scenario")?;
     let claims = audit::claims::all_claims(&sc, &AuditOptions { quick: a.quick })?;
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&Document { claims: &claims })?
-        );
+        crate::output::print_json(&Document { claims: &claims })?;
     } else {
-        print!("{}", table(&claims));
+        crate::output::write_out(format_args!("{}", table(&claims)))?;
     }
     Ok(())
 }
