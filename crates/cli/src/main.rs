@@ -13,6 +13,13 @@ use clap::Parser;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    // SIGINT/SIGTERM: remove the temporaries of outputs being written (the targets are only
+    // ever replaced by a rename, so they hold the old file), then exit as a shell expects
+    // (128 + SIGINT). Failing to install the handler leaves the default behaviour.
+    let _ = ctrlc::set_handler(|| {
+        sim::output::temporaries::remove_all();
+        std::process::exit(130);
+    });
     let cli = args::Cli::parse();
     match commands::run(cli) {
         Ok(()) => ExitCode::SUCCESS,

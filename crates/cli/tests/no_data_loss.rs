@@ -131,3 +131,59 @@ fn an_output_that_is_an_input_of_the_run_is_refused() {
     }
     std::fs::remove_dir_all(&root).unwrap();
 }
+
+#[test]
+fn an_interrupted_run_keeps_the_old_file_and_leaves_no_temporary() {
+    let dir = temp_dir("sigint");
+    let csv = dir.join("run.csv");
+    std::fs::write(&csv, "precious\n").unwrap();
+    // A nonlinear run of 100 orbits takes well over a minute: it is interrupted while writing.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dualspin"))
+        .args([
+            "simulate",
+            "--loop",
+            "lateral",
+            "--model",
+            "nonlinear",
+            "--orbits",
+            "100",
+            "--csv",
+        ])
+        .arg(&csv)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let temporaries = || {
+        std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(Result::ok)
+            .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
+            .count()
+    };
+    let start = std::time::Instant::now();
+    while temporaries() == 0 {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run ended before it was interrupted"
+        );
+        assert!(
+            start.elapsed().as_secs() < 60,
+            "the run never started writing"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    {
+        let signal = "-INT";
+        let sent = Command::new("kill")
+            .args([signal, &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(sent.success());
+    }
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130), "exit code after SIGINT");
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "precious\n");
+    assert_eq!(temporaries(), 0, "the temporary was removed");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

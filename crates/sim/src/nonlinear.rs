@@ -19,10 +19,12 @@ pub mod plant;
 pub mod report;
 pub mod run;
 
-pub use compare::{ModelComparison, OscillationFit, compare_models, fit_oscillation};
+pub use compare::{
+    ModelComparison, OscillationFit, OscillationTracker, compare_models, fit_oscillation,
+};
 pub use controller::RealisedCompensator;
 pub use plant::{NonlinearClosedLoop, NonlinearSetup};
 pub use run::{
-    NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear,
-    simulate_nonlinear_from,
+    NonlinearIntegrator, NonlinearRun, NonlinearSample, NonlinearTrajectory, simulate_nonlinear,
+    simulate_nonlinear_each, simulate_nonlinear_from,
 };

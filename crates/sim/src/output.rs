@@ -9,6 +9,8 @@
 //! (`zmij`), so the file is exact. Memory stays bounded whatever the run length.
 
 use crate::SimError;
+
+pub mod temporaries;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
@@ -104,6 +106,7 @@ impl OutputFile {
             .map_or_else(|| "output".into(), |n| n.to_string_lossy().into_owned());
         let temp = target.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
         let file = File::create(&temp).map_err(|e| io_err(&temp, &e))?;
+        temporaries::register(&temp);
         Ok(Self {
             target,
             sink: Some(Sink::Temp {
@@ -142,6 +145,7 @@ impl OutputFile {
                 if done.is_err() {
                     let _ = std::fs::remove_file(&temp);
                 }
+                temporaries::release(&temp);
                 done?;
             }
             Some(Sink::Through(mut out)) => out.flush().map_err(|e| io_err(&self.target, &e))?,
@@ -156,6 +160,7 @@ impl Drop for OutputFile {
         // Not finished (an error or a panic upstream): remove the partial temporary file.
         if let Some(Sink::Temp { temp, .. }) = self.sink.take() {
             let _ = std::fs::remove_file(&temp);
+            temporaries::release(&temp);
         }
     }
 }

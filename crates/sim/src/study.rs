@@ -25,8 +25,10 @@ use crate::closed_loop::{
     AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, RunInfo, simulate,
 };
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig};
-use crate::nonlinear::report::{NonlinearReport, run_nonlinear_report};
-use crate::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup, NonlinearTrajectory};
+use crate::nonlinear::report::{NonlinearReport, run_nonlinear_measured, run_nonlinear_report};
+use crate::nonlinear::{
+    NonlinearIntegrator, NonlinearRun, NonlinearSample, NonlinearSetup, NonlinearTrajectory,
+};
 use crate::output::CsvWriter;
 use design::{Compensator, Loop};
 use model::consistent::ConsistentVector;
@@ -435,26 +437,30 @@ impl Study {
             r.header.i_deg = self.i_deg;
             return Ok(StudyResult::Linear(r));
         };
-        let (nl, traj) = self.run_nonlinear(plan)?;
+        // The samples stream into the CSV as they are computed: nothing is kept. A write
+        // error is kept and returned after the run (the integrator's sink cannot stop it).
+        let mut written: Result<(), SimError> = Ok(());
+        let mut csv = csv;
+        let mut row = [0.0; NONLINEAR_COLUMNS.len()];
+        let nl = self.run_nonlinear_streaming(plan, |s| {
+            let (Some(w), Ok(())) = (csv.as_deref_mut(), &written) else {
+                return;
+            };
+            row[0] = s.t_s;
+            for i in 0..CONSISTENT_STATES {
+                row[1 + i] = if (3..6).contains(&i) {
+                    s.state[i].to_degrees()
+                } else {
+                    s.state[i]
+                };
+            }
+            row[8] = s.nutation_rad.to_degrees();
+            row[9] = s.delta_e_v;
+            written = w.row(&row);
+        })?;
+        written?;
         let mut linear = run_with_metrics(&self.linear, &self.orbit, &self.config, None, &|_| {})?;
         linear.header.i_deg = self.i_deg;
-        if let Some(w) = csv {
-            let mut row = [0.0; NONLINEAR_COLUMNS.len()];
-            for k in 0..traj.t_s.len() {
-                let s = &traj.states[k];
-                row[0] = traj.t_s[k];
-                for i in 0..CONSISTENT_STATES {
-                    row[1 + i] = if (3..6).contains(&i) {
-                        s[i].to_degrees()
-                    } else {
-                        s[i]
-                    };
-                }
-                row[8] = traj.nutation_rad[k].to_degrees();
-                row[9] = traj.delta_e_v[k];
-                w.row(&row)?;
-            }
-        }
         Ok(StudyResult::Nonlinear {
             nonlinear: Box::new(nl),
             linear,
@@ -523,8 +529,8 @@ impl Study {
         Ok(Recorded { linear, nonlinear })
     }
 
-    /// The nonlinear run of `plan` from [`Self::nonlinear_start`], its header inclination the
-    /// user's degrees.
+    /// The nonlinear run of `plan` from [`Self::nonlinear_start`], its trajectory kept, its
+    /// header inclination the user's degrees.
     fn run_nonlinear(
         &self,
         plan: &NonlinearPlan,
@@ -540,6 +546,26 @@ impl Study {
         )?;
         nl.i_deg = self.i_deg;
         Ok((nl, traj))
+    }
+
+    /// [`Self::run_nonlinear`] handing each sample to `on_sample` instead of keeping them.
+    fn run_nonlinear_streaming(
+        &self,
+        plan: &NonlinearPlan,
+        on_sample: impl FnMut(&NonlinearSample),
+    ) -> Result<NonlinearReport, SimError> {
+        let (x0, xc0) = self.nonlinear_start();
+        let (mut nl, _) = run_nonlinear_measured(
+            &plan.setup,
+            Some(&plan.design),
+            &self.config.input,
+            &x0,
+            &xc0,
+            &plan.run,
+            on_sample,
+        )?;
+        nl.i_deg = self.i_deg;
+        Ok(nl)
     }
 
     /// The nonlinear run's start: the linear twin's closed-loop equilibrium [x, x_C] (which

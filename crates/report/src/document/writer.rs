@@ -68,34 +68,51 @@ pub fn write(doc: &Document, dir: &Path) -> Result<Written, ReportError> {
             .map_or(0, |d| d.as_nanos())
     );
     let tmp = parent.join(format!(".{}.tmp-{unique}", name.to_string_lossy()));
-    let files = match fill(doc, &tmp) {
+    // Registered so that an interrupt (SIGINT/SIGTERM) removes it (`sim::output::temporaries`).
+    sim::output::temporaries::register(&tmp);
+    let placed = fill_and_place(doc, dir, &parent, &tmp, &unique);
+    sim::output::temporaries::release(&tmp);
+    Ok(Written {
+        dir: dir.to_path_buf(),
+        files: placed?,
+    })
+}
+
+/// Fills the temporary directory `tmp` and renames it onto `dir` (an old `dir` is moved aside
+/// first and removed only once the new one is in place).
+fn fill_and_place(
+    doc: &Document,
+    dir: &Path,
+    parent: &Path,
+    tmp: &Path,
+    unique: &str,
+) -> Result<Vec<PathBuf>, ReportError> {
+    let name = dir.file_name().unwrap_or_default();
+    let files = match fill(doc, tmp) {
         Ok(files) => files,
         Err(e) => {
             // Best effort: the error that matters is the one that stopped the run.
-            let _ = std::fs::remove_dir_all(&tmp);
+            let _ = std::fs::remove_dir_all(tmp);
             return Err(e);
         }
     };
     if dir.exists() {
         let old = parent.join(format!(".{}.old-{unique}", name.to_string_lossy()));
         if let Err(e) = std::fs::rename(dir, &old) {
-            let _ = std::fs::remove_dir_all(&tmp);
+            let _ = std::fs::remove_dir_all(tmp);
             return Err(io("rename", dir)(e));
         }
-        if let Err(e) = std::fs::rename(&tmp, dir) {
+        if let Err(e) = std::fs::rename(tmp, dir) {
             let _ = std::fs::rename(&old, dir);
-            let _ = std::fs::remove_dir_all(&tmp);
-            return Err(io("rename", &tmp)(e));
+            let _ = std::fs::remove_dir_all(tmp);
+            return Err(io("rename", tmp)(e));
         }
         std::fs::remove_dir_all(&old).map_err(io("remove", &old))?;
-    } else if let Err(e) = std::fs::rename(&tmp, dir) {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(io("rename", &tmp)(e));
+    } else if let Err(e) = std::fs::rename(tmp, dir) {
+        let _ = std::fs::remove_dir_all(tmp);
+        return Err(io("rename", tmp)(e));
     }
-    Ok(Written {
-        dir: dir.to_path_buf(),
-        files,
-    })
+    Ok(files)
 }
 
 fn io(action: &'static str, path: &Path) -> impl FnOnce(std::io::Error) -> ReportError {

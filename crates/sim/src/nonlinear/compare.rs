@@ -163,21 +163,43 @@ pub struct OscillationFit {
     pub maxima: usize,
 }
 
-/// Interpolated extrema (t, value) of `y` sampled at `t`; `maxima` selects maxima or minima.
-fn extrema(t: &[f64], y: &[f64], maxima: bool) -> Vec<(f64, f64)> {
-    let s = if maxima { 1.0 } else { -1.0 };
-    let mut out = Vec::new();
-    for i in 1..y.len().saturating_sub(1) {
-        let (a, b, c) = (s * y[i - 1], s * y[i], s * y[i + 1]);
-        if b > a && b >= c {
-            // Parabola through three equally spaced samples: vertex offset in steps.
-            let den = a - 2.0 * b + c;
-            let off = if den != 0.0 { 0.5 * (a - c) / den } else { 0.0 };
-            let h = t[i + 1] - t[i];
-            out.push((t[i] + off * h, s * (b - 0.25 * (a - c) * off)));
+/// Interpolated extrema of a uniformly sampled signal, found as the samples arrive: what
+/// [`fit_oscillation`] needs, kept at two points per oscillation period instead of every sample.
+///
+/// A sample b between neighbours a, c with b > a and b ≥ c (for minima on −y) is an extremum;
+/// its time and value are the vertex of the parabola through the three samples.
+#[derive(Debug, Clone, Default)]
+pub struct OscillationTracker {
+    window: [(f64, f64); 3],
+    seen: usize,
+    maxima: Vec<(f64, f64)>,
+    minima: Vec<(f64, f64)>,
+}
+
+impl OscillationTracker {
+    /// Adds the sample y(t) (times increasing, equally spaced).
+    pub fn push(&mut self, t: f64, y: f64) {
+        self.window = [self.window[1], self.window[2], (t, y)];
+        self.seen += 1;
+        if self.seen < 3 {
+            return;
+        }
+        let [(_, a), (tb, b), (tc, c)] = self.window;
+        for (s, out) in [(1.0, &mut self.maxima), (-1.0, &mut self.minima)] {
+            let (a, b, c) = (s * a, s * b, s * c);
+            if b > a && b >= c {
+                // Parabola through three equally spaced samples: vertex offset in steps.
+                let den = a - 2.0 * b + c;
+                let off = if den != 0.0 { 0.5 * (a - c) / den } else { 0.0 };
+                out.push((tb + off * (tc - tb), s * (b - 0.25 * (a - c) * off)));
+            }
         }
     }
-    out
+
+    /// The fit of the samples so far ([`fit_oscillation`]).
+    pub fn fit(&self) -> Option<OscillationFit> {
+        fit_extrema(&self.maxima, &self.minima)
+    }
 }
 
 /// Oscillation amplitudes below this fraction of the largest one are not fitted: a decayed
@@ -189,12 +211,19 @@ pub const FIT_AMPLITUDE_FLOOR: f64 = 1e-6;
 /// amplitude below [`FIT_AMPLITUDE_FLOOR`] of the largest; `None` with fewer than three usable
 /// maxima.
 pub fn fit_oscillation(t: &[f64], y: &[f64]) -> Option<OscillationFit> {
-    let maxima = extrema(t, y, true);
-    let minima = extrema(t, y, false);
+    let mut tracker = OscillationTracker::default();
+    for (t, y) in t.iter().zip(y) {
+        tracker.push(*t, *y);
+    }
+    tracker.fit()
+}
+
+/// The fit of the interpolated `maxima` and `minima` (t, value), in time order.
+fn fit_extrema(maxima: &[(f64, f64)], minima: &[(f64, f64)]) -> Option<OscillationFit> {
     // Pair each maximum with the next minimum: (time of the maximum, mid time, amplitude).
     let mut pairs = Vec::new();
     let mut j = 0;
-    for &(tm, vm) in &maxima {
+    for &(tm, vm) in maxima {
         while j < minima.len() && minima[j].0 < tm {
             j += 1;
         }

@@ -7,11 +7,15 @@
 //! the nonlinear model too: an impulse leaves the attitude unchanged). Discontinuities of the
 //! doublet are stepped over by DOP853's error control (rejections), not hit exactly.
 
-use super::compare::{OscillationFit, fit_oscillation};
+use super::compare::{OscillationFit, OscillationTracker};
 use super::plant::NonlinearSetup;
-use super::run::{NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear_from};
+use super::run::{
+    NonlinearIntegrator, NonlinearRun, NonlinearSample, NonlinearTrajectory,
+    simulate_nonlinear_each,
+};
 use crate::SimError;
 use crate::closed_loop::report::AllAngles;
+use crate::integrate::Stats;
 use crate::metrics::{AngleTracker, MetricsConfig, Pointing};
 use design::Loop;
 use model::states::{CONSISTENT_STATES, DELTA_E, P, PHI, PSI, THETA};
@@ -58,7 +62,7 @@ pub struct NonlinearReport {
 }
 
 /// Runs `setup` closed by `lp` from the linear-model state `x0` and compensator state `xc0`
-/// ([`simulate_nonlinear_from`]) under `input`, and measures it.
+/// ([`super::simulate_nonlinear_from`]) under `input`, and measures it, keeping the trajectory.
 pub fn run_nonlinear_report(
     setup: &NonlinearSetup,
     lp: Option<&Loop>,
@@ -67,6 +71,35 @@ pub fn run_nonlinear_report(
     xc0: &[f64],
     run: &NonlinearRun,
 ) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
+    let mut traj = NonlinearTrajectory {
+        t_s: Vec::new(),
+        states: Vec::new(),
+        nutation_rad: Vec::new(),
+        delta_e_v: Vec::new(),
+        stats: Stats::default(),
+    };
+    let (report, stats) = run_nonlinear_measured(setup, lp, input, x0, xc0, run, |s| {
+        traj.t_s.push(s.t_s);
+        traj.states.push(s.state);
+        traj.nutation_rad.push(s.nutation_rad);
+        traj.delta_e_v.push(s.delta_e_v);
+    })?;
+    traj.stats = stats;
+    Ok((report, traj))
+}
+
+/// [`run_nonlinear_report`] measuring as the samples arrive and handing each to `on_sample`
+/// (a CSV writer, say) instead of keeping the trajectory: memory stays constant whatever the
+/// run length (the nutation fit keeps only the roll rate's extrema, [`OscillationTracker`]).
+pub fn run_nonlinear_measured(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    input: &ReferenceInput,
+    x0: &SVector<f64, CONSISTENT_STATES>,
+    xc0: &[f64],
+    run: &NonlinearRun,
+    mut on_sample: impl FnMut(&NonlinearSample),
+) -> Result<(NonlinearReport, Stats), SimError> {
     input.validate()?;
     let b = ConsistentModel::with_angles(setup.model.params(), setup.sequence.into()).b();
     let area = input.impulse_area_v_s();
@@ -74,23 +107,35 @@ pub fn run_nonlinear_report(
     for i in 0..CONSISTENT_STATES {
         start[i] += b[(i, DELTA_E)] * area;
     }
-    let traj = simulate_nonlinear_from(setup, lp, |t| input.value_at(t), &start, xc0, run)?;
     let cfg = MetricsConfig::new(run.duration_s);
     let mut trackers = [
         AngleTracker::new(cfg),
         AngleTracker::new(cfg),
         AngleTracker::new(cfg),
     ];
-    for (t, s) in traj.t_s.iter().zip(&traj.states) {
-        for (tr, idx) in trackers.iter_mut().zip([PHI, THETA, PSI]) {
-            tr.push(*t, s[idx].to_degrees());
-        }
-    }
+    let mut nutation = OscillationTracker::default();
+    let (mut nut_max, mut nut_final) = (0.0f64, 0.0);
+    let stats = simulate_nonlinear_each(
+        setup,
+        lp,
+        |t| input.value_at(t),
+        &start,
+        xc0,
+        run,
+        |s| {
+            for (tr, idx) in trackers.iter_mut().zip([PHI, THETA, PSI]) {
+                tr.push(s.t_s, s.state[idx].to_degrees());
+            }
+            nutation.push(s.t_s, s.state[P]);
+            nut_max = nut_max.max(s.nutation_rad);
+            nut_final = s.nutation_rad;
+            on_sample(s);
+        },
+    )?;
     let [phi, theta, psi] = trackers.map(|t| t.finish());
     let pointing = Pointing::from_metrics(&phi, &theta);
     let diverged = phi.diverged || theta.diverged || psi.diverged;
     let orbit = &setup.orbit;
-    let nut_max = traj.nutation_rad.iter().fold(0.0f64, |a, v| a.max(*v));
     let report = NonlinearReport {
         model: ModelId::Nonlinear,
         loop_name: lp.map_or("open loop".to_string(), |l| l.name().to_string()),
@@ -100,19 +145,14 @@ pub fn run_nonlinear_report(
         duration_s: run.duration_s,
         dt_s: run.output_step_s,
         integrator: run.integrator,
-        n_steps: traj.stats.n_accepted,
-        n_rhs: traj.stats.n_rhs,
-        nutation: fit_oscillation(&traj.t_s, &traj.series(P)),
+        n_steps: stats.n_accepted,
+        n_rhs: stats.n_rhs,
+        nutation: nutation.fit(),
         nutation_angle_max_deg: nut_max.to_degrees(),
-        nutation_angle_final_deg: traj
-            .nutation_rad
-            .last()
-            .copied()
-            .unwrap_or(0.0)
-            .to_degrees(),
+        nutation_angle_final_deg: nut_final.to_degrees(),
         angles: AllAngles { phi, theta, psi },
         pointing,
         diverged,
     };
-    Ok((report, traj))
+    Ok((report, stats))
 }

@@ -123,6 +123,46 @@ pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
     xc0: &[f64],
     run: &NonlinearRun,
 ) -> Result<NonlinearTrajectory, SimError> {
+    let mut traj = NonlinearTrajectory {
+        t_s: Vec::new(),
+        states: Vec::new(),
+        nutation_rad: Vec::new(),
+        delta_e_v: Vec::new(),
+        stats: Stats::default(),
+    };
+    traj.stats = simulate_nonlinear_each(setup, lp, reference, x0, xc0, run, |s| {
+        traj.t_s.push(s.t_s);
+        traj.states.push(s.state);
+        traj.nutation_rad.push(s.nutation_rad);
+        traj.delta_e_v.push(s.delta_e_v);
+    })?;
+    Ok(traj)
+}
+
+/// One output sample of a nonlinear run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NonlinearSample {
+    /// Time, s.
+    pub t_s: f64,
+    /// [p q r φ θ ψ δΩ] (rad/s, rad).
+    pub state: [f64; CONSISTENT_STATES],
+    /// Nutation angle atan(|H_⊥|/H_y), rad.
+    pub nutation_rad: f64,
+    /// Armature-voltage deviation δe, V.
+    pub delta_e_v: f64,
+}
+
+/// [`simulate_nonlinear_from`] handing each output sample to `on_sample` as it is computed
+/// instead of keeping the trajectory: memory stays constant whatever the run length.
+pub fn simulate_nonlinear_each<F: Fn(f64) -> f64 + Clone>(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    reference: F,
+    x0: &SVector<f64, CONSISTENT_STATES>,
+    xc0: &[f64],
+    run: &NonlinearRun,
+    mut on_sample: impl FnMut(&NonlinearSample),
+) -> Result<Stats, SimError> {
     if !(run.duration_s.is_finite() && run.duration_s > 0.0) {
         return Err(SimError::InvalidArgument {
             what: "duration_s",
@@ -160,25 +200,19 @@ pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
         lp.map(RealisedCompensator::new).transpose()?,
         reference,
     );
-    let mut traj = NonlinearTrajectory {
-        t_s: Vec::new(),
-        states: Vec::new(),
-        nutation_rad: Vec::new(),
-        delta_e_v: Vec::new(),
-        stats: Stats::default(),
-    };
     let mut out_cache = OrbitCache::new(setup.orbit, setup.frame);
     let mut record = |t: f64, x: &[f64]| {
         let plant = plant_state(x);
         let orbit = *out_cache.at(t);
         let lin = setup.model.linear_state(&plant, &orbit, setup.sequence);
-        let mut s = [0.0; CONSISTENT_STATES];
-        s.copy_from_slice(lin.as_slice());
-        traj.t_s.push(t);
-        traj.states.push(s);
-        traj.nutation_rad
-            .push(setup.model.nutation_angle_rad(&plant));
-        traj.delta_e_v.push(probe.delta_e_v(t, x));
+        let mut state = [0.0; CONSISTENT_STATES];
+        state.copy_from_slice(lin.as_slice());
+        on_sample(&NonlinearSample {
+            t_s: t,
+            state,
+            nutation_rad: setup.model.nutation_angle_rad(&plant),
+            delta_e_v: probe.delta_e_v(t, x),
+        });
     };
     let stats = match run.integrator {
         NonlinearIntegrator::Rk4 { step_s } => {
@@ -214,6 +248,5 @@ pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
             )?
         }
     };
-    traj.stats = stats;
-    Ok(traj)
+    Ok(stats)
 }
