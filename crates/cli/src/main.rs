@@ -28,7 +28,14 @@ fn main() -> ExitCode {
         Err(e) => {
             use std::io::Write;
             // A closed standard error cannot be reported anywhere: ignore that failure.
-            let _ = writeln!(std::io::stderr(), "error: {e:#}");
+            // Messages echo user text (a value from a file, a file name): escape control
+            // characters so that nothing can rewrite the terminal.
+            let message = format!("{e:#}");
+            let _ = writeln!(
+                std::io::stderr(),
+                "error: {}",
+                scenario::text::escape_control_keep_lines(&message)
+            );
             ExitCode::from(2)
         }
     }

@@ -33,6 +33,18 @@ pub fn complex_list(v: &[lti::Complex64]) -> String {
         .join(", ")
 }
 
+/// Zeros or poles with every digit of their f64 (shortest round-trip form): what a design prints
+/// so that its parameters, pasted into a scenario, reproduce its poles exactly.
+pub fn exact_complex_list(v: &[lti::Complex64]) -> String {
+    v.iter()
+        .map(|z| match z.im {
+            0.0 => format!("{}", z.re),
+            im => format!("{}{:+}j", z.re, im),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// Standard output was closed by its reader (`dualspin … | head`): the command ends quietly,
 /// as Unix tools do ([`crate::main`]).
 #[derive(Debug, thiserror::Error)]

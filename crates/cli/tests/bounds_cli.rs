@@ -61,3 +61,21 @@ fn unbounded_work_is_refused_before_it_starts() {
         "--e × --i-deg",
     );
 }
+
+#[test]
+fn zoom_windows_f64_cannot_draw_are_refused() {
+    let svg = std::env::temp_dir().join(format!("dualspin-zoom-{}.svg", std::process::id()));
+    let svg = svg.to_str().unwrap();
+    for zoom in [
+        "-1e308,1e308,-1,1",
+        "1e300,1.0000000000000001e300,-1,1",
+        "0,1e-300,-1,1",
+        "-1,1,5,5.0000000000001",
+    ] {
+        refused(
+            &["rlocus", "--loop", "lateral", "--svg", svg, "--zoom", zoom],
+            "--zoom",
+        );
+    }
+    assert!(!std::path::Path::new(svg).exists(), "nothing written");
+}

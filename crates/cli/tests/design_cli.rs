@@ -78,7 +78,7 @@ fn tables_by_default() {
     let out = dualspin(&["design", "--loop", "directional"]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("paper's design: K = 3.0000e5"), "{text}");
+    assert!(text.contains("paper's design: K = 300000,"), "{text}");
     assert!(text.contains("UNSTABLE"), "{text}");
 }
 

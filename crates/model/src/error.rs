@@ -34,6 +34,25 @@ pub enum DualspinError {
         /// The determinant found, kg²·m⁴.
         delta_kgm4: f64,
     },
+    /// The vehicle's principal moments of inertia break the triangle inequality (each at most
+    /// the sum of the other two): no rigid body has them.
+    #[error(
+        "the vehicle's principal moments of inertia {moments_kgm2:?} kg·m² (from jx_kgm2, iy_platform_kgm2 + is_rotor_kgm2, jz_kgm2 and iyz_platform_kgm2) break the triangle inequality (each must be at most the sum of the other two): no rigid body has them"
+    )]
+    NotARigidBody {
+        /// The principal moments, ascending, kg·m².
+        moments_kgm2: [f64; 3],
+    },
+    /// A parameter outside the range where the models and their integrators mean something.
+    #[error("{what}: expected {expected}, found {value}")]
+    OutOfRange {
+        /// Which parameter (field name, with units).
+        what: &'static str,
+        /// The accepted range and why.
+        expected: &'static str,
+        /// The value found.
+        value: f64,
+    },
     /// An identification step of [`crate::identify`] divided by a printed number that is zero.
     #[error("identification step `{step}` divides by a zero coefficient")]
     Unidentifiable {

@@ -100,6 +100,28 @@ pub struct PhysicalParams {
     values: ParamValues,
 }
 
+/// Largest rotor rate relative to the platform accepted, rad/s: ten times the HS-376 class's
+/// 5.8 rad/s (55 rpm) rounded; beyond it the nutation frequency (≈ I_S Ω_R0/√(J_x J_z)) passes
+/// 30 rad/s, where the scenario's output steps and the report's runs no longer resolve it.
+pub const MAX_ROTOR_RATE_RAD_S: f64 = 50.0;
+
+/// The vehicle's principal moments of inertia, ascending: the eigenvalues of the total inertia
+/// in body axes (x roll, y spin, z yaw), diag(J_x, I_Y + I_S, J_z) with the product I_YZ
+/// coupling y and z (the rotor is axisymmetric about y, so it adds I_S to the y moment only).
+pub fn principal_moments_kgm2(v: &ParamValues) -> [f64; 3] {
+    let (iy, jz, iyz) = (
+        v.iy_platform_kgm2 + v.is_rotor_kgm2,
+        v.jz_kgm2,
+        v.iyz_platform_kgm2,
+    );
+    // The y–z block's eigenvalues in closed form.
+    let mean = 0.5 * (iy + jz);
+    let half = (0.25 * (iy - jz).powi(2) + iyz * iyz).sqrt();
+    let mut m = [v.jx_kgm2, mean - half, mean + half];
+    m.sort_by(f64::total_cmp);
+    m
+}
+
 impl PhysicalParams {
     /// Validates `values`, naming the first bad field.
     pub fn new(values: ParamValues) -> Result<Self, DualspinError> {
@@ -146,6 +168,17 @@ impl PhysicalParams {
         let delta_kgm4 = v.iy_platform_kgm2 * v.jz_kgm2 - v.iyz_platform_kgm2.powi(2);
         if delta_kgm4 <= 0.0 {
             return Err(DualspinError::InertiaNotPositiveDefinite { delta_kgm4 });
+        }
+        let moments_kgm2 = principal_moments_kgm2(v);
+        if moments_kgm2[2] > (moments_kgm2[0] + moments_kgm2[1]) * (1.0 + 1e-12) {
+            return Err(DualspinError::NotARigidBody { moments_kgm2 });
+        }
+        if v.rotor_rate_rel_platform_rad_s.abs() > MAX_ROTOR_RATE_RAD_S {
+            return Err(DualspinError::OutOfRange {
+                what: "rotor_rate_rel_platform_rad_s",
+                expected: "a rotor rate of at most 50 rad/s in magnitude relative to the platform (HS-376 class: 50-55 rpm = 5.2-5.8 rad/s)",
+                value: v.rotor_rate_rel_platform_rad_s,
+            });
         }
         Ok(Self { values })
     }

@@ -18,14 +18,15 @@ fn config() -> Config {
 
 prop_compose! {
     /// Random vehicles around the reconstructed set: every inertia within a factor ~3, I_YZ
-    /// small enough that Δ > 0, either rotor sense, orbit rate up to LEO values.
-    fn vehicle()(
+    /// small enough that Δ > 0, either rotor sense, orbit rate up to LEO values; candidates
+    /// that are no rigid body (triangle inequality) are filtered out by [`vehicle`].
+    fn vehicle_candidate()(
         jx in 0.5f64..3.0, jz in 0.5f64..3.0, iy in 0.1f64..1.0, is in 0.2f64..2.0,
         iyz_frac in -0.9f64..0.9, omega in prop_oneof![-10.0f64..-1.0, 1.0f64..10.0],
         b in 1e-5f64..1e-3, k in 0.0f64..1e-3, n0 in 0.0f64..1.2e-3,
         gx in -1e-6f64..1e-6, gy in -1e-6f64..1e-6, gz in -1e-6f64..1e-6,
-    ) -> PhysicalParams {
-        PhysicalParams::new(ParamValues {
+    ) -> Option<PhysicalParams> {
+        match PhysicalParams::new(ParamValues {
             jx_kgm2: jx,
             jz_kgm2: jz,
             iy_platform_kgm2: iy,
@@ -36,9 +37,16 @@ prop_compose! {
             motor_damping_nms_per_rad: k,
             paper_gg: GravityGradientCoeffs { gx_nm_per_rad: gx, gy_nm_per_rad: gy, gz_nm_per_rad: gz },
             mean_motion_rad_s: n0,
-        })
-        .expect("the strategy only builds valid parameters (|iyz_frac| < 1 keeps Δ > 0)")
+        }) {
+            Ok(p) => Some(p),
+            Err(model::DualspinError::NotARigidBody { .. }) => None,
+            Err(e) => panic!("the strategy only builds valid parameters (|iyz_frac| < 1 keeps Δ > 0): {e}"),
+        }
     }
+}
+
+fn vehicle() -> impl Strategy<Value = PhysicalParams> {
+    vehicle_candidate().prop_filter_map("a rigid body (triangle inequality)", |p| p)
 }
 
 proptest! {

@@ -82,6 +82,9 @@ pub enum ReferenceInput {
     },
 }
 
+/// Largest input CSV file read, bytes (256 MiB: about 8 million `t,value` lines).
+pub const MAX_CSV_BYTES: u64 = 256 << 20;
+
 impl ReferenceInput {
     /// Checks the parameters: finite amplitudes, a positive doublet width, sorted finite samples.
     pub fn validate(&self) -> Result<(), ScenarioError> {
@@ -136,15 +139,30 @@ impl ReferenceInput {
         }
     }
 
-    /// Reads `t,value` samples from a CSV file: one sample per line, blank lines and lines
+    /// Reads `t,value` samples from a CSV file (at most [`MAX_CSV_BYTES`]): one sample per line, blank lines and lines
     /// starting with `#` skipped, and a first line that does not parse as numbers taken as a
     /// header.
     pub fn from_csv_file(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::InputIo {
+        let io = |reason: String| ScenarioError::InputIo {
             path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
-        let p = path.display().to_string();
+            reason,
+        };
+        // Bounded before reading: a file larger than this is no input signal but a mistake.
+        let len = std::fs::metadata(path)
+            .map_err(|e| io(e.to_string()))?
+            .len();
+        if len > MAX_CSV_BYTES {
+            return Err(io(format!(
+                "the file has {len} bytes, more than the {MAX_CSV_BYTES} an input signal may have (about 8 million samples)"
+            )));
+        }
+        let text = std::fs::read_to_string(path).map_err(|e| io(e.to_string()))?;
+        Self::from_csv_text(&text, &path.display().to_string())
+    }
+
+    /// [`Self::from_csv_file`] on the file's text; errors name `path`.
+    pub fn from_csv_text(text: &str, path: &str) -> Result<Self, ScenarioError> {
+        let p = path.to_string();
         let mut samples = Vec::new();
         for (i, line) in text.lines().enumerate() {
             let line = line.trim();

@@ -15,6 +15,7 @@ mod orbit;
 mod parse;
 mod plants;
 pub mod reader;
+pub mod text;
 mod types;
 
 pub use error::ScenarioError;

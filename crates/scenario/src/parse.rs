@@ -13,7 +13,8 @@ use model::paper_form::PaperElements;
 use model::params::{GravityGradientCoeffs, ParamValues, PhysicalParams};
 
 pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
-    let name = root.opt_str("name")?.unwrap_or("unnamed").to_string();
+    // Control characters are escaped once here, so no output can be rewritten by the name.
+    let name = crate::text::escape_control(root.opt_str("name")?.unwrap_or("unnamed")).into_owned();
     let orbit = match root.opt_section("orbit")? {
         Some(s) => orbit(&s)?,
         None => DEFAULT_ORBIT,
@@ -112,6 +113,30 @@ fn paper_elements(s: &Section) -> Result<PaperElements, ScenarioError> {
         b21: s.f64("b21")?,
         b31: s.f64("b31")?,
     };
+    // The printed elements are at most 4.03 in magnitude (a31); an entry beyond 1e3 puts plant
+    // poles past 1e3 rad/s, where no output step of a run resolves them and the eigenvalue and
+    // singular-value routines lose their accuracy (1e308 fails inside them).
+    for (key, v) in [
+        ("a13", e.a13),
+        ("a14", e.a14),
+        ("a21", e.a21),
+        ("a22", e.a22),
+        ("a23", e.a23),
+        ("a25", e.a25),
+        ("a31", e.a31),
+        ("a32", e.a32),
+        ("a33", e.a33),
+        ("a35", e.a35),
+        ("b21", e.b21),
+        ("b31", e.b31),
+    ] {
+        s.check(
+            key,
+            v,
+            v.abs() <= 1e3,
+            "a magnitude of at most 1e3 (the printed entries are at most 4.03)",
+        )?;
+    }
     s.finish()?;
     Ok(e)
 }
@@ -138,6 +163,12 @@ fn physical(s: &Section, mean_motion_rad_s: f64) -> Result<PhysicalParams, Scena
         paper_gg,
         mean_motion_rad_s,
     };
+    s.check(
+        "motor_damping_nms_per_rad",
+        values.motor_damping_nms_per_rad,
+        values.motor_damping_nms_per_rad > 0.0,
+        "a damping > 0 (a motor with back-EMF: the nonlinear model splits k into it)",
+    )?;
     s.finish()?;
     // PhysicalParams names the field it rejects; prefix it with the section's path.
     PhysicalParams::new(values).map_err(|e| ScenarioError::Model {
@@ -169,6 +200,14 @@ fn orbit(s: &Section) -> Result<OrbitSpec, ScenarioError> {
         (0.0..=180.0).contains(&o.i_deg),
         "0 <= i_deg <= 180",
     )?;
+    for (key, v) in [
+        ("raan_deg", o.raan_deg),
+        ("argp_deg", o.argp_deg),
+        ("mean_anomaly_deg", o.mean_anomaly_deg),
+    ] {
+        s.check(key, v, v.abs() <= 360.0, "an angle in [-360, 360] deg")?;
+    }
+    crate::orbit::check_flyable(&s.field("period_s"), period_s, e)?;
     s.finish()?;
     Ok(o)
 }

@@ -228,7 +228,18 @@ impl Study {
         if !(i_deg.is_finite() && (0.0..=180.0).contains(&i_deg)) {
             return Err(invalid("i_deg", "an inclination in [0, 180] deg", i_deg));
         }
-        let orbit = scenario.orbit_at(e, i_deg)?;
+        // An orbit the override makes unflyable (perigee below the surface) names the override.
+        let orbit = scenario
+            .orbit_at(e, i_deg)
+            .map_err(|err| match (err, o.e) {
+                (
+                    scenario::ScenarioError::OutOfRange {
+                        expected, found, ..
+                    },
+                    Some(_),
+                ) => invalid("e", expected, found),
+                (err, _) => err.into(),
+            })?;
         let model = o.model.unwrap_or(ModelId::PaperEq6);
         let frame = o.frame.unwrap_or(ReferenceFrame::Equatorial);
         let mut spec = scenario.loops.of(loop_id).clone();

@@ -10,7 +10,7 @@
 //! ways.
 
 use crate::output::out;
-use crate::output::{complex, complex_list, num, zeta};
+use crate::output::{complex, complex_list, exact_complex_list, num, zeta};
 use anyhow::{Context, Result, bail};
 use design::paper_designs::{PaperDesign, paper_design, sweep_zeros_for};
 use design::tune::evaluate::{Criterion, DesignEvaluation};
@@ -129,11 +129,12 @@ fn verdict(v: &Verdict) -> String {
 fn compensator(e: &DesignEvaluation) -> String {
     let c = &e.compensator;
     format!(
+        // Every digit: the printed design reproduces its own poles (a 5-digit gain does not).
         "K = {}, zeros [{}], poles [{}]  (root-locus k = {})",
-        num(c.gain()),
-        complex_list(c.zeros()),
-        complex_list(c.poles()),
-        num(e.root_locus_gain)
+        c.gain(),
+        exact_complex_list(c.zeros()),
+        exact_complex_list(c.poles()),
+        e.root_locus_gain
     )
 }
 

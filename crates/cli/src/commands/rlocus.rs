@@ -48,10 +48,27 @@ pub fn parse_zoom(s: &str) -> Result<Window> {
             v.len()
         );
     }
-    Window::new(v[0], v[1], v[2], v[3]).with_context(|| {
+    let w = Window::new(v[0], v[1], v[2], v[3]).with_context(|| {
         format!("--zoom: need finite bounds with RE_MIN < RE_MAX and IM_MIN < IM_MAX, found `{s}`")
-    })
+    })?;
+    // A figure's ticks and clipping need a window that f64 resolves: bounds within 1e6 rad/s
+    // (the loci here span 1e-13..26 rad/s) and each side at least 1e-9 of its largest bound
+    // (and 1e-12 rad/s), so that a tick step is many ulps wide.
+    for (axis, lo, hi) in [("RE", w.x_min, w.x_max), ("IM", w.y_min, w.y_max)] {
+        if lo.abs().max(hi.abs()) > ZOOM_LIMIT {
+            bail!("--zoom: {axis} bounds must lie within ±{ZOOM_LIMIT:e} rad/s, found `{s}`");
+        }
+        if hi - lo < (1e-9 * lo.abs().max(hi.abs())).max(1e-12) {
+            bail!(
+                "--zoom: the {axis} side {lo:e}..{hi:e} is too narrow to draw: give at least 1e-9 of its largest bound (and 1e-12 rad/s)"
+            );
+        }
+    }
+    Ok(w)
 }
+
+/// Largest |bound| of a `--zoom` window, rad/s.
+const ZOOM_LIMIT: f64 = 1e6;
 
 /// Runs the command.
 pub fn run(scenario: &Scenario, req: &Request<'_>) -> Result<()> {

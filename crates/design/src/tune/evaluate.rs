@@ -220,12 +220,24 @@ pub fn measures(movable: &[Complex64]) -> Measures {
     m
 }
 
+/// The stability margin every tuned design keeps, 1/s: each pole the criterion measures has
+/// Re λ ≤ −1e-6 1/s (amplitude e-folding within 11.6 days, 139 of the paper's orbits). Without
+/// it the damping optimum of the directional loop sat on the boundary (its slow pair crossing at
+/// K = 90173.8868, the optimum at Re λ = +9.9e-13), unstable once printed and rounded.
+pub const DESIGN_MARGIN_PER_S: f64 = 1e-6;
+
 /// The value a search maximises (module docs, "Search score"); `−∞` when the criterion has no
 /// mode to measure.
 pub fn score(movable: &[Complex64], criterion: Criterion) -> f64 {
     let m = measures(movable);
+    // A design must keep every measured pole at least DESIGN_MARGIN_PER_S left of the
+    // imaginary axis: one closer (or across) scores below every design that does, so that no
+    // optimum sits on the stability boundary (where the printed, rounded design is unstable).
     let penalised = |value: Option<f64>, max_re: Option<f64>| match (value, max_re) {
-        (Some(_), Some(s)) if s > MARGINAL_TOL => -1.0 - s / (1.0 + s),
+        (Some(_), Some(s)) if s > -DESIGN_MARGIN_PER_S => {
+            let excess = s + DESIGN_MARGIN_PER_S;
+            -1.0 - excess / (1.0 + excess)
+        }
         (Some(v), _) => v,
         (None, _) => f64::NEG_INFINITY,
     };

@@ -4,8 +4,17 @@
 //! feedback → φ_S (lateral), q or θ → θ_S (longitudinal), r or ψ → ψ_S (directional). All three
 //! angles are tracked, so the pointing errors (roll → N–S, pitch → E–W; yaw is not one) and the
 //! divergence of any angle come from every run.
+//!
+//! # Metric resolution
+//! The metrics do not depend on the output step: they are taken on a grid of step
+//! `dt / m` with `m = ⌈dt / h⌉`, `h = 0.3 / ω_max` and ω_max the largest |λ| of the nominal
+//! closed loop, so the fastest mode is sampled at least 2π/0.3 ≈ 21 times per period (a sampled
+//! peak within 1 − cos(π/21) = 1.1 % of the true one), while the CSV keeps one row per output
+//! step. The fine grid is capped at [`MAX_METRIC_SAMPLES`] samples per run (then `m` is smaller
+//! and [`RunReport::metrics_step_s`] says which step was used). At the default 0.01 s output
+//! step every loop here has m = 1 (ω_max ≤ 26 rad/s).
 
-use super::{ClosedLoop, RunConfig, RunInfo, simulate};
+use super::{ClosedLoop, RunConfig, RunInfo, Sample, simulate};
 use crate::SimError;
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig, Pointing};
 use crate::output::CsvWriter;
@@ -59,6 +68,28 @@ pub struct AllAngles {
     pub psi: AngleMetrics,
 }
 
+/// Largest number of samples the metrics grid of one run may have (module docs).
+pub const MAX_METRIC_SAMPLES: f64 = 2e8;
+
+/// Largest metric step relative to the fastest mode's time scale 1/ω_max (module docs), rad.
+const METRIC_STEP_RAD: f64 = 0.3;
+
+/// The number of metric samples per output step for `cl` at `cfg` (module docs).
+pub fn metric_substeps(cl: &ClosedLoop, cfg: &RunConfig) -> u64 {
+    let omega_max = cl
+        .nominal()
+        .poles()
+        .map(|p| p.iter().fold(0.0f64, |a, z| a.max(z.norm())))
+        .unwrap_or(0.0);
+    if !(omega_max.is_finite() && omega_max > 0.0) {
+        return 1;
+    }
+    let wanted = (cfg.dt_s * omega_max / METRIC_STEP_RAD).ceil().max(1.0);
+    let outputs = (cfg.duration_s / cfg.dt_s).floor() + 1.0;
+    let allowed = (MAX_METRIC_SAMPLES / outputs).floor().max(1.0);
+    wanted.min(allowed) as u64
+}
+
 /// A finished run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RunReport {
@@ -69,8 +100,10 @@ pub struct RunReport {
     /// Whether the run diverged: any of the three angles diverged ([`AngleMetrics::diverged`];
     /// a loop can hold its own angle while another runs away) or the integration failed.
     pub diverged: bool,
-    /// Samples emitted.
+    /// Samples emitted (output rows).
     pub samples: u64,
+    /// Step of the grid the metrics were taken on, s (module docs, "Metric resolution").
+    pub metrics_step_s: f64,
     /// The integrator and its work.
     pub integrator: super::IntegratorInfo,
     /// Why the run ended early, if it did.
@@ -171,11 +204,27 @@ pub fn run_with_metrics(
     let np = cl.n_plant_states();
     let mut row = vec![0.0; csv_columns(cl).len()];
     let mut csv_error: Option<SimError> = None;
-    let info: RunInfo = simulate(cl, orbit, cfg, |s| {
+    // Metrics on the fine grid, one output row every `sub` samples (module docs).
+    let sub = metric_substeps(cl, cfg);
+    let fine = RunConfig {
+        dt_s: cfg.dt_s / sub as f64,
+        ..cfg.clone()
+    };
+    let mut rows = 0u64;
+    let mut info: RunInfo = simulate(cl, orbit, &fine, |s| {
         let deg = |i: usize| s.z[i].to_degrees();
         trackers[0].push(s.t_s, deg(PHI));
         trackers[1].push(s.t_s, deg(THETA));
         trackers[2].push(s.t_s, deg(PSI));
+        if !s.index.is_multiple_of(sub) {
+            return;
+        }
+        let s = &Sample {
+            index: s.index / sub,
+            t_s: (s.index / sub) as f64 * cfg.dt_s,
+            ..*s
+        };
+        rows += 1;
         if let Some(w) = csv.as_deref_mut()
             && csv_error.is_none()
         {
@@ -200,6 +249,8 @@ pub fn run_with_metrics(
         }
     })?;
     debug_assert!(np <= cl.n_states());
+    info.samples = rows;
+    info.integrator.output_step_s = cfg.dt_s;
     if let Some(e) = csv_error {
         return Err(e);
     }
@@ -215,6 +266,7 @@ pub fn run_with_metrics(
         diverged: phi.diverged || theta.diverged || psi.diverged || info.failure.is_some(),
         metrics,
         samples: info.samples,
+        metrics_step_s: fine.dt_s,
         integrator: info.integrator,
         failure: info.failure,
         pointing: Pointing::from_metrics(&phi, &theta),
