@@ -220,10 +220,12 @@ pub fn measures(movable: &[Complex64]) -> Measures {
     m
 }
 
-/// The stability margin every tuned design keeps, 1/s: each pole the criterion measures has
-/// Re λ ≤ −1e-6 1/s (amplitude e-folding within 11.6 days, 139 of the paper's orbits). Without
-/// it the damping optimum of the directional loop sat on the boundary (its slow pair crossing at
-/// K = 90173.8868, the optimum at Re λ = +9.9e-13), unstable once printed and rounded.
+/// The stability margin the tuner asks of every pole a criterion measures, 1/s: a measured pole
+/// with Re λ > −1e-6 1/s (amplitude e-folding slower than 11.6 days, 139 of the paper's orbits)
+/// scores below every design that keeps all measured poles left of it. Slow modes that are not
+/// unstable are not measured by the damping criteria (the consistent model's orbital pair ±j n0
+/// sits on the axis whatever a δe loop does, docs/physics.md §5), so a slow pair that crosses
+/// the axis can still end within the margin: the verdict and the printed poles say so.
 pub const DESIGN_MARGIN_PER_S: f64 = 1e-6;
 
 /// The value a search maximises (module docs, "Search score"); `−∞` when the criterion has no
