@@ -165,3 +165,15 @@ fn control_characters_in_scenario_strings_are_escaped_in_every_output() {
     assert!(!err.contains('\u{1b}') && !err.contains('\u{7}'), "{err}");
     std::fs::remove_file(path).unwrap();
 }
+
+#[test]
+fn a_compensator_beyond_the_verified_order_is_refused() {
+    let poles = format!("[{}]", vec!["-1.0"; 50].join(", "));
+    check_refuses(
+        "order",
+        "loops.lateral",
+        "poles",
+        &poles,
+        &["loops.lateral", "at most 20 poles"],
+    );
+}

@@ -25,6 +25,11 @@ use serde::Serialize;
 /// Poles with `|Re λ|` at most this (1/s) are marginal (module docs).
 pub const MARGINAL_TOL: f64 = 1e-12;
 
+/// Largest characteristic residual `|1 + L|/(1 + |L|)` of a closed-loop pole taken as verified
+/// ([`Loop::characteristic_residual`]): the eigenvalues of a well-scaled closed loop give
+/// 1e-12 and better here; a pole off by 1e-6 relative to its branch's sensitivity is noise.
+pub const POLE_RESIDUAL_TOL: f64 = 1e-6;
+
 /// Why a closed-loop pole is not stable.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(rename_all = "snake_case", tag = "kind")]
@@ -70,6 +75,11 @@ pub struct ClosedLoop {
     pub flagged: Vec<FlaggedPole>,
     /// The smallest damping ratio among the oscillatory poles (the nutation modes).
     pub min_oscillatory_damping: Option<f64>,
+    /// Poles the loop reaches and sees that are not roots of `1 + k·C0·G = 0` to
+    /// [`POLE_RESIDUAL_TOL`] ([`Loop::characteristic_residual`]): printed with a warning, never
+    /// as fact. Empty for every design of the paper and the tuner.
+    #[serde(serialize_with = "lti::serde_complex::list")]
+    pub unverified_poles: Vec<Complex64>,
 }
 
 /// Everything `dualspin analyze` reports about a loop.
@@ -127,7 +137,7 @@ impl Loop {
 
     /// Poles, modal data and flagged poles of the closed loop.
     pub fn closed_loop_analysis(&self) -> Result<ClosedLoop, DesignError> {
-        let cl = self.closed_loop()?;
+        let cl = self.closed_loop_for_poles()?;
         let poles = cl.poles()?;
         let seen = cl.subsystem(&[DELTA_E], &[self.sensed().index()])?;
         let reach = seen.controllability_modes(PBH_DEFAULT_TOL)?;
@@ -153,6 +163,18 @@ impl Loop {
                 cause: cause(issue, pole, reachable, visible, self.sensed().name()),
             });
         }
+        // Every pole the loop reaches and sees must be a root of 1 + k C0 G = 0 (the others are
+        // cancelled in G, where the residual means nothing).
+        let unverified_poles: Vec<Complex64> = poles
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| !reach[*i].deficient && !see[*i].deficient)
+            .filter(|(_, p)| {
+                self.characteristic_residual(**p)
+                    .is_none_or(|r| r > POLE_RESIDUAL_TOL)
+            })
+            .map(|(_, p)| *p)
+            .collect();
         let modes: Vec<ModeInfo> = poles.iter().copied().map(ModeInfo::of).collect();
         let min_oscillatory_damping = modes
             .iter()
@@ -166,6 +188,7 @@ impl Loop {
             modes,
             flagged,
             min_oscillatory_damping,
+            unverified_poles,
         })
     }
 }

@@ -7,6 +7,8 @@
 
 use crate::DesignError;
 use lti::{Complex64, Polynomial, TransferFunction};
+
+mod cascade;
 use serde::Serialize;
 
 /// `C(s) = gain · ∏(s − z) / ∏(s − p)`. Invariant: proper (no more zeros than poles), finite,
@@ -19,6 +21,10 @@ pub struct Compensator {
     #[serde(serialize_with = "lti::serde_complex::list")]
     poles: Vec<Complex64>,
 }
+
+/// Most poles a compensator may have: the order up to which every closed-loop pole is checked to
+/// be a root of the characteristic equation (`tests/high_order.rs`). The paper's designs have 2.
+pub const MAX_COMPENSATOR_POLES: usize = 20;
 
 /// Relative tolerance for matching a complex value with its conjugate partner: values are typed
 /// by users or produced by a root finder, both good to far better than 1e-9.
@@ -36,6 +42,13 @@ impl Compensator {
                 what: "gain",
                 expected: "a finite number",
                 found: gain.to_string(),
+            });
+        }
+        if poles.len() > MAX_COMPENSATOR_POLES {
+            return Err(DesignError::InvalidArgument {
+                what: "compensator poles",
+                expected: "at most 20 poles (the order whose closed-loop poles are verified as roots, tests/high_order.rs)",
+                found: poles.len().to_string(),
             });
         }
         if zeros.len() > poles.len() {
@@ -103,9 +116,14 @@ impl Compensator {
 
     /// `C(s)` evaluated at a complex point.
     pub fn eval(&self, s: Complex64) -> Complex64 {
+        self.unit_eval(s) * self.gain
+    }
+
+    /// `C0(s) = ∏(s − z)/∏(s − p)` evaluated at a complex point (product form).
+    pub fn unit_eval(&self, s: Complex64) -> Complex64 {
         let num: Complex64 = self.zeros.iter().map(|z| s - z).product();
         let den: Complex64 = self.poles.iter().map(|p| s - p).product();
-        num / den * self.gain
+        num / den
     }
 }
 

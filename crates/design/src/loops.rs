@@ -10,7 +10,7 @@
 
 use crate::{Compensator, DesignError, SensedState};
 use lti::rlocus::{GainSign, RootLocus, RootLocusOptions};
-use lti::{FeedbackSign, Polynomial, StateSpace, TransferFunction};
+use lti::{Complex64, FeedbackSign, Polynomial, StateSpace, TransferFunction};
 use model::states::DELTA_E;
 
 /// A single-input feedback loop around one plant model.
@@ -122,6 +122,30 @@ impl Loop {
     /// `K` for negative feedback and `−K` for positive feedback (crate docs).
     pub fn root_locus_gain(&self) -> f64 {
         -self.feedback.factor() * self.compensator.gain()
+    }
+
+    /// [`Loop::closed_loop`] with the compensator realised as a cascade of first- and
+    /// second-order sections ([`Compensator::cascade_state_space`]): the form the closed-loop
+    /// poles are computed from (every entry of the size of the poles and zeros, so high-order
+    /// compensators keep their accuracy). Its compensator states are not the simulators'.
+    pub fn closed_loop_for_poles(&self) -> Result<StateSpace, DesignError> {
+        Ok(self.plant.feedback_channel(
+            &self.compensator.cascade_state_space()?,
+            DELTA_E,
+            self.sensed.index(),
+            self.feedback,
+        )?)
+    }
+
+    /// How far `s` is from a root of the characteristic equation `1 + k·C0(s)·G(s) = 0`, as
+    /// `|1 + L| / (1 + |L|)` with `L = k·C0(s)·G(s)` evaluated in zero–pole and polynomial form
+    /// (a root gives 0 to rounding, a point that is not one about 1); `None` where L is not
+    /// finite (at a pole of G or C0).
+    pub fn characteristic_residual(&self, s: Complex64) -> Option<f64> {
+        let g = self.plant_tf().ok()?.eval(s);
+        let l = self.compensator.unit_eval(s) * self.root_locus_gain() * g;
+        let r = (1.0 + l).norm() / (1.0 + l.norm());
+        r.is_finite().then_some(r)
     }
 
     /// The closed loop as a state space: inputs `[δe_ref, δn]`, outputs the plant's states,

@@ -165,6 +165,13 @@ fn closed_table(c: &ClosedLoop) -> String {
         };
         out += &format!("  {tag} {}: {}\n", complex(f.pole.re, f.pole.im), f.cause);
     }
+    if !c.unverified_poles.is_empty() {
+        out += &format!(
+            "  WARNING: {} pole(s) are not roots of 1 + k C0 G = 0 to 1e-6 and are not reliable: {}\n",
+            c.unverified_poles.len(),
+            complex_list(&c.unverified_poles)
+        );
+    }
     out
 }
 

@@ -263,7 +263,10 @@ fn damping(p: Complex64) -> f64 {
 
 /// The closed-loop poles of `lp` with compensator `c` (eigenvalues of the closed-loop `A`).
 pub fn closed_loop_poles(lp: &Loop, c: &Compensator) -> Result<Vec<Complex64>, DesignError> {
-    Ok(lp.with_compensator(c.clone()).closed_loop()?.poles()?)
+    Ok(lp
+        .with_compensator(c.clone())
+        .closed_loop_for_poles()?
+        .poles()?)
 }
 
 /// Evaluates a design completely: the full closed loop's poles, the verdict and the analysis'
