@@ -55,6 +55,11 @@ pub struct FlaggedPole {
     pub reachable_from_input: bool,
     /// Whether the sensed state shows the mode (PBH, [`PBH_DEFAULT_TOL`]).
     pub visible_to_sensor: bool,
+    /// How strongly δe_ref reaches the mode: the relative PBH measure σ_min/σ_max of
+    /// [A − λI, B] (0: not at all; the yes/no above is this against [`PBH_DEFAULT_TOL`]).
+    pub reach_pbh: f64,
+    /// How strongly the sensed state shows the mode: σ_min/σ_max of [A − λI; C].
+    pub visibility_pbh: f64,
     /// A sentence naming the cause.
     pub cause: String,
 }
@@ -160,6 +165,8 @@ impl Loop {
                 issue,
                 reachable_from_input: reachable,
                 visible_to_sensor: visible,
+                reach_pbh: reach[i].sigma_normalized,
+                visibility_pbh: see[i].sigma_normalized,
                 cause: cause(issue, pole, reachable, visible, self.sensed().name()),
             });
         }

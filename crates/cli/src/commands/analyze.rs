@@ -163,7 +163,13 @@ fn closed_table(c: &ClosedLoop) -> String {
             PoleIssue::Unstable { .. } => "UNSTABLE",
             PoleIssue::Marginal => "MARGINAL",
         };
-        out += &format!("  {tag} {}: {}\n", complex(f.pole.re, f.pole.im), f.cause);
+        out += &format!(
+            "  {tag} {}: {} (PBH strength: reach {}, visibility {})\n",
+            complex(f.pole.re, f.pole.im),
+            f.cause,
+            num(f.reach_pbh),
+            num(f.visibility_pbh)
+        );
     }
     if !c.unverified_poles.is_empty() {
         out += &format!(
