@@ -16,6 +16,7 @@ pub mod loops;
 pub mod paper_designs;
 pub mod sensed;
 pub mod sweep;
+pub mod system;
 pub mod tune;
 
 pub use compensator::Compensator;
