@@ -43,6 +43,14 @@ pub enum DualspinError {
     /// An orbit could not be built.
     #[error(transparent)]
     Orbit(#[from] orbit::OrbitError),
+    /// A parameter outside its valid range.
+    #[error("{name}: {reason}")]
+    InvalidParameter {
+        /// Which parameter (field name, with units).
+        name: &'static str,
+        /// What was expected and found.
+        reason: String,
+    },
     /// The nonlinear model's angles reached gimbal lock (±90° of the middle angle).
     #[error("gimbal lock of the Euler angles at the linearisation point")]
     GimbalLock,

@@ -19,6 +19,7 @@ pub mod frame;
 pub mod linearize;
 pub mod model;
 pub mod motor;
+pub mod thrusters;
 
 pub use attitude::EulerSequence;
 pub use energy_sink::{EnergySink, EnergySinkMode, closed_loop_energy_sink, passive_energy_sink};
@@ -26,3 +27,4 @@ pub use frame::{OrbitSample, ReferenceFrame};
 pub use linearize::{Linearization, linearize};
 pub use model::{MotorDrive, NONLINEAR_STATES, NonlinearModel, NonlinearOptions, NonlinearState};
 pub use motor::split_motor;
+pub use thrusters::Thrusters;

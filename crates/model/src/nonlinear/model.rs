@@ -239,10 +239,35 @@ impl NonlinearModel {
         orbit: &OrbitSample,
         delta_e_v: f64,
     ) -> NonlinearState {
+        self.rhs_with_torques(
+            x,
+            body_from_inertial,
+            orbit,
+            delta_e_v,
+            &Vector3::zeros(),
+            0.0,
+        )
+    }
+
+    /// [`Self::rhs_with_attitude`] with an external torque: `external_nm` on the whole vehicle
+    /// (body axes) of which `rotor_axial_nm` about +Y acts on the rotor (a rotor-mounted
+    /// thruster's spin-axis component, [`super::thrusters`]). The whole-vehicle row gains
+    /// T_ext and the rotor row T_ra, so after the elimination of Ω̇ (module docs)
+    /// `J_p ω̇ = −ω × H + T_gg + T_ext − (T_m + T_ra) ŷ` and `Ω̇ = (T_m + T_ra)/I_S − ω̇_y`.
+    #[inline]
+    pub fn rhs_with_torques(
+        &self,
+        x: &NonlinearState,
+        body_from_inertial: &Matrix3<f64>,
+        orbit: &OrbitSample,
+        delta_e_v: f64,
+        external_nm: &Vector3<f64>,
+        rotor_axial_nm: f64,
+    ) -> NonlinearState {
         let q = quat(x);
         let w = Vector3::new(x[RATE], x[RATE + 1], x[RATE + 2]);
-        let tm = self.motor_torque_nm(delta_e_v, x[ROTOR]);
-        let mut torque = -w.cross(&self.angular_momentum_body(x));
+        let tm = self.motor_torque_nm(delta_e_v, x[ROTOR]) + rotor_axial_nm;
+        let mut torque = -w.cross(&self.angular_momentum_body(x)) + external_nm;
         if self.options.gravity_gradient {
             torque += self.gravity_gradient_nm(body_from_inertial, orbit);
         }
