@@ -15,10 +15,14 @@ mod orbit;
 mod parse;
 mod plants;
 pub mod reader;
+pub mod system;
 mod types;
 
 pub use error::ScenarioError;
 pub use input::{InputChoice, InputKind, ReferenceInput};
+pub use system::{
+    AncSpec, EvaluationSpec, Fault, FaultSpec, OrbitPreset, SensorSpec, SpinAxisSpec, SystemSpec,
+};
 pub use types::*;
 
 /// The paper's Palapa B2R scenario, as a commented TOML file.

@@ -37,6 +37,10 @@ pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
         Some(s) => simulation(&s)?,
         None => DEFAULT_SIMULATION,
     };
+    let system = match root.opt_section("system")? {
+        Some(s) => crate::system::system(&s)?,
+        None => crate::SystemSpec::default(),
+    };
     root.finish()?;
     Ok(Scenario {
         name,
@@ -44,6 +48,7 @@ pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
         orbit,
         loops,
         simulation,
+        system,
     })
 }
 

@@ -20,6 +20,8 @@ pub struct Scenario {
     pub loops: Loops,
     /// Simulation settings.
     pub simulation: SimulationSpec,
+    /// The complete attitude stability system (`[system]`).
+    pub system: crate::SystemSpec,
 }
 
 /// The spacecraft, in the two forms the models take.

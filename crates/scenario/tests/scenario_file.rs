@@ -211,3 +211,45 @@ fn the_three_loops_on_one_actuator_are_unstable() {
         "{worst}"
     );
 }
+
+#[test]
+fn the_system_section_of_the_file_is_the_typed_default() {
+    // default.toml prints every [system] field; an absent section takes SystemSpec::default().
+    let from_file = Scenario::paper_default().system;
+    assert_eq!(from_file, scenario::SystemSpec::default());
+    let loops_start = DEFAULT_TOML.find("[loops.longitudinal]").unwrap();
+    let sim_start = DEFAULT_TOML.find("# Simulation settings").unwrap();
+    let minimal = Scenario::from_toml(&DEFAULT_TOML[loops_start..sim_start]).unwrap();
+    assert_eq!(minimal.system, from_file);
+}
+
+#[test]
+fn bad_system_fields_are_named() {
+    let text = edited("thrust_n = 22.0", "thrust_n = -1.0");
+    assert!(
+        error_of(&text).starts_with("system.thrusters.thrust_n:"),
+        "{}",
+        error_of(&text)
+    );
+    let text = edited(
+        "pitch_crossover_rad_s = 0.3 ",
+        "pitch_crossover_rad_s = 30.0 ",
+    );
+    assert!(
+        error_of(&text).starts_with("system.despin.pitch_crossover_rad_s:"),
+        "{}",
+        error_of(&text)
+    );
+    let text = edited("quantum_s = 0.02 ", "quantum_s = 0.01 ");
+    assert!(
+        error_of(&text).contains("system.thrusters.quantum_s"),
+        "{}",
+        error_of(&text)
+    );
+    let text = edited("deadband_deg = 0.02 ", "deadband_deg = 0.02 \nbogus = 1");
+    assert!(
+        error_of(&text).contains("system.spin_axis.bogus"),
+        "{}",
+        error_of(&text)
+    );
+}
