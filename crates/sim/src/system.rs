@@ -1,0 +1,635 @@
+//! The complete attitude stability system flown on the nonlinear model (docs/attitude-system.md
+//! §4): the despin controller of `design::system` (pitch lead on θ and DANDE on r, realised as
+//! state space), the motor's voltage limit, the rotor-mounted thrusters
+//! (`model::nonlinear::thrusters`) with ANC and spin-axis control, sensor errors and faults.
+//!
+//! # State and integration
+//! x = [plant (8, docs/physics.md §6.1) | x_θ (1) | x_n (2) | χ], χ the rotor angle relative to
+//! the platform (χ̇ = Ω), which points the thrusters. Classical RK4 at the fixed step
+//! `[system.evaluation] step_s` (0.02 s: ω h = 0.077 at nutation, |λ| h ≤ 0.04 for the
+//! controller's fastest pole, 1.9 1/s); the thruster logic, the sensor samples and the faults
+//! act between steps, so a pulse lasts a whole number of steps (the scenario checks that the
+//! quantum is a whole number of steps) and its torque turns with χ inside the step.
+//!
+//! # Logic between steps
+//! * **DANDE** is on unless a fault (`dande_fails`, `motor_stuck`) has switched it off.
+//! * **Motor**: e = e0 + δe clipped to ±`motor_voltage_limit_v` (±`saturated_limit_v` after a
+//!   `motor_saturated` fault); after `motor_stuck` δe stays at its value at the fault time.
+//! * **ANC** (when DANDE is off): the nutation momentum h_n = (J_x p, J_z r) in platform axes; when
+//!   the nutation angle |h_n|/|H| exceeds `anc.threshold_deg`, a pulse of angular impulse
+//!   min(|h_n|, the longest pulse's) is fired against h_n by the thruster whose angle crosses
+//!   the firing angle (pulses phased with the sensed nutation).
+//! * **Spin-axis control**: the spin-axis error is the direction of the total angular momentum H
+//!   in the stability frame, h_S = C_SB H/|H| (its Z component ≈ the roll φ, the N–S error; its
+//!   X component ≈ −ψ). When |h_S,z| exceeds `spin_axis.deadband_deg` a precession manoeuvre
+//!   starts: pulses push H towards Y_S until |(h_S,x, h_S,z)| < `spin_axis.target_deg`.
+//!   The attitude determination behind h_S (Earth sensor and, for the yaw-plane part, a Sun
+//!   sensor on the rotor) is idealised.
+//!
+//! # Measurements
+//! θ (Earth sensor) with bias and white noise, r (nutation sensor) with bias and white noise,
+//! sampled once per step and held over it (default off).
+//!
+//! # Figures
+//! N–S error = roll φ, E–W error = pitch θ (3-2-1 angles of the platform relative to the LVLH
+//! stability frame, docs/physics.md §4.11), maximum |·| after `evaluation.transient_s`, against
+//! the 0.047° budget ([`crate::metrics::POINTING_BUDGET_DEG`]); nutation angle |h_n|/|H|; the
+//! armature voltage |e0 + δe|; thruster pulses, impulse and propellant.
+//!
+//! The LVLH frame keeps the spin axis on the orbit normal; in it the inclination has no effect
+//! (docs/physics.md §4.9), which the runs in the three orbits therefore do not test.
+
+use crate::SimError;
+use crate::integrate::{FixedRk, OdeSystem};
+use crate::metrics::POINTING_BUDGET_DEG;
+use crate::nonlinear::controller::RealisedCompensator;
+use crate::nonlinear::plant::{OrbitCache, sensed_value};
+use design::SensedState;
+use design::system::DespinDesign;
+use model::nonlinear::attitude::inertial_from_body;
+use model::nonlinear::model::{QUAT, RATE, ROTOR};
+use model::nonlinear::{
+    EulerSequence, NONLINEAR_STATES, NonlinearModel, NonlinearState, OrbitSample, ReferenceFrame,
+    Thrusters,
+};
+use model::states::{P, PHI, THETA};
+use nalgebra::{Matrix3, SVector, Vector3};
+use orbit::Orbit;
+use scenario::{Fault, OrbitPreset, Scenario, SystemSpec};
+use serde::Serialize;
+
+/// Attitude error beyond which a run is stopped as diverged, degrees (a hundred times the
+/// budget; the small-angle sensing and the pointing figures mean nothing beyond it).
+pub const DIVERGED_DEG: f64 = 5.0;
+
+/// Most RK4 steps in one run (1e9 steps is 5.5 hours at 20 ns a step... bounded work): 30
+/// Molniya orbits at 0.02 s are 6.5e7.
+pub const MAX_STEPS: f64 = 1e9;
+
+/// One evaluation case.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SystemCase {
+    /// The orbit.
+    pub orbit: OrbitPreset,
+    /// The fault (at `[system.faults] at_s`).
+    pub fault: Fault,
+    /// Duration, s (`None`: `[system.evaluation] orbits` orbits).
+    pub duration_s: Option<f64>,
+}
+
+/// Pointing after the transient.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SystemPointing {
+    /// The budget, degrees.
+    pub budget_deg: f64,
+    /// Max |roll| after the transient, degrees.
+    pub ns_after_transient_max_abs_deg: f64,
+    /// Max |pitch| after the transient, degrees.
+    pub ew_after_transient_max_abs_deg: f64,
+    /// Both within the budget.
+    pub within_budget_after_transient: bool,
+    /// The transient excluded, s.
+    pub transient_s: f64,
+}
+
+/// What the thrusters did.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Default)]
+pub struct ThrusterUse {
+    /// Total impulse, N·s.
+    pub impulse_n_s: f64,
+    /// Pulses fired.
+    pub pulses: u64,
+    /// Of which ANC pulses.
+    pub anc_pulses: u64,
+    /// Precession manoeuvres started.
+    pub manoeuvres: u64,
+    /// Propellant, kg.
+    pub propellant_kg: f64,
+    /// Impulse per day, N·s/day.
+    pub impulse_per_day_n_s: f64,
+}
+
+/// Nutation figures.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct NutationFigures {
+    /// Initial nutation angle, degrees.
+    pub initial_deg: f64,
+    /// Last time before the end of the transient at which the nutation exceeded 2 % of the
+    /// initial, s (the 2 % time of the initial nutation; `None`: never below it in the transient).
+    pub settling_2pct_s: Option<f64>,
+    /// Max nutation angle after the transient, degrees.
+    pub after_transient_max_deg: f64,
+    /// Max nutation angle over the run, degrees.
+    pub max_deg: f64,
+}
+
+/// One recorded sample.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SystemSample {
+    /// Time, s.
+    pub t_s: f64,
+    /// Roll (N–S), degrees.
+    pub roll_deg: f64,
+    /// Pitch (E–W), degrees.
+    pub pitch_deg: f64,
+    /// Nutation angle, degrees.
+    pub nutation_deg: f64,
+    /// δe, V.
+    pub delta_e_v: f64,
+    /// Cumulative thruster impulse, N·s.
+    pub impulse_n_s: f64,
+}
+
+/// The result of one case.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SystemResult {
+    /// The case.
+    pub case: SystemCase,
+    /// Orbit period, s.
+    pub period_s: f64,
+    /// Perigee altitude, km.
+    pub perigee_altitude_km: f64,
+    /// Simulated time, s.
+    pub duration_s: f64,
+    /// Orbits simulated.
+    pub orbits: f64,
+    /// Pointing.
+    pub pointing: SystemPointing,
+    /// Nutation.
+    pub nutation: NutationFigures,
+    /// Thrusters.
+    pub thrusters: ThrusterUse,
+    /// Peak armature voltage |e0 + δe|, V.
+    pub max_abs_voltage_v: f64,
+    /// Peak |δe|, V.
+    pub max_abs_delta_e_v: f64,
+    /// The armature-voltage limit in force at the start, V.
+    pub voltage_limit_v: f64,
+    /// Time spent with the armature voltage at its limit, s.
+    pub saturated_s: f64,
+    /// Whether the run stopped on a non-finite state or an attitude error beyond
+    /// [`DIVERGED_DEG`].
+    pub diverged: bool,
+    /// When, s.
+    pub diverged_at_s: Option<f64>,
+    /// RK4 steps taken.
+    pub steps: u64,
+    /// Samples every `output_step_s`.
+    #[serde(skip)]
+    pub samples: Vec<SystemSample>,
+}
+
+/// The ODE of the closed system (module docs); the logic's decisions are held in its fields.
+struct SystemOde {
+    model: NonlinearModel,
+    seq: EulerSequence,
+    orbit: OrbitCache,
+    pitch: RealisedCompensator,
+    dande: RealisedCompensator,
+    thrusters: Thrusters,
+    dande_on: bool,
+    stuck_delta_e_v: Option<f64>,
+    delta_e_min_v: f64,
+    delta_e_max_v: f64,
+    theta_error_rad: f64,
+    r_error_rad_s: f64,
+    pulse_sign: f64,
+}
+
+const XC: usize = NONLINEAR_STATES;
+const CHI: usize = NONLINEAR_STATES + 3;
+const DIM: usize = NONLINEAR_STATES + 4;
+
+fn plant(x: &[f64]) -> NonlinearState {
+    let mut p = [0.0; NONLINEAR_STATES];
+    p.copy_from_slice(&x[..NONLINEAR_STATES]);
+    p
+}
+
+fn body_from_inertial(x: &NonlinearState) -> Matrix3<f64> {
+    inertial_from_body(&[x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]).transpose()
+}
+
+impl SystemOde {
+    /// (θ sensed, r sensed, δe applied) at `x`.
+    #[inline]
+    fn control(
+        &self,
+        x: &[f64],
+        pl: &NonlinearState,
+        c_bi: &Matrix3<f64>,
+        o: &OrbitSample,
+    ) -> (f64, f64, f64) {
+        let theta = sensed_value(SensedState::Theta, &self.model, pl, c_bi, o, self.seq)
+            + self.theta_error_rad;
+        let r = pl[RATE + 2] + self.r_error_rad_s;
+        let de = match self.stuck_delta_e_v {
+            Some(v) => v,
+            None => {
+                let mut de = self.pitch.feedback_v(&x[XC..XC + 1], theta);
+                if self.dande_on {
+                    de += self.dande.feedback_v(&x[XC + 1..XC + 3], r);
+                }
+                de.clamp(self.delta_e_min_v, self.delta_e_max_v)
+            }
+        };
+        (theta, r, de)
+    }
+}
+
+impl OdeSystem for SystemOde {
+    fn dim(&self) -> usize {
+        DIM
+    }
+
+    #[inline]
+    fn rhs(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
+        let pl = plant(x);
+        let o = *self.orbit.at(t);
+        let c_bi = body_from_inertial(&pl);
+        let (theta, r, de) = self.control(x, &pl, &c_bi, &o);
+        let (ext, axial) = if self.pulse_sign != 0.0 {
+            self.thrusters.torque_nm(self.pulse_sign, x[CHI])
+        } else {
+            (Vector3::zeros(), 0.0)
+        };
+        let f = self.model.rhs_with_torques(&pl, &c_bi, &o, de, &ext, axial);
+        dx[..NONLINEAR_STATES].copy_from_slice(&f);
+        self.pitch
+            .state_rate(&x[XC..XC + 1], theta, &mut dx[XC..XC + 1]);
+        self.dande
+            .state_rate(&x[XC + 1..XC + 3], r, &mut dx[XC + 1..XC + 3]);
+        dx[CHI] = pl[ROTOR];
+    }
+}
+
+/// A small deterministic Gaussian generator (xorshift64* and Box–Muller), so that runs repeat.
+struct Noise {
+    state: u64,
+}
+
+impl Noise {
+    fn new(seed: u64) -> Self {
+        Self {
+            state: seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1,
+        }
+    }
+    fn uniform(&mut self) -> f64 {
+        self.state ^= self.state >> 12;
+        self.state ^= self.state << 25;
+        self.state ^= self.state >> 27;
+        let v = self.state.wrapping_mul(0x2545_F491_4F6C_DD1D);
+        ((v >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn gaussian(&mut self) -> f64 {
+        let (u1, u2) = (self.uniform(), self.uniform());
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+}
+
+/// The orbit of a case.
+pub fn case_orbit(preset: OrbitPreset) -> Result<Orbit, SimError> {
+    preset.orbit().map_err(|e| SimError::InvalidArgument {
+        what: "orbit",
+        expected: "a valid orbit preset",
+        found: e.to_string(),
+    })
+}
+
+/// A pending pulse: thruster sense, steps left.
+#[derive(Debug, Clone, Copy)]
+struct Pulse {
+    sign: f64,
+    steps_left: u64,
+}
+
+/// Firing-phase tracker of one thruster: the previous wrapped difference between the pulse
+/// centre's rotor angle and the firing angle.
+#[derive(Debug, Clone, Copy, Default)]
+struct Phase {
+    prev: Option<f64>,
+}
+
+impl Phase {
+    /// Whether the difference `d` (wrapped to (−π, π]) crossed zero since the last call.
+    fn crossed(&mut self, d: f64) -> bool {
+        let hit = matches!(self.prev, Some(p) if p.signum() != d.signum() && (p - d).abs() < 1.0);
+        self.prev = Some(d);
+        hit
+    }
+    fn reset(&mut self) {
+        self.prev = None;
+    }
+}
+
+fn wrap(a: f64) -> f64 {
+    let w = a.rem_euclid(std::f64::consts::TAU);
+    if w > std::f64::consts::PI {
+        w - std::f64::consts::TAU
+    } else {
+        w
+    }
+}
+
+/// Flies `design` in `case` with the scenario's `[system]` settings.
+pub fn run_system(
+    sc: &Scenario,
+    design: &DespinDesign,
+    case: &SystemCase,
+) -> Result<SystemResult, SimError> {
+    let spec: &SystemSpec = &sc.system;
+    let ev = &spec.evaluation;
+    let orbit = case_orbit(case.orbit)?;
+    let period_s = orbit.period_s();
+    let duration_s = case.duration_s.unwrap_or(ev.orbits * period_s);
+    if !(duration_s.is_finite() && duration_s > 0.0) {
+        return Err(SimError::InvalidArgument {
+            what: "duration_s",
+            expected: "a finite duration > 0 s",
+            found: duration_s.to_string(),
+        });
+    }
+    let h = ev.step_s;
+    let n_steps = (duration_s / h).round();
+    if n_steps > MAX_STEPS {
+        return Err(SimError::InvalidArgument {
+            what: "duration_s",
+            expected: "at most 1e9 steps of [system.evaluation] step_s",
+            found: format!("{duration_s} s at {h} s"),
+        });
+    }
+    let n_steps = n_steps as u64;
+    let params = sc
+        .spacecraft
+        .physical
+        .with_orbit_period_s(period_s)
+        .map_err(|e| SimError::InvalidArgument {
+            what: "orbit period",
+            expected: "a period the physical parameters accept",
+            found: e.to_string(),
+        })?;
+    let model = NonlinearModel::from_params(&params).map_err(|e| SimError::InvalidArgument {
+        what: "spacecraft.physical",
+        expected: "a motor with back-EMF (k > 0)",
+        found: e.to_string(),
+    })?;
+    let e0 = model.nominal_voltage_v();
+    let limit = spec.motor_voltage_limit_v;
+    let th = spec.thrusters;
+    let seq = EulerSequence::Euler321;
+    let frame = ReferenceFrame::Lvlh;
+    let mut sys = SystemOde {
+        model: model.clone(),
+        seq,
+        orbit: OrbitCache::new(orbit, frame),
+        pitch: RealisedCompensator::new(&design.pitch)?,
+        dande: RealisedCompensator::new(&design.dande)?,
+        thrusters: th,
+        dande_on: true,
+        stuck_delta_e_v: None,
+        delta_e_min_v: -limit - e0,
+        delta_e_max_v: limit - e0,
+        theta_error_rad: 0.0,
+        r_error_rad_s: 0.0,
+        pulse_sign: 0.0,
+    };
+    if sys.pitch.order() != 1 || sys.dande.order() != 2 {
+        return Err(SimError::Dimension {
+            what: "despin compensator orders (pitch, DANDE)",
+            expected: 3,
+            found: sys.pitch.order() + sys.dande.order(),
+        });
+    }
+    // Initial state: roll and pitch errors, nutation as a transverse rate p0 = ν0 |H| / J_x.
+    let jx = params.jx_kgm2();
+    let jz = params.jz_kgm2();
+    let h_nom =
+        params.jy_total_kgm2() * params.mean_motion_rad_s() + params.rotor_momentum_rel_nms();
+    let mut lin = SVector::<f64, 7>::zeros();
+    lin[P] = ev.initial_nutation_deg.to_radians() * h_nom / jx;
+    lin[PHI] = ev.initial_pointing_deg.to_radians();
+    lin[THETA] = ev.initial_pointing_deg.to_radians();
+    let mut x = vec![0.0; DIM];
+    let o0 = *sys.orbit.at(0.0);
+    x[..NONLINEAR_STATES].copy_from_slice(&model.state_from_linear(&lin, &o0, seq));
+    let mut rk = FixedRk::rk4(DIM);
+    let mut noise = Noise::new(spec.sensors.seed);
+    let (earth_bias, earth_sd) = (
+        spec.sensors.earth_bias_deg.to_radians(),
+        spec.sensors.earth_noise_deg.to_radians(),
+    );
+    let (rate_bias, rate_sd) = (spec.sensors.rate_bias_rad_s, spec.sensors.rate_noise_rad_s);
+    let deg = f64::to_degrees;
+    let nutation_of = |pl: &NonlinearState, hb: &Vector3<f64>| {
+        (jx * pl[RATE]).hypot(jz * pl[RATE + 2]) / hb.norm()
+    };
+    let mut out = SystemResult {
+        case: *case,
+        period_s,
+        perigee_altitude_km: orbit.perigee_altitude_km(),
+        duration_s,
+        orbits: duration_s / period_s,
+        pointing: SystemPointing {
+            budget_deg: POINTING_BUDGET_DEG,
+            ns_after_transient_max_abs_deg: 0.0,
+            ew_after_transient_max_abs_deg: 0.0,
+            within_budget_after_transient: false,
+            transient_s: ev.transient_s,
+        },
+        nutation: NutationFigures {
+            initial_deg: 0.0,
+            settling_2pct_s: None,
+            after_transient_max_deg: 0.0,
+            max_deg: 0.0,
+        },
+        thrusters: ThrusterUse::default(),
+        max_abs_voltage_v: 0.0,
+        max_abs_delta_e_v: 0.0,
+        voltage_limit_v: limit,
+        saturated_s: 0.0,
+        diverged: false,
+        diverged_at_s: None,
+        steps: 0,
+        samples: Vec::new(),
+    };
+    let mut pulse: Option<Pulse> = None;
+    let mut manoeuvring = false;
+    let mut phases = [Phase::default(), Phase::default()];
+    let mut impulse = 0.0;
+    let mut last_above_2pct: Option<f64> = Some(0.0);
+    let sample_every = ((ev.output_step_s / h).round() as u64).max(1);
+    let quantum_steps = (th.quantum_s / h).round();
+    let mut fault_done = case.fault == Fault::None;
+    let w_max_s = |omega: f64| {
+        spec.spin_axis.max_pulse_fraction_of_spin * std::f64::consts::TAU / omega.abs()
+    };
+    for k in 0..=n_steps {
+        let t = k as f64 * h;
+        // Faults.
+        if !fault_done && t >= spec.faults.at_s {
+            fault_done = true;
+            match case.fault {
+                Fault::DandeFails => sys.dande_on = false,
+                Fault::MotorStuck => {
+                    let pl = plant(&x);
+                    let o = *sys.orbit.at(t);
+                    let (_, _, de) = sys.control(&x, &pl, &body_from_inertial(&pl), &o);
+                    sys.stuck_delta_e_v = Some(de);
+                    sys.dande_on = false;
+                }
+                Fault::MotorSaturated => {
+                    let l = spec.faults.saturated_limit_v.min(limit);
+                    sys.delta_e_min_v = -l - e0;
+                    sys.delta_e_max_v = l - e0;
+                }
+                Fault::None => {}
+            }
+        }
+        // Sensors for the coming step.
+        sys.theta_error_rad = earth_bias
+            + earth_sd
+                * if earth_sd > 0.0 {
+                    noise.gaussian()
+                } else {
+                    0.0
+                };
+        sys.r_error_rad_s =
+            rate_bias + rate_sd * if rate_sd > 0.0 { noise.gaussian() } else { 0.0 };
+        // Measure.
+        let pl = plant(&x);
+        if !pl.iter().all(|v| v.is_finite()) {
+            out.diverged = true;
+            out.diverged_at_s = Some(t);
+            break;
+        }
+        let o = *sys.orbit.at(t);
+        let c_bi = body_from_inertial(&pl);
+        let c_bs = c_bi * o.eci_from_stability;
+        let ang = seq.angles_from_dcm(&c_bs);
+        let (roll, pitch) = (deg(ang[0]), deg(ang[1]));
+        let hb = model.angular_momentum_body(&pl);
+        let nut = nutation_of(&pl, &hb);
+        let (_, _, de) = sys.control(&x, &pl, &c_bi, &o);
+        if k == 0 {
+            out.nutation.initial_deg = deg(nut);
+        }
+        out.max_abs_delta_e_v = out.max_abs_delta_e_v.max(de.abs());
+        if sys.stuck_delta_e_v.is_none()
+            && (de <= sys.delta_e_min_v || de >= sys.delta_e_max_v)
+            && k < n_steps
+        {
+            out.saturated_s += h;
+        }
+        out.max_abs_voltage_v = out.max_abs_voltage_v.max((e0 + de).abs());
+        out.nutation.max_deg = out.nutation.max_deg.max(deg(nut));
+        if t <= ev.transient_s {
+            if deg(nut) > 0.02 * out.nutation.initial_deg {
+                last_above_2pct = Some(t);
+            }
+        } else {
+            let p = &mut out.pointing;
+            p.ns_after_transient_max_abs_deg = p.ns_after_transient_max_abs_deg.max(roll.abs());
+            p.ew_after_transient_max_abs_deg = p.ew_after_transient_max_abs_deg.max(pitch.abs());
+            out.nutation.after_transient_max_deg =
+                out.nutation.after_transient_max_deg.max(deg(nut));
+        }
+        if k % sample_every == 0 || k == n_steps {
+            out.samples.push(SystemSample {
+                t_s: t,
+                roll_deg: roll,
+                pitch_deg: pitch,
+                nutation_deg: deg(nut),
+                delta_e_v: de,
+                impulse_n_s: impulse,
+            });
+        }
+        if roll.abs() > DIVERGED_DEG || pitch.abs() > DIVERGED_DEG {
+            out.diverged = true;
+            out.diverged_at_s = Some(t);
+            break;
+        }
+        if k == n_steps {
+            break;
+        }
+        // Thrusters.
+        if let Some(p) = pulse.as_mut() {
+            if p.steps_left == 0 {
+                pulse = None;
+            }
+        }
+        if pulse.is_none() {
+            sys.pulse_sign = 0.0;
+            let omega = pl[ROTOR];
+            let chi = x[CHI];
+            let fl = th.effective_thrust_n() * th.moment_arm_m;
+            // What to push against, as (direction in the platform's x-z plane, angular impulse).
+            let hn = Vector3::new(jx * pl[RATE], 0.0, jz * pl[RATE + 2]);
+            let anc_wanted = !sys.dande_on && nut > spec.anc.threshold_deg.to_radians();
+            let h_s = c_bs.transpose() * hb / hb.norm();
+            let err = h_s.x.hypot(h_s.z);
+            if !manoeuvring && h_s.z.abs() > spec.spin_axis.deadband_deg.to_radians() {
+                manoeuvring = true;
+                out.thrusters.manoeuvres += 1;
+            }
+            if manoeuvring && err < spec.spin_axis.target_deg.to_radians() {
+                manoeuvring = false;
+            }
+            let want = if anc_wanted {
+                Some((-hn, hn.norm(), true))
+            } else if manoeuvring {
+                let d = c_bs * Vector3::new(-h_s.x, 0.0, -h_s.z);
+                Some((d, err * hb.norm(), false))
+            } else {
+                None
+            };
+            match want {
+                Some((d, need_nms, is_anc)) if d.norm() > 0.0 => {
+                    let a = d.x.atan2(d.z);
+                    let w_req = need_nms / fl;
+                    let w = th
+                        .quantised_on_time_s(w_req.min(w_max_s(omega)))
+                        .min((w_max_s(omega) / th.quantum_s).floor().max(1.0) * th.quantum_s);
+                    if w > 0.0 {
+                        for (i, sign) in [1.0, -1.0].into_iter().enumerate() {
+                            let fire_at = Thrusters::firing_angle_rad(sign, a);
+                            let centre = chi + 0.5 * omega * w;
+                            if phases[i].crossed(wrap(centre - fire_at)) {
+                                let steps = ((w / th.quantum_s).round() * quantum_steps) as u64;
+                                pulse = Some(Pulse {
+                                    sign,
+                                    steps_left: steps,
+                                });
+                                sys.pulse_sign = sign;
+                                out.thrusters.pulses += 1;
+                                if is_anc {
+                                    out.thrusters.anc_pulses += 1;
+                                }
+                                impulse += th.effective_thrust_n() * w;
+                                phases.iter_mut().for_each(Phase::reset);
+                                break;
+                            }
+                        }
+                    } else {
+                        phases.iter_mut().for_each(Phase::reset);
+                    }
+                }
+                _ => phases.iter_mut().for_each(Phase::reset),
+            }
+        }
+        if let Some(p) = pulse.as_mut() {
+            sys.pulse_sign = p.sign;
+            p.steps_left = p.steps_left.saturating_sub(1);
+        }
+        rk.step(&mut sys, t, &mut x, h);
+        out.steps += 1;
+    }
+    out.nutation.settling_2pct_s = last_above_2pct.filter(|t| *t < ev.transient_s);
+    let p = &mut out.pointing;
+    p.within_budget_after_transient = !out.diverged
+        && p.ns_after_transient_max_abs_deg <= POINTING_BUDGET_DEG
+        && p.ew_after_transient_max_abs_deg <= POINTING_BUDGET_DEG;
+    out.thrusters.impulse_n_s = impulse;
+    out.thrusters.propellant_kg = th.propellant_kg(impulse);
+    out.thrusters.impulse_per_day_n_s = impulse / duration_s * 86_400.0;
+    Ok(out)
+}

@@ -1,0 +1,153 @@
+//! The attitude stability system on the nonlinear model: short flights (the 30-orbit
+//! evaluation runs in release, `dualspin simulate --system`), and the physics it rests on.
+
+use design::system::design_despin;
+use model::nonlinear::model::{NonlinearOptions, RATE};
+use model::nonlinear::{MotorDrive, NonlinearModel, OrbitSample, Thrusters};
+use nalgebra::{Matrix3, Vector3};
+use scenario::{Fault, ModelId, OrbitPreset, Scenario};
+use sim::integrate::{FixedRk, OdeSystem};
+use sim::system::{SystemCase, SystemResult, run_system};
+
+fn fly_with(sc: &Scenario, orbit: OrbitPreset, fault: Fault, duration_s: f64) -> SystemResult {
+    let plant = sc.plant(ModelId::Physical).expect("plant");
+    let d = design_despin(&plant, &sc.system.despin, &sc.system.requirements).expect("design");
+    run_system(
+        sc,
+        &d,
+        &SystemCase {
+            orbit,
+            fault,
+            duration_s: Some(duration_s),
+        },
+    )
+    .expect("run")
+}
+
+#[test]
+fn dande_damps_the_initial_nutation_and_the_pointing_holds() {
+    let r = fly_with(
+        &Scenario::paper_default(),
+        OrbitPreset::Paper,
+        Fault::None,
+        1500.0,
+    );
+    assert!(!r.diverged);
+    // The linear design's 2 % time is 19.6 s; the run's includes the voltage saturation at the
+    // start and the nutation the first precession pulse adds, so the requirement (30 s) is the
+    // bound checked.
+    let t2 = r
+        .nutation
+        .settling_2pct_s
+        .expect("settles in the transient");
+    assert!(t2 < 30.0, "{t2}");
+    assert!(
+        r.nutation.after_transient_max_deg < 1e-4,
+        "{:?}",
+        r.nutation
+    );
+    assert!(r.pointing.within_budget_after_transient, "{:?}", r.pointing);
+    assert!(r.max_abs_voltage_v <= r.voltage_limit_v + 1e-12);
+}
+
+#[test]
+fn anc_takes_over_when_dande_fails_at_the_start() {
+    let mut sc = Scenario::paper_default();
+    sc.system.faults.at_s = 0.0;
+    let r = fly_with(&sc, OrbitPreset::Paper, Fault::DandeFails, 300.0);
+    assert!(!r.diverged);
+    assert!(r.thrusters.anc_pulses >= 1, "{:?}", r.thrusters);
+    // ANC leaves at most the threshold plus half a minimum angular impulse bit
+    // (0.44 N m s / 2034 N m s = 0.0124°, half: 0.0062°) of nutation.
+    let mib_deg = sc.system.thrusters.min_angular_impulse_nms() / 2034.0_f64 * 57.29577951308232;
+    assert!(
+        r.nutation.after_transient_max_deg <= sc.system.anc.threshold_deg + 0.5 * mib_deg + 1e-3,
+        "{:?}",
+        r.nutation
+    );
+    // Impulse is counted pulse by pulse: whole multiples of the 0.02 s quantum at 22 N.
+    let quanta = r.thrusters.impulse_n_s / (22.0 * 0.02);
+    assert!((quanta - quanta.round()).abs() < 1e-9, "{quanta}");
+}
+
+/// The despin motor is internal: with gravity gradient off and no thruster, the inertial
+/// angular momentum C_IB H stays constant whatever δe does (here a 20 V square wave at 0.5 Hz
+/// plus a 3.87 rad/s sine), to the RK4 truncation over 200 s at 5 ms (|ΔH|/|H| < 1e-11).
+/// A thruster pulse changes it by exactly ∫ C_IB T dt.
+#[test]
+fn internal_motor_torque_conserves_h_and_a_pulse_changes_it_by_its_impulse() {
+    let sc = Scenario::paper_default();
+    let p = sc.spacecraft.physical;
+    let model = NonlinearModel::from_params(&p)
+        .expect("model")
+        .with_options(NonlinearOptions {
+            gravity_gradient: false,
+            motor: MotorDrive::Driven,
+        });
+    struct Ode {
+        m: NonlinearModel,
+        orbit: OrbitSample,
+        torque: Vector3<f64>,
+    }
+    impl OdeSystem for Ode {
+        fn dim(&self) -> usize {
+            8
+        }
+        fn rhs(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
+            let mut s = [0.0; 8];
+            s.copy_from_slice(x);
+            let de = if (t * 0.5).fract() < 0.5 { 20.0 } else { -20.0 } + 5.0 * (3.87 * t).sin();
+            let c_bi = model::nonlinear::attitude::inertial_from_body(&[s[0], s[1], s[2], s[3]])
+                .transpose();
+            let f = self
+                .m
+                .rhs_with_torques(&s, &c_bi, &self.orbit, de, &self.torque, 0.0);
+            dx.copy_from_slice(&f);
+        }
+    }
+    let orbit = OrbitSample {
+        w2_rad2_s2: 0.0,
+        r_hat_eci: Vector3::new(1.0, 0.0, 0.0),
+        eci_from_stability: Matrix3::identity(),
+        frame_rate_rad_s: 0.0,
+    };
+    let mut x = [0.0; 8];
+    x[0] = 1.0;
+    x[RATE] = 1e-3;
+    x[RATE + 1] = p.mean_motion_rad_s();
+    x[RATE + 2] = -5e-4;
+    x[7] = p.rotor_rate_rel_platform_rad_s();
+    let mut ode = Ode {
+        m: model.clone(),
+        orbit,
+        torque: Vector3::zeros(),
+    };
+    let h0 = model.angular_momentum_inertial(&x);
+    let mut rk = FixedRk::rk4(8);
+    let mut t = 0.0;
+    for _ in 0..40_000 {
+        rk.step(&mut ode, t, &mut x, 0.005);
+        t += 0.005;
+    }
+    let h1 = model.angular_momentum_inertial(&x);
+    assert!(
+        (h1 - h0).norm() / h0.norm() < 1e-11,
+        "{}",
+        (h1 - h0).norm() / h0.norm()
+    );
+    // A constant inertial-frame torque is not what a body torque is; instead check a short
+    // body-fixed pulse of 22 N m over 0.02 s: ΔH_I = ∫ C_IB T dt ≈ C_IB T Δt (the body turns by
+    // |ω| Δt ≈ 1e-4 rad during it, so to 1e-4 relative).
+    let th = Thrusters::default();
+    let (tq, _) = th.torque_nm(1.0, 0.0);
+    ode.torque = tq;
+    let c_ib = model::nonlinear::attitude::inertial_from_body(&[x[0], x[1], x[2], x[3]]);
+    let want = c_ib * tq * 0.02;
+    let before = model.angular_momentum_inertial(&x);
+    for _ in 0..4 {
+        rk.step(&mut ode, t, &mut x, 0.005);
+        t += 0.005;
+    }
+    let dh = model.angular_momentum_inertial(&x) - before;
+    assert!((dh - want).norm() / want.norm() < 1e-3, "{dh} vs {want}");
+}
