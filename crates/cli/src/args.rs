@@ -4,7 +4,7 @@ use clap::{Parser, Subcommand};
 use design::tune::evaluate::Criterion;
 use lti::rlocus::GainSign;
 use model::{ModelId, ReferenceFrame};
-use scenario::{InputChoice, InputKind, LoopId};
+use scenario::{Fault, InputChoice, InputKind, LoopId, OrbitPreset};
 use sim::{InitialKind, IntegratorKind, Overrides, Span};
 use std::path::PathBuf;
 
@@ -98,14 +98,16 @@ pub enum ScenarioAction {
 /// Settings shared by `simulate` and `sweep`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct RunArgs {
-    /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback).
+    /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback)
+    /// (required, except for `simulate --system`).
     #[arg(long = "loop", value_enum)]
-    pub loop_id: LoopId,
+    pub loop_id: Option<LoopId>,
     /// Plant model: paper_eq6 (the paper's Eq. 6 with its time-varying terms; `paper` is the
     /// same), paper_eq2 (no gravity gradient), physical (consistent 7-state model), nonlinear
-    /// (`simulate` only: quaternion platform–rotor model, shown side by side with physical).
-    #[arg(long, value_enum, default_value_t = ModelId::PaperEq6)]
-    pub model: ModelId,
+    /// (`simulate` only: quaternion platform–rotor model, shown side by side with physical; the
+    /// only model of `simulate --system`) [default: paper_eq6].
+    #[arg(long, value_enum)]
+    pub model: Option<ModelId>,
     /// Reference frame of the physical and nonlinear models: equatorial (spin axis parallel to
     /// the pole) or lvlh.
     #[arg(long, value_enum, default_value_t = ReferenceFrame::Equatorial)]
@@ -174,7 +176,7 @@ impl RunArgs {
             input: self.input.clone(),
             amplitude_v: self.amplitude,
             width_s: self.width,
-            model: Some(self.model),
+            model: Some(self.model.unwrap_or(ModelId::PaperEq6)),
             frame: Some(self.frame),
             integrator: Some(self.integrator),
             rtol: self.rtol,
@@ -233,6 +235,20 @@ pub struct SimulateArgs {
     /// Print one JSON document instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Fly the complete attitude stability system (the despin controller of `design --system`,
+    /// thrusters with ANC and spin-axis control) on the nonlinear model, for `[system]
+    /// evaluation] orbits` orbits (or --duration / --orbits).
+    #[arg(long, conflicts_with_all = ["loop_id", "e", "i_deg"])]
+    pub system: bool,
+    /// The evaluation orbit of --system: paper (7225.67 s, e = 0.2, i = 30°; perigee 84 km,
+    /// inside the atmosphere), e02 (e = 0.2, perigee 622 km) or molniya (e = 0.74, i = 63.4°)
+    /// [default: paper].
+    #[arg(long, value_enum)]
+    pub orbit: Option<OrbitPreset>,
+    /// A fault of --system at `[system.faults] at_s`: none, dande_fails, motor_stuck or
+    /// motor_saturated [default: none].
+    #[arg(long, value_enum)]
+    pub fault: Option<Fault>,
 }
 
 /// `dualspin sweep`.
@@ -300,8 +316,13 @@ pub struct RlocusArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct DesignArgs {
     /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback).
-    #[arg(long = "loop", value_enum)]
-    pub loop_id: LoopId,
+    #[arg(long = "loop", value_enum, required_unless_present = "system")]
+    pub loop_id: Option<LoopId>,
+    /// The complete attitude stability system's despin controller (pitch pointing and DANDE on
+    /// δe, designed jointly on the consistent model from `[system.despin]`): every closed-loop
+    /// mode with its motor reach, the margins at each break point, the requirement checks.
+    #[arg(long, conflicts_with_all = ["loop_id", "tune", "model", "criterion", "zeros", "poles", "max_gain"])]
+    pub system: bool,
     /// Run the automatic tuner (seeded with the paper's design, both gain signs).
     #[arg(long)]
     pub tune: bool,

@@ -10,6 +10,7 @@ mod report;
 mod rlocus;
 mod simulate;
 mod sweep;
+mod system;
 
 use crate::args::{Cli, Command, ScenarioAction};
 use crate::output::{out, outln};
@@ -35,10 +36,11 @@ pub fn run(cli: Cli) -> Result<()> {
                 out: a.out.as_deref(),
             },
         ),
+        Command::Design(a) if a.system => system::design(&load(a.scenario.as_deref())?, a.json),
         Command::Design(a) => design::run(
             &load(a.scenario.as_deref())?,
             &design::Request {
-                loop_id: a.loop_id,
+                loop_id: a.loop_id.context("--loop: required (or --system)")?,
                 tune: a.tune,
                 model: a.model,
                 criterion: a.criterion,
@@ -48,6 +50,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 json: a.json,
             },
         ),
+        Command::Simulate(args) if args.system => system::simulate(&args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),
         Command::Floquet(args) => floquet::run(&args),

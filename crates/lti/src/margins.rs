@@ -76,7 +76,9 @@ pub fn frequency_grid(
     let mut w: Vec<f64> = (0..=n)
         .map(|k| 10f64.powf(l0 + (l1 - l0) * k as f64 / n as f64))
         .collect();
-    let steps = [1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1e3];
+    let steps = [
+        1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1e3,
+    ];
     for p in poles {
         let wi = p.im.abs();
         if wi <= lo_rad_s || wi >= hi_rad_s {
@@ -217,6 +219,10 @@ mod tests {
         let m = margins(lag, &grid);
         assert_eq!(m.gain_margins_db.len(), 1, "{:?}", m.gain_margins_db);
         let gm = m.gain_margins_db[0];
-        assert!(gm.w_rad_s > w0 && gm.w_rad_s < w0 * (1.0 + 1e-3), "{}", gm.w_rad_s);
+        assert!(
+            gm.w_rad_s > w0 && gm.w_rad_s < w0 * (1.0 + 1e-3),
+            "{}",
+            gm.w_rad_s
+        );
     }
 }

@@ -33,12 +33,15 @@ pub fn progress_bar(samples: u64) -> Option<ProgressBar> {
 /// Runs `dualspin simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let scenario = load(args.run.scenario.as_deref())?;
-    let study = Study::new(
-        &scenario,
-        args.run.loop_id,
-        &args.run.overrides(args.e, args.i_deg),
-    )
-    .map_err(study_error)?;
+    if args.orbit.is_some() || args.fault.is_some() {
+        anyhow::bail!("--orbit and --fault: only with --system (the complete system's evaluation)");
+    }
+    let loop_id = args
+        .run
+        .loop_id
+        .context("--loop: required (or --system for the complete system)")?;
+    let study = Study::new(&scenario, loop_id, &args.run.overrides(args.e, args.i_deg))
+        .map_err(study_error)?;
     let mut csv = match &args.csv {
         Some(path) => Some({
             crate::commands::refuse_input_as_output("--csv", path, &args.run.input_files())?;

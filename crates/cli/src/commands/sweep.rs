@@ -108,6 +108,7 @@ impl Rows {
 
 /// Runs `dualspin sweep`.
 pub fn run(args: &SweepArgs) -> Result<()> {
+    let loop_id = args.run.loop_id.context("--loop: required")?;
     let scenario = load(args.run.scenario.as_deref())?;
     let e_values = match &args.e {
         Some(s) => parse_range("--e", s)?,
@@ -125,13 +126,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     // Build every case first, so a bad argument fails before any work.
     let studies = cases
         .iter()
-        .map(|&(e, i)| {
-            Study::new(
-                &scenario,
-                args.run.loop_id,
-                &args.run.overrides(Some(e), Some(i)),
-            )
-        })
+        .map(|&(e, i)| Study::new(&scenario, loop_id, &args.run.overrides(Some(e), Some(i))))
         .collect::<Result<Vec<_>, _>>()
         .map_err(study_error)?;
     let planned: Vec<u64> = studies.iter().map(Study::samples).collect();
