@@ -70,6 +70,11 @@ pub mod prelude {
     pub use orbit::Orbit;
     pub use scenario::{InputChoice, InputKind, LoopId, ReferenceInput, Scenario};
     pub use sim::{InitialKind, IntegratorKind, Overrides, Span, Study, StudyResult};
+    // The complete attitude stability system (docs/attitude-system.md).
+    pub use design::system::{DespinDesign, DespinSpec, Requirements, design_despin};
+    pub use model::nonlinear::Thrusters;
+    pub use scenario::{Fault, OrbitPreset, SystemSpec};
+    pub use sim::system::{SystemCase, SystemResult, run_system};
 }
 
 /// Any dualspin error: one variant per library crate, each converted by `?`. Every message
