@@ -22,7 +22,12 @@
 //! * **Spin-axis control**: the spin-axis error is the direction of the total angular momentum H
 //!   in the stability frame, h_S = C_SB H/|H| (its Z component ≈ the roll φ, the N–S error; its
 //!   X component ≈ −ψ). When |h_S,z| exceeds `spin_axis.deadband_deg` a precession manoeuvre
-//!   starts: pulses push H towards Y_S until |(h_S,x, h_S,z)| < `spin_axis.target_deg`.
+//!   starts: pulses push H towards Y_S until |(h_S,x, h_S,z)| < `spin_axis.target_deg`. Each
+//!   pulse also adds its impulse to the nutation, so once there is nutation a pulse waits until
+//!   the nutation momentum points against it ([`NUTATION_PHASE_WINDOW_DEG`]): pulse pairs half a
+//!   nutation cycle apart, which precess H and cancel their nutation (without it, DANDE saturates
+//!   on every pulse's 0.0124° and a saturated DANDE drives the pitch; and when DANDE is off, ANC
+//!   would undo each pulse's precession). ANC waits while a manoeuvre runs.
 //!   The attitude determination behind h_S (Earth sensor and, for the yaw-plane part, a Sun
 //!   sensor on the rotor) is idealised.
 //!
@@ -65,6 +70,20 @@ pub const DIVERGED_DEG: f64 = 5.0;
 /// Most RK4 steps in one run (1e9 steps is 5.5 hours at 20 ns a step... bounded work): 30
 /// Molniya orbits at 0.02 s are 6.5e7.
 pub const MAX_STEPS: f64 = 1e9;
+
+/// Half-width of the window in which a precession pulse is fired against the nutation it
+/// meets, degrees: the residual nutation of a pulse pair is at most 2 sin(w/2) of one pulse's
+/// (0.35 for 20°), and the window is open 2w/360 = 11 % of a nutation cycle, so a pulse waits a
+/// few rotor revolutions at most.
+pub const NUTATION_PHASE_WINDOW_DEG: f64 = 20.0;
+
+/// DANDE's share of the symmetric voltage room min(V_max − e0, V_max + e0) around the stationary
+/// voltage e0: its band-pass output is clipped to ±0.8 of it before the pitch command is added.
+/// Clipped symmetrically, a saturated DANDE still gives no mean torque (the drive's own limits
+/// are asymmetric about e0 = 7.79 V, −35.8/+20.2 V at 28 V, and clipping there rectifies the
+/// nutation-frequency command into a pitch torque: 0.27° of E–W error after a 0.025° nutation
+/// in the first runs); the remaining 20 % keeps the pitch loop's authority.
+pub const DANDE_SHARE: f64 = 0.8;
 
 /// One evaluation case.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -191,6 +210,7 @@ struct SystemOde {
     stuck_delta_e_v: Option<f64>,
     delta_e_min_v: f64,
     delta_e_max_v: f64,
+    dande_limit_v: f64,
     theta_error_rad: f64,
     r_error_rad_s: f64,
     pulse_sign: f64,
@@ -228,7 +248,10 @@ impl SystemOde {
             None => {
                 let mut de = self.pitch.feedback_v(&x[XC..XC + 1], theta);
                 if self.dande_on {
-                    de += self.dande.feedback_v(&x[XC + 1..XC + 3], r);
+                    de += self
+                        .dande
+                        .feedback_v(&x[XC + 1..XC + 3], r)
+                        .clamp(-self.dande_limit_v, self.dande_limit_v);
                 }
                 de.clamp(self.delta_e_min_v, self.delta_e_max_v)
             }
@@ -389,6 +412,7 @@ pub fn run_system(
         stuck_delta_e_v: None,
         delta_e_min_v: -limit - e0,
         delta_e_max_v: limit - e0,
+        dande_limit_v: DANDE_SHARE * (limit - e0.abs()),
         theta_error_rad: 0.0,
         r_error_rad_s: 0.0,
         pulse_sign: 0.0,
@@ -481,6 +505,7 @@ pub fn run_system(
                     let l = spec.faults.saturated_limit_v.min(limit);
                     sys.delta_e_min_v = -l - e0;
                     sys.delta_e_max_v = l - e0;
+                    sys.dande_limit_v = DANDE_SHARE * (l - e0.abs()).max(0.0);
                 }
                 Fault::None => {}
             }
@@ -574,18 +599,32 @@ pub fn run_system(
             if manoeuvring && err < spec.spin_axis.target_deg.to_radians() {
                 manoeuvring = false;
             }
-            let want = if anc_wanted {
-                Some((-hn, hn.norm(), true))
-            } else if manoeuvring {
+            // A precession pulse adds its angular impulse to the nutation momentum as well as
+            // moving H; fired when the nutation it meets points against it (within
+            // NUTATION_PHASE_WINDOW_DEG), a pair of pulses half a nutation cycle apart moves H
+            // twice and leaves no nutation. While a manoeuvre runs it also does ANC's work.
+            let want = if manoeuvring {
                 let d = c_bs * Vector3::new(-h_s.x, 0.0, -h_s.z);
-                Some((d, err * hb.norm(), false))
+                let small = hn.norm() < 0.25 * th.min_angular_impulse_nms();
+                let phased = d.norm() > 0.0
+                    && hn.norm() > 0.0
+                    && (-hn).angle(&d) < NUTATION_PHASE_WINDOW_DEG.to_radians();
+                (small || phased).then_some((d, err * hb.norm(), false))
+            } else if anc_wanted {
+                Some((-hn, hn.norm(), true))
             } else {
                 None
             };
             match want {
                 Some((d, need_nms, is_anc)) if d.norm() > 0.0 => {
                     let a = d.x.atan2(d.z);
-                    let w_req = need_nms / fl;
+                    // A manoeuvre fires minimum pulses (equal pulses pair off exactly); ANC
+                    // one pulse of the nutation's size.
+                    let w_req = if is_anc {
+                        need_nms / fl
+                    } else {
+                        th.min_on_time_s.min(need_nms / fl)
+                    };
                     let w = th
                         .quantised_on_time_s(w_req.min(w_max_s(omega)))
                         .min((w_max_s(omega) / th.quantum_s).floor().max(1.0) * th.quantum_s);
