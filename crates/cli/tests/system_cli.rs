@@ -43,7 +43,7 @@ fn simulate_system_json_has_the_issue_fields() {
         "ew_after_transient_max_abs_deg",
     ] {
         let x = p[key].as_f64().unwrap();
-        assert!(x.is_finite() && x >= 0.0 && x < 0.047, "{key} {x}");
+        assert!((0.0..0.047).contains(&x), "{key} {x}");
     }
     assert_eq!(p["within_budget_after_transient"], true);
     assert!(v["thrusters"]["impulse_n_s"].as_f64().unwrap() >= 0.0);

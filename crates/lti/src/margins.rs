@@ -118,26 +118,26 @@ pub fn margins<F: Fn(f64) -> Option<Complex64>>(l: F, grid: &[f64]) -> Margins {
         // Phase crossover: Im L changes sign where Re L < 0.
         if a.im.signum() != b.im.signum() && (a.re < 0.0 || b.re < 0.0) {
             let f = |w: f64| l(w).map(|v| v.im);
-            if let Some(w) = bisect(&f, grid[k], grid[k + 1], a.im) {
-                if let Some(v) = l(w).filter(|v| v.re < 0.0) {
-                    gms.push(Crossing {
-                        w_rad_s: w,
-                        margin: -20.0 * v.norm().log10(),
-                    });
-                }
+            if let Some((w, v)) = bisect(&f, grid[k], grid[k + 1], a.im)
+                .and_then(|w| l(w).filter(|v| v.re < 0.0).map(|v| (w, v)))
+            {
+                gms.push(Crossing {
+                    w_rad_s: w,
+                    margin: -20.0 * v.norm().log10(),
+                });
             }
         }
         // Gain crossover: |L| − 1 changes sign.
         let (ma, mb) = (a.norm() - 1.0, b.norm() - 1.0);
         if ma.signum() != mb.signum() {
             let f = |w: f64| l(w).map(|v| v.norm() - 1.0);
-            if let Some(w) = bisect(&f, grid[k], grid[k + 1], ma) {
-                if let Some(v) = l(w) {
-                    pms.push(Crossing {
-                        w_rad_s: w,
-                        margin: 180.0 - v.arg().to_degrees().abs(),
-                    });
-                }
+            if let Some((w, v)) =
+                bisect(&f, grid[k], grid[k + 1], ma).and_then(|w| l(w).map(|v| (w, v)))
+            {
+                pms.push(Crossing {
+                    w_rad_s: w,
+                    margin: 180.0 - v.arg().to_degrees().abs(),
+                });
             }
         }
     }

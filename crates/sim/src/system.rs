@@ -577,10 +577,8 @@ pub fn run_system(
             break;
         }
         // Thrusters.
-        if let Some(p) = pulse.as_mut() {
-            if p.steps_left == 0 {
-                pulse = None;
-            }
+        if pulse.is_some_and(|p| p.steps_left == 0) {
+            pulse = None;
         }
         if pulse.is_none() {
             sys.pulse_sign = 0.0;

@@ -169,12 +169,10 @@ struct SimulateOut<'a> {
 
 /// `dualspin simulate --system`.
 pub fn simulate(args: &SimulateArgs) -> Result<()> {
-    if let Some(m) = args.run.model {
-        if m != ModelId::Nonlinear {
-            bail!(
-                "--model: the system flies on the nonlinear model only (--model nonlinear), found {m}"
-            );
-        }
+    if let Some(m) = args.run.model.filter(|m| *m != ModelId::Nonlinear) {
+        bail!(
+            "--model: the system flies on the nonlinear model only (--model nonlinear), found {m}"
+        );
     }
     let sc = load(args.run.scenario.as_deref())?;
     let d = despin_design(&sc)?;
@@ -186,10 +184,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         (None, Some(n)) => Some(n * orbit.period_s()),
         (None, None) => None,
     };
-    if let Some(t) = duration_s {
-        if !(t.is_finite() && t > 0.0) {
-            bail!("--duration/--orbits: expected a duration > 0, found {t} s");
-        }
+    if let Some(t) = duration_s.filter(|t| !(t.is_finite() && *t > 0.0)) {
+        bail!("--duration/--orbits: expected a duration > 0, found {t} s");
     }
     if let Some(path) = &args.csv {
         crate::commands::refuse_input_as_output("--csv", path, &args.run.input_files())?;

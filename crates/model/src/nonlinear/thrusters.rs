@@ -146,7 +146,7 @@ impl Thrusters {
 
     /// The on-time a request of `requested_s` gets (module docs): 0 below t_min/2.
     pub fn quantised_on_time_s(&self, requested_s: f64) -> f64 {
-        if !(requested_s >= 0.5 * self.min_on_time_s) {
+        if requested_s.is_nan() || requested_s < 0.5 * self.min_on_time_s {
             return 0.0;
         }
         let q = (requested_s / self.quantum_s + 0.5).floor() * self.quantum_s;
