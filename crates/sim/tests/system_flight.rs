@@ -162,3 +162,19 @@ fn internal_motor_torque_conserves_h_and_a_pulse_changes_it_by_its_impulse() {
     let dh = model.angular_momentum_inertial(&x) - before;
     assert!((dh - want).norm() / want.norm() < 1e-3, "{dh} vs {want}");
 }
+
+/// In DANDE's linear range (0.005° < 0.0058°) and with no precession pulse, the nonlinear
+/// model's nutation 2 % time is the linear design's ln 50 / 0.2 = 19.56 s: measured 19.94 s (the
+/// nutation angle |h_n|/|H| has a ripple at the beat of the nutation and filter pairs, and the
+/// last 2 % exceedance is read at the 0.02 s step), so within 1 s.
+#[test]
+fn in_the_linear_range_the_nonlinear_2pct_time_is_the_designs() {
+    let mut sc = Scenario::paper_default();
+    sc.system.evaluation.initial_nutation_deg = 0.005;
+    sc.system.evaluation.initial_pointing_deg = 0.0;
+    let r = fly_with(&sc, OrbitPreset::Paper, Fault::None, 700.0);
+    let t2 = r.nutation.settling_2pct_s.expect("settles");
+    assert!((t2 - 50f64.ln() / 0.2).abs() < 1.0, "{t2}");
+    assert_eq!(r.thrusters.pulses, 0);
+    assert!(r.saturated_s == 0.0 && r.max_abs_voltage_v < 28.0);
+}
