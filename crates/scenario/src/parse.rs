@@ -38,6 +38,10 @@ pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
         Some(s) => simulation(&s)?,
         None => DEFAULT_SIMULATION,
     };
+    let system = match root.opt_section("system")? {
+        Some(s) => crate::system::system(&s)?,
+        None => crate::SystemSpec::default(),
+    };
     root.finish()?;
     Ok(Scenario {
         name,
@@ -45,6 +49,7 @@ pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
         orbit,
         loops,
         simulation,
+        system,
     })
 }
 
