@@ -15,7 +15,8 @@ use model::{ModelId, ReferenceFrame};
 use rayon::prelude::*;
 use scenario::{InputChoice, InputKind, LoopId, Scenario};
 use sim::closed_loop::RunInfo;
-use sim::metrics::{AngleMetrics, Pointing};
+use sim::metrics::{AngleMetrics, POINTING_BUDGET_DEG, Pointing};
+use sim::trend::BudgetTrend;
 use sim::{InitialKind, Overrides, Span, Study};
 
 /// The evaluation orbit's eccentricity (the paper's Section 6).
@@ -45,6 +46,17 @@ pub struct Flight {
 }
 
 impl Flight {
+    /// The trends of the nonlinear run's roll (N–S) and pitch (E–W) envelopes after the
+    /// transient, against the pointing budget ([`sim::trend`]).
+    pub fn trends(&self) -> [BudgetTrend; 2] {
+        trends(&self.t_s, &self.nonlinear_deg, &self.nonlinear)
+    }
+
+    /// The same trends of the linear time-varying run.
+    pub fn linear_trends(&self) -> [BudgetTrend; 2] {
+        trends(&self.t_s, &self.linear_deg, &self.linear)
+    }
+
     /// Whether the nonlinear run stays bounded and keeps roll and pitch within the budget
     /// after the transient.
     pub fn nonlinear_within_budget(&self) -> bool {
@@ -52,6 +64,19 @@ impl Flight {
             && Pointing::from_metrics(&self.nonlinear[0], &self.nonlinear[1])
                 .within_budget_after_transient
     }
+}
+
+fn trends(t_s: &[f64], angles_deg: &[Vec<f64>; 3], m: &[AngleMetrics; 3]) -> [BudgetTrend; 2] {
+    [0, 1].map(|j| {
+        let y = &angles_deg[j];
+        let t = &t_s[..y.len().min(t_s.len())];
+        BudgetTrend::of(
+            t,
+            y,
+            m[j].transient_end_s.unwrap_or(0.0),
+            POINTING_BUDGET_DEG,
+        )
+    })
 }
 
 /// The flights of the re-tuned loops.

@@ -37,6 +37,7 @@ pub mod loci;
 pub mod published;
 pub mod responses;
 pub mod runs;
+pub mod summary;
 pub mod verdict;
 
 pub use claim::Claim;

@@ -50,6 +50,17 @@ impl Verdict {
     }
 }
 
+/// The words of the report and the CLI tables: `reproduced`, `differs`, `contradicted`,
+/// `not measured` (the stable names of [`Verdict::name`] with the underscore read as a space).
+impl std::fmt::Display for Verdict {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Verdict::NotMeasured => write!(f, "not measured"),
+            v => write!(f, "{}", v.name()),
+        }
+    }
+}
+
 /// A verdict with its reason (`None` only for [`Verdict::Reproduced`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Assessment {
@@ -90,16 +101,12 @@ impl Assessment {
         }
     }
 
-    /// The verdict word and its reason, as the report's claims table prints it
-    /// (`reproduced`, `differs: …`, `contradicted: …`, `not-measured: …`).
+    /// The verdict word ([`Verdict`]'s `Display`) and its reason, as the report's claims table
+    /// prints it (`reproduced`, `differs: …`, `contradicted: …`, `not measured: …`).
     pub fn text(&self) -> String {
-        let word = match self.verdict {
-            Verdict::NotMeasured => "not-measured",
-            v => v.name(),
-        };
         match &self.reason {
-            Some(w) => format!("{word}: {w}"),
-            None => word.into(),
+            Some(w) => format!("{}: {w}", self.verdict),
+            None => self.verdict.to_string(),
         }
     }
 }
@@ -110,11 +117,40 @@ pub fn compare(paper: f64, ours: f64, unit: &str) -> Assessment {
     if rel <= REPRODUCED_REL {
         Assessment::reproduced()
     } else {
+        // A dimensionless number has no unit (and no space before it).
+        let unit = if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {unit}")
+        };
         Assessment::differs(format!(
-            "{} {unit} vs the paper's {} {unit} ({:+.0} %)",
+            "{}{unit} vs the paper's {}{unit} ({:+.0} %)",
             num(ours),
             num(paper),
             100.0 * (ours - paper) / paper.abs()
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn verdict_words_and_a_dimensionless_difference_read_cleanly() {
+        assert_eq!(Verdict::NotMeasured.to_string(), "not measured");
+        assert_eq!(Verdict::Differs.name(), "differs");
+        let a = compare(0.006667, 0.03435, "");
+        assert_eq!(
+            a.text(),
+            "differs: 0.03435 vs the paper's 0.006667 (+415 %)"
+        );
+        let b = compare(2.0, 3.0, "s");
+        assert_eq!(b.text(), "differs: 3.000 s vs the paper's 2.000 s (+50 %)");
+        assert_eq!(compare(2.0, 2.1, "s").text(), "reproduced");
+        assert_eq!(
+            Assessment::not_measured("needs a 30-day run").text(),
+            "not measured: needs a 30-day run"
+        );
     }
 }

@@ -48,7 +48,7 @@ fn analyze_tables_name_unstable_poles() {
     let out = dualspin(&["analyze"]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("UNSTABLE 0.0011721"), "{text}");
+    assert!(text.contains("unstable 0.0011721"), "{text}");
     assert!(text.contains("== Loop longitudinal"));
 }
 

@@ -79,7 +79,7 @@ fn tables_by_default() {
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("paper's design: K = 3.0000e5"), "{text}");
-    assert!(text.contains("UNSTABLE"), "{text}");
+    assert!(text.contains("unstable: "), "{text}");
 }
 
 #[test]

@@ -72,6 +72,20 @@ pub struct ClosedLoop {
     pub min_oscillatory_damping: Option<f64>,
 }
 
+impl ClosedLoop {
+    /// The verdict over every pole, in the one wording of [`crate::tune::Verdict`]'s `Display`;
+    /// a flagged pole is structural when the loop's reference cannot reach it and its sensor
+    /// cannot see it (the integrators the loop leaves alone, as the tuner's channel split
+    /// counts them).
+    pub fn verdict(&self) -> crate::tune::Verdict {
+        crate::tune::Verdict::of_poles(&self.closed_loop_poles, |p| {
+            self.flagged
+                .iter()
+                .any(|f| f.pole == p && !f.reachable_from_input && !f.visible_to_sensor)
+        })
+    }
+}
+
 /// Everything `dualspin analyze` reports about a loop.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LoopAnalysis {

@@ -107,7 +107,7 @@ fn every_claim_has_a_verdict_backed_by_a_number() {
     for r in &claims.rows {
         let v = &r[verdict];
         assert!(
-            ["reproduced", "differs:", "contradicted:", "not-measured:"]
+            ["reproduced", "differs:", "contradicted:", "not measured:"]
                 .iter()
                 .any(|p| v.starts_with(p)),
             "{v}"
@@ -151,7 +151,7 @@ fn the_zero_sweep_finds_the_papers_gain() {
 fn the_document_has_the_three_parts_and_a_header() {
     let doc = quick();
     let ids: Vec<&str> = doc.sections.iter().map(|s| s.id.as_str()).collect();
-    for id in ["part-1", "claims", "part-2", "part-3"] {
+    for id in ["part-1", "part-1-claims", "part-2", "part-3"] {
         assert!(ids.contains(&id), "{id}");
     }
     let keys: Vec<&str> = doc.header.iter().map(|(k, _)| k.as_str()).collect();
@@ -169,4 +169,121 @@ fn the_document_has_the_three_parts_and_a_header() {
             .iter()
             .any(|b| matches!(b, Block::Table(t) if t.id == "shared-actuator"))
     }));
+}
+
+/// Rust's debug forms and float noise that must never reach a reader (issue 15).
+const DEBUG_FORMS: [&str; 10] = [
+    "Some(",
+    "None",
+    "Dop853 {",
+    "Magnus4 {",
+    "Lvlh",
+    "Equatorial",
+    "Positive feedback",
+    "Negative feedback",
+    "PaperEq",
+    "0000000000",
+];
+
+/// `html` without its `open`…`close` elements.
+fn strip(html: &str, open: &str, close: &str) -> String {
+    let mut out = String::new();
+    let mut rest = html;
+    while let Some(i) = rest.find(open) {
+        out += &rest[..i];
+        rest = rest[i..]
+            .find(close)
+            .map_or("", |j| &rest[i + j + close.len()..]);
+    }
+    out + rest
+}
+
+/// The text of an HTML page outside `<svg>`, `<script>` and `<style>` elements.
+fn prose(html: &str) -> String {
+    let a = strip(html, "<svg", "</svg>");
+    let b = strip(&a, "<script", "</script>");
+    strip(&b, "<style", "</style>")
+}
+
+#[test]
+fn the_html_has_unique_ids_and_clean_text() {
+    let doc = quick();
+    let html = report::document::html::render(doc);
+    let mut ids = std::collections::BTreeMap::new();
+    for part in html.split(" id=\"").skip(1) {
+        let id = &part[..part.find('"').unwrap()];
+        *ids.entry(id.to_string()).or_insert(0) += 1;
+    }
+    let twice: Vec<_> = ids.iter().filter(|(_, n)| **n > 1).collect();
+    assert!(twice.is_empty(), "ids used twice: {twice:?}");
+    let text = prose(&html);
+    assert!(!text.contains('`'), "a literal backtick in the HTML");
+    if let Some(i) = text.find("  ") {
+        panic!(
+            "a run of spaces: {}",
+            &text[i.saturating_sub(80)..(i + 40).min(text.len())]
+        );
+    }
+    let md = report::document::markdown::render(doc);
+    for form in DEBUG_FORMS {
+        for (name, page) in [("HTML", &text), ("Markdown", &md)] {
+            if let Some(i) = page.find(form) {
+                panic!(
+                    "{name} shows {form:?}: {}",
+                    &page[i.saturating_sub(80)..(i + 40).min(page.len())]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_summary_comes_first_and_links_into_the_report() {
+    let doc = quick();
+    assert_eq!(doc.sections[0].id, "summary");
+    let ids: Vec<String> = doc
+        .sections
+        .iter()
+        .map(|s| s.id.clone())
+        .chain(doc.figures().map(|f| f.id.clone()))
+        .collect();
+    let Block::Linked(items) = &doc.sections[0].blocks[0] else {
+        panic!("the summary is a linked list");
+    };
+    for i in items {
+        assert!(
+            ids.contains(&i.target),
+            "{} links to a missing {}",
+            i.text,
+            i.target
+        );
+    }
+    let all: String = items
+        .iter()
+        .map(|i| format!("{} {}\n", i.lead, i.text))
+        .collect();
+    // The claims counts agree with the claims table; the lateral loop's +1.172e-3 1/s
+    // divergence (docs/physics.md §4.10) and the shared actuator are stated.
+    let claims = doc.tables().find(|t| t.id == "claims").unwrap();
+    let v = claims.header.iter().position(|h| h == "verdict").unwrap();
+    let contradicted = claims
+        .rows
+        .iter()
+        .filter(|r| r[v].starts_with("contradicted"))
+        .count();
+    assert!(
+        all.contains(&format!("{contradicted} contradicted")),
+        "{all}"
+    );
+    assert_eq!(
+        all.matches("Contradicted, C").count(),
+        contradicted,
+        "{all}"
+    );
+    assert!(all.contains("lateral loop 0.001172 1/s"), "{all}");
+    assert!(
+        all.contains("single actuator δe (Eq. 6) are unstable"),
+        "{all}"
+    );
+    assert_eq!(all.matches("Corrected, ").count(), 3, "{all}");
 }

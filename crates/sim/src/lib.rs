@@ -9,6 +9,7 @@ pub mod nonlinear;
 pub mod output;
 pub mod study;
 pub mod sweep;
+pub mod trend;
 
 pub use error::SimError;
 pub use study::{InitialKind, IntegratorKind, Overrides, Span, Study, StudyResult};

@@ -12,6 +12,10 @@ pub const MAX_RANGE_VALUES: usize = 100_000;
 
 /// Parses `value` or `start:stop:step` (inclusive of `stop` up to 1e-9 of a step) into values.
 /// `what` names the argument in errors.
+///
+/// Each value is `start + k·step` rounded to the decimals written in `start` and `step`
+/// ([`decimals`]), so `0:0.2:0.05` gives exactly the doubles nearest 0.15 and 0.2 (not
+/// `0.15000000000000002`): grid values print as they were typed.
 pub fn parse_range(what: &'static str, text: &str) -> Result<Vec<f64>, SimError> {
     let bad = |expected: &'static str| SimError::InvalidArgument {
         what,
@@ -37,10 +41,33 @@ pub fn parse_range(what: &'static str, text: &str) -> Result<Vec<f64>, SimError>
             if count > MAX_RANGE_VALUES {
                 return Err(bad("at most 100000 values"));
             }
-            Ok((0..count).map(|k| start + k as f64 * step).collect())
+            let places = decimals(parts[0]).max(decimals(parts[2]));
+            Ok((0..count)
+                .map(|k| round_to(start + k as f64 * step, places))
+                .collect())
         }
         _ => Err(bad("a number or start:stop:step")),
     }
+}
+
+/// The number of decimal places a number is written with: `0.05` → 2, `2.5e-3` → 4,
+/// `1e2` → 0 (never negative, at most 17: the digits an `f64` holds).
+pub fn decimals(text: &str) -> usize {
+    let t = text.trim().to_ascii_lowercase();
+    let (mantissa, exponent) = match t.split_once('e') {
+        Some((m, e)) => (m.to_string(), e.parse::<i64>().unwrap_or(0)),
+        None => (t.clone(), 0),
+    };
+    let fraction = mantissa
+        .split_once('.')
+        .map_or(0, |(_, f)| f.chars().filter(char::is_ascii_digit).count())
+        as i64;
+    (fraction - exponent).clamp(0, 17) as usize
+}
+
+/// `v` rounded to `places` decimals (the nearest double to the decimal number).
+fn round_to(v: f64, places: usize) -> f64 {
+    format!("{v:.places$}").parse().unwrap_or(v)
 }
 
 /// Most cases a sweep grid may hold (checked before any is built: 1e5 cases of even a short run
@@ -146,6 +173,27 @@ mod tests {
         let g = grid(&[0.0, 0.1], &[0.0, 10.0, 20.0]);
         assert_eq!(g.len(), 6);
         assert_eq!(g[4], (0.1, 10.0));
+    }
+
+    #[test]
+    fn grid_values_are_the_decimals_typed() {
+        let e = parse_range("--e", "0:0.2:0.05").unwrap();
+        assert_eq!(e, [0.0, 0.05, 0.1, 0.15, 0.2]);
+        assert_eq!(e[3].to_string(), "0.15");
+        let i = parse_range("--i-deg", "0.1:0.7:0.1").unwrap();
+        assert_eq!(
+            i.iter().map(f64::to_string).collect::<Vec<_>>(),
+            ["0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7"]
+        );
+        assert_eq!(
+            parse_range("--e", "0:5e-3:2.5e-3").unwrap(),
+            [0.0, 0.0025, 0.005]
+        );
+        assert_eq!(
+            (decimals("0.05"), decimals("2.5e-3"), decimals("1e2")),
+            (2, 4, 0)
+        );
+        assert_eq!(decimals("30"), 0);
     }
 
     #[test]

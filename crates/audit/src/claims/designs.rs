@@ -69,7 +69,7 @@ pub(super) fn design_claims(
                 unstable.len(),
                 marginal
             ),
-            method: format!("closed-loop eigenvalues with the scenario's sign ({:?} feedback)", l.closed.feedback),
+            method: format!("closed-loop eigenvalues with the scenario's sign ({} feedback)", l.closed.feedback),
             assessment: if !unstable.is_empty() {
                 Assessment::contradicted(format!(
                     "nutation is damped but the closed loop is unstable: {}",

@@ -75,18 +75,10 @@ fn tables(a: &ScenarioAnalysis) -> String {
             l.sensed.name()
         );
         out += &format!(
-            "C(s) = {} · zeros {:?} / poles {:?}   (root-locus gain k = {})\n",
+            "C(s) = {} · zeros [{}] / poles [{}] (root-locus gain k = {})\n",
             num(l.compensator.gain()),
-            l.compensator
-                .zeros()
-                .iter()
-                .map(|z| complex(z.re, z.im))
-                .collect::<Vec<_>>(),
-            l.compensator
-                .poles()
-                .iter()
-                .map(|p| complex(p.re, p.im))
-                .collect::<Vec<_>>(),
+            complex_list(l.compensator.zeros()),
+            complex_list(l.compensator.poles()),
             num(l.root_locus_gain)
         );
         out += &format!("plant poles: {}\n", list(&l.plant_poles));
@@ -104,12 +96,12 @@ fn tables(a: &ScenarioAnalysis) -> String {
             );
         }
         out += &format!(
-            "sign that damps nutation: {:?}{}\n",
+            "sign that damps nutation: {}{}\n",
             l.nutation_damping_sign,
             if l.nutation_damping_sign == l.closed.feedback {
                 " (the loop's sign)"
             } else {
-                " (NOT the loop's sign)"
+                " (not the loop's sign)"
             }
         );
         out += &closed_table(&l.closed);
@@ -120,9 +112,9 @@ fn tables(a: &ScenarioAnalysis) -> String {
             .max_by(|x, y| x.re.total_cmp(&y.re))
             .map_or("-".into(), |p| complex(p.re, p.im));
         out += &format!(
-            "with the other sign ({:?}): {}; rightmost pole {}, smallest oscillatory ζ {}\n",
+            "with the other sign ({}): {}; rightmost pole {}, smallest oscillatory ζ {}\n",
             o.feedback,
-            if o.stable { "stable" } else { "NOT stable" },
+            o.verdict(),
             worst,
             zeta(o.min_oscillatory_damping)
         );
@@ -145,7 +137,7 @@ fn tables(a: &ScenarioAnalysis) -> String {
 fn closed_table(c: &ClosedLoop) -> String {
     let mut out = format!(
         "closed loop: {}\n{:>26} {:>9} {:>12}\n",
-        if c.stable { "STABLE" } else { "NOT STABLE" },
+        c.verdict(),
         "pole (1/s)",
         "zeta",
         "tau (s)"
@@ -160,8 +152,8 @@ fn closed_table(c: &ClosedLoop) -> String {
     }
     for f in &c.flagged {
         let tag = match f.issue {
-            PoleIssue::Unstable { .. } => "UNSTABLE",
-            PoleIssue::Marginal => "MARGINAL",
+            PoleIssue::Unstable { .. } => "unstable",
+            PoleIssue::Marginal => "marginal",
         };
         out += &format!("  {tag} {}: {}\n", complex(f.pole.re, f.pole.im), f.cause);
     }

@@ -46,7 +46,7 @@ fn table(claims: &[Claim]) -> String {
         out += &format!(
             "{:<4} {:<13} [{}] {}\n",
             c.id,
-            c.verdict_name(),
+            c.assessment.verdict.to_string(),
             c.section,
             c.claim
         );
@@ -61,7 +61,7 @@ fn table(claims: &[Claim]) -> String {
         .iter()
         .map(|v| {
             let n = claims.iter().filter(|c| c.assessment.verdict == *v).count();
-            format!("{n} {}", v.name())
+            format!("{n} {v}")
         })
         .collect();
     out += &format!("{} claims: {}\n", claims.len(), counts.join(", "));

@@ -14,7 +14,7 @@ use crate::output::{complex, complex_list, num, zeta};
 use anyhow::{Context, Result, bail};
 use design::paper_designs::{PaperDesign, paper_design, sweep_zeros_for};
 use design::tune::evaluate::{Criterion, DesignEvaluation};
-use design::tune::{GainSign, LoopStructure, TuneOptions, TunedDesign, Verdict, tune};
+use design::tune::{GainSign, LoopStructure, TuneOptions, TunedDesign, tune};
 use scenario::{LoopId, LoopSpec, ModelId, Scenario};
 use serde::Serialize;
 
@@ -108,24 +108,6 @@ fn opt(v: Option<f64>) -> String {
     v.map_or("-".into(), num)
 }
 
-fn verdict(v: &Verdict) -> String {
-    match v {
-        Verdict::Stable => "STABLE (every pole strictly in the left half-plane)".into(),
-        Verdict::Marginal {
-            marginal,
-            structural,
-        } => format!(
-            "MARGINAL: {marginal} pole(s) on the imaginary axis ({structural} structural), none unstable"
-        ),
-        Verdict::Unstable {
-            unstable,
-            structural,
-        } => format!(
-            "UNSTABLE: {unstable} pole(s) in the right half-plane ({structural} structural)"
-        ),
-    }
-}
-
 fn compensator(e: &DesignEvaluation) -> String {
     let c = &e.compensator;
     format!(
@@ -146,7 +128,7 @@ fn design_block(title: &str, e: &DesignEvaluation) -> String {
         opt(e.all_modes_damping),
         opt(e.decay_rate_per_s)
     );
-    s += &format!("   verdict: {}\n", verdict(&e.verdict));
+    s += &format!("   verdict: {}\n", e.verdict);
     s += &format!(
         "   {:>26} {:>9} {:>12} {:>12} {:>10}  {}\n",
         "pole (1/s)", "zeta", "tau (s)", "t_double (s)", "", "role"

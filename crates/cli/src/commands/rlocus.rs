@@ -142,10 +142,10 @@ fn table(lp: &design::Loop, l: &RootLocus, kd: f64) -> Result<String> {
     }
     if let Some(c) = l.asymptotes.centroid {
         out += &format!(
-            "asymptotes: centroid {}, angles k>0 {:?} deg, k<0 {:?} deg\n",
+            "asymptotes: centroid {}, angles k>0 [{}] deg, k<0 [{}] deg\n",
             num(c),
-            l.asymptotes.angles_deg.positive,
-            l.asymptotes.angles_deg.negative
+            angles(&l.asymptotes.angles_deg.positive),
+            angles(&l.asymptotes.angles_deg.negative)
         );
     }
     for b in &l.breakaway_points {
@@ -200,4 +200,9 @@ fn all(scenario: &Scenario, dir: &Path) -> Result<()> {
     }
     outln!("wrote {} figures to {}", set.figures.len(), w.dir.display());
     Ok(())
+}
+
+/// Angles in degrees as a comma-separated list.
+fn angles(v: &[f64]) -> String {
+    v.iter().map(|a| num(*a)).collect::<Vec<_>>().join(", ")
 }

@@ -126,6 +126,79 @@ pub enum Verdict {
     },
 }
 
+impl Verdict {
+    /// The verdict of a closed loop with poles `poles`; `structural(p)` tells whether a pole is
+    /// structural (no compensator on the loop's channel moves it).
+    pub fn of_poles(poles: &[Complex64], structural: impl Fn(Complex64) -> bool) -> Self {
+        let count = |st: Stability| poles.iter().filter(|p| Stability::of(**p) == st).count();
+        let structural_count = |st: Stability| {
+            poles
+                .iter()
+                .filter(|p| Stability::of(**p) == st && structural(**p))
+                .count()
+        };
+        if count(Stability::Unstable) > 0 {
+            Verdict::Unstable {
+                unstable: count(Stability::Unstable),
+                structural: structural_count(Stability::Unstable),
+            }
+        } else if count(Stability::Marginal) > 0 {
+            Verdict::Marginal {
+                marginal: count(Stability::Marginal),
+                structural: structural_count(Stability::Marginal),
+            }
+        } else {
+            Verdict::Stable
+        }
+    }
+
+    /// The one-word class: `stable`, `marginal` or `unstable`.
+    pub fn stability(&self) -> Stability {
+        match self {
+            Verdict::Stable => Stability::Stable,
+            Verdict::Marginal { .. } => Stability::Marginal,
+            Verdict::Unstable { .. } => Stability::Unstable,
+        }
+    }
+}
+
+/// `n pole` or `n poles`.
+fn poles_count(n: usize) -> String {
+    if n == 1 {
+        "1 pole".into()
+    } else {
+        format!("{n} poles")
+    }
+}
+
+/// The one wording of a closed-loop verdict, used by every front end (`dualspin design`,
+/// `dualspin analyze`, the report): `stable (every pole strictly in the left half-plane)`,
+/// `marginal: 2 poles on the imaginary axis (2 structural), none unstable`,
+/// `unstable: 1 pole in the right half-plane (0 structural)`.
+impl std::fmt::Display for Verdict {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Verdict::Stable => write!(f, "stable (every pole strictly in the left half-plane)"),
+            Verdict::Marginal {
+                marginal,
+                structural,
+            } => write!(
+                f,
+                "marginal: {} on the imaginary axis ({structural} structural), none unstable",
+                poles_count(marginal)
+            ),
+            Verdict::Unstable {
+                unstable,
+                structural,
+            } => write!(
+                f,
+                "unstable: {} in the right half-plane ({structural} structural)",
+                poles_count(unstable)
+            ),
+        }
+    }
+}
+
 /// A design evaluated on its loop: every closed-loop mode and every criterion.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DesignEvaluation {
@@ -282,33 +355,24 @@ pub fn evaluate(
             .total_cmp(&b.info.pole_re)
             .then(a.info.pole_im.total_cmp(&b.info.pole_im))
     });
-    let count = |st: Stability, structural_only: bool| {
+    let count = |st: Stability| {
         modes
             .iter()
-            .filter(|m| m.stability == st && (!structural_only || m.structural))
+            .filter(|m| m.stability == st && m.structural)
             .count()
     };
     // The verdict is taken from the full closed loop's poles (the analysis), the structural
     // counts from the split; both sets are the same eigenvalues up to rounding.
-    let full = |st: Stability| {
-        closed
-            .closed_loop_poles
-            .iter()
-            .filter(|p| Stability::of(**p) == st)
-            .count()
-    };
-    let verdict = if full(Stability::Unstable) > 0 {
-        Verdict::Unstable {
-            unstable: full(Stability::Unstable),
-            structural: count(Stability::Unstable, true),
-        }
-    } else if full(Stability::Marginal) > 0 {
-        Verdict::Marginal {
-            marginal: full(Stability::Marginal),
-            structural: count(Stability::Marginal, true),
-        }
-    } else {
-        Verdict::Stable
+    let verdict = match Verdict::of_poles(&closed.closed_loop_poles, |_| false) {
+        Verdict::Unstable { unstable, .. } => Verdict::Unstable {
+            unstable,
+            structural: count(Stability::Unstable),
+        },
+        Verdict::Marginal { marginal, .. } => Verdict::Marginal {
+            marginal,
+            structural: count(Stability::Marginal),
+        },
+        Verdict::Stable => Verdict::Stable,
     };
     Ok(DesignEvaluation {
         compensator: c.clone(),
@@ -326,4 +390,41 @@ pub fn evaluate(
         verdict,
         flagged: closed.flagged,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn verdict_counts_every_pole_and_reads_the_same_everywhere() {
+        let z = |re: f64, im: f64| Complex64::new(re, im);
+        let stable = [z(-1.0, 2.0), z(-1.0, -2.0), z(-0.5, 0.0)];
+        assert_eq!(Verdict::of_poles(&stable, |_| false), Verdict::Stable);
+        let marginal = [z(-1.0, 0.0), z(0.0, 0.0), z(0.0, 0.0)];
+        let v = Verdict::of_poles(&marginal, |p| p.re == 0.0);
+        assert_eq!(
+            v,
+            Verdict::Marginal {
+                marginal: 2,
+                structural: 2
+            }
+        );
+        assert_eq!(
+            v.to_string(),
+            "marginal: 2 poles on the imaginary axis (2 structural), none unstable"
+        );
+        // One unstable pole outweighs the marginal ones.
+        let unstable = [z(0.0, 0.0), z(4.88e-4, 0.0), z(-1.0, 0.0)];
+        let v = Verdict::of_poles(&unstable, |_| false);
+        assert_eq!(
+            v.to_string(),
+            "unstable: 1 pole in the right half-plane (0 structural)"
+        );
+        assert_eq!(v.stability(), Stability::Unstable);
+        assert_eq!(
+            Verdict::Stable.to_string(),
+            "stable (every pole strictly in the left half-plane)"
+        );
+    }
 }

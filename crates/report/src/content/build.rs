@@ -4,7 +4,7 @@
 use super::catalog::{FigureKind, PAPER_FIGURES};
 use super::claims::claims_table;
 use super::responses::{Span, open_loop_figures};
-use super::{audit, corrected, diagrams, header, rlocus_set};
+use super::{audit, corrected, diagrams, header, rlocus_set, summary};
 use crate::ReportError;
 use crate::document::{Block, Document, Figure, Section};
 use ::audit::claims::{linear_claims, simulation_claims};
@@ -12,6 +12,7 @@ use ::audit::corrected::CorrectedDesign;
 use ::audit::loci::PaperLoci;
 use ::audit::published::PublishedAudit;
 use ::audit::runs::SimulationRuns;
+use ::audit::summary::Summary;
 use ::audit::{AuditOptions, Claim};
 use scenario::Scenario;
 
@@ -86,14 +87,16 @@ pub fn build_report(
     tick(progress);
     let mut claims: Vec<Claim> = linear_claims(sc, &analysis, &loci)?;
     claims.extend(simulation_claims(&runs)?);
-    let audit = audit::audit_section(&analysis, &PublishedAudit::of(sc, &analysis)?)?;
+    let published = PublishedAudit::of(sc, &analysis)?;
+    let audit = audit::audit_section(&analysis, &published)?;
     tick(progress);
     let corrected_design = CorrectedDesign::of(sc, &options.audit())?;
     let (corrected, corrected_integrators) =
         corrected::corrected_section(sc, &analysis, &corrected_design)?;
     progress(total, total, "done");
 
-    let mut sections = vec![intro(sc)];
+    let summary = Summary::of(&claims, &published, &corrected_design);
+    let mut sections = vec![summary::summary_section(&summary), intro(sc)];
     sections.extend(part1(figures, &claims));
     sections.push(audit);
     sections.push(corrected);
@@ -170,7 +173,7 @@ fn part1(mut figures: Vec<Figure>, claims: &[Claim]) -> Vec<Section> {
         }
         out.push(s);
     }
-    let mut c = Section::new(3, "claims", "Claims of Sections 5–7");
+    let mut c = Section::new(3, "part-1-claims", "Claims of Sections 5–7");
     c.paragraph("Verdicts: reproduced (confirmed, or within 10 % for a number read off a plot), differs (by how much), contradicted (why), not measured (what would measure it).");
     c.table(claims_table(claims));
     out.push(c);

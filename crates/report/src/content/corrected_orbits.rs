@@ -8,6 +8,7 @@
 
 use super::fmt::num;
 use super::simulation::POINTING_BUDGET_DEG;
+use super::summary::budget_text;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
 use crate::figures::{Series, TimeSeriesPlot};
@@ -43,9 +44,9 @@ pub fn orbit_blocks(fl: &Flights, s: &mut Section) -> Result<Vec<String>, Report
     ));
     let mut rows = Vec::new();
     for f in flights {
-        for (model, m) in [
-            ("linear time-varying", &f.linear),
-            ("nonlinear", &f.nonlinear),
+        for (model, m, trends) in [
+            ("linear time-varying", &f.linear, f.linear_trends()),
+            ("nonlinear", &f.nonlinear, f.trends()),
         ] {
             let p = Pointing::from_metrics(&m[0], &m[1]);
             rows.push(vec![
@@ -62,12 +63,11 @@ pub fn orbit_blocks(fl: &Flights, s: &mut Section) -> Result<Vec<String>, Report
                     "no"
                 }
                 .into(),
-                if p.within_budget_after_transient {
-                    "within"
-                } else {
-                    "EXCEEDED"
-                }
-                .into(),
+                format!(
+                    "roll: {}; pitch: {}",
+                    budget_text(p.ns_after_transient_max_abs_deg, &trends[0], p.budget_deg),
+                    budget_text(p.ew_after_transient_max_abs_deg, &trends[1], p.budget_deg)
+                ),
             ]);
         }
     }
@@ -83,7 +83,7 @@ pub fn orbit_blocks(fl: &Flights, s: &mut Section) -> Result<Vec<String>, Report
             "|θ| after transient",
             "max |ψ| (not pointing)",
             "diverged",
-            "budget 0.047° after transient",
+            "budget 0.047° after the transient (envelope trend)",
         ]
         .map(String::from)
         .to_vec(),

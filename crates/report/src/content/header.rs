@@ -1,7 +1,7 @@
 //! The report header: version, scenario, parameters, models, loops, integrators and
 //! tolerances, so a report says how it was made.
 
-use super::fmt::num;
+use super::fmt::{complex, num};
 use audit::loci::FAST_WN_RAD_S;
 use lti::rlocus::RootLocusOptions;
 use scenario::Scenario;
@@ -66,23 +66,14 @@ pub fn header(sc: &Scenario, quick: bool, integrators: &[String]) -> Vec<(String
         h.push((
             format!("loop {name}"),
             format!(
-                "{}-feedback on {}, K = {}, zeros {:?}, poles {:?}, {:?} feedback",
+                "{}-feedback on {}, K = {}, zeros [{}], poles [{}], {} feedback",
                 l.sensed.name(),
                 l.model.name(),
                 num(l.compensator.gain()),
-                l.compensator
-                    .zeros()
-                    .iter()
-                    .map(|z| z.re)
-                    .collect::<Vec<_>>(),
-                l.compensator
-                    .poles()
-                    .iter()
-                    .map(|z| z.re)
-                    .collect::<Vec<_>>(),
+                complex_list(l.compensator.zeros()),
+                complex_list(l.compensator.poles()),
                 l.feedback
-            )
-            .to_lowercase(),
+            ),
         ));
     }
     h.push(("integrators".into(), integrators.join("; ")));
@@ -99,4 +90,9 @@ pub fn header(sc: &Scenario, quick: bool, integrators: &[String]) -> Vec<(String
         ),
     ));
     h
+}
+
+/// Complex numbers as a comma-separated list.
+fn complex_list(v: &[lti::Complex64]) -> String {
+    v.iter().map(|z| complex(*z)).collect::<Vec<_>>().join(", ")
 }

@@ -16,4 +16,5 @@ pub mod locus_view;
 pub mod responses;
 pub mod rlocus_set;
 pub mod simulation;
+pub mod summary;
 pub mod tuned;

@@ -10,21 +10,6 @@ use super::fmt::{complex, num, poles, zeta};
 use crate::ReportError;
 use crate::document::{Section, Table};
 use audit::corrected::CorrectedDesign;
-use design::tune::Verdict;
-
-fn verdict_text(v: &Verdict) -> String {
-    match v {
-        Verdict::Stable => "stable".into(),
-        Verdict::Marginal {
-            marginal,
-            structural,
-        } => format!("marginal: {marginal} poles on the axis ({structural} structural)"),
-        Verdict::Unstable {
-            unstable,
-            structural,
-        } => format!("UNSTABLE: {unstable} poles right of the axis ({structural} structural)"),
-    }
-}
 
 /// Appends the tuned designs to the corrected-design section.
 pub fn tuned_blocks(s: &mut Section, corrected: &CorrectedDesign) -> Result<(), ReportError> {
@@ -51,7 +36,7 @@ pub fn tuned_blocks(s: &mut Section, corrected: &CorrectedDesign) -> Result<(), 
                     .collect::<Vec<_>>()
                     .join(", ")
             },
-            verdict_text(&e.verdict),
+            e.verdict.to_string(),
             if t.tuned.at_bounds.is_empty() {
                 "-".into()
             } else {

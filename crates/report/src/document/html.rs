@@ -21,7 +21,8 @@ figure svg{display:block;max-width:100%;height:auto;margin:0 auto}\
 figcaption{margin-top:.5em;font-size:.92em}figcaption .note{display:block;color:#444;margin-top:.3em}\
 .verdict-reproduced{background:#e6f4ea}.verdict-differs{background:#fff4e0}\
 .verdict-contradicted{background:#fde8e8}pre{background:#f6f6f6;padding:.6em;overflow-x:auto}\
-nav ol{columns:2}#render-check{color:#888;font-size:.8em}";
+nav ol{columns:2}#render-check{color:#888;font-size:.8em}\
+code{font-family:ui-monospace,monospace;font-size:.92em;background:#f3f3f3;padding:0 .2em}";
 
 /// Records every error event (script errors, failed resources) for the render check.
 const ERROR_HOOK: &str = "window.__renderErrors=[];window.addEventListener('error',function(e){\
@@ -33,6 +34,26 @@ if(!(r.width>0&&r.height>0)){var f=s[i].closest('figure');bad.push(f?f.id:String
 bad=bad.concat(window.__renderErrors||[]);var m=document.getElementById('render-check');\
 m.setAttribute('data-status',bad.length?'fail':'ok');\
 m.textContent=bad.length?'FAIL '+bad.join(' '):'OK '+s.length;})();";
+
+/// Plain text as HTML: escaped, runs of whitespace collapsed to one space, and `code` spans
+/// (the Markdown convention of the text) set in `<code>` instead of showing their backticks.
+pub fn text(t: &str) -> String {
+    let mut t = t.to_string();
+    if t.matches('`').count() % 2 == 1 {
+        // An unpaired backtick (no closing one) is left out.
+        if let Some(k) = t.rfind('`') {
+            t.remove(k);
+        }
+    }
+    let mut out = String::with_capacity(t.len());
+    for (k, part) in t.split('`').enumerate() {
+        if k > 0 {
+            out.push_str(if k % 2 == 1 { "<code>" } else { "</code>" });
+        }
+        out += &escape(part);
+    }
+    out.split_whitespace().collect::<Vec<_>>().join(" ")
+}
 
 /// Renders the document as one HTML page.
 pub fn render(doc: &Document) -> String {
@@ -47,7 +68,7 @@ pub fn render(doc: &Document) -> String {
     );
     out += "<table class=\"meta\">";
     for (k, v) in &doc.header {
-        let _ = write!(out, "<tr><td>{}</td><td>{}</td></tr>", escape(k), escape(v));
+        let _ = write!(out, "<tr><td>{}</td><td>{}</td></tr>", text(k), text(v));
     }
     out += "</table>\n<nav><h2>Contents</h2><ol>";
     for s in doc.sections.iter().filter(|s| s.level <= 2) {
@@ -82,12 +103,12 @@ pub fn render(doc: &Document) -> String {
 fn block(out: &mut String, b: &Block) {
     match b {
         Block::Paragraph(p) => {
-            let _ = writeln!(out, "<p>{}</p>", escape(p));
+            let _ = writeln!(out, "<p>{}</p>", text(p));
         }
         Block::List(items) => {
             out.push_str("<ul>");
             for i in items {
-                let _ = write!(out, "<li>{}</li>", escape(i));
+                let _ = write!(out, "<li>{}</li>", text(i));
             }
             out.push_str("</ul>\n");
         }
@@ -96,6 +117,23 @@ fn block(out: &mut String, b: &Block) {
         }
         Block::Table(t) => table(out, t),
         Block::Figure(f) => figure(out, f),
+        Block::Linked(items) => {
+            out.push_str("<ul class=\"summary\">");
+            for i in items {
+                out.push_str("<li>");
+                if !i.lead.is_empty() {
+                    let _ = write!(out, "<b>{}</b> ", text(&i.lead));
+                }
+                let _ = write!(
+                    out,
+                    "{} <a href=\"#{}\">({})</a></li>",
+                    text(&i.text),
+                    escape(&i.target),
+                    text(&i.link_text)
+                );
+            }
+            out.push_str("</ul>\n");
+        }
     }
 }
 
@@ -108,25 +146,26 @@ fn table(out: &mut String, t: &Table) {
         out,
         "<table id=\"{}\"><caption>{} <a href=\"data/{}.csv\">(CSV)</a></caption><tr>",
         escape(&t.id),
-        escape(&t.caption),
+        text(&t.caption),
         escape(&t.id)
     );
     for h in &t.header {
-        let _ = write!(out, "<th>{}</th>", escape(h));
+        let _ = write!(out, "<th>{}</th>", text(h));
     }
     out.push_str("</tr>");
     for r in &t.rows {
         let class = verdict_col
             .and_then(|c| r.get(c))
-            .and_then(|v| v.split_whitespace().next())
             .map(|v| {
-                let word = v.trim_end_matches(':').to_ascii_lowercase();
-                format!(" class=\"verdict-{}\"", escape(&word))
+                // The verdict words before the reason: `not measured: …` → `verdict-not-measured`.
+                let words = v.split(':').next().unwrap_or_default().trim();
+                let class = words.split_whitespace().collect::<Vec<_>>().join("-");
+                format!(" class=\"verdict-{}\"", escape(&class.to_ascii_lowercase()))
             })
             .unwrap_or_default();
         let _ = write!(out, "<tr{class}>");
         for c in r {
-            let _ = write!(out, "<td>{}</td>", escape(c));
+            let _ = write!(out, "<td>{}</td>", text(c));
         }
         out.push_str("</tr>");
     }
@@ -139,11 +178,11 @@ fn figure(out: &mut String, f: &Figure) {
         "<figure id=\"{}\">{}<figcaption><b>{}</b> {}",
         escape(&f.id),
         strip_xml_prolog(&f.svg),
-        escape(&f.label),
-        escape(&f.caption)
+        text(&f.label),
+        text(&f.caption)
     );
     if !f.note.is_empty() {
-        let _ = write!(out, "<span class=\"note\">{}", escape(&f.note));
+        let _ = write!(out, "<span class=\"note\">{}", text(&f.note));
         if !f.data.is_empty() {
             out.push_str(" Data:");
             for d in &f.data {
@@ -165,5 +204,20 @@ fn strip_xml_prolog(svg: &str) -> &str {
     match svg.find("<svg") {
         Some(i) => &svg[i..],
         None => svg,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::text;
+
+    #[test]
+    fn text_has_no_backticks_or_runs_of_spaces() {
+        assert_eq!(
+            text("Generated by `dualspin report`  from <x>"),
+            "Generated by <code>dualspin report</code> from &lt;x&gt;"
+        );
+        assert_eq!(text("0.03435  vs\n  the paper's"), "0.03435 vs the paper's");
+        assert_eq!(text("an unpaired ` tick"), "an unpaired tick");
     }
 }

@@ -13,7 +13,8 @@ pub fn render(doc: &Document) -> String {
     out.push('\n');
     for s in &doc.sections {
         let hashes = "#".repeat(usize::from(s.level.clamp(2, 4)));
-        let _ = writeln!(out, "{hashes} {}\n", s.title);
+        // An explicit anchor: the summary links to section ids, not to generated slugs.
+        let _ = writeln!(out, "<a id=\"{}\"></a>\n\n{hashes} {}\n", s.id, s.title);
         for b in &s.blocks {
             match b {
                 Block::Paragraph(p) => {
@@ -29,6 +30,18 @@ pub fn render(doc: &Document) -> String {
                     let _ = writeln!(out, "```text\n{t}\n```\n");
                 }
                 Block::Table(t) => table(&mut out, t),
+                Block::Linked(items) => {
+                    for i in items {
+                        let lead = if i.lead.is_empty() {
+                            String::new()
+                        } else {
+                            format!("**{}** ", i.lead)
+                        };
+                        let _ =
+                            writeln!(out, "- {lead}{} ([{}](#{}))", i.text, i.link_text, i.target);
+                    }
+                    out.push('\n');
+                }
                 Block::Figure(f) => {
                     let _ = writeln!(
                         out,

@@ -72,6 +72,20 @@ impl Table {
     }
 }
 
+/// One item of a [`Block::Linked`] list: plain text and a link to a section or figure of the
+/// same document.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LinkedItem {
+    /// A bold lead-in (may be empty), e.g. `Contradicted`.
+    pub lead: String,
+    /// The text.
+    pub text: String,
+    /// The anchor linked to (a section, table or figure id), without `#`.
+    pub target: String,
+    /// The link's text, e.g. `Part 2`.
+    pub link_text: String,
+}
+
 /// A block of a section.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub enum Block {
@@ -85,6 +99,8 @@ pub enum Block {
     Table(Table),
     /// A figure.
     Figure(Box<Figure>),
+    /// A bulleted list whose items link into the document (the executive summary).
+    Linked(Vec<LinkedItem>),
 }
 
 /// A section with a heading.

@@ -149,7 +149,7 @@ pub fn header_lines(h: &RunHeader, integrator: &super::Integrator) -> Vec<String
             "input {}; duration {} s, dt {} s",
             h.input, h.duration_s, h.dt_s
         ),
-        format!("integrator {integrator:?}"),
+        format!("integrator {integrator}"),
     ]
 }
 

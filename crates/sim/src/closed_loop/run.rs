@@ -68,6 +68,21 @@ pub enum Integrator {
     },
 }
 
+/// `auto`, `exact`, `dop853 (rtol 1e-10, atol 1e-14)`, `magnus4 (step ≤ 0.5 s)`: the wording
+/// of run headers (never Rust's debug form).
+impl std::fmt::Display for Integrator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Integrator::Auto => write!(f, "auto"),
+            Integrator::Exact => write!(f, "exact"),
+            Integrator::Dop853 { rtol, atol } => {
+                write!(f, "dop853 (rtol {rtol:e}, atol {atol:e})")
+            }
+            Integrator::Magnus4 { step_s } => write!(f, "magnus4 (step ≤ {step_s} s)"),
+        }
+    }
+}
+
 /// The initial closed-loop state.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(rename_all = "snake_case")]
