@@ -9,7 +9,10 @@ Checks (exit code 1 on any failure, 2 on a usage or environment problem):
    (and is at least --min-figures);
 3. Chromium logged no console message at all (the page writes none, so any message is an
    error: an uncaught exception, a failed resource, a CSP violation);
-4. a screenshot is written and is a PNG of plausible size (a blank page compresses to a few kB).
+4. a screenshot is written and is a PNG of plausible size (a blank page compresses to a few kB);
+5. the page's text is clean (issue 15): every id is unique, no literal backtick, no run of
+   spaces, no Rust debug formatting (`Some(`, `Dop853 {`, `Lvlh`, …) and no float noise
+   (`0.15000000000000002`) outside the SVG figures, scripts and styles.
 
 Usage: check.py INDEX_HTML --screenshot PNG [--min-figures N]
 Standard library only; the Chromium binary is $CHROMIUM or the first of chromium,
@@ -60,6 +63,32 @@ def console_lines(stderr: str) -> list[str]:
     return [line for line in stderr.splitlines() if ":CONSOLE" in line]
 
 
+# What Rust's {:?} formatting and binary float noise look like in text.
+DEBUG_FORMS = [r"Some\(", r"\bNone\b", r"\b[A-Z][a-z0-9]+ \{ [a-z_]+:", r"\bLvlh\b",
+               r"\bEquatorial\b", r"\b(Positive|Negative) feedback", r"\bPaperEq\d",
+               r"\d\.\d*0{9,}\d", r"\d\.\d*9{9,}\d"]
+
+
+def text_problems(html: str) -> list[str]:
+    problems = []
+    ids = re.findall(r'\sid="([^"]*)"', html)
+    twice = sorted({i for i in ids if ids.count(i) > 1})
+    if twice:
+        problems.append(f"ids used more than once: {', '.join(twice)}")
+    prose = re.sub(r"<(svg|script|style)\b.*?</\1>", "", html, flags=re.S)
+    if "`" in prose:
+        problems.append("a literal backtick in the text")
+    m = re.search(r"\S {2,}\S", prose)
+    if m:
+        problems.append(f"a run of spaces: {prose[max(0, m.start() - 60):m.end() + 20]!r}")
+    for pat in DEBUG_FORMS:
+        m = re.search(pat, prose)
+        if m:
+            problems.append(f"debug formatting or float noise {m.group(0)!r}: "
+                            f"{prose[max(0, m.start() - 60):m.end() + 20]!r}")
+    return problems
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("index")
@@ -77,6 +106,7 @@ def main() -> int:
     n_svg = html.count("<svg")
     if re.search(r"""(src|href)\s*=\s*["']?(https?:)?//""", html):
         failures.append("the page references a network resource")
+    failures.extend(text_problems(html))
 
     dom = run(["--enable-logging=stderr", "--v=0", f"--virtual-time-budget={VIRTUAL_TIME_MS}", "--dump-dom", url])
     if dom.returncode != 0:

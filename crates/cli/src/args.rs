@@ -265,6 +265,15 @@ pub struct ReportArgs {
     /// A short smoke version: every figure, short simulation runs.
     #[arg(long)]
     pub quick: bool,
+    /// Also print the page to DIR/report.pdf with headless Chromium (`chromium`, or $CHROMIUM),
+    /// figures and tables never cut by a page break.
+    #[arg(long, conflicts_with = "figures_only")]
+    pub pdf: bool,
+    /// Write only the figures, each a standalone SVG with its caption in <title> and <desc>,
+    /// into DIR (instead of the whole report in --out; the same marker rule: a non-empty
+    /// directory dualspin did not write is refused).
+    #[arg(long, value_name = "DIR", conflicts_with = "out")]
+    pub figures_only: Option<PathBuf>,
 }
 
 /// `dualspin rlocus`.

@@ -22,7 +22,15 @@ pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Analyze { scenario, json } => analyze::run(&load(scenario.as_deref())?, json),
         Command::Claims(a) => claims::run(&a),
-        Command::Report(a) => report::run(&load(a.scenario.as_deref())?, &a.out, a.quick),
+        Command::Report(a) => report::run(
+            &load(a.scenario.as_deref())?,
+            &report::Request {
+                out: &a.out,
+                quick: a.quick,
+                pdf: a.pdf,
+                figures_only: a.figures_only.as_deref(),
+            },
+        ),
         Command::Rlocus(a) => rlocus::run(
             &load(a.scenario.as_deref())?,
             &rlocus::Request {

@@ -12,8 +12,27 @@ use scenario::Scenario;
 use std::io::IsTerminal;
 use std::path::Path;
 
-/// Builds and writes the report of `scenario` to `out`.
-pub fn run(scenario: &Scenario, out: &Path, quick: bool) -> Result<()> {
+/// What `dualspin report` writes.
+pub struct Request<'a> {
+    /// The report's directory.
+    pub out: &'a Path,
+    /// The short smoke version.
+    pub quick: bool,
+    /// Also print DIR/report.pdf.
+    pub pdf: bool,
+    /// Only the figures, into this directory.
+    pub figures_only: Option<&'a Path>,
+}
+
+/// Builds and writes the report of `scenario` as `req` asks.
+pub fn run(scenario: &Scenario, req: &Request) -> Result<()> {
+    let (out, quick) = (req.out, req.quick);
+    // Checked before any work: a missing browser is a user error named with its flag.
+    let browser = if req.pdf {
+        Some(crate::pdf::chromium().context("--pdf")?)
+    } else {
+        None
+    };
     let started = std::time::Instant::now();
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = ProgressBar::new(report::content::build::STEPS.len() as u64);
@@ -38,8 +57,29 @@ pub fn run(scenario: &Scenario, out: &Path, quick: bool) -> Result<()> {
     if let Some(b) = &bar {
         b.set_message("writing");
     }
+    if let Some(dir) = req.figures_only {
+        let written = report::document::writer::write_figures(&doc, dir)
+            .with_context(|| format!("--figures-only {}", dir.display()))?;
+        if let Some(b) = bar {
+            b.finish_and_clear();
+        }
+        outln!(
+            "wrote {} standalone figures (SVG, caption in <title>/<desc>) to {} in {:.1} s",
+            written.files.len(),
+            written.dir.display(),
+            started.elapsed().as_secs_f64()
+        );
+        return Ok(());
+    }
     let written = report::document::writer::write(&doc, out)
         .with_context(|| format!("writing the report to {}", out.display()))?;
+    if let Some(browser) = browser {
+        if let Some(b) = &bar {
+            b.set_message("printing the PDF");
+        }
+        let pdf = crate::pdf::print(&browser, &written.dir)?;
+        outln!("printed {}", pdf.display());
+    }
     if let Some(b) = bar {
         b.finish_and_clear();
     }

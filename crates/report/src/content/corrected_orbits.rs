@@ -11,7 +11,7 @@ use super::simulation::POINTING_BUDGET_DEG;
 use super::summary::budget_text;
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
-use crate::figures::{Series, TimeSeriesPlot};
+use crate::figures::{Series, TimeSeriesPlot, YScale};
 use audit::flights::{EVALUATION_E as E, EVALUATION_I_DEG as I_DEG, Flight, Flights};
 use sim::closed_loop::RunInfo;
 use sim::metrics::{AngleMetrics, Pointing};
@@ -128,6 +128,8 @@ pub fn orbit_blocks(fl: &Flights, s: &mut Section) -> Result<Vec<String>, Report
             y_label: "angle (deg)".into(),
             series,
             window: None,
+            y_scale: YScale::Linear,
+            y_marks: Vec::new(),
         };
         let id = format!("corrected-orbit-{}", f.name);
         s.figure(Figure {

@@ -4,7 +4,7 @@
 use super::fmt::{duration, num};
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
-use crate::figures::{Series, TimeSeriesPlot};
+use crate::figures::{Series, TimeSeriesPlot, YScale};
 use audit::floquet::{E_MAX, LoopChart};
 use scenario::Scenario;
 use sim::floquet::{ChartPoint, Stability};
@@ -24,6 +24,8 @@ pub fn chart_plot(title: &str, curves: &[(String, Vec<ChartPoint>)]) -> TimeSeri
             })
             .collect(),
         window: None,
+        y_scale: YScale::Linear,
+        y_marks: Vec::new(),
     }
 }
 

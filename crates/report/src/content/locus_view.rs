@@ -130,7 +130,9 @@ pub fn locus_figure(locus: &RootLocus, view: &LocusView) -> Result<LocusFigure, 
         damping_rays: DAMPING_RAYS.to_vec(),
         wn_circles_rad_s: Vec::new(),
         window,
-        equal_aspect: true,
+        // A requested window is drawn exactly as asked (never widened); a full view is widened
+        // to equal scales so angles and circles are true.
+        equal_aspect: view.window.is_none(),
     };
     fig.wn_circles_rad_s = nice_circles(&fig.drawn_window());
     Ok(fig)

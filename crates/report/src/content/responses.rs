@@ -5,7 +5,7 @@
 use super::catalog::require_paper_figure;
 use crate::ReportError;
 use crate::document::Figure;
-use crate::figures::{Series, TimeSeriesPlot};
+use crate::figures::{Series, TimeSeriesPlot, YScale};
 use audit::responses::{effective_input, open_loop_responses};
 use scenario::{ReferenceInput, Scenario};
 
@@ -59,6 +59,8 @@ pub fn open_loop_figures(sc: &Scenario, span: Span) -> Result<Vec<Figure>, Repor
                 y: y2.clone(),
             }],
             window: None,
+            y_scale: YScale::Linear,
+            y_marks: Vec::new(),
         };
         let p6 = TimeSeriesPlot {
             title: format!(
@@ -80,6 +82,8 @@ pub fn open_loop_figures(sc: &Scenario, span: Span) -> Result<Vec<Figure>, Repor
                 },
             ],
             window: None,
+            y_scale: YScale::Linear,
+            y_marks: Vec::new(),
         };
         let what = format!(
             "Open-loop response of {symbol} to a {} over {} s (exact discretisation, step {} s), circular equatorial orbit.",

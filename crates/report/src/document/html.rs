@@ -22,7 +22,10 @@ figcaption{margin-top:.5em;font-size:.92em}figcaption .note{display:block;color:
 .verdict-reproduced{background:#e6f4ea}.verdict-differs{background:#fff4e0}\
 .verdict-contradicted{background:#fde8e8}pre{background:#f6f6f6;padding:.6em;overflow-x:auto}\
 nav ol{columns:2}#render-check{color:#888;font-size:.8em}\
-code{font-family:ui-monospace,monospace;font-size:.92em;background:#f3f3f3;padding:0 .2em}";
+code{font-family:ui-monospace,monospace;font-size:.92em;background:#f3f3f3;padding:0 .2em}\
+@media print{body{max-width:none;padding:0;font-size:10pt}nav,#render-check{display:none}\
+figure,table,tr{break-inside:avoid}h2,h3{break-after:avoid}figure{border:none;padding:0}\
+figure svg{max-width:4.5in}a{color:inherit;text-decoration:none}}";
 
 /// Records every error event (script errors, failed resources) for the render check.
 const ERROR_HOOK: &str = "window.__renderErrors=[];window.addEventListener('error',function(e){\
@@ -66,6 +69,13 @@ pub fn render(doc: &Document) -> String {
         escape(&doc.title),
         escape(&doc.title)
     );
+    // Findings first: a leading summary section comes before the header and contents.
+    let (lead, rest) = doc.sections.split_at(usize::from(
+        doc.sections.first().is_some_and(|s| s.id == SUMMARY_ID),
+    ));
+    for s in lead {
+        section(&mut out, s);
+    }
     out += "<table class=\"meta\">";
     for (k, v) in &doc.header {
         let _ = write!(out, "<tr><td>{}</td><td>{}</td></tr>", text(k), text(v));
@@ -80,17 +90,8 @@ pub fn render(doc: &Document) -> String {
         );
     }
     out += "</ol></nav>\n";
-    for s in &doc.sections {
-        let level = s.level.clamp(2, 4);
-        let _ = writeln!(
-            out,
-            "<h{level} id=\"{}\">{}</h{level}>",
-            escape(&s.id),
-            escape(&s.title)
-        );
-        for b in &s.blocks {
-            block(&mut out, b);
-        }
+    for s in rest {
+        section(&mut out, s);
     }
     let _ = write!(
         out,
@@ -98,6 +99,22 @@ pub fn render(doc: &Document) -> String {
          <script>{CHECK_SCRIPT}</script>\n</body></html>\n"
     );
     out
+}
+
+/// The id of the executive summary, drawn first when it is the first section.
+pub const SUMMARY_ID: &str = "summary";
+
+fn section(out: &mut String, s: &super::Section) {
+    let level = s.level.clamp(2, 4);
+    let _ = writeln!(
+        out,
+        "<h{level} id=\"{}\">{}</h{level}>",
+        escape(&s.id),
+        escape(&s.title)
+    );
+    for b in &s.blocks {
+        block(out, b);
+    }
 }
 
 fn block(out: &mut String, b: &Block) {

@@ -7,11 +7,27 @@ use std::fmt::Write;
 /// Renders the document as Markdown.
 pub fn render(doc: &Document) -> String {
     let mut out = format!("# {}\n\n", doc.title);
+    // Findings first, as in the HTML page.
+    let (lead, rest) = doc.sections.split_at(usize::from(
+        doc.sections
+            .first()
+            .is_some_and(|s| s.id == super::html::SUMMARY_ID),
+    ));
+    for s in lead {
+        section(&mut out, s);
+    }
     for (k, v) in &doc.header {
         let _ = writeln!(out, "- **{k}:** {v}");
     }
     out.push('\n');
-    for s in &doc.sections {
+    for s in rest {
+        section(&mut out, s);
+    }
+    out
+}
+
+fn section(out: &mut String, s: &super::Section) {
+    {
         let hashes = "#".repeat(usize::from(s.level.clamp(2, 4)));
         // An explicit anchor: the summary links to section ids, not to generated slugs.
         let _ = writeln!(out, "<a id=\"{}\"></a>\n\n{hashes} {}\n", s.id, s.title);
@@ -29,7 +45,7 @@ pub fn render(doc: &Document) -> String {
                 Block::Preformatted(t) => {
                     let _ = writeln!(out, "```text\n{t}\n```\n");
                 }
-                Block::Table(t) => table(&mut out, t),
+                Block::Table(t) => table(out, t),
                 Block::Linked(items) => {
                     for i in items {
                         let lead = if i.lead.is_empty() {
@@ -58,7 +74,6 @@ pub fn render(doc: &Document) -> String {
             }
         }
     }
-    out
 }
 
 fn table(out: &mut String, t: &Table) {

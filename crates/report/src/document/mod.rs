@@ -34,6 +34,28 @@ pub struct Figure {
     pub data: Vec<DataFile>,
 }
 
+impl Figure {
+    /// The SVG as a file of its own: the label and caption in `<title>`, the note in `<desc>`
+    /// (what a figure dropped into a paper or read by a screen reader carries with it).
+    pub fn standalone_svg(&self) -> String {
+        let esc = crate::figures::diagram::escape;
+        let meta = format!(
+            "<title>{}: {}</title><desc>{}</desc>",
+            esc(&self.label),
+            esc(&self.caption),
+            esc(&self.note)
+        );
+        match self
+            .svg
+            .find("<svg")
+            .and_then(|i| self.svg[i..].find('>').map(|j| i + j + 1))
+        {
+            Some(k) => format!("{}{meta}{}", &self.svg[..k], &self.svg[k..]),
+            None => self.svg.clone(),
+        }
+    }
+}
+
 /// A table with a header row.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Table {

@@ -39,6 +39,35 @@ pub struct Written {
 
 /// Writes `doc` to `dir` atomically (module docs).
 pub fn write(doc: &Document, dir: &Path) -> Result<Written, ReportError> {
+    write_with(dir, |root| fill(doc, root))
+}
+
+/// Writes every figure of `doc` alone to `dir` atomically, with the same marker rule as
+/// [`write`]: `DIR/ID.svg`, each a standalone SVG with its label and caption in `<title>` and
+/// its note in `<desc>` ([`Figure::standalone_svg`]).
+pub fn write_figures(doc: &Document, dir: &Path) -> Result<Written, ReportError> {
+    write_with(dir, |root| {
+        std::fs::create_dir_all(root).map_err(io("create", root))?;
+        write_marker(root)?;
+        let mut names = BTreeSet::new();
+        let mut files = Vec::new();
+        for f in doc.figures() {
+            check_name(&f.id, &mut names)?;
+            let rel = PathBuf::from(format!("{}.svg", f.id));
+            let path = root.join(&rel);
+            std::fs::write(&path, f.standalone_svg()).map_err(io("write", &path))?;
+            files.push(rel);
+        }
+        files.sort();
+        Ok(files)
+    })
+}
+
+/// The atomic replacement of `dir` by a fresh directory `fill` writes (module docs).
+fn write_with(
+    dir: &Path,
+    fill: impl FnOnce(&Path) -> Result<Vec<PathBuf>, ReportError>,
+) -> Result<Written, ReportError> {
     let name = dir.file_name().ok_or_else(|| ReportError::BadOutputDir {
         path: dir.to_path_buf(),
         problem: "has no final component",
@@ -68,7 +97,7 @@ pub fn write(doc: &Document, dir: &Path) -> Result<Written, ReportError> {
             .map_or(0, |d| d.as_nanos())
     );
     let tmp = parent.join(format!(".{}.tmp-{unique}", name.to_string_lossy()));
-    let files = match fill(doc, &tmp) {
+    let files = match fill(&tmp) {
         Ok(files) => files,
         Err(e) => {
             // Best effort: the error that matters is the one that stopped the run.
@@ -107,11 +136,8 @@ fn io(action: &'static str, path: &Path) -> impl FnOnce(std::io::Error) -> Repor
     }
 }
 
-/// Writes every file into the fresh directory `root`.
-fn fill(doc: &Document, root: &Path) -> Result<Vec<PathBuf>, ReportError> {
-    for d in [root.to_path_buf(), root.join("figures"), root.join("data")] {
-        std::fs::create_dir_all(&d).map_err(io("create", &d))?;
-    }
+/// The marker file of a directory dualspin wrote (module docs).
+fn write_marker(root: &Path) -> Result<(), ReportError> {
     let marker = root.join(MARKER);
     std::fs::write(
         &marker,
@@ -120,7 +146,15 @@ fn fill(doc: &Document, root: &Path) -> Result<Vec<PathBuf>, ReportError> {
             env!("CARGO_PKG_VERSION")
         ),
     )
-    .map_err(io("write", &marker))?;
+    .map_err(io("write", &marker))
+}
+
+/// Writes every file into the fresh directory `root`.
+fn fill(doc: &Document, root: &Path) -> Result<Vec<PathBuf>, ReportError> {
+    for d in [root.to_path_buf(), root.join("figures"), root.join("data")] {
+        std::fs::create_dir_all(&d).map_err(io("create", &d))?;
+    }
+    write_marker(root)?;
     let mut names = BTreeSet::new();
     let mut files = Vec::new();
     let mut put = |rel: PathBuf, contents: &str| -> Result<(), ReportError> {
@@ -131,7 +165,10 @@ fn fill(doc: &Document, root: &Path) -> Result<Vec<PathBuf>, ReportError> {
     };
     for f in doc.figures() {
         check_name(&f.id, &mut names)?;
-        put(Path::new("figures").join(format!("{}.svg", f.id)), &f.svg)?;
+        put(
+            Path::new("figures").join(format!("{}.svg", f.id)),
+            &f.standalone_svg(),
+        )?;
         for d in &f.data {
             check_name(&d.name, &mut names)?;
             put(Path::new("data").join(&d.name), &d.contents)?;
@@ -291,6 +328,34 @@ mod tests {
         write(&doc("fig02"), &out).unwrap();
         assert!(write(&doc("fig01"), &out).is_err(), "duplicate id");
         assert!(out.join("figures/fig02.svg").exists());
+        assert!(leftovers(&root).is_empty());
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn figures_alone_carry_their_caption_and_respect_the_marker() {
+        let root = tmp_root("figs");
+        let out = root.join("figs");
+        let w = write_figures(&doc("fig02"), &out).unwrap();
+        let names: Vec<String> = w.files.iter().map(|p| p.display().to_string()).collect();
+        assert_eq!(names, ["fig01.svg", "fig02.svg"]);
+        let svg = std::fs::read_to_string(out.join("fig02.svg")).unwrap();
+        assert!(
+            svg.starts_with(
+                "<svg viewBox=\"0 0 10 10\"><title>Fig. 1: a caption</title><desc>a note</desc>"
+            ),
+            "{svg}"
+        );
+        assert!(out.join(MARKER).is_file());
+        // Written again over its own output; refused over a user's directory.
+        write_figures(&doc("fig02"), &out).unwrap();
+        let mine = root.join("mine");
+        std::fs::create_dir_all(&mine).unwrap();
+        std::fs::write(mine.join("paper.tex"), "x").unwrap();
+        assert!(matches!(
+            write_figures(&doc("fig02"), &mine),
+            Err(ReportError::BadOutputDir { .. })
+        ));
         assert!(leftovers(&root).is_empty());
         std::fs::remove_dir_all(&root).unwrap();
     }

@@ -9,8 +9,8 @@
 //! asymptotes, damping rays) and circles are then drawn true.
 
 use super::clip::{Window, clip_polyline};
-use super::frame::{self, Chart, PLOT_AREA_PX};
-use super::style::{self, FONT, LABEL_PX, SMALL_PX};
+use super::frame::{self, Chart, LegendEntry, PLOT_AREA_PX, Swatch};
+use super::style::{self, FONT, GUIDE_PX, LABEL_PX, SMALL_PX};
 use super::ticks::{snap, tick_label};
 use crate::ReportError;
 use plotters::prelude::*;
@@ -76,9 +76,10 @@ impl LocusFigure {
         self.check()?;
         let w = self.drawn_window();
         let err = frame::draw_error(&self.title);
+        let entries = self.legend_entries(&w);
         let mut svg = String::new();
         {
-            let root = frame::root(&mut svg).map_err(|e| err(&e))?;
+            let (root, band) = frame::root(&mut svg, &entries).map_err(|e| err(&e))?;
             let mut chart = frame::chart(&root, &self.title, &w).map_err(|e| err(&e))?;
             chart
                 .configure_mesh()
@@ -86,6 +87,8 @@ impl LocusFigure {
                 .y_desc("Im s (rad/s)")
                 .axis_desc_style((FONT, LABEL_PX))
                 .label_style((FONT, SMALL_PX))
+                .x_labels(frame::TICKS)
+                .y_labels(frame::TICKS)
                 .x_label_formatter(&|v| tick_label(snap(*v, w.x_max - w.x_min)))
                 .y_label_formatter(&|v| tick_label(snap(*v, w.y_max - w.y_min)))
                 .disable_mesh()
@@ -104,10 +107,62 @@ impl LocusFigure {
                 }
             }
             self.draw_markers(&mut chart, &w).map_err(|e| err(&e))?;
-            frame::legend(&mut chart).map_err(|e| err(&e))?;
+            frame::legend(&band, &entries).map_err(|e| err(&e))?;
             root.present().map_err(|e| err(&e))?;
         }
         Ok(svg)
+    }
+
+    /// The colour of marked set `i` (the design, first, in red).
+    fn marked_colour(i: usize) -> RGBColor {
+        if i == 0 {
+            style::DESIGN
+        } else {
+            style::colour(i + 3)
+        }
+    }
+
+    /// The legend: only what is visible in `w`.
+    fn legend_entries(&self, w: &Window) -> Vec<LegendEntry> {
+        let any = |v: &[[f64; 2]]| v.iter().any(|p| w.contains(*p));
+        let mut out = Vec::new();
+        let entry = |label: &str, swatch| LegendEntry {
+            label: label.to_string(),
+            swatch,
+        };
+        if self
+            .asymptotes
+            .as_ref()
+            .is_some_and(|a| !a.angles_deg.is_empty())
+        {
+            out.push(entry("asymptotes", Swatch::Dashed(RGBColor(100, 100, 100))));
+        }
+        if any(&self.breakaway_points) {
+            out.push(entry(
+                "breakaway / break-in",
+                Swatch::FilledCircle(RGBColor(90, 90, 90)),
+            ));
+        }
+        for (i, m) in self.marked.iter().enumerate() {
+            if any(&m.poles) {
+                let c = Self::marked_colour(i);
+                out.push(entry(
+                    &m.label,
+                    if i == 0 {
+                        Swatch::FilledSquare(c)
+                    } else {
+                        Swatch::HollowSquare(c)
+                    },
+                ));
+            }
+        }
+        if any(&self.open_loop_poles) {
+            out.push(entry("open-loop pole", Swatch::Cross(style::MARKER)));
+        }
+        if any(&self.open_loop_zeros) {
+            out.push(entry("open-loop zero", Swatch::HollowCircle(style::MARKER)));
+        }
+        out
     }
 
     fn check(&self) -> Result<(), ReportError> {
@@ -131,6 +186,9 @@ impl LocusFigure {
     fn draw_guides(&self, chart: &mut Chart, w: &Window) -> Result<(), String> {
         let guide = style::GUIDE.stroke_width(1);
         let e = |x: DrawingAreaErrorKind<_>| x.to_string();
+        // Pixel boxes of the guide labels drawn so far: a label that would overlap one is left
+        // out (its ray or circle stays, unlabelled).
+        let mut placed: Vec<[i32; 4]> = Vec::new();
         // The axes through the origin.
         for line in [
             vec![[w.x_min, 0.0], [w.x_max, 0.0]],
@@ -166,7 +224,13 @@ impl LocusFigure {
                         .map_err(e)?;
                 }
                 if let (true, Some(end)) = (sign > 0.0, parts.last().and_then(|p| p.last())) {
-                    label(chart, *end, &format!("ζ={}", tick_label(zeta)), w)?;
+                    label(
+                        chart,
+                        *end,
+                        &format!("ζ={}", tick_label(zeta)),
+                        w,
+                        &mut placed,
+                    )?;
                 }
             }
         }
@@ -190,12 +254,29 @@ impl LocusFigure {
             }
             // Circles are labelled where they cross the negative real axis, rays at the top
             // edge, so the two sets of labels do not collide.
-            if w.contains([-wn, 0.0]) {
-                label(chart, [-wn, 0.0], &format!("ωn={}", tick_label(wn)), w)?;
+            if let Some(at) = parts
+                .iter()
+                .flatten()
+                .find(|p| p[1] > 0.0 && p[0] < 0.0)
+                .copied()
+            {
+                // On the circle, where it enters the window's upper-left quadrant (off the
+                // real axis, where branches run).
+                let at = parts
+                    .iter()
+                    .flatten()
+                    .filter(|p| p[1] >= 0.0 && p[0] <= 0.0)
+                    .min_by(|a, b| {
+                        (a[1] - 0.55 * wn)
+                            .abs()
+                            .total_cmp(&(b[1] - 0.55 * wn).abs())
+                    })
+                    .copied()
+                    .unwrap_or(at);
+                label(chart, at, &format!("ωn={}", tick_label(wn)), w, &mut placed)?;
             }
         }
         if let Some(a) = &self.asymptotes {
-            let mut first = true;
             for angle in &a.angles_deg {
                 let t = angle.to_radians();
                 let line = [
@@ -203,7 +284,7 @@ impl LocusFigure {
                     [a.centroid + reach * t.cos(), reach * t.sin()],
                 ];
                 for part in clip_polyline(&line, w) {
-                    let series = chart
+                    chart
                         .draw_series(DashedLineSeries::new(
                             part.iter().map(|p| (p[0], p[1])),
                             8,
@@ -211,21 +292,15 @@ impl LocusFigure {
                             RGBColor(100, 100, 100).stroke_width(1),
                         ))
                         .map_err(e)?;
-                    if first {
-                        series.label("asymptotes").legend(|(x, y)| {
-                            PathElement::new(
-                                vec![(x, y), (x + 22, y)],
-                                RGBColor(100, 100, 100).stroke_width(1),
-                            )
-                        });
-                        first = false;
-                    }
                 }
             }
         }
         Ok(())
     }
 
+    /// Markers, in an order where none hides another: breakaway points (small, filled), the
+    /// other marked gains as hollow squares, the design gain's poles (filled red, drawn
+    /// last of the gains so they stay visible), then the thin open-loop × and ○ on top.
     fn draw_markers(&self, chart: &mut Chart, w: &Window) -> Result<(), String> {
         let e = |x: DrawingAreaErrorKind<_>| x.to_string();
         let inside = |v: &[[f64; 2]]| -> Vec<(f64, f64)> {
@@ -235,74 +310,83 @@ impl LocusFigure {
                 .collect()
         };
         let bp = inside(&self.breakaway_points);
-        if !bp.is_empty() {
+        chart
+            .draw_series(
+                bp.iter()
+                    .map(|p| Circle::new(*p, 5, RGBColor(90, 90, 90).filled())),
+            )
+            .map_err(e)?;
+        for (i, m) in self.marked.iter().enumerate().skip(1).rev() {
+            let colour = Self::marked_colour(i);
+            // Larger for earlier sets, so concentric squares of coincident poles all show.
+            let r = 8 + 2 * (self.marked.len() - i) as i32;
             chart
-                .draw_series(
-                    bp.iter()
-                        .map(|p| Circle::new(*p, 4, RGBColor(90, 90, 90).filled())),
-                )
-                .map_err(e)?
-                .label("breakaway / break-in")
-                .legend(|(x, y)| Circle::new((x + 11, y), 4, RGBColor(90, 90, 90).filled()));
-        }
-        for (i, m) in self.marked.iter().enumerate() {
-            let pts = inside(&m.poles);
-            if pts.is_empty() {
-                continue;
-            }
-            let colour = if i == 0 {
-                style::DESIGN
-            } else {
-                style::colour(i + 3)
-            };
-            chart
-                .draw_series(pts.iter().map(|p| {
-                    EmptyElement::at(*p) + Rectangle::new([(-5, -5), (5, 5)], colour.filled())
+                .draw_series(inside(&m.poles).into_iter().map(|p| {
+                    EmptyElement::at(p) + Rectangle::new([(-r, -r), (r, r)], colour.stroke_width(3))
                 }))
-                .map_err(e)?
-                .label(&m.label)
-                .legend(move |(x, y)| {
-                    Rectangle::new([(x + 6, y - 5), (x + 16, y + 5)], colour.filled())
-                });
+                .map_err(e)?;
         }
-        let poles = inside(&self.open_loop_poles);
-        if !poles.is_empty() {
+        if let Some(m) = self.marked.first() {
             chart
-                .draw_series(
-                    poles
-                        .iter()
-                        .map(|p| Cross::new(*p, 6, style::MARKER.stroke_width(2))),
-                )
-                .map_err(e)?
-                .label("open-loop pole")
-                .legend(|(x, y)| Cross::new((x + 11, y), 6, style::MARKER.stroke_width(2)));
+                .draw_series(inside(&m.poles).into_iter().map(|p| {
+                    EmptyElement::at(p) + Rectangle::new([(-6, -6), (6, 6)], style::DESIGN.filled())
+                }))
+                .map_err(e)?;
         }
-        let zeros = inside(&self.open_loop_zeros);
-        if !zeros.is_empty() {
-            chart
-                .draw_series(
-                    zeros
-                        .iter()
-                        .map(|p| Circle::new(*p, 6, style::MARKER.stroke_width(2))),
-                )
-                .map_err(e)?
-                .label("open-loop zero")
-                .legend(|(x, y)| Circle::new((x + 11, y), 6, style::MARKER.stroke_width(2)));
-        }
+        chart
+            .draw_series(
+                inside(&self.open_loop_poles)
+                    .into_iter()
+                    .map(|p| Cross::new(p, 8, style::MARKER.stroke_width(3))),
+            )
+            .map_err(e)?;
+        chart
+            .draw_series(
+                inside(&self.open_loop_zeros)
+                    .into_iter()
+                    .map(|p| Circle::new(p, 9, style::MARKER.stroke_width(3))),
+            )
+            .map_err(e)?;
         Ok(())
     }
 }
 
-/// A guide label just inside the window near `at`.
-fn label(chart: &mut Chart, at: [f64; 2], text: &str, w: &Window) -> Result<(), String> {
+/// A guide label just inside the window near `at`, unless it would overlap a label in
+/// `placed` (pixel boxes `[x0, y0, x1, y1]`), to which it is added.
+fn label(
+    chart: &mut Chart,
+    at: [f64; 2],
+    text: &str,
+    w: &Window,
+    placed: &mut Vec<[i32; 4]>,
+) -> Result<(), String> {
     let (dx, dy) = (w.x_max - w.x_min, w.y_max - w.y_min);
-    let x = at[0].clamp(w.x_min + 0.01 * dx, w.x_max - 0.12 * dx);
-    let y = at[1].clamp(w.y_min + 0.06 * dy, w.y_max - 0.02 * dy);
+    let width_px = (text.chars().count() as f64 * 0.56 * GUIDE_PX as f64) as i32;
+    let x = at[0].clamp(w.x_min + 0.01 * dx, w.x_max - 0.01 * dx);
+    let y = at[1].clamp(w.y_min + 0.02 * dy, w.y_max - 0.02 * dy);
+    let (px, py) = chart.backend_coord(&(x, y));
+    // Keep the text inside the plot: shift it left of the right edge.
+    let (right, _) = chart.backend_coord(&(w.x_max, w.y_max));
+    let px = px.min(right - width_px - 4);
+    let (_, top) = chart.backend_coord(&(w.x_min, w.y_max));
+    let py = py.max(top + 2);
+    let b = [px - 3, py - 3, px + width_px + 3, py + GUIDE_PX as i32 + 3];
+    if placed
+        .iter()
+        .any(|q| b[0] < q[2] && q[0] < b[2] && b[1] < q[3] && q[1] < b[3])
+    {
+        return Ok(());
+    }
+    placed.push(b);
+    // Back to data coordinates (the axes are linear).
+    let (left, bottom) = chart.backend_coord(&(w.x_min, w.y_min));
+    let x = w.x_min + f64::from(px - left) / f64::from((right - left).max(1)) * dx;
+    let y = w.y_min + f64::from(bottom - py) / f64::from((bottom - top).max(1)) * dy;
     chart
         .draw_series(std::iter::once(Text::new(
             text.to_string(),
             (x, y),
-            (FONT, 11).into_font().color(&RGBColor(110, 110, 110)),
+            (FONT, GUIDE_PX).into_font().color(&RGBColor(100, 100, 100)),
         )))
         .map_err(|e| e.to_string())?;
     Ok(())

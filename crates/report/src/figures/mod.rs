@@ -13,4 +13,4 @@ pub use clip::Window;
 pub use diagram::{BlockDiagram, Edge, Node, NodeKind};
 pub use locus::{AsymptoteLines, GainMarker, LocusFigure};
 pub use polemap::PoleMapFigure;
-pub use timeseries::{Series, TimeSeriesPlot};
+pub use timeseries::{Series, TimeSeriesPlot, YScale};

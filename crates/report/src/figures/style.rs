@@ -5,18 +5,36 @@
 
 use plotters::style::RGBColor;
 
-/// Figure width in SVG pixels (a 16:10 figure that fits a 900 px column).
+/// Figure width in SVG user units (a 16:10 figure).
 pub const WIDTH_PX: u32 = 800;
-/// Figure height in SVG pixels.
+/// Figure height in SVG user units (without the legend band below the plot).
 pub const HEIGHT_PX: u32 = 500;
 /// Font family of every text element (the browser picks its sans-serif font).
 pub const FONT: &str = "sans-serif";
-/// Axis-label font size, px.
-pub const LABEL_PX: u32 = 16;
-/// Title font size, px.
-pub const TITLE_PX: u32 = 18;
-/// Legend and tick font size, px.
-pub const SMALL_PX: u32 = 13;
+
+/// The width a journal column gives a figure, in: 3.5 in (single-column figures of IEEE and
+/// AIAA journals are 3.3–3.5 in wide).
+pub const COLUMN_WIDTH_IN: f64 = 3.5;
+
+/// The SVG font size (user units) that prints at `pt` points when the figure is scaled to
+/// [`COLUMN_WIDTH_IN`]: one user unit prints at `72·COLUMN_WIDTH_IN/WIDTH_PX` pt (0.315 pt),
+/// so `pt·WIDTH_PX/(72·COLUMN_WIDTH_IN)`, rounded up.
+pub const fn print_px(pt: f64) -> u32 {
+    let v = pt * WIDTH_PX as f64 / (72.0 * COLUMN_WIDTH_IN);
+    let t = v as u32;
+    if (t as f64) < v { t + 1 } else { t }
+}
+
+/// Axis-label font size: 8.5 pt at column width (27 units).
+pub const LABEL_PX: u32 = print_px(8.5);
+/// Title font size: 9 pt at column width.
+pub const TITLE_PX: u32 = print_px(9.0);
+/// Legend and tick font size: 8 pt at column width (26 units; journals ask for 7–8 pt).
+pub const SMALL_PX: u32 = print_px(8.0);
+/// Guide labels (ζ rays, ωn circles): 7 pt at column width.
+pub const GUIDE_PX: u32 = print_px(7.0);
+/// Most tick labels per axis at these sizes (so they never touch).
+pub const MAX_TICKS: usize = 6;
 
 /// The colour cycle for curves and branches.
 pub const CYCLE: [RGBColor; 12] = [
@@ -45,3 +63,18 @@ pub const GUIDE: RGBColor = RGBColor(170, 170, 170);
 pub const MARKER: RGBColor = RGBColor(0, 0, 0);
 /// Markers of the design gain's closed-loop poles.
 pub const DESIGN: RGBColor = RGBColor(220, 0, 0);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn text_prints_at_seven_points_or_more_in_a_column() {
+        let pt = |px: u32| px as f64 * 72.0 * COLUMN_WIDTH_IN / WIDTH_PX as f64;
+        assert_eq!(SMALL_PX, 26);
+        for px in [SMALL_PX, LABEL_PX, TITLE_PX] {
+            assert!(pt(px) >= 8.0, "{px} units print at {} pt", pt(px));
+        }
+        assert!(pt(GUIDE_PX) >= 7.0);
+    }
+}

@@ -6,11 +6,12 @@
 //! the figure's width) however many samples there are. The CSV keeps every sample.
 
 use super::clip::{Window, clip_polyline};
-use super::frame;
+use super::frame::{self, LegendEntry, Swatch};
 use super::style::{self, FONT, LABEL_PX, SMALL_PX, WIDTH_PX};
 use super::ticks::{snap, tick_label};
 use crate::ReportError;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::Serialize;
 
 /// Buckets of the min–max decimation: two per horizontal pixel of the figure.
@@ -38,40 +39,130 @@ pub struct TimeSeriesPlot {
     pub y_label: String,
     /// The curves.
     pub series: Vec<Series>,
-    /// Axis limits; `None` fits the data with a 5 % margin in y.
+    /// Axis limits; `None` fits the data with a 5 % margin in y. With a symmetric-log axis
+    /// the y limits are in the data's unit (they are transformed with the data).
     pub window: Option<Window>,
+    /// The y axis: linear, or symmetric-log for runs that span many decades (a divergence).
+    pub y_scale: YScale,
+    /// Horizontal reference lines `(y, label)`, e.g. a divergence limit.
+    pub y_marks: Vec<(f64, String)>,
+}
+
+/// The y axis of a time-series figure.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Default)]
+pub enum YScale {
+    /// Linear.
+    #[default]
+    Linear,
+    /// Symmetric log: `y ↦ sign(y)·log10(1 + |y|/linear_below)`, linear within
+    /// `±linear_below`, one decade per unit beyond; ticks at `0` and `±linear_below·10^k`.
+    SymLog {
+        /// The decade below which the axis is (nearly) linear, in the y unit.
+        linear_below: f64,
+    },
+}
+
+impl YScale {
+    /// The drawn coordinate of `y`.
+    pub fn forward(self, y: f64) -> f64 {
+        match self {
+            YScale::Linear => y,
+            YScale::SymLog { linear_below: c } => y.signum() * (y.abs() / c).ln_1p() / 10f64.ln(),
+        }
+    }
+
+    /// The value at drawn coordinate `v`.
+    pub fn inverse(self, v: f64) -> f64 {
+        match self {
+            YScale::Linear => v,
+            YScale::SymLog { linear_below: c } => v.signum() * c * (10f64.powf(v.abs()) - 1.0),
+        }
+    }
 }
 
 impl TimeSeriesPlot {
     /// The figure as a standalone SVG document.
     pub fn to_svg(&self) -> Result<String, ReportError> {
-        let window = self.checked_window()?;
+        let data_window = self.checked_window()?;
+        let scale = self.y_scale;
+        let window = match scale {
+            YScale::Linear => data_window,
+            YScale::SymLog { .. } => Window::new(
+                data_window.x_min,
+                data_window.x_max,
+                scale.forward(data_window.y_min),
+                scale.forward(data_window.y_max),
+            )
+            .ok_or_else(|| ReportError::BadFigureData {
+                figure: self.title.clone(),
+                problem: "degenerate symmetric-log range".into(),
+            })?,
+        };
+        let mut entries: Vec<LegendEntry> = self
+            .series
+            .iter()
+            .enumerate()
+            .map(|(i, s)| LegendEntry {
+                label: s.name.clone(),
+                swatch: Swatch::Line(style::colour(i)),
+            })
+            .collect();
+        // Each labelled reference line that shows in the window gets a legend entry.
+        for (y, label) in &self.y_marks {
+            let v = scale.forward(*y);
+            if !label.is_empty() && v >= window.y_min && v <= window.y_max {
+                entries.push(LegendEntry {
+                    label: label.clone(),
+                    swatch: Swatch::Dashed(style::DESIGN),
+                });
+            }
+        }
         let mut svg = String::new();
         let err = frame::draw_error(&self.title);
         {
-            let root = frame::root(&mut svg).map_err(|e| err(&e))?;
+            let (root, band) = frame::root(&mut svg, &entries).map_err(|e| err(&e))?;
             let mut chart = frame::chart(&root, &self.title, &window).map_err(|e| err(&e))?;
+            let symlog = matches!(scale, YScale::SymLog { .. });
             chart
                 .configure_mesh()
                 .x_desc(&self.x_label)
                 .y_desc(&self.y_label)
                 .axis_desc_style((FONT, LABEL_PX))
                 .label_style((FONT, SMALL_PX))
+                .x_labels(frame::TICKS)
+                .y_labels(if symlog { 0 } else { frame::TICKS })
                 .x_label_formatter(&|v| tick_label(snap(*v, window.x_max - window.x_min)))
                 .y_label_formatter(&|v| tick_label(snap(*v, window.y_max - window.y_min)))
-                .light_line_style(RGBColor(235, 235, 235))
-                .bold_line_style(RGBColor(210, 210, 210))
+                .light_line_style(RGBColor(240, 240, 240))
+                .bold_line_style(RGBColor(215, 215, 215))
                 .draw()
                 .map_err(|e| err(&e))?;
+            if let YScale::SymLog { linear_below } = scale {
+                symlog_ticks(&root, &mut chart, &window, linear_below, scale)
+                    .map_err(|e| err(&e))?;
+            }
+            for (y, _) in &self.y_marks {
+                let v = scale.forward(*y);
+                if v >= window.y_min && v <= window.y_max {
+                    chart
+                        .draw_series(DashedLineSeries::new(
+                            [(window.x_min, v), (window.x_max, v)],
+                            10,
+                            6,
+                            style::DESIGN.stroke_width(2),
+                        ))
+                        .map_err(|e| err(&e))?;
+                }
+            }
             for (i, s) in self.series.iter().enumerate() {
                 let colour = style::colour(i);
                 let points: Vec<[f64; 2]> =
                     decimate(&s.x, &s.y, window.x_min, window.x_max, DRAW_BUCKETS)
                         .into_iter()
-                        .map(|(x, y)| [x, y])
+                        .map(|(x, y)| [x, scale.forward(y)])
                         .collect();
                 // Only what lies inside the window is drawn (a given window may cut a
-                // transient); the legend entry is drawn once, even if nothing is visible.
+                // transient); the legend lists every series, even one with nothing visible.
                 for part in clip_polyline(&points, &window) {
                     chart
                         .draw_series(LineSeries::new(
@@ -80,18 +171,8 @@ impl TimeSeriesPlot {
                         ))
                         .map_err(|e| err(&e))?;
                 }
-                chart
-                    .draw_series(LineSeries::new(
-                        Vec::<(f64, f64)>::new(),
-                        colour.stroke_width(2),
-                    ))
-                    .map_err(|e| err(&e))?
-                    .label(&s.name)
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(2))
-                    });
             }
-            frame::legend(&mut chart).map_err(|e| err(&e))?;
+            frame::legend(&band, &entries).map_err(|e| err(&e))?;
             root.present().map_err(|e| err(&e))?;
         }
         Ok(svg)
@@ -172,6 +253,44 @@ impl TimeSeriesPlot {
         };
         Window::new(x0, x1, y0 - dy, y1 + dy).ok_or_else(|| bad("degenerate axis range".into()))
     }
+}
+
+/// The ticks of a symmetric-log y axis: `0` and `±linear_below·10^k` inside the window, each
+/// with a grid line and its label left of the axis (at most [`frame::TICKS`] per sign, every
+/// other decade when there are more).
+fn symlog_ticks(
+    root: &frame::Root<'_>,
+    chart: &mut frame::Chart<'_, '_>,
+    w: &Window,
+    linear_below: f64,
+    scale: YScale,
+) -> Result<(), DrawingAreaErrorKind<std::io::Error>> {
+    let top = w.y_max.abs().max(w.y_min.abs());
+    let decades = top.ceil().max(1.0) as i32;
+    let every = (decades as usize).div_ceil(frame::TICKS).max(1) as i32;
+    let mut values = vec![0.0];
+    for k in (0..=decades).filter(|k| k % every == 0) {
+        let y = linear_below * 10f64.powi(k);
+        values.push(y);
+        values.push(-y);
+    }
+    let font = (FONT, SMALL_PX)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Right, VPos::Center));
+    for y in values {
+        let v = scale.forward(y);
+        if v < w.y_min || v > w.y_max {
+            continue;
+        }
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(w.x_min, v), (w.x_max, v)],
+            RGBColor(215, 215, 215).stroke_width(1),
+        )))?;
+        let (px, py) = chart.backend_coord(&(w.x_min, v));
+        root.draw(&Text::new(tick_label(y), (px - 8, py), font.clone()))?;
+    }
+    Ok(())
 }
 
 fn min_max(v: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -265,6 +384,8 @@ mod tests {
                 },
             ],
             window: None,
+            y_scale: YScale::Linear,
+            y_marks: Vec::new(),
         };
         let svg = plot.to_svg().unwrap();
         assert!(svg.starts_with("<svg"));
@@ -288,6 +409,8 @@ mod tests {
                 y: vec![0.0],
             }],
             window: None,
+            y_scale: YScale::Linear,
+            y_marks: Vec::new(),
         };
         assert!(matches!(
             plot.to_svg(),

@@ -4,10 +4,10 @@ use crate::ReportError;
 use crate::content::catalog::require_paper_figure;
 use crate::content::fmt::num;
 use crate::document::Figure;
-use crate::figures::{Series, TimeSeriesPlot, Window};
+use crate::figures::{Series, TimeSeriesPlot, Window, YScale};
 use audit::runs::{LoopRuns, RunResult, RunSpec, Settings};
 use scenario::Scenario;
-use sim::metrics::AngleMetrics;
+use sim::metrics::{AngleMetrics, MetricsConfig};
 
 /// The paper's figure numbers and angle symbol of one loop's simulations.
 pub(super) struct LoopFigures {
@@ -61,6 +61,34 @@ fn angle_plot(
     label: impl Fn(&RunSpec) -> String,
     window: Option<Window>,
 ) -> TimeSeriesPlot {
+    // A run that diverges spans tens of decades: a symmetric-log axis shows it and the runs
+    // that stay small, with the divergence limit marked.
+    let diverged = runs.iter().any(|r| r.recorded.metrics[angle].diverged);
+    let (y_scale, y_marks) = if diverged {
+        let smallest_peak = runs
+            .iter()
+            .map(|r| r.recorded.metrics[angle].peak_deg.abs())
+            .filter(|p| *p > 0.0 && p.is_finite())
+            .fold(f64::INFINITY, f64::min);
+        let linear_below = if smallest_peak.is_finite() {
+            10f64.powf(smallest_peak.log10().floor())
+        } else {
+            1e-3
+        };
+        let limit = MetricsConfig::new(0.0).divergence_limit_deg;
+        (
+            YScale::SymLog { linear_below },
+            vec![
+                (
+                    limit,
+                    format!("divergence limit ±{limit}° (symmetric-log axis)"),
+                ),
+                (-limit, String::new()),
+            ],
+        )
+    } else {
+        (YScale::Linear, Vec::new())
+    };
     TimeSeriesPlot {
         title,
         x_label: "t (s)".into(),
@@ -70,6 +98,8 @@ fn angle_plot(
             .map(|r| series(r, angle, label(&r.spec)))
             .collect(),
         window,
+        y_scale,
+        y_marks,
     }
 }
 
