@@ -197,3 +197,61 @@ fn rlocus_all_draws_the_papers_figure_set() {
     assert!(out.join("index.html").is_file());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn figures_only_writes_every_figure_alone_with_its_caption() {
+    let dir = temp_dir("figures-only");
+    let figs = dir.join("figs");
+    let o = dualspin(&[
+        "report",
+        "--quick",
+        "--figures-only",
+        figs.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svgs: Vec<String> = std::fs::read_dir(&figs)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".svg"))
+        .collect();
+    assert!(svgs.len() >= 41, "{svgs:?}");
+    let fig35 = std::fs::read_to_string(figs.join("fig35.svg")).unwrap();
+    assert!(fig35.starts_with("<svg"), "a standalone SVG");
+    assert!(fig35.contains("<title>Fig. 35: "), "caption in <title>");
+    assert!(fig35.contains("<desc>"), "note in <desc>");
+    assert!(!figs.join("index.html").exists(), "figures only");
+    // A directory of the user's is left alone, with exit code 2 naming the flag.
+    let mine = dir.join("mine");
+    std::fs::create_dir_all(&mine).unwrap();
+    std::fs::write(mine.join("thesis.tex"), "mine").unwrap();
+    let o = dualspin(&[
+        "report",
+        "--quick",
+        "--figures-only",
+        mine.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--figures-only"));
+    assert_eq!(
+        std::fs::read_to_string(mine.join("thesis.tex")).unwrap(),
+        "mine"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn pdf_without_a_browser_is_a_clear_error_before_any_work() {
+    let dir = temp_dir("no-browser");
+    let out = dir.join("report");
+    let o = Command::new(env!("CARGO_BIN_EXE_dualspin"))
+        .args(["report", "--quick", "--pdf", "--out", out.to_str().unwrap()])
+        .env("PATH", dir.join("no-such-dir"))
+        .env_remove("CHROMIUM")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("--pdf") && err.contains("chromium"), "{err}");
+    assert!(!out.exists(), "nothing written");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -6,7 +6,7 @@
 //! The pointing errors are roll (N–S) and pitch (E–W) against the paper's 0.047° budget; yaw is
 //! rotation about the boresight and not a pointing error (docs/physics.md §4.11).
 
-use super::fmt::num;
+use super::fmt::{duration, num};
 use super::simulation::POINTING_BUDGET_DEG;
 use super::summary::budget_text;
 use crate::ReportError;
@@ -94,14 +94,38 @@ pub fn orbit_blocks(fl: &Flights, s: &mut Section) -> Result<Vec<String>, Report
         .filter(|f| f.nonlinear_within_budget())
         .map(|f| f.name.as_str())
         .collect();
+    // Within the budget over the run, but with an envelope that grows steadily: not "within".
+    let growing: Vec<String> = flights
+        .iter()
+        .filter(|f| f.nonlinear_within_budget())
+        .flat_map(|f| {
+            let t = f.trends();
+            [("roll", t[0]), ("pitch", t[1])]
+                .into_iter()
+                .filter(|(_, tr)| tr.growing)
+                .map(|(angle, tr)| {
+                    format!(
+                        "the {} loop's {angle} grows steadily and reaches the budget after about {} if the trend holds",
+                        f.name,
+                        tr.leaves_budget_at_s.map_or("-".into(), duration)
+                    )
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect();
     s.paragraph(format!(
-        "On the nonlinear model {} of the {} re-tuned loops keep roll and pitch within the budget after the transient{}. Each loop senses one state through the single actuator δe: the modes it cannot see or reach (the pitch angle driven by the orbital drift δn for the p- and r-loops, the undamped orbital roll–yaw mode for the θ-loop) are left to the orbit. A design that holds the whole attitude needs the three measurements combined into one δe — and the paper's three loops combined are unstable (Part 2) — so the corrected design here is per loop, like the paper's, and this table says where that is not enough.",
+        "On the nonlinear model {} of the {} re-tuned loops keep roll and pitch within the budget over the run after the transient{}{}. Each loop senses one state through the single actuator δe: the modes it cannot see or reach (the pitch angle driven by the orbital drift δn for the p- and r-loops, the undamped orbital roll–yaw mode for the θ-loop) are left to the orbit. A design that holds the whole attitude needs the three measurements combined into one δe — and the paper's three loops combined are unstable (Part 2) — so the corrected design here is per loop, like the paper's, and this table says where that is not enough.",
         within.len(),
         flights.len(),
         if within.is_empty() {
             String::new()
         } else {
             format!(" ({})", within.join(", "))
+        },
+        if growing.is_empty() {
+            String::new()
+        } else {
+            format!(", but {}", growing.join("; "))
         }
     ));
     for (n, f) in flights.iter().enumerate() {

@@ -122,6 +122,30 @@ impl LocusFigure {
         }
     }
 
+    /// The visible parts of the asymptote lines in `w`.
+    fn asymptote_parts(&self, w: &Window) -> Vec<Vec<[f64; 2]>> {
+        let Some(a) = &self.asymptotes else {
+            return Vec::new();
+        };
+        // Long enough to leave any window that contains the origin side.
+        let reach = 4.0
+            * [w.x_min, w.x_max, w.y_min, w.y_max, a.centroid]
+                .iter()
+                .fold(0.0_f64, |m, v| m.max(v.abs()));
+        a.angles_deg
+            .iter()
+            .flat_map(|angle| {
+                let t = angle.to_radians();
+                let line = [
+                    [a.centroid, 0.0],
+                    [a.centroid + reach * t.cos(), reach * t.sin()],
+                ];
+                clip_polyline(&line, w)
+            })
+            .filter(|p| p.len() >= 2)
+            .collect()
+    }
+
     /// The legend: only what is visible in `w`.
     fn legend_entries(&self, w: &Window) -> Vec<LegendEntry> {
         let any = |v: &[[f64; 2]]| v.iter().any(|p| w.contains(*p));
@@ -130,11 +154,7 @@ impl LocusFigure {
             label: label.to_string(),
             swatch,
         };
-        if self
-            .asymptotes
-            .as_ref()
-            .is_some_and(|a| !a.angles_deg.is_empty())
-        {
+        if !self.asymptote_parts(w).is_empty() {
             out.push(entry("asymptotes", Swatch::Dashed(RGBColor(100, 100, 100))));
         }
         if any(&self.breakaway_points) {
@@ -276,24 +296,15 @@ impl LocusFigure {
                 label(chart, at, &format!("ωn={}", tick_label(wn)), w, &mut placed)?;
             }
         }
-        if let Some(a) = &self.asymptotes {
-            for angle in &a.angles_deg {
-                let t = angle.to_radians();
-                let line = [
-                    [a.centroid, 0.0],
-                    [a.centroid + reach * t.cos(), reach * t.sin()],
-                ];
-                for part in clip_polyline(&line, w) {
-                    chart
-                        .draw_series(DashedLineSeries::new(
-                            part.iter().map(|p| (p[0], p[1])),
-                            8,
-                            5,
-                            RGBColor(100, 100, 100).stroke_width(1),
-                        ))
-                        .map_err(e)?;
-                }
-            }
+        for part in self.asymptote_parts(w) {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    part.iter().map(|p| (p[0], p[1])),
+                    8,
+                    5,
+                    RGBColor(100, 100, 100).stroke_width(1),
+                ))
+                .map_err(e)?;
         }
         Ok(())
     }
