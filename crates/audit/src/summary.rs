@@ -8,10 +8,10 @@
 //! * [`CorrectedSummary`] (Part 3): what the re-tuned loops on the consistent model achieve, and
 //!   their pointing in the paper's orbit against the budget, with the trend of each angle.
 
-use crate::Claim;
 use crate::corrected::CorrectedDesign;
 use crate::published::PublishedAudit;
 use crate::verdict::Verdict;
+use crate::{AuditError, Claim};
 use design::analysis::PoleIssue;
 use lti::Complex64;
 use model::ModelId;
@@ -188,34 +188,34 @@ pub struct CorrectedSummary {
 }
 
 impl CorrectedSummary {
-    /// The summary of Part 3.
-    pub fn of(c: &CorrectedDesign) -> Self {
-        let loops = c
-            .tuned
-            .iter()
-            .zip(&c.consistent)
-            .filter_map(|(t, paper)| {
-                let f = c
-                    .flights
-                    .flights
-                    .iter()
-                    .find(|f| f.name == t.paper.name())?;
-                Some(CorrectedLoop {
-                    name: t.paper.name().to_string(),
-                    paper_verdict: paper.closed.verdict(),
-                    tuned_verdict: t.tuned.evaluation.verdict,
-                    tuned_damping: t.tuned.evaluation.stable_nutation_damping,
-                    pointing: Pointing::from_metrics(&f.nonlinear[0], &f.nonlinear[1]),
-                    diverged: f.nonlinear.iter().any(|m| m.diverged),
-                    trends: f.trends(),
-                })
-            })
-            .collect();
-        Self {
+    /// The summary of Part 3. The paper's compensator is evaluated as the tuner evaluates its
+    /// designs, so both verdicts count structural poles the same way.
+    pub fn of(c: &CorrectedDesign) -> Result<Self, AuditError> {
+        let mut loops = Vec::new();
+        for t in &c.tuned {
+            let Some(f) = c.flights.flights.iter().find(|f| f.name == t.paper.name()) else {
+                continue;
+            };
+            let what = || format!("evaluating the paper's {} loop", t.paper.name());
+            let split =
+                design::tune::structure::split(&t.paper).map_err(AuditError::design(what()))?;
+            let paper = design::tune::evaluate::evaluate(&t.paper, t.paper.compensator(), &split)
+                .map_err(AuditError::design(what()))?;
+            loops.push(CorrectedLoop {
+                name: t.paper.name().to_string(),
+                paper_verdict: paper.verdict,
+                tuned_verdict: t.tuned.evaluation.verdict,
+                tuned_damping: t.tuned.evaluation.stable_nutation_damping,
+                pointing: Pointing::from_metrics(&f.nonlinear[0], &f.nonlinear[1]),
+                diverged: f.nonlinear.iter().any(|m| m.diverged),
+                trends: f.trends(),
+            });
+        }
+        Ok(Self {
             budget_deg: POINTING_BUDGET_DEG,
             flight_s: c.flights.duration_s,
             loops,
-        }
+        })
     }
 }
 
@@ -232,12 +232,16 @@ pub struct Summary {
 
 impl Summary {
     /// The summary of the three parts.
-    pub fn of(claims: &[Claim], published: &PublishedAudit, corrected: &CorrectedDesign) -> Self {
-        Self {
+    pub fn of(
+        claims: &[Claim],
+        published: &PublishedAudit,
+        corrected: &CorrectedDesign,
+    ) -> Result<Self, AuditError> {
+        Ok(Self {
             claims: ClaimsSummary::of(claims),
             published: PublishedSummary::of(published),
-            corrected: CorrectedSummary::of(corrected),
-        }
+            corrected: CorrectedSummary::of(corrected)?,
+        })
     }
 }
 

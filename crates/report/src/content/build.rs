@@ -95,7 +95,7 @@ pub fn build_report(
         corrected::corrected_section(sc, &analysis, &corrected_design)?;
     progress(total, total, "done");
 
-    let summary = Summary::of(&claims, &published, &corrected_design);
+    let summary = Summary::of(&claims, &published, &corrected_design)?;
     let mut sections = vec![summary::summary_section(&summary), intro(sc)];
     sections.extend(part1(figures, &claims));
     sections.push(audit);

@@ -3,7 +3,7 @@
 //! on the data), one or two columns of entries.
 
 use super::clip::Window;
-use super::style::{FONT, HEIGHT_PX, MAX_TICKS, SMALL_PX, TITLE_PX, WIDTH_PX};
+use super::style::{FONT, HEIGHT_PX, MAX_TICKS, PLOTTERS_FONT_SCALE, SMALL_PX, TITLE_PX, WIDTH_PX};
 use crate::ReportError;
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
@@ -20,7 +20,7 @@ const Y_LABEL_AREA_PX: u32 = 150;
 /// the caption's font metrics).
 const TITLE_AREA_PX: u32 = 44;
 /// Height of one legend row, px.
-const LEGEND_ROW_PX: u32 = SMALL_PX + 10;
+const LEGEND_ROW_PX: u32 = SMALL_PX + 6;
 /// Width of a legend swatch, px.
 const SWATCH_PX: i32 = 34;
 /// Average advance of a character of the small font, as a fraction of its size (sans-serif).
@@ -78,7 +78,8 @@ fn legend_layout(entries: &[LegendEntry]) -> (usize, usize) {
         .map(|e| e.label.chars().count())
         .max()
         .unwrap_or(0) as f64;
-    let needed = longest * CHAR_EM * SMALL_PX as f64 + SWATCH_PX as f64 + 24.0;
+    let needed =
+        longest * CHAR_EM * SMALL_PX as f64 / PLOTTERS_FONT_SCALE + SWATCH_PX as f64 + 24.0;
     let cols = if needed <= (WIDTH_PX as f64 - 2.0 * MARGIN_PX as f64) / 2.0 {
         2
     } else {

@@ -372,7 +372,8 @@ fn label(
     placed: &mut Vec<[i32; 4]>,
 ) -> Result<(), String> {
     let (dx, dy) = (w.x_max - w.x_min, w.y_max - w.y_min);
-    let width_px = (text.chars().count() as f64 * 0.56 * GUIDE_PX as f64) as i32;
+    let size = GUIDE_PX as f64 / style::PLOTTERS_FONT_SCALE;
+    let width_px = (text.chars().count() as f64 * 0.56 * size) as i32;
     let x = at[0].clamp(w.x_min + 0.01 * dx, w.x_max - 0.01 * dx);
     let y = at[1].clamp(w.y_min + 0.02 * dy, w.y_max - 0.02 * dy);
     let (px, py) = chart.backend_coord(&(x, y));
@@ -381,7 +382,7 @@ fn label(
     let px = px.min(right - width_px - 4);
     let (_, top) = chart.backend_coord(&(w.x_min, w.y_max));
     let py = py.max(top + 2);
-    let b = [px - 3, py - 3, px + width_px + 3, py + GUIDE_PX as i32 + 3];
+    let b = [px - 3, py - 3, px + width_px + 3, py + size as i32 + 3];
     if placed
         .iter()
         .any(|q| b[0] < q[2] && q[0] < b[2] && b[1] < q[3] && q[1] < b[3])

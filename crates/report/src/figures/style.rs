@@ -16,21 +16,31 @@ pub const FONT: &str = "sans-serif";
 /// AIAA journals are 3.3–3.5 in wide).
 pub const COLUMN_WIDTH_IN: f64 = 3.5;
 
-/// The SVG font size (user units) that prints at `pt` points when the figure is scaled to
-/// [`COLUMN_WIDTH_IN`]: one user unit prints at `72·COLUMN_WIDTH_IN/WIDTH_PX` pt (0.315 pt),
-/// so `pt·WIDTH_PX/(72·COLUMN_WIDTH_IN)`, rounded up.
+/// plotters writes a font of size `s` as SVG `font-size = s / 1.24` (its pixel-per-point
+/// factor): the sizes below are plotters sizes, scaled up by this so the SVG text has the
+/// intended size.
+pub const PLOTTERS_FONT_SCALE: f64 = 1.24;
+
+/// The plotters font size whose SVG text prints at `pt` points when the figure is scaled to
+/// [`COLUMN_WIDTH_IN`]: one SVG user unit prints at `72·COLUMN_WIDTH_IN/WIDTH_PX` pt (0.315 pt),
+/// so `pt·WIDTH_PX/(72·COLUMN_WIDTH_IN)` units, times [`PLOTTERS_FONT_SCALE`], rounded up.
 pub const fn print_px(pt: f64) -> u32 {
-    let v = pt * WIDTH_PX as f64 / (72.0 * COLUMN_WIDTH_IN);
+    let v = pt * WIDTH_PX as f64 / (72.0 * COLUMN_WIDTH_IN) * PLOTTERS_FONT_SCALE;
     let t = v as u32;
     if (t as f64) < v { t + 1 } else { t }
 }
 
-/// Axis-label font size: 8.5 pt at column width (27 units).
-pub const LABEL_PX: u32 = print_px(8.5);
-/// Title font size: 9 pt at column width.
-pub const TITLE_PX: u32 = print_px(9.0);
-/// Legend and tick font size: 8 pt at column width (26 units; journals ask for 7–8 pt).
-pub const SMALL_PX: u32 = print_px(8.0);
+/// The size in points at column width of the SVG text plotters writes for font size `px`.
+pub fn printed_pt(px: u32) -> f64 {
+    px as f64 / PLOTTERS_FONT_SCALE * 72.0 * COLUMN_WIDTH_IN / WIDTH_PX as f64
+}
+
+/// Axis-label font size: 8 pt at column width.
+pub const LABEL_PX: u32 = print_px(8.0);
+/// Title font size: 8.5 pt at column width.
+pub const TITLE_PX: u32 = print_px(8.5);
+/// Legend and tick font size: 7.5 pt at column width (journals ask for 7–8 pt).
+pub const SMALL_PX: u32 = print_px(7.5);
 /// Guide labels (ζ rays, ωn circles): 7 pt at column width.
 pub const GUIDE_PX: u32 = print_px(7.0);
 /// Most tick labels per axis at these sizes (so they never touch).
@@ -70,11 +80,14 @@ mod tests {
 
     #[test]
     fn text_prints_at_seven_points_or_more_in_a_column() {
-        let pt = |px: u32| px as f64 * 72.0 * COLUMN_WIDTH_IN / WIDTH_PX as f64;
-        assert_eq!(SMALL_PX, 26);
-        for px in [SMALL_PX, LABEL_PX, TITLE_PX] {
-            assert!(pt(px) >= 8.0, "{px} units print at {} pt", pt(px));
+        assert_eq!(SMALL_PX, 30);
+        for px in [SMALL_PX, LABEL_PX, TITLE_PX, GUIDE_PX] {
+            assert!(
+                printed_pt(px) >= 7.0,
+                "{px} prints at {} pt",
+                printed_pt(px)
+            );
         }
-        assert!(pt(GUIDE_PX) >= 7.0);
+        assert!(printed_pt(LABEL_PX) >= 8.0);
     }
 }

@@ -87,12 +87,23 @@ impl TimeSeriesPlot {
         let scale = self.y_scale;
         let window = match scale {
             YScale::Linear => data_window,
-            YScale::SymLog { .. } => Window::new(
-                data_window.x_min,
-                data_window.x_max,
-                scale.forward(data_window.y_min),
-                scale.forward(data_window.y_max),
-            )
+            // The margin is taken on the drawn (logarithmic) coordinate, unless the caller set
+            // the window.
+            YScale::SymLog { .. } => {
+                let (lo, hi) = match self.window {
+                    Some(w) => (scale.forward(w.y_min), scale.forward(w.y_max)),
+                    None => {
+                        let (a, b) = min_max(
+                            self.series
+                                .iter()
+                                .flat_map(|s| s.y.iter().map(|y| scale.forward(*y))),
+                        );
+                        let pad = 0.05 * (b - a).max(1.0);
+                        (a - pad, b + pad)
+                    }
+                };
+                Window::new(data_window.x_min, data_window.x_max, lo, hi)
+            }
             .ok_or_else(|| ReportError::BadFigureData {
                 figure: self.title.clone(),
                 problem: "degenerate symmetric-log range".into(),
@@ -278,11 +289,19 @@ fn symlog_ticks(
         .into_font()
         .color(&BLACK)
         .pos(Pos::new(HPos::Right, VPos::Center));
+    // Ticks closer than a label's height to one already drawn are left out (the decades
+    // around zero crowd together).
+    let mut drawn: Vec<i32> = Vec::new();
     for y in values {
         let v = scale.forward(y);
         if v < w.y_min || v > w.y_max {
             continue;
         }
+        let (_, py) = chart.backend_coord(&(w.x_min, v));
+        if drawn.iter().any(|d| (d - py).abs() < SMALL_PX as i32 + 4) {
+            continue;
+        }
+        drawn.push(py);
         chart.draw_series(std::iter::once(PathElement::new(
             vec![(w.x_min, v), (w.x_max, v)],
             RGBColor(215, 215, 215).stroke_width(1),
@@ -395,6 +414,34 @@ mod tests {
         let csv = plot.to_csv();
         assert_eq!(csv.lines().count(), 4);
         assert!(csv.starts_with("t (s),Eq. 2 [θ_S (deg)],Eq. 6 [θ_S (deg)]\n0e0,0e0,0e0\n"));
+    }
+
+    #[test]
+    fn a_divergence_is_drawn_on_a_symmetric_log_axis_with_decade_ticks() {
+        let s = YScale::SymLog { linear_below: 1e-3 };
+        assert!((s.inverse(s.forward(7e33)) / 7e33 - 1.0).abs() < 1e-12);
+        assert!((s.forward(1e-3 * (1e5 - 1.0)) - 5.0).abs() < 1e-12);
+        assert!((s.forward(-1e-3 * (1e2 - 1.0)) + 2.0).abs() < 1e-12);
+        assert_eq!(s.forward(0.0), 0.0);
+        let t: Vec<f64> = (0..=100).map(f64::from).collect();
+        let plot = TimeSeriesPlot {
+            title: "diverging".into(),
+            x_label: "t (s)".into(),
+            y_label: "φ (deg)".into(),
+            series: vec![Series {
+                name: "run".into(),
+                x: t.clone(),
+                y: t.iter().map(|t| 1e-3 * 10f64.powf(0.3 * t)).collect(),
+            }],
+            window: None,
+            y_scale: s,
+            y_marks: vec![(90.0, "divergence limit ±90°".into())],
+        };
+        let svg = plot.to_svg().unwrap();
+        // Decade ticks up to 1e27 (= 1e-3·10^30), the limit in the legend.
+        for label in ["1e27", "divergence limit ±90°"] {
+            assert!(svg.contains(label), "missing {label}");
+        }
     }
 
     #[test]

@@ -65,13 +65,20 @@ fn angle_plot(
     // that stay small, with the divergence limit marked.
     let diverged = runs.iter().any(|r| r.recorded.metrics[angle].diverged);
     let (y_scale, y_marks) = if diverged {
-        let smallest_peak = runs
+        // The axis is linear up to the decade of the runs' start (their first 5 % of
+        // samples: the transient before any divergence), logarithmic beyond.
+        let start_level = runs
             .iter()
-            .map(|r| r.recorded.metrics[angle].peak_deg.abs())
-            .filter(|p| *p > 0.0 && p.is_finite())
-            .fold(f64::INFINITY, f64::min);
-        let linear_below = if smallest_peak.is_finite() {
-            10f64.powf(smallest_peak.log10().floor())
+            .flat_map(|r| {
+                let y = &r.recorded.angles_deg[angle];
+                y[..(y.len() / 20).max(1).min(y.len())]
+                    .iter()
+                    .map(|v| v.abs())
+            })
+            .filter(|v| v.is_finite())
+            .fold(0.0, f64::max);
+        let linear_below = if start_level > 0.0 {
+            10f64.powf(start_level.log10().floor())
         } else {
             1e-3
         };
