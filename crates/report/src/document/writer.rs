@@ -43,8 +43,8 @@ pub fn write(doc: &Document, dir: &Path) -> Result<Written, ReportError> {
 }
 
 /// Writes every figure of `doc` alone to `dir` atomically, with the same marker rule as
-/// [`write`]: `DIR/ID.svg`, each a standalone SVG with its label and caption in `<title>` and
-/// its note in `<desc>` ([`Figure::standalone_svg`]).
+/// [`write()`]: `DIR/ID.svg`, each a standalone SVG with its label and caption in `<title>` and
+/// its note in `<desc>` ([`super::Figure::standalone_svg`]).
 pub fn write_figures(doc: &Document, dir: &Path) -> Result<Written, ReportError> {
     write_with(dir, |root| {
         std::fs::create_dir_all(root).map_err(io("create", root))?;
