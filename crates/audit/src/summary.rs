@@ -87,10 +87,10 @@ impl ClaimsSummary {
 }
 
 /// An unstable closed-loop mode a published design leaves.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct UnstableMode {
     /// The loop (`lateral`, …).
-    pub loop_name: &'static str,
+    pub loop_name: String,
     /// The pole, 1/s.
     #[serde(serialize_with = "lti::serde_complex::one")]
     pub pole: Complex64,
@@ -126,7 +126,7 @@ impl PublishedSummary {
             .iter()
             .filter_map(|f| match f.flagged.issue {
                 PoleIssue::Unstable { time_to_double_s } => Some(UnstableMode {
-                    loop_name: loop_name(&f.loop_name),
+                    loop_name: f.loop_name.clone(),
                     pole: f.flagged.pole,
                     time_to_double_s,
                 }),
@@ -142,16 +142,6 @@ impl PublishedSummary {
                 .find(|s| s.model == ModelId::PaperEq6)
                 .map(|s| s.rightmost()),
         }
-    }
-}
-
-/// The scenario's loop names as `'static` (the three loops; anything else is `loop`).
-fn loop_name(name: &str) -> &'static str {
-    match name {
-        "longitudinal" => "longitudinal",
-        "lateral" => "lateral",
-        "directional" => "directional",
-        _ => "loop",
     }
 }
 
