@@ -10,6 +10,7 @@ pub mod output;
 pub mod study;
 pub mod sweep;
 pub mod system;
+pub mod trend;
 
 pub use error::SimError;
 pub use study::{InitialKind, IntegratorKind, Overrides, Span, Study, StudyResult};

@@ -34,6 +34,28 @@ pub struct Figure {
     pub data: Vec<DataFile>,
 }
 
+impl Figure {
+    /// The SVG as a file of its own: the label and caption in `<title>`, the note in `<desc>`
+    /// (what a figure dropped into a paper or read by a screen reader carries with it).
+    pub fn standalone_svg(&self) -> String {
+        let esc = crate::figures::diagram::escape;
+        let meta = format!(
+            "<title>{}: {}</title><desc>{}</desc>",
+            esc(&self.label),
+            esc(&self.caption),
+            esc(&self.note)
+        );
+        match self
+            .svg
+            .find("<svg")
+            .and_then(|i| self.svg[i..].find('>').map(|j| i + j + 1))
+        {
+            Some(k) => format!("{}{meta}{}", &self.svg[..k], &self.svg[k..]),
+            None => self.svg.clone(),
+        }
+    }
+}
+
 /// A table with a header row.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Table {
@@ -72,6 +94,20 @@ impl Table {
     }
 }
 
+/// One item of a [`Block::Linked`] list: plain text and a link to a section or figure of the
+/// same document.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LinkedItem {
+    /// A bold lead-in (may be empty), e.g. `Contradicted`.
+    pub lead: String,
+    /// The text.
+    pub text: String,
+    /// The anchor linked to (a section, table or figure id), without `#`.
+    pub target: String,
+    /// The link's text, e.g. `Part 2`.
+    pub link_text: String,
+}
+
 /// A block of a section.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub enum Block {
@@ -85,6 +121,8 @@ pub enum Block {
     Table(Table),
     /// A figure.
     Figure(Box<Figure>),
+    /// A bulleted list whose items link into the document (the executive summary).
+    Linked(Vec<LinkedItem>),
 }
 
 /// A section with a heading.

@@ -4,10 +4,10 @@ use crate::ReportError;
 use crate::content::catalog::require_paper_figure;
 use crate::content::fmt::num;
 use crate::document::Figure;
-use crate::figures::{Series, TimeSeriesPlot, Window};
+use crate::figures::{Series, TimeSeriesPlot, Window, YScale};
 use audit::runs::{LoopRuns, RunResult, RunSpec, Settings};
 use scenario::Scenario;
-use sim::metrics::AngleMetrics;
+use sim::metrics::{AngleMetrics, MetricsConfig};
 
 /// The paper's figure numbers and angle symbol of one loop's simulations.
 pub(super) struct LoopFigures {
@@ -61,6 +61,41 @@ fn angle_plot(
     label: impl Fn(&RunSpec) -> String,
     window: Option<Window>,
 ) -> TimeSeriesPlot {
+    // A run that diverges spans tens of decades: a symmetric-log axis shows it and the runs
+    // that stay small, with the divergence limit marked.
+    let diverged = runs.iter().any(|r| r.recorded.metrics[angle].diverged);
+    let (y_scale, y_marks) = if diverged {
+        // The axis is linear up to the decade of the runs' start (their first 5 % of
+        // samples: the transient before any divergence), logarithmic beyond.
+        let start_level = runs
+            .iter()
+            .flat_map(|r| {
+                let y = &r.recorded.angles_deg[angle];
+                y[..(y.len() / 20).max(1).min(y.len())]
+                    .iter()
+                    .map(|v| v.abs())
+            })
+            .filter(|v| v.is_finite())
+            .fold(0.0, f64::max);
+        let linear_below = if start_level > 0.0 {
+            10f64.powf(start_level.log10().floor())
+        } else {
+            1e-3
+        };
+        let limit = MetricsConfig::new(0.0).divergence_limit_deg;
+        (
+            YScale::SymLog { linear_below },
+            vec![
+                (
+                    limit,
+                    format!("divergence limit ±{limit}° (symmetric-log axis)"),
+                ),
+                (-limit, String::new()),
+            ],
+        )
+    } else {
+        (YScale::Linear, Vec::new())
+    };
     TimeSeriesPlot {
         title,
         x_label: "t (s)".into(),
@@ -70,6 +105,8 @@ fn angle_plot(
             .map(|r| series(r, angle, label(&r.spec)))
             .collect(),
         window,
+        y_scale,
+        y_marks,
     }
 }
 
