@@ -11,6 +11,7 @@
 pub mod analysis;
 pub mod error;
 pub mod input;
+pub mod montecarlo;
 mod orbit;
 mod parse;
 mod plants;
@@ -19,6 +20,7 @@ mod types;
 
 pub use error::ScenarioError;
 pub use input::{InputChoice, InputKind, ReferenceInput};
+pub use montecarlo::{Dispersed, Dispersion, Distribution, MonteCarloSpec};
 pub use types::*;
 
 /// The paper's Palapa B2R scenario, as a commented TOML file.

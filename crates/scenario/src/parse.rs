@@ -37,6 +37,10 @@ pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
         Some(s) => simulation(&s)?,
         None => DEFAULT_SIMULATION,
     };
+    let montecarlo = match root.opt_section("montecarlo")? {
+        Some(s) => crate::montecarlo::montecarlo(&s)?,
+        None => crate::montecarlo::MonteCarloSpec::default(),
+    };
     root.finish()?;
     Ok(Scenario {
         name,
@@ -44,6 +48,7 @@ pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
         orbit,
         loops,
         simulation,
+        montecarlo,
     })
 }
 

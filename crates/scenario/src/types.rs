@@ -20,6 +20,8 @@ pub struct Scenario {
     pub loops: Loops,
     /// Simulation settings.
     pub simulation: SimulationSpec,
+    /// Dispersion campaign settings (`[montecarlo]`; absent: none).
+    pub montecarlo: crate::montecarlo::MonteCarloSpec,
 }
 
 /// The spacecraft, in the two forms the models take.
