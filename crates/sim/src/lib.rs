@@ -7,6 +7,7 @@ pub mod integrate;
 pub mod metrics;
 pub mod nonlinear;
 pub mod output;
+pub mod random;
 pub mod study;
 pub mod sweep;
 

@@ -25,8 +25,12 @@ use crate::closed_loop::{
     AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, RunInfo, simulate,
 };
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig};
-use crate::nonlinear::report::{NonlinearReport, run_nonlinear_report};
-use crate::nonlinear::{NonlinearIntegrator, NonlinearRun, NonlinearSetup, NonlinearTrajectory};
+use crate::nonlinear::report::{NonlinearReport, run_nonlinear_report_sensed};
+use crate::nonlinear::summary::run_nonlinear_summary;
+use crate::nonlinear::{
+    NonlinearIntegrator, NonlinearRun, NonlinearSetup, NonlinearStart, NonlinearSummary,
+    NonlinearTrajectory, Sensor,
+};
 use crate::output::CsvWriter;
 use design::{Compensator, Loop};
 use model::consistent::ConsistentVector;
@@ -109,6 +113,10 @@ pub struct Overrides {
     /// The loop's compensator replaced (its sensed state and sign kept); the open loop is
     /// `Compensator::gain_only(0.0)`.
     pub compensator: Option<Compensator>,
+    /// The sensor between plant and controller (nonlinear model only; default ideal).
+    pub sensor: Option<Sensor>,
+    /// Added to the initial state [p q r φ θ ψ δΩ] (rad/s, rad; nonlinear model only).
+    pub initial_offset: Option<[f64; CONSISTENT_STATES]>,
 }
 
 /// The nonlinear part of a nonlinear study.
@@ -117,6 +125,8 @@ struct NonlinearPlan {
     setup: NonlinearSetup,
     design: Loop,
     run: NonlinearRun,
+    sensor: Sensor,
+    initial_offset: [f64; CONSISTENT_STATES],
 }
 
 /// A validated, built run (module docs).
@@ -318,6 +328,43 @@ impl Study {
             initial,
         };
         sample_count(&config)?;
+        if model != ModelId::Nonlinear {
+            if o.sensor.is_some() {
+                return Err(invalid(
+                    "sensor",
+                    "no sensor model except with the nonlinear model",
+                    model,
+                ));
+            }
+            if o.initial_offset.is_some() {
+                return Err(invalid(
+                    "initial_offset",
+                    "no initial offset except with the nonlinear model",
+                    model,
+                ));
+            }
+        }
+        let sensor = o.sensor.unwrap_or(Sensor::IDEAL);
+        for (field, v) in [
+            ("sensor.bias", sensor.bias),
+            ("sensor.noise_sigma", sensor.noise_sigma),
+        ] {
+            if !v.is_finite() {
+                return Err(invalid(field, "a finite number", v));
+            }
+        }
+        if sensor.noise_sigma < 0.0 {
+            return Err(invalid(
+                "sensor.noise_sigma",
+                "a standard deviation >= 0",
+                sensor.noise_sigma,
+            ));
+        }
+        positive("sensor.noise_step_s", sensor.noise_step_s)?;
+        let initial_offset = o.initial_offset.unwrap_or([0.0; CONSISTENT_STATES]);
+        if let Some(v) = initial_offset.iter().find(|v| !v.is_finite()) {
+            return Err(invalid("initial_offset", "finite numbers", v));
+        }
         let nonlinear = match model {
             ModelId::Nonlinear => Some(NonlinearPlan {
                 setup: NonlinearSetup {
@@ -338,6 +385,8 @@ impl Study {
                     },
                     output_step_s: dt_s,
                 },
+                sensor,
+                initial_offset,
             }),
             _ => None,
         };
@@ -523,6 +572,23 @@ impl Study {
         Ok(Recorded { linear, nonlinear })
     }
 
+    /// The nonlinear run alone, measured as it streams, nothing kept
+    /// ([`crate::nonlinear::summary`]: pointing, nutation damping time, peak voltage,
+    /// divergence); `None` for a linear study. No linear twin is run. The sensor and initial
+    /// offset of the [`Overrides`] apply here as in [`Study::run`] and [`Study::record`].
+    pub fn run_summary(&self) -> Option<Result<NonlinearSummary, SimError>> {
+        let plan = self.nonlinear.as_ref()?;
+        let (x0, xc0) = self.nonlinear_start();
+        Some(run_nonlinear_summary(
+            &plan.setup,
+            &plan.design,
+            &self.config.input,
+            &NonlinearStart { x0: &x0, xc0: &xc0 },
+            &plan.sensor,
+            &plan.run,
+        ))
+    }
+
     /// The nonlinear run of `plan` from [`Self::nonlinear_start`], its header inclination the
     /// user's degrees.
     fn run_nonlinear(
@@ -530,12 +596,12 @@ impl Study {
         plan: &NonlinearPlan,
     ) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
         let (x0, xc0) = self.nonlinear_start();
-        let (mut nl, traj) = run_nonlinear_report(
+        let (mut nl, traj) = run_nonlinear_report_sensed(
             &plan.setup,
             Some(&plan.design),
             &self.config.input,
-            &x0,
-            &xc0,
+            &NonlinearStart { x0: &x0, xc0: &xc0 },
+            &plan.sensor,
             &plan.run,
         )?;
         nl.i_deg = self.i_deg;
@@ -543,7 +609,8 @@ impl Study {
     }
 
     /// The nonlinear run's start: the linear twin's closed-loop equilibrium [x, x_C] (which
-    /// balances the roll bias) or zero, as the plant state and the compensator state.
+    /// balances the roll bias) or zero, as the plant state and the compensator state, with the
+    /// initial offset added to the plant state.
     fn nonlinear_start(&self) -> (ConsistentVector, Vec<f64>) {
         let z0 = match self.config.initial {
             InitialState::Zero => Vec::new(),
@@ -552,6 +619,11 @@ impl Study {
         let mut x0 = ConsistentVector::zeros();
         for (k, v) in z0.iter().take(CONSISTENT_STATES).enumerate() {
             x0[k] = *v;
+        }
+        if let Some(plan) = &self.nonlinear {
+            for (k, d) in plan.initial_offset.iter().enumerate() {
+                x0[k] += d;
+            }
         }
         (x0, z0.get(CONSISTENT_STATES..).unwrap_or(&[]).to_vec())
     }

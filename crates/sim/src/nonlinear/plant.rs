@@ -9,6 +9,7 @@
 //! r = ω_z, and (φ, θ, ψ) the Euler angles of the body relative to the stability frame.
 
 use super::controller::RealisedCompensator;
+use super::sensor::Sensor;
 use crate::integrate::OdeSystem;
 use design::SensedState;
 use model::nonlinear::attitude::inertial_from_body;
@@ -63,6 +64,7 @@ pub struct NonlinearClosedLoop<F> {
     sequence: EulerSequence,
     orbit: OrbitCache,
     controller: Option<RealisedCompensator>,
+    sensor: Sensor,
     reference: F,
 }
 
@@ -79,8 +81,16 @@ impl<F: Fn(f64) -> f64> NonlinearClosedLoop<F> {
             sequence: setup.sequence,
             orbit: OrbitCache::new(setup.orbit, setup.frame),
             controller,
+            sensor: Sensor::IDEAL,
             reference,
         }
+    }
+
+    /// The same loop with the controller reading the sensed state through `sensor`
+    /// ([`super::sensor`]; the default is [`Sensor::IDEAL`]).
+    pub fn with_sensor(mut self, sensor: Sensor) -> Self {
+        self.sensor = sensor;
+        self
     }
 
     /// Number of compensator states.
@@ -100,15 +110,22 @@ impl<F: Fn(f64) -> f64> NonlinearClosedLoop<F> {
     #[inline]
     fn delta_e_at(&self, t_s: f64, plant: &NonlinearState, xc: &[f64], orbit: &OrbitSample) -> f64 {
         let c_bi = inertial_from_body(&quaternion(plant)).transpose();
-        let y = self.sensed(plant, &c_bi, orbit);
+        let y = self.sensed(t_s, plant, &c_bi, orbit);
         self.delta_e_from(t_s, xc, y)
     }
 
-    /// The sensed value, or 0 in open loop.
+    /// The sensed value as the sensor reads it at `t_s`, or 0 in open loop.
     #[inline]
-    fn sensed(&self, plant: &NonlinearState, c_bi: &Matrix3<f64>, orbit: &OrbitSample) -> f64 {
+    fn sensed(
+        &self,
+        t_s: f64,
+        plant: &NonlinearState,
+        c_bi: &Matrix3<f64>,
+        orbit: &OrbitSample,
+    ) -> f64 {
         self.controller.as_ref().map_or(0.0, |c| {
-            sensed_value(c.sensed(), &self.model, plant, c_bi, orbit, self.sequence)
+            let y = sensed_value(c.sensed(), &self.model, plant, c_bi, orbit, self.sequence);
+            self.sensor.reading(t_s, y)
         })
     }
 
@@ -145,7 +162,7 @@ impl<F: Fn(f64) -> f64> OdeSystem for NonlinearClosedLoop<F> {
         let orbit = *self.orbit.at(t);
         let xc = &x[NONLINEAR_STATES..];
         let c_bi = inertial_from_body(&quaternion(&plant)).transpose();
-        let y = self.sensed(&plant, &c_bi, &orbit);
+        let y = self.sensed(t, &plant, &c_bi, &orbit);
         let de = self.delta_e_from(t, xc, y);
         let f = self.model.rhs_with_attitude(&plant, &c_bi, &orbit, de);
         dx[..NONLINEAR_STATES].copy_from_slice(&f);

@@ -9,7 +9,11 @@
 
 use super::compare::{OscillationFit, fit_oscillation};
 use super::plant::NonlinearSetup;
-use super::run::{NonlinearIntegrator, NonlinearRun, NonlinearTrajectory, simulate_nonlinear_from};
+use super::run::{
+    NonlinearIntegrator, NonlinearRun, NonlinearStart, NonlinearTrajectory,
+    simulate_nonlinear_sensed,
+};
+use super::sensor::Sensor;
 use crate::SimError;
 use crate::closed_loop::report::AllAngles;
 use crate::metrics::{AngleTracker, MetricsConfig, Pointing};
@@ -57,6 +61,21 @@ pub struct NonlinearReport {
     pub diverged: bool,
 }
 
+/// The start `x0` with an impulse input's state jump at t = 0⁺ applied (module docs).
+pub(crate) fn impulse_start(
+    setup: &NonlinearSetup,
+    input: &ReferenceInput,
+    x0: &SVector<f64, CONSISTENT_STATES>,
+) -> SVector<f64, CONSISTENT_STATES> {
+    let b = ConsistentModel::with_angles(setup.model.params(), setup.sequence.into()).b();
+    let area = input.impulse_area_v_s();
+    let mut start = *x0;
+    for i in 0..CONSISTENT_STATES {
+        start[i] += b[(i, DELTA_E)] * area;
+    }
+    start
+}
+
 /// Runs `setup` closed by `lp` from the linear-model state `x0` and compensator state `xc0`
 /// ([`simulate_nonlinear_from`]) under `input`, and measures it.
 pub fn run_nonlinear_report(
@@ -67,14 +86,32 @@ pub fn run_nonlinear_report(
     xc0: &[f64],
     run: &NonlinearRun,
 ) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
+    run_nonlinear_report_sensed(
+        setup,
+        lp,
+        input,
+        &NonlinearStart { x0, xc0 },
+        &Sensor::IDEAL,
+        run,
+    )
+}
+
+/// [`run_nonlinear_report`] with the controller reading through `sensor`.
+pub fn run_nonlinear_report_sensed(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    input: &ReferenceInput,
+    start: &NonlinearStart<'_>,
+    sensor: &Sensor,
+    run: &NonlinearRun,
+) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
     input.validate()?;
-    let b = ConsistentModel::with_angles(setup.model.params(), setup.sequence.into()).b();
-    let area = input.impulse_area_v_s();
-    let mut start = *x0;
-    for i in 0..CONSISTENT_STATES {
-        start[i] += b[(i, DELTA_E)] * area;
-    }
-    let traj = simulate_nonlinear_from(setup, lp, |t| input.value_at(t), &start, xc0, run)?;
+    let x0 = impulse_start(setup, input, start.x0);
+    let start = NonlinearStart {
+        x0: &x0,
+        xc0: start.xc0,
+    };
+    let traj = simulate_nonlinear_sensed(setup, lp, |t| input.value_at(t), &start, sensor, run)?;
     let cfg = MetricsConfig::new(run.duration_s);
     let mut trackers = [
         AngleTracker::new(cfg),

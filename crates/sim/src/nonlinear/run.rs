@@ -13,6 +13,7 @@
 
 use super::controller::RealisedCompensator;
 use super::plant::{NonlinearClosedLoop, NonlinearSetup, OrbitCache, plant_state};
+use super::sensor::Sensor;
 use crate::SimError;
 use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, FixedRk, OdeSystem, Output, Stats};
 use design::Loop;
@@ -123,6 +124,76 @@ pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
     xc0: &[f64],
     run: &NonlinearRun,
 ) -> Result<NonlinearTrajectory, SimError> {
+    simulate_nonlinear_sensed(
+        setup,
+        lp,
+        reference,
+        &NonlinearStart { x0, xc0 },
+        &Sensor::IDEAL,
+        run,
+    )
+}
+
+/// [`simulate_nonlinear_from`] with the controller reading through `sensor`.
+pub fn simulate_nonlinear_sensed<F: Fn(f64) -> f64 + Clone>(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    reference: F,
+    start: &NonlinearStart<'_>,
+    sensor: &Sensor,
+    run: &NonlinearRun,
+) -> Result<NonlinearTrajectory, SimError> {
+    let mut traj = NonlinearTrajectory {
+        t_s: Vec::new(),
+        states: Vec::new(),
+        nutation_rad: Vec::new(),
+        delta_e_v: Vec::new(),
+        stats: Stats::default(),
+    };
+    traj.stats = simulate_nonlinear_streaming(setup, lp, reference, start, sensor, run, |s| {
+        traj.t_s.push(s.t_s);
+        traj.states.push(s.state);
+        traj.nutation_rad.push(s.nutation_rad);
+        traj.delta_e_v.push(s.delta_e_v);
+    })?;
+    Ok(traj)
+}
+
+/// Where a nonlinear run starts: the linear-model state [p q r φ θ ψ δΩ] and the compensator
+/// states ([`simulate_nonlinear_from`]).
+#[derive(Debug, Clone, Copy)]
+pub struct NonlinearStart<'a> {
+    /// The plant, as the linear models' state at t = 0.
+    pub x0: &'a SVector<f64, CONSISTENT_STATES>,
+    /// The compensator states (missing entries are 0).
+    pub xc0: &'a [f64],
+}
+
+/// One output sample of a nonlinear run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NonlinearSample {
+    /// Time, s.
+    pub t_s: f64,
+    /// [p q r φ θ ψ δΩ] (rad/s, rad).
+    pub state: [f64; CONSISTENT_STATES],
+    /// Nutation angle atan(|H_⊥|/H_y), rad.
+    pub nutation_rad: f64,
+    /// Armature-voltage deviation δe, V.
+    pub delta_e_v: f64,
+}
+
+/// The nonlinear run with the controller reading through `sensor` ([`super::sensor`]), each
+/// output sample handed to `sink` and none kept (memory independent of the run's length).
+pub fn simulate_nonlinear_streaming<F: Fn(f64) -> f64 + Clone>(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    reference: F,
+    start: &NonlinearStart<'_>,
+    sensor: &Sensor,
+    run: &NonlinearRun,
+    mut sink: impl FnMut(&NonlinearSample),
+) -> Result<Stats, SimError> {
+    let (x0, xc0) = (start.x0, start.xc0);
     if !(run.duration_s.is_finite() && run.duration_s > 0.0) {
         return Err(SimError::InvalidArgument {
             what: "duration_s",
@@ -138,7 +209,8 @@ pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
         });
     }
     let controller = lp.map(RealisedCompensator::new).transpose()?;
-    let mut sys = NonlinearClosedLoop::new(setup, controller, reference.clone());
+    let mut sys =
+        NonlinearClosedLoop::new(setup, controller, reference.clone()).with_sensor(*sensor);
     let mut x = vec![0.0; sys.dim()];
     let mut cache0 = OrbitCache::new(setup.orbit, setup.frame);
     let plant0 = setup
@@ -159,26 +231,21 @@ pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
         setup,
         lp.map(RealisedCompensator::new).transpose()?,
         reference,
-    );
-    let mut traj = NonlinearTrajectory {
-        t_s: Vec::new(),
-        states: Vec::new(),
-        nutation_rad: Vec::new(),
-        delta_e_v: Vec::new(),
-        stats: Stats::default(),
-    };
+    )
+    .with_sensor(*sensor);
     let mut out_cache = OrbitCache::new(setup.orbit, setup.frame);
     let mut record = |t: f64, x: &[f64]| {
         let plant = plant_state(x);
         let orbit = *out_cache.at(t);
         let lin = setup.model.linear_state(&plant, &orbit, setup.sequence);
-        let mut s = [0.0; CONSISTENT_STATES];
-        s.copy_from_slice(lin.as_slice());
-        traj.t_s.push(t);
-        traj.states.push(s);
-        traj.nutation_rad
-            .push(setup.model.nutation_angle_rad(&plant));
-        traj.delta_e_v.push(probe.delta_e_v(t, x));
+        let mut state = [0.0; CONSISTENT_STATES];
+        state.copy_from_slice(lin.as_slice());
+        sink(&NonlinearSample {
+            t_s: t,
+            state,
+            nutation_rad: setup.model.nutation_angle_rad(&plant),
+            delta_e_v: probe.delta_e_v(t, x),
+        });
     };
     let stats = match run.integrator {
         NonlinearIntegrator::Rk4 { step_s } => {
@@ -214,6 +281,5 @@ pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
             )?
         }
     };
-    traj.stats = stats;
-    Ok(traj)
+    Ok(stats)
 }
