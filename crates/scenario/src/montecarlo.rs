@@ -172,9 +172,14 @@ fn normal_cdf(x: f64) -> f64 {
     let z = x.abs() / std::f64::consts::SQRT_2;
     let t = 1.0 / (1.0 + 0.3275911 * z);
     let poly = t
-        * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))));
+        * (0.254829592
+            + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))));
     let erfc = poly * (-z * z).exp();
-    if x >= 0.0 { 1.0 - 0.5 * erfc } else { 0.5 * erfc }
+    if x >= 0.0 {
+        1.0 - 0.5 * erfc
+    } else {
+        0.5 * erfc
+    }
 }
 
 pub(crate) fn montecarlo(s: &Section) -> Result<MonteCarloSpec, ScenarioError> {
@@ -338,7 +343,10 @@ mod tests {
                 "e = { distribution = \"truncated_normal\", sigma = 0.01, lo = 0.5, hi = 0.6 }",
                 "montecarlo.dispersions.e",
             ),
-            ("jx = { distribution = \"normal\", sigma = 1 }", "montecarlo.dispersions.jx"),
+            (
+                "jx = { distribution = \"normal\", sigma = 1 }",
+                "montecarlo.dispersions.jx",
+            ),
             (
                 "e = { distribution = \"normal\", sigma = 1, lo = 0 }",
                 "montecarlo.dispersions.e.lo",
