@@ -75,6 +75,14 @@ pub enum Command {
     /// characteristic exponents paired with the circular-orbit poles, the verdict; over a range
     /// of e, a stability chart (--svg).
     Floquet(FloquetArgs),
+    /// Dispersion Monte Carlo of the nonlinear closed loop: run cases (in shards, resumably),
+    /// merge the shards (pass rate with its Wilson interval, worst cases, rank correlations),
+    /// re-run one case, or print a Slurm job-array script.
+    Montecarlo {
+        /// What to do.
+        #[command(subcommand)]
+        action: MonteCarloAction,
+    },
     /// Scenario files.
     Scenario {
         /// What to do with scenarios.
@@ -182,6 +190,8 @@ impl RunArgs {
             magnus_step_s: self.magnus_step,
             initial: Some(self.initial),
             compensator: None,
+            sensor: None,
+            initial_offset: None,
         }
     }
 }
@@ -358,4 +368,122 @@ pub struct FloquetArgs {
     /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
     #[arg(long)]
     pub scenario: Option<PathBuf>,
+}
+
+/// `dualspin montecarlo` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum MonteCarloAction {
+    /// Run the cases of one shard (default: from SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT or
+    /// JOB_COMPLETION_INDEX/DUALSPIN_SHARD_COUNT, else all) into DIR/shard-K-of-M.parquet;
+    /// an interrupted run resumes, computing only the missing cases.
+    Run(MonteCarloRunArgs),
+    /// Merge the shard tables of DIR into DIR/merged.parquet and print the summary.
+    Merge(MonteCarloMergeArgs),
+    /// Run one case k of a campaign and print its parameters and metrics.
+    Case(MonteCarloCaseArgs),
+    /// Print an sbatch job-array script that runs a campaign's shards, then merges them.
+    Slurm(MonteCarloSlurmArgs),
+}
+
+/// What defines a campaign (except its size).
+#[derive(Debug, Clone, clap::Args)]
+pub struct CampaignArgs {
+    /// Scenario file (TOML) with the [montecarlo] section; the embedded Palapa B2R scenario
+    /// (no dispersion) if absent.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// The loop flown.
+    #[arg(long = "loop", value_enum, default_value_t = LoopId::Lateral)]
+    pub loop_id: LoopId,
+    /// The compensator: the scenario's (paper) or the one re-tuned on the consistent model
+    /// (tuned, as in the report's Part 3).
+    #[arg(long, value_enum, default_value_t = montecarlo::DesignChoice::Tuned)]
+    pub design: montecarlo::DesignChoice,
+    /// Seed (default: the scenario's [montecarlo] seed, else 0).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Orbital periods per case, in (0, 100].
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub orbits: f64,
+    /// Output step of each case, s.
+    #[arg(long, default_value_t = montecarlo::campaign::DEFAULT_DT_S, allow_negative_numbers = true)]
+    pub dt: f64,
+    /// Nominal eccentricity (default: the scenario's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub e: Option<f64>,
+    /// Nominal inclination, deg (default: the scenario's).
+    #[arg(long = "i-deg", allow_negative_numbers = true)]
+    pub i_deg: Option<f64>,
+}
+
+/// `dualspin montecarlo run`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct MonteCarloRunArgs {
+    /// The campaign.
+    #[command(flatten)]
+    pub campaign: CampaignArgs,
+    /// Number of cases, 1 to 1000000.
+    #[arg(long)]
+    pub cases: u64,
+    /// Shard K of M (0-based), e.g. 3/4.
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Result directory (created if missing).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Cases per checkpoint file (results are the same for any value).
+    #[arg(long, default_value_t = montecarlo::execute::DEFAULT_CHUNK_CASES)]
+    pub chunk_cases: u64,
+}
+
+/// `dualspin montecarlo merge`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct MonteCarloMergeArgs {
+    /// The result directory.
+    pub dir: PathBuf,
+    /// Print the summary as one JSON document.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `dualspin montecarlo case`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct MonteCarloCaseArgs {
+    /// The case number k.
+    pub k: u64,
+    /// The campaign.
+    #[command(flatten)]
+    pub campaign: CampaignArgs,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `dualspin montecarlo slurm`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct MonteCarloSlurmArgs {
+    /// The campaign.
+    #[command(flatten)]
+    pub campaign: CampaignArgs,
+    /// Number of cases, 1 to 1000000.
+    #[arg(long)]
+    pub cases: u64,
+    /// Array tasks (shards), 1 to 100000.
+    #[arg(long)]
+    pub tasks: u64,
+    /// Result directory on a file system every node sees.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// CPUs per task (rayon threads).
+    #[arg(long, default_value_t = 1)]
+    pub cpus_per_task: u32,
+    /// Slurm partition (default: the cluster's).
+    #[arg(long)]
+    pub partition: Option<String>,
+    /// Time limit per task, as Slurm reads it (e.g. 01:00:00).
+    #[arg(long)]
+    pub time: Option<String>,
+    /// The dualspin binary the nodes run (default: this one).
+    #[arg(long)]
+    pub binary: Option<PathBuf>,
 }

@@ -6,6 +6,7 @@ mod design;
 mod floquet;
 mod linearize;
 pub mod manpages;
+pub mod montecarlo;
 mod report;
 mod rlocus;
 mod simulate;
@@ -70,6 +71,7 @@ pub fn run(cli: Cli) -> Result<()> {
             outln!("wrote {} manual pages to {}", pages.len(), dir.display());
             Ok(())
         }
+        Command::Montecarlo { action } => montecarlo::run(&action),
         Command::Scenario { action } => match action {
             ScenarioAction::Show => {
                 out!("{}", scenario::DEFAULT_TOML);

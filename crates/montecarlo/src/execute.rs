@@ -35,6 +35,11 @@ pub struct ShardOutcome {
     pub reused: u64,
 }
 
+/// Worker threads a shard runs on (rayon's pool: `RAYON_NUM_THREADS`, else the CPUs).
+pub fn threads() -> usize {
+    rayon::current_num_threads()
+}
+
 /// The fingerprint of `campaign` (see [`crate::table`]).
 pub fn fingerprint(campaign: &Campaign) -> String {
     let scenario = serde_json::to_string(campaign.scenario()).expect("a scenario serialises");
