@@ -34,6 +34,12 @@ pub const CORRELATED_METRICS: [&str; 5] = [
 
 /// Reads and checks the shard tables of `dir` (module docs).
 pub fn merge_dir(dir: &Path) -> Result<Table, MonteCarloError> {
+    if !dir.is_dir() {
+        return Err(MonteCarloError::Campaign {
+            dir: dir.display().to_string(),
+            reason: "no such directory; give the --out DIR of `dualspin montecarlo run`".into(),
+        });
+    }
     let entries = std::fs::read_dir(dir).map_err(|e| MonteCarloError::file(dir, e))?;
     let mut files: Vec<_> = entries
         .filter_map(|e| e.ok().map(|e| e.path()))
