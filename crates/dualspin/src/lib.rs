@@ -40,6 +40,7 @@ pub use audit;
 pub use design;
 pub use lti;
 pub use model;
+pub use montecarlo;
 pub use orbit;
 pub use report;
 pub use scenario;
@@ -109,6 +110,9 @@ pub enum Error {
     /// Figures and documents.
     #[error(transparent)]
     Report(#[from] report::ReportError),
+    /// Monte Carlo campaigns.
+    #[error(transparent)]
+    MonteCarlo(#[from] montecarlo::MonteCarloError),
 }
 
 /// `Result` with [`Error`].

@@ -2,7 +2,8 @@
 //!
 //! The campaign's cases are cut into chunks at multiples of `chunk_cases` (global boundaries,
 //! clipped to the shard's range). Each chunk's cases run in parallel (rayon; chunks too), and a
-//! finished chunk is written at once as `DIR/parts/cases-<start>-<end>.parquet` (atomically).
+//! finished chunk is written at once as `DIR/.parts-K-of-M/cases-<start>-<end>.parquet`
+//! (atomically; one directory per shard, so concurrent shards never touch each other's files).
 //! When every chunk is done the shard's table `DIR/shard-K-of-M.parquet` is written
 //! (atomically), then the shard's part files are removed. A killed run therefore loses at most
 //! the chunks in flight: run again with the same arguments, and it reads the finished parts
@@ -72,9 +73,13 @@ pub fn chunks((start, end): (u64, u64), chunk: u64) -> Vec<(u64, u64)> {
     out
 }
 
-fn part_path(dir: &Path, (a, b): (u64, u64)) -> PathBuf {
-    dir.join("parts")
-        .join(format!("cases-{a:09}-{b:09}.parquet"))
+/// The directory of shard `shard`'s part files (one per shard: shards never touch each other's).
+pub fn parts_dir(dir: &Path, shard: Shard) -> PathBuf {
+    dir.join(format!(".parts-{:05}-of-{:05}", shard.index, shard.count))
+}
+
+fn part_path(parts: &Path, (a, b): (u64, u64)) -> PathBuf {
+    parts.join(format!("cases-{a:09}-{b:09}.parquet"))
 }
 
 /// Reads a table and checks it belongs to this campaign and holds exactly cases [a, b).
@@ -135,7 +140,8 @@ pub fn run_shard(
             reused: range.1 - range.0,
         });
     }
-    std::fs::create_dir_all(dir.join("parts")).map_err(|e| MonteCarloError::file(dir, e))?;
+    let parts = parts_dir(dir, shard);
+    std::fs::create_dir_all(&parts).map_err(|e| MonteCarloError::file(&parts, e))?;
     let parameters: Vec<String> = campaign
         .parameters()
         .iter()
@@ -151,7 +157,7 @@ pub fn run_shard(
     let mut todo = Vec::new();
     let mut reused = 0;
     for c in &all {
-        let p = part_path(dir, *c);
+        let p = part_path(&parts, *c);
         if p.exists() {
             read_matching(&p, &fp, *c)?;
             reused += c.1 - c.0;
@@ -169,18 +175,18 @@ pub fn run_shard(
                 r
             })
             .collect();
-        table::write(&part_path(dir, (a, b)), &make(rows))
+        table::write(&part_path(&parts, (a, b)), &make(rows))
     })?;
     let mut rows = Vec::with_capacity((range.1 - range.0) as usize);
     for c in &all {
-        rows.extend(read_matching(&part_path(dir, *c), &fp, *c)?.rows);
+        rows.extend(read_matching(&part_path(&parts, *c), &fp, *c)?.rows);
     }
     table::write(&shard_path, &make(rows))?;
     for c in &all {
-        let _ = std::fs::remove_file(part_path(dir, *c));
+        let _ = std::fs::remove_file(part_path(&parts, *c));
     }
-    // Removed only if empty (other shards' parts may still be there).
-    let _ = std::fs::remove_dir(dir.join("parts"));
+    // Removed only if empty: a file dualspin did not write stays, and so does the directory.
+    let _ = std::fs::remove_dir(&parts);
     Ok(ShardOutcome {
         shard,
         range,

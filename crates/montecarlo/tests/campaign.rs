@@ -141,7 +141,8 @@ fn an_interrupted_run_computes_only_the_missing_chunks() {
     // What a run killed after two of its five chunks leaves: their part files. One value is
     // altered, so a recomputation would show.
     let dir = scratch("resume");
-    std::fs::create_dir_all(dir.join("parts")).unwrap();
+    let parts = montecarlo::execute::parts_dir(&dir, Shard::ALL);
+    std::fs::create_dir_all(&parts).unwrap();
     let fp = fingerprint(&c);
     assert_eq!(whole.fingerprint, fp);
     for (a, b) in chunks((0, 20), 4).into_iter().take(2) {
@@ -153,12 +154,7 @@ fn an_interrupted_run_computes_only_the_missing_chunks() {
             rows,
             ..whole.clone()
         };
-        table::write(
-            &dir.join("parts")
-                .join(format!("cases-{a:09}-{b:09}.parquet")),
-            &part,
-        )
-        .unwrap();
+        table::write(&parts.join(format!("cases-{a:09}-{b:09}.parquet")), &part).unwrap();
     }
     let out = run_shard(&c, &dir, Shard::ALL, 4, "", &|_| {}).unwrap();
     assert_eq!((out.reused, out.computed), (8, 12));
@@ -171,7 +167,7 @@ fn an_interrupted_run_computes_only_the_missing_chunks() {
     fixed.rows[1].metrics.peak_voltage_v = whole.rows[1].metrics.peak_voltage_v;
     assert_eq!(bits(&fixed), bits(&whole));
     assert!(
-        !dir.join("parts").exists(),
+        !parts.exists(),
         "the part files are removed once the shard is written"
     );
     // Run again: nothing to do.
