@@ -444,6 +444,10 @@ pub struct MonteCarloMergeArgs {
     /// Print the summary as one JSON document.
     #[arg(long)]
     pub json: bool,
+    /// Also write the campaign's report (histograms, scatter plots, tables; HTML and
+    /// Markdown with the data) into this directory.
+    #[arg(long)]
+    pub report: Option<PathBuf>,
 }
 
 /// `dualspin montecarlo case`.

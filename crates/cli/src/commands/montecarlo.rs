@@ -159,6 +159,14 @@ fn merge(a: &MonteCarloMergeArgs) -> Result<()> {
     let path = a.dir.join(MERGED_FILE);
     montecarlo::table::write(&path, &table)?;
     let s = Summary::of(&table);
+    if let Some(dir) = &a.report {
+        let doc = report::content::montecarlo::document(&table, &s)?;
+        report::document::writer::write(&doc, dir)?;
+        eprintln!(
+            "wrote the campaign's report to {}",
+            dir.join("index.html").display()
+        );
+    }
     let flags = campaign_flags(&table.fingerprint, &table.scenario_file);
     let rerun = |k: u64| format!("dualspin montecarlo case {k} {flags}");
     if a.json {

@@ -13,6 +13,7 @@ pub use ::audit::fmt;
 pub mod floquet;
 pub mod header;
 pub mod locus_view;
+pub mod montecarlo;
 pub mod responses;
 pub mod rlocus_set;
 pub mod simulation;

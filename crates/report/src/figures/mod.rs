@@ -2,6 +2,7 @@
 
 pub mod clip;
 pub mod diagram;
+pub mod distribution;
 mod frame;
 pub mod locus;
 pub mod polemap;
@@ -11,6 +12,7 @@ pub mod timeseries;
 
 pub use clip::Window;
 pub use diagram::{BlockDiagram, Edge, Node, NodeKind};
+pub use distribution::{Histogram, ScatterPlot};
 pub use locus::{AsymptoteLines, GainMarker, LocusFigure};
 pub use polemap::PoleMapFigure;
 pub use timeseries::{Series, TimeSeriesPlot};
