@@ -227,3 +227,45 @@ fn statistics_match_scipy() {
         assert!((rho - s["rho"].as_f64().unwrap()).abs() < 1e-12, "{rho}");
     }
 }
+
+#[test]
+fn sensor_noise_and_bias_are_seeded_per_case_and_reach_the_loop() {
+    let spec = || CampaignSpec {
+        loop_id: LoopId::Lateral,
+        design: DesignChoice::Paper,
+        seed: 5,
+        cases: 4,
+        orbits: 0.02,
+        dt_s: 0.1,
+        e: None,
+        i_deg: None,
+    };
+    let with = |extra: &str| {
+        let sc = Scenario::from_toml(&format!("{}\n{extra}", scenario::DEFAULT_TOML)).unwrap();
+        Campaign::new(&sc, spec()).unwrap()
+    };
+    let quiet = with("");
+    let noisy = with("[montecarlo]\nsensor_noise_sigma = 1e-6\n");
+    let biased = with(
+        "[montecarlo.dispersions]\nsensor_bias = { distribution = \"normal\", sigma = 1e-6 }\n",
+    );
+    let v = |c: &Campaign, k| c.case(k).metrics.peak_voltage_v;
+    for k in 0..2 {
+        assert_eq!(
+            v(&noisy, k).to_bits(),
+            v(&noisy, k).to_bits(),
+            "noise seeded by (seed, k)"
+        );
+        assert_ne!(
+            v(&noisy, k),
+            v(&quiet, k),
+            "the noise reaches the controller"
+        );
+        assert_ne!(
+            v(&biased, k),
+            v(&quiet, k),
+            "the bias reaches the controller"
+        );
+    }
+    assert_ne!(v(&noisy, 0), v(&noisy, 1), "each case its own noise");
+}

@@ -325,6 +325,19 @@ mod tests {
     }
 
     #[test]
+    fn the_commented_example_of_default_toml_is_valid() {
+        let example: String = crate::DEFAULT_TOML
+            .lines()
+            .skip_while(|l| !l.starts_with("# [montecarlo]"))
+            .map(|l| format!("{}\n", l.trim_start_matches("# ")))
+            .collect();
+        assert!(example.contains("[montecarlo.dispersions]"));
+        let mc = with(&example).expect("the example parses").montecarlo;
+        assert_eq!(mc.seed, 7);
+        assert_eq!(mc.dispersions.len(), 4);
+    }
+
+    #[test]
     fn bad_dispersions_name_the_field() {
         let cases = [
             (
