@@ -398,7 +398,7 @@ fn unphysical(
         ("motor_gain_nm_per_v", v.motor_gain_nm_per_v),
         ("motor_damping_nms_per_rad", v.motor_damping_nms_per_rad),
     ] {
-        if !(x > 0.0) {
+        if x.is_nan() || x <= 0.0 {
             return Some(format!("non-positive value: {name} = {x}"));
         }
     }
@@ -433,13 +433,13 @@ fn unphysical(
             orbit.i_deg
         ));
     }
-    if !(sensor.noise_sigma >= 0.0) {
+    if sensor.noise_sigma.is_nan() || sensor.noise_sigma < 0.0 {
         return Some(format!(
             "sensor noise: sigma = {} is negative",
             sensor.noise_sigma
         ));
     }
-    if !(nutation_deg.abs() < 90.0) {
+    if nutation_deg.is_nan() || nutation_deg.abs() >= 90.0 {
         return Some(format!(
             "initial nutation: {nutation_deg} deg is not below 90 deg"
         ));

@@ -175,7 +175,7 @@ pub fn write(path: &Path, table: &Table) -> Result<(), MonteCarloError> {
     Ok(())
 }
 
-/// Reads a table written by [`write`].
+/// Reads a table written by [`write()`].
 pub fn read(path: &Path) -> Result<Table, MonteCarloError> {
     let file = std::fs::File::open(path).map_err(|e| MonteCarloError::file(path, e))?;
     let reader = SerializedFileReader::new(file).map_err(pq(path))?;
@@ -255,7 +255,7 @@ mod tests {
             metrics: CaseMetrics {
                 ns_deg: x * 1e-3,
                 ew_deg: f64::NAN,
-                within_budget: k % 2 == 0,
+                within_budget: k.is_multiple_of(2),
                 nutation_damping_time_s: 0.1 + x,
                 nutation_angle_max_deg: 1.0 / 7.0,
                 peak_voltage_v: x.sqrt(),

@@ -97,7 +97,7 @@ fn unphysical_orbits_are_rejected_and_counted() {
     let t = merge_dir(&dir).unwrap();
     // Independent rule: a = (μ T²/4π²)^(1/3); rejected iff e < 0 or a (1 − e) <= R_E, or
     // the drawn J_x breaks positivity (not at 20 kg m² of 548).
-    let mu = 398_600.4418f64;
+    let mu = 398_600.441_8_f64;
     let period = 7225.67f64;
     let a = (mu * period * period / (4.0 * std::f64::consts::PI.powi(2))).cbrt();
     let e_col = t.parameters.iter().position(|p| p == "e").unwrap();

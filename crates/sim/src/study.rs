@@ -7,7 +7,7 @@
 //! runs it on the model it names:
 //! * `paper_eq2`, `paper_eq6`, `physical`: the linear (time-invariant or time-varying) closed
 //!   loop, with metrics, optional streaming CSV and progress ([`run_with_metrics`]);
-//! * `nonlinear`: the nonlinear platform–rotor closed loop ([`run_nonlinear_report`]), side by
+//! * `nonlinear`: the nonlinear platform–rotor closed loop ([`crate::nonlinear::report::run_nonlinear_report`]), side by
 //!   side with its linear twin (the same loop on the physical model, same frame and settings).
 //!
 //! `dualspin simulate`, `sweep` and the report build their runs here and nowhere else.

@@ -1,5 +1,5 @@
 //! Figures of a sample: a histogram of one quantity and a scatter plot of two, drawn in the
-//! shared frame ([`super::frame`]). Non-finite values are left out (and counted in the title
+//! shared frame of every figure. Non-finite values are left out (and counted in the title
 //! by the caller if it matters).
 
 use super::clip::Window;

@@ -77,7 +77,7 @@ pub(crate) fn impulse_start(
 }
 
 /// Runs `setup` closed by `lp` from the linear-model state `x0` and compensator state `xc0`
-/// ([`simulate_nonlinear_from`]) under `input`, and measures it.
+/// ([`super::run::simulate_nonlinear_from`]) under `input`, and measures it.
 pub fn run_nonlinear_report(
     setup: &NonlinearSetup,
     lp: Option<&Loop>,
