@@ -170,7 +170,9 @@ mod tests {
             bins: 4,
         };
         let (c, e) = h.counts().unwrap();
-        assert_eq!(c, vec![2, 1, 2, 1]);
+        // By hand: [0, 0.25) holds 0 and 0.1; [0.25, 0.5) nothing; [0.5, 0.75) 0.5 twice;
+        // the last bin [0.75, 1] (closed) 0.99 and 1.0; the NaN nowhere.
+        assert_eq!(c, vec![2, 0, 2, 2]);
         assert_eq!(e, vec![0.0, 0.25, 0.5, 0.75, 1.0]);
         assert!(h.to_svg().unwrap().starts_with("<svg"));
         let s = ScatterPlot {
