@@ -77,8 +77,10 @@ fi
 
 "$bin" scenario show > "$S/campaign.toml"
 cat tests/slurm/dispersions.toml >> "$S/campaign.toml"
-campaign=(--scenario "$S/campaign.toml" --cases 24 --orbits 0.05 --design paper)
-"$bin" montecarlo slurm "${campaign[@]}" --tasks 4 --out "$S/array" --binary "$bin" > "$S/array.sh"
+# CI's size; MC_CASES, MC_ORBITS, MC_DESIGN, MC_TASKS run a bigger campaign the same way.
+campaign=(--scenario "$S/campaign.toml" --cases "${MC_CASES:-24}" --orbits "${MC_ORBITS:-0.05}"
+    --design "${MC_DESIGN:-paper}")
+"$bin" montecarlo slurm "${campaign[@]}" --tasks "${MC_TASKS:-4}" --out "$S/array" --binary "$bin" > "$S/array.sh"
 mkdir -p "$S/array"
 job=$(sbatch --parsable "$S/array.sh")
 echo "submitted array job $job"
@@ -93,7 +95,7 @@ if [ ! -s "$S/array/merged.parquet" ]; then
     exit 1
 fi
 ls "$S/array"
-test "$(ls "$S"/array/shard-*-of-00004.parquet | wc -l)" = 4
+test "$(ls "$S"/array/shard-*.parquet | wc -l)" = "${MC_TASKS:-4}"
 cat "$S/array/summary.txt"
 
 "$bin" montecarlo run "${campaign[@]}" --out "$S/local"
