@@ -11,6 +11,7 @@
 pub mod analysis;
 pub mod error;
 pub mod input;
+pub mod montecarlo;
 mod orbit;
 mod parse;
 mod plants;
@@ -21,6 +22,7 @@ mod types;
 
 pub use error::ScenarioError;
 pub use input::{InputChoice, InputKind, ReferenceInput};
+pub use montecarlo::{Dispersed, Dispersion, Distribution, MonteCarloSpec};
 pub use system::{
     AncSpec, EvaluationSpec, Fault, FaultSpec, OrbitPreset, SensorSpec, SpinAxisSpec, SystemSpec,
 };

@@ -42,6 +42,10 @@ pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
         Some(s) => crate::system::system(&s)?,
         None => crate::SystemSpec::default(),
     };
+    let montecarlo = match root.opt_section("montecarlo")? {
+        Some(s) => crate::montecarlo::montecarlo(&s)?,
+        None => crate::montecarlo::MonteCarloSpec::default(),
+    };
     root.finish()?;
     Ok(Scenario {
         name,
@@ -50,6 +54,7 @@ pub(crate) fn scenario(root: &Section) -> Result<Scenario, ScenarioError> {
         loops,
         simulation,
         system,
+        montecarlo,
     })
 }
 

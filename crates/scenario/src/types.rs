@@ -22,6 +22,8 @@ pub struct Scenario {
     pub simulation: SimulationSpec,
     /// The complete attitude stability system (`[system]`).
     pub system: crate::SystemSpec,
+    /// Dispersion campaign settings (`[montecarlo]`; absent: none).
+    pub montecarlo: crate::montecarlo::MonteCarloSpec,
 }
 
 /// The spacecraft, in the two forms the models take.

@@ -10,9 +10,10 @@
 use super::compare::{OscillationFit, OscillationTracker};
 use super::plant::NonlinearSetup;
 use super::run::{
-    NonlinearIntegrator, NonlinearRun, NonlinearSample, NonlinearTrajectory,
-    simulate_nonlinear_each,
+    NonlinearIntegrator, NonlinearRun, NonlinearSample, NonlinearStart, NonlinearTrajectory,
+    simulate_nonlinear_streaming,
 };
+use super::sensor::Sensor;
 use crate::SimError;
 use crate::closed_loop::report::AllAngles;
 use crate::integrate::Stats;
@@ -61,14 +62,48 @@ pub struct NonlinearReport {
     pub diverged: bool,
 }
 
+/// The start `x0` with an impulse input's state jump at t = 0⁺ applied (module docs).
+pub(crate) fn impulse_start(
+    setup: &NonlinearSetup,
+    input: &ReferenceInput,
+    x0: &SVector<f64, CONSISTENT_STATES>,
+) -> SVector<f64, CONSISTENT_STATES> {
+    let b = ConsistentModel::with_angles(setup.model.params(), setup.sequence.into()).b();
+    let area = input.impulse_area_v_s();
+    let mut start = *x0;
+    for i in 0..CONSISTENT_STATES {
+        start[i] += b[(i, DELTA_E)] * area;
+    }
+    start
+}
+
 /// Runs `setup` closed by `lp` from the linear-model state `x0` and compensator state `xc0`
-/// ([`super::simulate_nonlinear_from`]) under `input`, and measures it, keeping the trajectory.
+/// ([`super::run::simulate_nonlinear_from`]) under `input`, and measures it.
 pub fn run_nonlinear_report(
     setup: &NonlinearSetup,
     lp: Option<&Loop>,
     input: &ReferenceInput,
     x0: &SVector<f64, CONSISTENT_STATES>,
     xc0: &[f64],
+    run: &NonlinearRun,
+) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
+    run_nonlinear_report_sensed(
+        setup,
+        lp,
+        input,
+        &NonlinearStart { x0, xc0 },
+        &Sensor::IDEAL,
+        run,
+    )
+}
+
+/// [`run_nonlinear_report`] with the controller reading through `sensor`.
+pub fn run_nonlinear_report_sensed(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    input: &ReferenceInput,
+    start: &NonlinearStart<'_>,
+    sensor: &Sensor,
     run: &NonlinearRun,
 ) -> Result<(NonlinearReport, NonlinearTrajectory), SimError> {
     let mut traj = NonlinearTrajectory {
@@ -78,7 +113,7 @@ pub fn run_nonlinear_report(
         delta_e_v: Vec::new(),
         stats: Stats::default(),
     };
-    let (report, stats) = run_nonlinear_measured(setup, lp, input, x0, xc0, run, |s| {
+    let (report, stats) = run_nonlinear_measured(setup, lp, input, start, sensor, run, |s| {
         traj.t_s.push(s.t_s);
         traj.states.push(s.state);
         traj.nutation_rad.push(s.nutation_rad);
@@ -88,25 +123,25 @@ pub fn run_nonlinear_report(
     Ok((report, traj))
 }
 
-/// [`run_nonlinear_report`] measuring as the samples arrive and handing each to `on_sample`
-/// (a CSV writer, say) instead of keeping the trajectory: memory stays constant whatever the
-/// run length (the nutation fit keeps only the roll rate's extrema, [`OscillationTracker`]).
+/// [`run_nonlinear_report_sensed`] measuring as the samples arrive and handing each to
+/// `on_sample` (a CSV writer, say) instead of keeping the trajectory: memory stays constant
+/// whatever the run length (the nutation fit keeps only the roll rate's extrema,
+/// [`OscillationTracker`]).
 pub fn run_nonlinear_measured(
     setup: &NonlinearSetup,
     lp: Option<&Loop>,
     input: &ReferenceInput,
-    x0: &SVector<f64, CONSISTENT_STATES>,
-    xc0: &[f64],
+    start: &NonlinearStart<'_>,
+    sensor: &Sensor,
     run: &NonlinearRun,
     mut on_sample: impl FnMut(&NonlinearSample),
 ) -> Result<(NonlinearReport, Stats), SimError> {
     input.validate()?;
-    let b = ConsistentModel::with_angles(setup.model.params(), setup.sequence.into()).b();
-    let area = input.impulse_area_v_s();
-    let mut start = *x0;
-    for i in 0..CONSISTENT_STATES {
-        start[i] += b[(i, DELTA_E)] * area;
-    }
+    let x0 = impulse_start(setup, input, start.x0);
+    let start = NonlinearStart {
+        x0: &x0,
+        xc0: start.xc0,
+    };
     let cfg = MetricsConfig::new(run.duration_s);
     let mut trackers = [
         AngleTracker::new(cfg),
@@ -115,12 +150,12 @@ pub fn run_nonlinear_measured(
     ];
     let mut nutation = OscillationTracker::default();
     let (mut nut_max, mut nut_final) = (0.0f64, 0.0);
-    let stats = simulate_nonlinear_each(
+    let stats = simulate_nonlinear_streaming(
         setup,
         lp,
         |t| input.value_at(t),
         &start,
-        xc0,
+        sensor,
         run,
         |s| {
             for (tr, idx) in trackers.iter_mut().zip([PHI, THETA, PSI]) {

@@ -13,6 +13,7 @@
 
 use super::controller::RealisedCompensator;
 use super::plant::{NonlinearClosedLoop, NonlinearSetup, OrbitCache, plant_state};
+use super::sensor::Sensor;
 use crate::SimError;
 use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, FixedRk, OdeSystem, Output, Stats};
 use design::Loop;
@@ -123,6 +124,25 @@ pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
     xc0: &[f64],
     run: &NonlinearRun,
 ) -> Result<NonlinearTrajectory, SimError> {
+    simulate_nonlinear_sensed(
+        setup,
+        lp,
+        reference,
+        &NonlinearStart { x0, xc0 },
+        &Sensor::IDEAL,
+        run,
+    )
+}
+
+/// [`simulate_nonlinear_from`] with the controller reading through `sensor`.
+pub fn simulate_nonlinear_sensed<F: Fn(f64) -> f64 + Clone>(
+    setup: &NonlinearSetup,
+    lp: Option<&Loop>,
+    reference: F,
+    start: &NonlinearStart<'_>,
+    sensor: &Sensor,
+    run: &NonlinearRun,
+) -> Result<NonlinearTrajectory, SimError> {
     let mut traj = NonlinearTrajectory {
         t_s: Vec::new(),
         states: Vec::new(),
@@ -130,13 +150,23 @@ pub fn simulate_nonlinear_from<F: Fn(f64) -> f64 + Clone>(
         delta_e_v: Vec::new(),
         stats: Stats::default(),
     };
-    traj.stats = simulate_nonlinear_each(setup, lp, reference, x0, xc0, run, |s| {
+    traj.stats = simulate_nonlinear_streaming(setup, lp, reference, start, sensor, run, |s| {
         traj.t_s.push(s.t_s);
         traj.states.push(s.state);
         traj.nutation_rad.push(s.nutation_rad);
         traj.delta_e_v.push(s.delta_e_v);
     })?;
     Ok(traj)
+}
+
+/// Where a nonlinear run starts: the linear-model state [p q r φ θ ψ δΩ] and the compensator
+/// states ([`simulate_nonlinear_from`]).
+#[derive(Debug, Clone, Copy)]
+pub struct NonlinearStart<'a> {
+    /// The plant, as the linear models' state at t = 0.
+    pub x0: &'a SVector<f64, CONSISTENT_STATES>,
+    /// The compensator states (missing entries are 0).
+    pub xc0: &'a [f64],
 }
 
 /// One output sample of a nonlinear run.
@@ -152,17 +182,18 @@ pub struct NonlinearSample {
     pub delta_e_v: f64,
 }
 
-/// [`simulate_nonlinear_from`] handing each output sample to `on_sample` as it is computed
-/// instead of keeping the trajectory: memory stays constant whatever the run length.
-pub fn simulate_nonlinear_each<F: Fn(f64) -> f64 + Clone>(
+/// The nonlinear run with the controller reading through `sensor` ([`super::sensor`]), each
+/// output sample handed to `sink` and none kept (memory independent of the run's length).
+pub fn simulate_nonlinear_streaming<F: Fn(f64) -> f64 + Clone>(
     setup: &NonlinearSetup,
     lp: Option<&Loop>,
     reference: F,
-    x0: &SVector<f64, CONSISTENT_STATES>,
-    xc0: &[f64],
+    start: &NonlinearStart<'_>,
+    sensor: &Sensor,
     run: &NonlinearRun,
-    mut on_sample: impl FnMut(&NonlinearSample),
+    mut sink: impl FnMut(&NonlinearSample),
 ) -> Result<Stats, SimError> {
+    let (x0, xc0) = (start.x0, start.xc0);
     if !(run.duration_s.is_finite() && run.duration_s > 0.0) {
         return Err(SimError::InvalidArgument {
             what: "duration_s",
@@ -178,7 +209,8 @@ pub fn simulate_nonlinear_each<F: Fn(f64) -> f64 + Clone>(
         });
     }
     let controller = lp.map(RealisedCompensator::new).transpose()?;
-    let mut sys = NonlinearClosedLoop::new(setup, controller, reference.clone());
+    let mut sys =
+        NonlinearClosedLoop::new(setup, controller, reference.clone()).with_sensor(*sensor);
     let mut x = vec![0.0; sys.dim()];
     let mut cache0 = OrbitCache::new(setup.orbit, setup.frame);
     let plant0 = setup
@@ -199,7 +231,8 @@ pub fn simulate_nonlinear_each<F: Fn(f64) -> f64 + Clone>(
         setup,
         lp.map(RealisedCompensator::new).transpose()?,
         reference,
-    );
+    )
+    .with_sensor(*sensor);
     let mut out_cache = OrbitCache::new(setup.orbit, setup.frame);
     let mut record = |t: f64, x: &[f64]| {
         let plant = plant_state(x);
@@ -207,7 +240,7 @@ pub fn simulate_nonlinear_each<F: Fn(f64) -> f64 + Clone>(
         let lin = setup.model.linear_state(&plant, &orbit, setup.sequence);
         let mut state = [0.0; CONSISTENT_STATES];
         state.copy_from_slice(lin.as_slice());
-        on_sample(&NonlinearSample {
+        sink(&NonlinearSample {
             t_s: t,
             state,
             nutation_rad: setup.model.nutation_angle_rad(&plant),
