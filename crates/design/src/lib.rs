@@ -12,6 +12,8 @@
 pub mod analysis;
 pub mod compensator;
 pub mod error;
+pub mod evaluation;
+pub mod gain_query;
 pub mod loops;
 pub mod paper_designs;
 pub mod sensed;
@@ -20,5 +22,7 @@ pub mod tune;
 
 pub use compensator::Compensator;
 pub use error::DesignError;
+pub use evaluation::{Evaluation, EvaluationOptions, Requirements};
+pub use gain_query::{GainAnswer, GainQuery};
 pub use loops::Loop;
 pub use sensed::SensedState;

@@ -13,6 +13,7 @@ pub mod damp;
 pub mod error;
 pub mod interconnect;
 mod linalg;
+pub mod margins;
 pub mod poly;
 pub mod rlocus;
 pub mod serde_complex;
