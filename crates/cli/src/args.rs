@@ -291,6 +291,31 @@ pub struct RlocusArgs {
     /// Output directory for --all.
     #[arg(long, requires = "all")]
     pub out: Option<PathBuf>,
+    /// The compensator's zeros instead of the loop's: comma-separated, each real (`-0.498`) or
+    /// a complex pair given once (`-1+2j` means -1±2j); `""` for none.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "all")]
+    pub zeros: Option<String>,
+    /// The compensator's poles instead of the loop's (same form as --zeros).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "all")]
+    pub poles: Option<String>,
+    /// The compensator gain K instead of the loop's.
+    #[arg(long, allow_negative_numbers = true, conflicts_with = "all")]
+    pub gain: Option<f64>,
+    /// The feedback sign instead of the loop's: negative (δe = δe_ref − C y) or positive.
+    #[arg(long, value_enum, conflicts_with = "all")]
+    pub feedback: Option<lti::FeedbackSign>,
+    /// The gains where a branch crosses the damping ratio ζ = Z (0 to 1), each with every
+    /// closed-loop pole there.
+    #[arg(long, allow_negative_numbers = true, conflicts_with = "all")]
+    pub at_zeta: Option<f64>,
+    /// The gain that puts a closed-loop pole at RE,IM (rlocfind), with every closed-loop pole
+    /// there.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "all")]
+    pub at_point: Option<String>,
+    /// The gains where a branch crosses the 2 % settling-time line Re s = −4/S (S in s), each
+    /// with every closed-loop pole there.
+    #[arg(long, allow_negative_numbers = true, conflicts_with = "all")]
+    pub at_settling: Option<f64>,
     /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
     #[arg(long)]
     pub scenario: Option<PathBuf>,

@@ -33,6 +33,17 @@ pub fn run(cli: Cli) -> Result<()> {
                 zoom: a.zoom.as_deref(),
                 all: a.all,
                 out: a.out.as_deref(),
+                design: rlocus::DesignFlags {
+                    zeros: a.zeros.as_deref(),
+                    poles: a.poles.as_deref(),
+                    gain: a.gain,
+                    feedback: a.feedback,
+                },
+                queries: rlocus::QueryFlags {
+                    at_zeta: a.at_zeta,
+                    at_point: a.at_point.as_deref(),
+                    at_settling: a.at_settling,
+                },
             },
         ),
         Command::Design(a) => design::run(
