@@ -9,6 +9,7 @@
 //! the commented reference of the format.
 
 pub mod analysis;
+pub mod edit;
 pub mod error;
 pub mod input;
 mod orbit;

@@ -191,14 +191,13 @@ fn loop_spec(s: &Section) -> Result<LoopSpec, ScenarioError> {
         .opt_choice("feedback", &FeedbackSign::NAMES, FeedbackSign::parse)?
         .ok_or_else(|| missing(s, "feedback", "\"negative\" or \"positive\""))?;
     let gain = s.f64("gain")?;
-    let zeros = s.f64_list_or_empty("zeros")?;
-    let poles = s.f64_list_or_empty("poles")?;
+    let zeros = s.opt_root_list("zeros")?.unwrap_or_default();
+    let poles = s.opt_root_list("poles")?.unwrap_or_default();
     s.finish()?;
-    let compensator =
-        Compensator::real(gain, &zeros, &poles).map_err(|e| ScenarioError::Model {
-            field: s.path().to_string(),
-            reason: e.to_string(),
-        })?;
+    let compensator = Compensator::new(gain, zeros, poles).map_err(|e| ScenarioError::Model {
+        field: s.path().to_string(),
+        reason: e.to_string(),
+    })?;
     Ok(LoopSpec {
         model,
         sensed,

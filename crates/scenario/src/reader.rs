@@ -146,6 +146,51 @@ impl<'a> Section<'a> {
             .map(Some)
     }
 
+    /// An optional array of compensator roots: each element a real number, or `[re, im]` with
+    /// `im > 0` standing for the conjugate pair `re ± j·im` (both are returned, `+` first).
+    pub fn opt_root_list(
+        &self,
+        key: &'static str,
+    ) -> Result<Option<Vec<lti::Complex64>>, ScenarioError> {
+        let Some(v) = self.get(key) else {
+            return Ok(None);
+        };
+        let Value::Array(items) = v else {
+            return Err(self.wrong_type(key, "an array of numbers and [re, im] pairs", v));
+        };
+        let mut out = Vec::with_capacity(items.len());
+        for (i, item) in items.iter().enumerate() {
+            let bad = || ScenarioError::WrongType {
+                field: format!("{}[{i}]", self.field(key)),
+                expected: if matches!(item, Value::Array(_)) {
+                    "[re, im]: two finite numbers with im > 0, for the pair re ± j im"
+                } else {
+                    "a finite number"
+                },
+                found: describe(item),
+            };
+            match item {
+                Value::Array(pair) => {
+                    let [re, im] = pair.as_slice() else {
+                        return Err(bad());
+                    };
+                    match (as_f64(re), as_f64(im)) {
+                        (Some(re), Some(im)) if re.is_finite() && im.is_finite() && im > 0.0 => {
+                            out.push(lti::Complex64::new(re, im));
+                            out.push(lti::Complex64::new(re, -im));
+                        }
+                        _ => return Err(bad()),
+                    }
+                }
+                other => match as_f64(other) {
+                    Some(x) if x.is_finite() => out.push(lti::Complex64::new(x, 0.0)),
+                    _ => return Err(bad()),
+                },
+            }
+        }
+        Ok(Some(out))
+    }
+
     /// An array of numbers, empty when absent.
     pub fn f64_list_or_empty(&self, key: &'static str) -> Result<Vec<f64>, ScenarioError> {
         Ok(self.opt_f64_list(key)?.unwrap_or_default())

@@ -105,6 +105,15 @@ impl Loops {
         LoopId::parse(name).map(|id| self.of(id))
     }
 
+    /// The loop `id`, to change it.
+    pub fn of_mut(&mut self, id: LoopId) -> &mut LoopSpec {
+        match id {
+            LoopId::Longitudinal => &mut self.longitudinal,
+            LoopId::Lateral => &mut self.lateral,
+            LoopId::Directional => &mut self.directional,
+        }
+    }
+
     /// The loop `id`.
     pub fn of(&self, id: LoopId) -> &LoopSpec {
         match id {
