@@ -75,6 +75,10 @@ pub enum Command {
     /// characteristic exponents paired with the circular-orbit poles, the verdict; over a range
     /// of e, a stability chart (--svg).
     Floquet(FloquetArgs),
+    /// The interactive design studio: a local web page (root locus with draggable zeros and
+    /// poles, requirement regions, poles table, doublet response, Bode margins, the verdict in
+    /// the elliptical orbit) and its JSON API; prints its URL, serves until Ctrl-C.
+    Studio(StudioArgs),
     /// Scenario files.
     Scenario {
         /// What to do with scenarios.
@@ -353,6 +357,20 @@ pub struct DesignArgs {
     /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
     #[arg(long)]
     pub scenario: Option<PathBuf>,
+}
+
+/// `dualspin studio`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct StudioArgs {
+    /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Port (0: any free port).
+    #[arg(long, default_value_t = studio::DEFAULT_PORT)]
+    pub port: u16,
+    /// Address to listen on; anything but a loopback address exposes the studio to the network.
+    #[arg(long, default_value = "127.0.0.1")]
+    pub bind: std::net::IpAddr,
 }
 
 /// `dualspin floquet`.

@@ -62,6 +62,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),
         Command::Floquet(args) => floquet::run(&args),
+        Command::Studio(a) => studio_cmd(&a),
         Command::Linearize { scenario, json } => linearize::run(&load(scenario.as_deref())?, json),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
@@ -93,6 +94,25 @@ pub fn run(cli: Cli) -> Result<()> {
             }
         },
     }
+}
+
+/// `dualspin studio`: serves until Ctrl-C.
+fn studio_cmd(a: &crate::args::StudioArgs) -> Result<()> {
+    let mut config = match &a.scenario {
+        None => studio::Config::paper_default(a.port),
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("--scenario {}", p.display()))?;
+            studio::Config::from_text(text, a.port)
+                .with_context(|| format!("scenario {}", p.display()))?
+        }
+    };
+    config.bind = a.bind;
+    studio::serve(config, |url| {
+        // The URL is the one line a user (or a test) waits for: print it and flush.
+        let _ = crate::output::write_out(format_args!("dualspin studio: {url} (Ctrl-C stops)\n"));
+    })?;
+    Ok(())
 }
 
 /// The scenario from `path`, or the embedded default.

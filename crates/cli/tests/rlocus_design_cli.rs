@@ -192,7 +192,7 @@ fn bad_design_and_query_flags_name_the_flag() {
             "--loop",
             "lateral",
             "--poles",
-            &vec!["-1"; 11].join(","),
+            &["-1"; 11].join(","),
         ],
         "--poles",
     );

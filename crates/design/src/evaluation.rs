@@ -301,7 +301,7 @@ fn verdict(flagged: &[FlaggedPole]) -> String {
     }
     let parts: Vec<String> = flagged
         .iter()
-        .map(|f| format!("pole {:.6e}{:+.6e}j: {}", f.pole.re, f.pole.im, f.cause))
+        .map(|f| format!("pole {}: {}", complex(f.pole), f.cause))
         .collect();
     let n_unstable = flagged
         .iter()
@@ -313,6 +313,24 @@ fn verdict(flagged: &[FlaggedPole]) -> String {
         "marginal"
     };
     format!("{head}: {}", parts.join("; "))
+}
+
+/// `re`, or `re+imj`, each to 6 decimals (exponent form outside 1e-3..1e5).
+fn complex(z: Complex64) -> String {
+    let g = |x: f64| {
+        let a = x.abs();
+        if a == 0.0 || (1e-3..1e5).contains(&a) {
+            format!("{}", (x * 1e6).round() / 1e6)
+        } else {
+            format!("{x:.5e}")
+        }
+    };
+    if z.im == 0.0 {
+        g(z.re)
+    } else {
+        let sign = if z.im < 0.0 { "-" } else { "+" };
+        format!("{}{sign}{}j", g(z.re), g(z.im.abs()))
+    }
 }
 
 #[cfg(test)]

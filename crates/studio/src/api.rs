@@ -1,0 +1,397 @@
+//! The handlers. Each reads and validates its body ([`crate::request`]), calls the library
+//! (`design::Loop::evaluate`, `Loop::gain_query`, `scenario::edit`, `sim::floquet`) on a
+//! blocking thread, and returns JSON. The API is documented in `docs/studio-api.md`.
+
+use crate::State;
+use crate::error::ApiError;
+use crate::request::{self, DESIGN_FIELDS};
+use axum::body::Bytes;
+use axum::extract::rejection::BytesRejection;
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use axum::{Json, extract};
+use design::evaluation::{EvaluationOptions, LIMITS};
+use design::{GainQuery, Loop};
+use lti::Complex64;
+use scenario::{LoopId, Scenario};
+use serde::Serialize;
+use serde_json::{Map, Value, json};
+use sim::floquet::FloquetOptions;
+use sim::floquet::chart::{chart_points, stability_chart};
+use sim::{Overrides, Study};
+use std::sync::Arc;
+
+/// Most eccentricities of one Floquet request (each case is about 0.1 s of work).
+pub const MAX_FLOQUET_CASES: usize = 41;
+
+type Result<T> = std::result::Result<T, ApiError>;
+
+/// The body, or the extractor's refusal as a JSON error (413 when over the size limit).
+fn body(b: std::result::Result<Bytes, BytesRejection>) -> Result<Bytes> {
+    b.map_err(|r| {
+        let status = r.status();
+        let message = if status == StatusCode::PAYLOAD_TOO_LARGE {
+            format!(
+                "the request body is larger than the limit of {} bytes",
+                crate::MAX_BODY_BYTES
+            )
+        } else {
+            r.body_text()
+        };
+        ApiError::status(status, message)
+    })
+}
+
+/// Runs `f` on a blocking thread (the computations take milliseconds to seconds).
+async fn blocking<T: Send + 'static>(f: impl FnOnce() -> Result<T> + Send + 'static) -> Result<T> {
+    tokio::task::spawn_blocking(f)
+        .await
+        .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))?
+}
+
+fn scenario_of(state: &State) -> Arc<crate::Source> {
+    state
+        .source
+        .read()
+        .map(|s| Arc::clone(&s))
+        .unwrap_or_else(|p| Arc::clone(&p.into_inner()))
+}
+
+/// `GET /api/loops`: the scenario's loops (their designs, models, sensed states) and the
+/// limits of a request.
+pub async fn loops(extract::State(state): extract::State<State>) -> Response {
+    let src = scenario_of(&state);
+    Json(loops_json(&src.scenario)).into_response()
+}
+
+fn loops_json(sc: &Scenario) -> Value {
+    let loops: Vec<Value> = sc
+        .loops
+        .iter()
+        .iter()
+        .map(|(name, spec)| {
+            json!({
+                "loop": name,
+                "model": spec.model,
+                "sensed": spec.sensed,
+                "gain": spec.compensator.gain(),
+                "zeros": roots_json(spec.compensator.zeros()),
+                "poles": roots_json(spec.compensator.poles()),
+                "feedback": spec.feedback,
+            })
+        })
+        .collect();
+    json!({ "scenario": sc.name, "loops": loops, "limits": LIMITS })
+}
+
+/// Roots in the request form: reals as numbers, pairs once as `[re, im]`.
+fn roots_json(set: &[Complex64]) -> Vec<Value> {
+    set.iter()
+        .filter(|r| r.im >= 0.0)
+        .map(|r| {
+            if r.im == 0.0 {
+                json!(r.re)
+            } else {
+                json!([r.re, r.im])
+            }
+        })
+        .collect()
+}
+
+#[derive(Serialize)]
+struct DesignResponse {
+    #[serde(rename = "loop")]
+    loop_id: LoopId,
+    #[serde(flatten)]
+    evaluation: design::Evaluation,
+}
+
+/// `POST /api/design`: the design evaluated.
+pub async fn design(
+    extract::State(state): extract::State<State>,
+    b: std::result::Result<Bytes, BytesRejection>,
+) -> Result<Response> {
+    let b = body(b)?;
+    let src = scenario_of(&state);
+    blocking(move || {
+        let m = request::object(&b)?;
+        let mut allowed = DESIGN_FIELDS.to_vec();
+        allowed.extend(["requirements", "response"]);
+        request::only(&m, "", &allowed)?;
+        let d = request::design(&m, &src.scenario)?;
+        let mut options = EvaluationOptions {
+            requirements: request::requirements(&m)?,
+            ..EvaluationOptions::default()
+        };
+        response_options(&m, &mut options)?;
+        let evaluation = d.design.evaluate(&options)?;
+        Ok(Json(DesignResponse {
+            loop_id: d.loop_id,
+            evaluation,
+        })
+        .into_response())
+    })
+    .await
+}
+
+fn response_options(m: &Map<String, Value>, o: &mut EvaluationOptions) -> Result<()> {
+    let r = match m.get("response") {
+        None | Some(Value::Null) => return Ok(()),
+        Some(Value::Object(r)) => r,
+        Some(_) => {
+            return Err(ApiError::field(
+                "response",
+                "response: expected an object {\"duration_s\": …, \"step_s\": …}",
+            ));
+        }
+    };
+    request::only(r, "response.", &["duration_s", "step_s"])?;
+    let positive = |x: f64| x > 0.0;
+    if let Some(d) = request::opt_checked(
+        r,
+        "duration_s",
+        "response.duration_s",
+        positive,
+        "a duration > 0 s",
+    )? {
+        o.response_duration_s = d;
+    }
+    if let Some(h) = request::opt_checked(r, "step_s", "response.step_s", positive, "a step > 0 s")?
+    {
+        o.response_step_s = h;
+    }
+    let n = (o.response_duration_s / o.response_step_s).round() + 1.0;
+    if n > LIMITS.max_response_samples as f64 {
+        return Err(ApiError::field(
+            "response.duration_s",
+            format!(
+                "response.duration_s: expected at most {} samples (duration_s / step_s + 1), found {n}; shorten the response or lengthen the step",
+                LIMITS.max_response_samples
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// `POST /api/gain`: exactly one of `at_zeta`, `at_point` ([re, im]) or `at_settling_s`, on
+/// the design's locus; every answer with its closed-loop poles.
+pub async fn gain(
+    extract::State(state): extract::State<State>,
+    b: std::result::Result<Bytes, BytesRejection>,
+) -> Result<Response> {
+    let b = body(b)?;
+    let src = scenario_of(&state);
+    blocking(move || {
+        let m = request::object(&b)?;
+        let mut allowed = DESIGN_FIELDS.to_vec();
+        allowed.extend(["at_zeta", "at_point", "at_settling_s"]);
+        request::only(&m, "", &allowed)?;
+        let d = request::design(&m, &src.scenario)?;
+        let query = gain_query(&m)?;
+        let locus = d.design.root_locus(lti::rlocus::GainSign::Both)?;
+        let answers = d.design.gain_query(&locus, query)?;
+        Ok(Json(json!({ "loop": d.loop_id, "answers": answers })).into_response())
+    })
+    .await
+}
+
+fn gain_query(m: &Map<String, Value>) -> Result<GainQuery> {
+    let zeta = request::opt_checked(
+        m,
+        "at_zeta",
+        "at_zeta",
+        |z| (0.0..=1.0).contains(&z),
+        "a damping ratio in [0, 1]",
+    )?;
+    let ts = request::opt_checked(
+        m,
+        "at_settling_s",
+        "at_settling_s",
+        |t| t > 0.0,
+        "a settling time > 0 s",
+    )?;
+    let point = match m.get("at_point") {
+        None | Some(Value::Null) => None,
+        Some(Value::Array(p)) if p.len() == 2 => match (p[0].as_f64(), p[1].as_f64()) {
+            (Some(re), Some(im)) if re.is_finite() && im.is_finite() => {
+                Some(Complex64::new(re, im))
+            }
+            _ => {
+                return Err(ApiError::field(
+                    "at_point",
+                    "at_point: expected [re, im], two finite numbers",
+                ));
+            }
+        },
+        Some(_) => {
+            return Err(ApiError::field(
+                "at_point",
+                "at_point: expected [re, im], two finite numbers",
+            ));
+        }
+    };
+    match (zeta, point, ts) {
+        (Some(z), None, None) => Ok(GainQuery::AtZeta(z)),
+        (None, Some(s), None) => Ok(GainQuery::AtPoint(s)),
+        (None, None, Some(t)) => Ok(GainQuery::AtSettling(t)),
+        _ => Err(ApiError::field(
+            "at_zeta",
+            "give exactly one of at_zeta, at_point, at_settling_s",
+        )),
+    }
+}
+
+/// `POST /api/floquet`: the design's Floquet verdict in each orbit of eccentricity `e` (a list,
+/// at most [`MAX_FLOQUET_CASES`]) at inclination `i_deg` (default the scenario's), on the
+/// time-varying paper model (`model`, default `paper_eq6`).
+pub async fn floquet(
+    extract::State(state): extract::State<State>,
+    b: std::result::Result<Bytes, BytesRejection>,
+) -> Result<Response> {
+    let b = body(b)?;
+    let src = scenario_of(&state);
+    blocking(move || {
+        let m = request::object(&b)?;
+        let mut allowed = DESIGN_FIELDS.to_vec();
+        allowed.extend(["e", "i_deg", "model"]);
+        request::only(&m, "", &allowed)?;
+        let d = request::design(&m, &src.scenario)?;
+        let e = e_list(&m)?;
+        let i_deg = request::opt_number(&m, "i_deg", "i_deg")?;
+        let model = match m.get("model") {
+            None | Some(Value::Null) => model::ModelId::PaperEq6,
+            Some(Value::String(s)) => model::ModelId::parse(s)
+                .filter(|id| id.is_linear())
+                .ok_or_else(|| {
+                    ApiError::field(
+                        "model",
+                        format!(
+                            "model: expected one of {}, found \"{s}\"",
+                            model::ModelId::LINEAR.map(model::ModelId::name).join(", ")
+                        ),
+                    )
+                })?,
+            Some(_) => return Err(ApiError::field("model", "model: expected a model name")),
+        };
+        let sc = designed(&src.scenario, d.loop_id, &d.design);
+        let o = Overrides {
+            i_deg,
+            model: Some(model),
+            input: Some(scenario::InputChoice::Kind(scenario::InputKind::None)),
+            ..Overrides::default()
+        };
+        let study = Study::new(&sc, d.loop_id, &o)?;
+        let orbits = e
+            .iter()
+            .map(|&e| sc.orbit_at(e, study.i_deg()))
+            .collect::<std::result::Result<Vec<_>, _>>()
+            .map_err(|err| ApiError::field("e", format!("e: {err}")))?;
+        let analyses = stability_chart(study.closed_loop(), &orbits, &FloquetOptions::default())?;
+        Ok(Json(json!({
+            "loop": d.loop_id,
+            "model": model,
+            "i_deg": study.i_deg(),
+            "points": chart_points(&orbits, &analyses),
+        }))
+        .into_response())
+    })
+    .await
+}
+
+fn e_list(m: &Map<String, Value>) -> Result<Vec<f64>> {
+    let Some(Value::Array(items)) = m.get("e") else {
+        return Err(ApiError::field(
+            "e",
+            "e: required, an array of eccentricities 0 <= e < 1",
+        ));
+    };
+    if items.is_empty() || items.len() > MAX_FLOQUET_CASES {
+        return Err(ApiError::field(
+            "e",
+            format!(
+                "e: expected 1 to {MAX_FLOQUET_CASES} eccentricities, found {}",
+                items.len()
+            ),
+        ));
+    }
+    items
+        .iter()
+        .enumerate()
+        .map(|(i, v)| match v.as_f64() {
+            Some(e) if (0.0..1.0).contains(&e) => Ok(e),
+            _ => Err(ApiError::field(
+                format!("e[{i}]"),
+                format!("e[{i}]: expected an eccentricity 0 <= e < 1, found {v}"),
+            )),
+        })
+        .collect()
+}
+
+/// The scenario with loop `id` set to `lp`'s compensator and sign.
+fn designed(sc: &Scenario, id: LoopId, lp: &Loop) -> Scenario {
+    sc.with_loop_design(id, lp.compensator().clone(), lp.feedback())
+}
+
+/// `POST /api/scenario/export`: the scenario file with the design, as TOML.
+pub async fn export(
+    extract::State(state): extract::State<State>,
+    b: std::result::Result<Bytes, BytesRejection>,
+) -> Result<Response> {
+    let b = body(b)?;
+    let src = scenario_of(&state);
+    blocking(move || {
+        let m = request::object(&b)?;
+        request::only(&m, "", &DESIGN_FIELDS)?;
+        let d = request::design(&m, &src.scenario)?;
+        let text = scenario::edit::with_loop_design(
+            &src.text,
+            d.loop_id,
+            d.design.compensator(),
+            d.design.feedback(),
+        )?;
+        Ok((
+            [
+                (header::CONTENT_TYPE, "application/toml; charset=utf-8"),
+                (
+                    header::CONTENT_DISPOSITION,
+                    "attachment; filename=\"design.toml\"",
+                ),
+            ],
+            text,
+        )
+            .into_response())
+    })
+    .await
+}
+
+/// `POST /api/scenario/load`: a scenario file's text (the body, TOML) replaces the studio's
+/// scenario; returns its loops as `GET /api/loops` does. An invalid file is a 400 naming the
+/// scenario field.
+pub async fn load(
+    extract::State(state): extract::State<State>,
+    b: std::result::Result<Bytes, BytesRejection>,
+) -> Result<Response> {
+    let b = body(b)?;
+    let text = String::from_utf8(b.to_vec())
+        .map_err(|_| ApiError::field("body", "body: expected a TOML scenario in UTF-8"))?;
+    let sc = blocking(move || {
+        let sc =
+            Scenario::from_toml(&text).map_err(|e| ApiError::field("scenario", e.to_string()))?;
+        Ok(crate::Source { scenario: sc, text })
+    })
+    .await?;
+    let v = loops_json(&sc.scenario);
+    match state.source.write() {
+        Ok(mut g) => *g = Arc::new(sc),
+        Err(p) => *p.into_inner() = Arc::new(sc),
+    }
+    Ok(Json(v).into_response())
+}
+
+/// Any other path: a JSON 404.
+pub async fn not_found() -> ApiError {
+    ApiError::status(
+        StatusCode::NOT_FOUND,
+        "no such resource; see docs/studio-api.md (GET /, GET /api/loops, POST /api/design, /api/gain, /api/floquet, /api/scenario/export, /api/scenario/load)",
+    )
+}

@@ -1,0 +1,200 @@
+//! `dualspin studio`: interactive root-locus design in the browser, served locally.
+//!
+//! The binary serves one page (HTML, JavaScript and CSS embedded with `include_str!`: it works
+//! offline and loads nothing from the network) and a JSON API the page uses
+//! (`docs/studio-api.md`). The page draws; every number it shows comes from the API, and every
+//! handler computes through the library ([`api`]): `design::Loop::evaluate` (locus, poles
+//! table, verdict, doublet response, margins), `Loop::gain_query`, `scenario::edit` (export) and
+//! `sim::floquet` (the verdict in the elliptical orbit).
+//!
+//! Conventions are the library's: the root locus of `1 + k·C0(s)·G(s) = 0`; negative
+//! feedback is `δe = δe_ref − C(s)·y`, where the design sits at `k = K`, positive feedback at
+//! `k = −K`; complex numbers are `[re, im]`.
+//!
+//! Bounds: bodies over [`MAX_BODY_BYTES`] are refused with 413; a design has at most 10 zeros
+//! and 10 poles, `|K| ≤ 1e12`, at most 20 001 response samples ([`design::evaluation::LIMITS`]);
+//! a Floquet request at most [`api::MAX_FLOQUET_CASES`] orbits. The server binds 127.0.0.1
+//! unless told otherwise; it keeps one scenario (the one it started with, or the last one
+//! loaded), shared by every page connected to it: a local, single-user tool.
+
+pub mod api;
+pub mod error;
+pub mod page;
+pub mod request;
+
+pub use error::{ApiError, StudioError};
+
+use axum::Router;
+use axum::extract::DefaultBodyLimit;
+use axum::routing::{get, post};
+use scenario::Scenario;
+use std::net::{IpAddr, Ipv4Addr, SocketAddr};
+use std::sync::{Arc, RwLock};
+
+/// Largest request body, bytes: 64 KiB, far above the largest valid design request (a few
+/// hundred bytes) and any scenario file (about 5 KB).
+pub const MAX_BODY_BYTES: usize = 64 * 1024;
+
+/// The default port: 8737 ("STUD" on a phone keypad would be 7883; any free port works, `--port
+/// 0` picks one).
+pub const DEFAULT_PORT: u16 = 8737;
+
+/// The scenario the studio designs on, with the text it was read from (the export rewrites
+/// that text).
+#[derive(Debug, Clone)]
+pub struct Source {
+    /// The validated scenario.
+    pub scenario: Scenario,
+    /// Its TOML text.
+    pub text: String,
+}
+
+/// The server's shared state.
+#[derive(Debug, Clone)]
+pub struct State {
+    source: Arc<RwLock<Arc<Source>>>,
+}
+
+/// How to start the studio.
+#[derive(Debug, Clone)]
+pub struct Config {
+    /// The scenario and its text.
+    pub source: Source,
+    /// The address to listen on (default 127.0.0.1).
+    pub bind: IpAddr,
+    /// The port (0: any free port).
+    pub port: u16,
+}
+
+impl Config {
+    /// The paper's embedded scenario on 127.0.0.1:`port`.
+    pub fn paper_default(port: u16) -> Self {
+        Self {
+            source: Source {
+                scenario: Scenario::paper_default(),
+                text: scenario::DEFAULT_TOML.to_string(),
+            },
+            bind: IpAddr::V4(Ipv4Addr::LOCALHOST),
+            port,
+        }
+    }
+
+    /// A scenario file's text on 127.0.0.1:`port`.
+    pub fn from_text(text: String, port: u16) -> Result<Self, StudioError> {
+        Ok(Self {
+            source: Source {
+                scenario: Scenario::from_toml(&text)?,
+                text,
+            },
+            ..Self::paper_default(port)
+        })
+    }
+}
+
+/// The routes.
+pub fn router(source: Source) -> Router {
+    let state = State {
+        source: Arc::new(RwLock::new(Arc::new(source))),
+    };
+    Router::new()
+        .route("/", get(page::index))
+        .route("/app.js", get(page::script))
+        .route("/app.css", get(page::style))
+        .route("/api/loops", get(api::loops))
+        .route("/api/design", post(api::design))
+        .route("/api/gain", post(api::gain))
+        .route("/api/floquet", post(api::floquet))
+        .route("/api/scenario/export", post(api::export))
+        .route("/api/scenario/load", post(api::load))
+        .fallback(api::not_found)
+        .layer(DefaultBodyLimit::max(MAX_BODY_BYTES))
+        .with_state(state)
+}
+
+/// A studio running on its own thread (for tests and benches; [`serve`] is the command's).
+#[derive(Debug)]
+pub struct Running {
+    /// The bound address.
+    pub addr: SocketAddr,
+    stop: Option<std::sync::mpsc::Sender<()>>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Running {
+    /// `http://ADDR/`.
+    pub fn url(&self) -> String {
+        format!("http://{}/", self.addr)
+    }
+}
+
+impl Drop for Running {
+    fn drop(&mut self) {
+        drop(self.stop.take());
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+fn runtime() -> Result<tokio::runtime::Runtime, StudioError> {
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_io()
+        .build()
+        .map_err(|e| StudioError::Serve(e.to_string()))
+}
+
+async fn listen(config: &Config) -> Result<tokio::net::TcpListener, StudioError> {
+    let addr = SocketAddr::new(config.bind, config.port);
+    tokio::net::TcpListener::bind(addr)
+        .await
+        .map_err(|e| StudioError::Bind {
+            what: "--bind/--port",
+            addr: addr.to_string(),
+            reason: e.to_string(),
+        })
+}
+
+/// Starts the studio on a thread of its own; it stops when the handle is dropped.
+pub fn start(config: Config) -> Result<Running, StudioError> {
+    let rt = runtime()?;
+    let listener = rt.block_on(listen(&config))?;
+    let addr = listener
+        .local_addr()
+        .map_err(|e| StudioError::Serve(e.to_string()))?;
+    let (tx, rx) = std::sync::mpsc::channel::<()>();
+    let app = router(config.source);
+    let thread = std::thread::spawn(move || {
+        rt.block_on(async move {
+            let stop = async move {
+                // Wait on the channel without blocking the runtime: it closes on drop.
+                let _ = tokio::task::spawn_blocking(move || rx.recv()).await;
+            };
+            let _ = axum::serve(listener, app)
+                .with_graceful_shutdown(stop)
+                .await;
+        });
+    });
+    Ok(Running {
+        addr,
+        stop: Some(tx),
+        thread: Some(thread),
+    })
+}
+
+/// Serves until Ctrl-C, calling `ready(url)` once listening (the command prints it).
+pub fn serve(config: Config, ready: impl FnOnce(&str)) -> Result<(), StudioError> {
+    let rt = runtime()?;
+    rt.block_on(async move {
+        let listener = listen(&config).await?;
+        let addr = listener
+            .local_addr()
+            .map_err(|e| StudioError::Serve(e.to_string()))?;
+        ready(&format!("http://{addr}/"));
+        axum::serve(listener, router(config.source))
+            .with_graceful_shutdown(async {
+                let _ = tokio::signal::ctrl_c().await;
+            })
+            .await
+            .map_err(|e| StudioError::Serve(e.to_string()))
+    })
+}

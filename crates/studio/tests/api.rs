@@ -1,0 +1,326 @@
+//! The studio's JSON API against the real server on loopback (port 0): the design answer
+//! equals the library's numbers, and every error path answers with its status and a JSON
+//! error naming the field.
+
+mod common;
+use common::{post, request};
+use serde_json::{Value, json};
+use std::net::SocketAddr;
+use std::sync::OnceLock;
+
+fn server() -> SocketAddr {
+    static S: OnceLock<studio::Running> = OnceLock::new();
+    S.get_or_init(|| studio::start(studio::Config::paper_default(0)).expect("binds port 0"))
+        .addr
+}
+
+fn eq5() -> Value {
+    json!({"loop": "longitudinal", "gain": -29800, "zeros": [-0.498], "poles": [-1.0], "feedback": "negative"})
+}
+
+fn pairs(v: &Value) -> Vec<[f64; 2]> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+        .collect()
+}
+
+/// `body` to `path` is refused with `status`, naming `field`.
+fn refused(path: &str, body: &[u8], status: u16, field: Option<&str>) -> String {
+    let a = request(server(), "POST", path, body);
+    assert_eq!(a.status, status, "{}", String::from_utf8_lossy(&a.body));
+    let v = a.json();
+    let e = &v["error"];
+    assert_eq!(e["field"].as_str(), field, "{v}");
+    let m = e["message"].as_str().unwrap().to_string();
+    assert!(!m.is_empty());
+    m
+}
+
+fn refused_json(path: &str, body: Value, field: &str) -> String {
+    refused(path, body.to_string().as_bytes(), 400, Some(field))
+}
+
+#[test]
+fn the_issues_example_returns_the_librarys_closed_loop() {
+    let a = post(server(), "/api/design", &eq5());
+    assert_eq!(a.status, 200);
+    assert!(
+        a.header("content-type")
+            .unwrap()
+            .contains("application/json")
+    );
+    let v = a.json();
+    let lp = scenario::Scenario::paper_default()
+        .loop_named("longitudinal")
+        .unwrap();
+    let want = lp.closed_loop_analysis().unwrap();
+    let got = pairs(&v["closed_loop_poles"]);
+    assert_eq!(got.len(), want.closed_loop_poles.len());
+    for (g, w) in got.iter().zip(&want.closed_loop_poles) {
+        assert!(
+            (g[0] - w.re).abs() < 1e-12 && (g[1] - w.im).abs() < 1e-12,
+            "{g:?} {w}"
+        );
+    }
+    // The paper's θ-loop keeps two integrators it can neither see nor drive: marginal.
+    assert_eq!(v["stable"], false);
+    assert!(
+        v["verdict"]
+            .as_str()
+            .unwrap()
+            .starts_with("marginal: pole 0: an integrator")
+    );
+    assert_eq!(v["root_locus_gain"].as_f64(), Some(-29800.0));
+    let t = v["response"]["t"].as_array().unwrap();
+    assert_eq!(t.len(), 5001);
+    assert_eq!(t.last().unwrap().as_f64(), Some(500.0));
+    assert_eq!(v["response"]["y"].as_array().unwrap().len(), 5001);
+    assert!(!v["locus"]["branches"].as_array().unwrap().is_empty());
+    assert!(v["bode"]["omega_rad_s"].as_array().unwrap().len() >= 400);
+}
+
+#[test]
+fn a_design_change_changes_the_answer_as_the_library_does() {
+    let body = json!({"loop": "lateral", "gain": 1.0e6, "zeros": [[-2.0, 1.0]], "poles": [-25.9, -2.63], "feedback": "positive"});
+    let v = post(server(), "/api/design", &body).json();
+    let c = design::Compensator::new(
+        1.0e6,
+        vec![
+            lti::Complex64::new(-2.0, 1.0),
+            lti::Complex64::new(-2.0, -1.0),
+        ],
+        vec![
+            lti::Complex64::new(-25.9, 0.0),
+            lti::Complex64::new(-2.63, 0.0),
+        ],
+    )
+    .unwrap();
+    let lp = scenario::Scenario::paper_default()
+        .loop_named("lateral")
+        .unwrap()
+        .with_compensator(c);
+    let want = lp.closed_loop_analysis().unwrap().closed_loop_poles;
+    for (g, w) in pairs(&v["closed_loop_poles"]).iter().zip(&want) {
+        assert!(
+            (g[0] - w.re).abs() < 1e-9 * (1.0 + w.norm())
+                && (g[1] - w.im).abs() < 1e-9 * (1.0 + w.norm())
+        );
+    }
+    assert_eq!(
+        v["compensator"]["zeros"],
+        json!([[-2.0, 1.0], [-2.0, -1.0]])
+    );
+}
+
+#[test]
+fn malformed_json_and_non_objects_are_400_naming_the_body() {
+    let m = refused("/api/design", b"{\"loop\": ", 400, Some("body"));
+    assert!(m.contains("malformed JSON"), "{m}");
+    refused("/api/design", b"[1, 2]", 400, Some("body"));
+    refused("/api/design", b"", 400, Some("body"));
+}
+
+#[test]
+fn each_bad_field_is_named() {
+    let with = |k: &str, v: Value| {
+        let mut b = eq5();
+        b[k] = v;
+        b
+    };
+    let m = refused_json("/api/design", with("loop", json!("pitch")), "loop");
+    assert!(
+        m.contains("longitudinal, lateral, directional") && m.contains("pitch"),
+        "{m}"
+    );
+    let mut no_loop = eq5();
+    no_loop.as_object_mut().unwrap().remove("loop");
+    refused_json("/api/design", no_loop, "loop");
+    refused_json("/api/design", with("gain", json!("big")), "gain");
+    refused_json("/api/design", with("gain", json!(1e13)), "gain");
+    refused_json("/api/design", with("zeros", json!(-0.5)), "zeros");
+    refused_json("/api/design", with("zeros", json!([-0.5, "x"])), "zeros[1]");
+    refused_json(
+        "/api/design",
+        with("poles", json!([[-1.0, -2.0]])),
+        "poles[0]",
+    );
+    refused_json(
+        "/api/design",
+        with("poles", json!([[-1.0, 2.0, 3.0]])),
+        "poles[0]",
+    );
+    refused_json("/api/design", with("poles", json!(vec![-1.0; 11])), "poles");
+    refused_json("/api/design", with("poles", json!([-2e6])), "poles");
+    let m = refused_json("/api/design", with("zeros", json!([-1, -2])), "zeros");
+    assert!(m.contains("2 zeros but only 1 poles"), "{m}");
+    refused_json(
+        "/api/design",
+        with("feedback", json!("sideways")),
+        "feedback",
+    );
+    refused_json("/api/design", with("gian", json!(1)), "gian");
+    refused_json(
+        "/api/design",
+        with("requirements", json!({"min_zeta": 2})),
+        "requirements.min_zeta",
+    );
+    refused_json(
+        "/api/design",
+        with("requirements", json!({"zeta": 0.1})),
+        "requirements.zeta",
+    );
+    refused_json(
+        "/api/design",
+        with(
+            "requirements",
+            json!({"min_wn_rad_s": 2, "max_wn_rad_s": 1}),
+        ),
+        "requirements.min_wn_rad_s",
+    );
+    let m = refused_json(
+        "/api/design",
+        with("response", json!({"duration_s": 1e6})),
+        "response.duration_s",
+    );
+    assert!(m.contains("20001"), "{m}");
+    refused_json(
+        "/api/design",
+        with("response", json!({"step_s": 0})),
+        "response.step_s",
+    );
+}
+
+#[test]
+fn an_oversized_body_is_413_in_json() {
+    let big = vec![b' '; studio::MAX_BODY_BYTES + 1];
+    let m = refused("/api/design", &big, 413, None);
+    assert!(m.contains("65536"), "{m}");
+}
+
+#[test]
+fn unknown_paths_are_404_in_json_and_the_page_is_served() {
+    let a = request(server(), "GET", "/api/nothing", b"");
+    assert_eq!(a.status, 404);
+    assert!(
+        a.json()["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("studio-api.md")
+    );
+    let page = request(server(), "GET", "/", b"");
+    assert_eq!(page.status, 200);
+    assert!(String::from_utf8_lossy(&page.body).contains("<svg id=\"locus\""));
+    assert!(
+        page.header("content-security-policy")
+            .unwrap()
+            .starts_with("default-src 'self'")
+    );
+    let js = request(server(), "GET", "/app.js", b"");
+    assert_eq!(js.status, 200);
+    assert_eq!(js.body, studio::page::APP_JS.as_bytes());
+    let loops = request(server(), "GET", "/api/loops", b"").json();
+    assert_eq!(loops["loops"][1]["gain"].as_f64(), Some(1.5e6));
+}
+
+#[test]
+fn gain_queries_answer_and_are_validated() {
+    let v = post(server(), "/api/design", &eq5()).json();
+    let p = pairs(&v["closed_loop_poles"])
+        .into_iter()
+        .find(|p| p[1] > 1.0)
+        .unwrap();
+    let mut q = eq5();
+    q["at_point"] = json!(p);
+    let a = post(server(), "/api/gain", &q).json();
+    assert!(
+        (a["answers"][0]["compensator_gain"].as_f64().unwrap() + 29800.0).abs() < 1e-4,
+        "{a}"
+    );
+    let mut both = q.clone();
+    both["at_zeta"] = json!(0.1);
+    refused_json("/api/gain", both, "at_zeta");
+    let mut bad = eq5();
+    bad["at_point"] = json!([1.0]);
+    refused_json("/api/gain", bad, "at_point");
+    let mut z = eq5();
+    z["at_zeta"] = json!(0.1);
+    let a = post(server(), "/api/gain", &z).json();
+    assert!(!a["answers"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn export_writes_a_scenario_with_the_design() {
+    let body = json!({"loop": "lateral", "gain": 9e5, "zeros": [[-3.0, 0.5]], "poles": [-20.0, -2.0, -5.0], "feedback": "negative"});
+    let a = post(server(), "/api/scenario/export", &body);
+    assert_eq!(a.status, 200);
+    let text = String::from_utf8(a.body).unwrap();
+    let s = scenario::Scenario::from_toml(&text).unwrap();
+    let l = &s.loops.lateral;
+    assert_eq!(l.compensator.gain(), 9e5);
+    assert_eq!(
+        l.compensator.zeros(),
+        &[
+            lti::Complex64::new(-3.0, 0.5),
+            lti::Complex64::new(-3.0, -0.5)
+        ]
+    );
+    assert_eq!(l.feedback, lti::FeedbackSign::Negative);
+    assert_eq!(
+        s.loops.longitudinal,
+        scenario::Scenario::paper_default().loops.longitudinal
+    );
+    refused_json(
+        "/api/scenario/export",
+        json!({"loop": "lateral", "requirements": {}}),
+        "requirements",
+    );
+}
+
+#[test]
+fn an_invalid_scenario_is_refused_naming_its_field() {
+    let bad = scenario::DEFAULT_TOML.replace("poles = [-25.9, -2.63]", "poles = [-25.9, \"abc\"]");
+    let m = refused("/api/scenario/load", bad.as_bytes(), 400, Some("scenario"));
+    assert!(m.contains("loops.lateral.poles[1]"), "{m}");
+    refused("/api/scenario/load", &[0xff, 0xfe], 400, Some("body"));
+}
+
+#[test]
+fn floquet_at_e_0_gives_the_closed_loop_poles_and_bad_e_is_named() {
+    // In the circular equatorial orbit at i = 0 the loop is time-invariant: the largest
+    // exponent is the largest real part of the closed-loop poles (the lateral loop's
+    // +1.17e-3 1/s on Eq. 6).
+    let body = json!({"loop": "lateral", "e": [0.0], "i_deg": 0.0});
+    let v = post(server(), "/api/floquet", &body).json();
+    let lp = scenario::Scenario::paper_default()
+        .loop_named("lateral")
+        .unwrap();
+    let max_re = lp
+        .closed_loop_analysis()
+        .unwrap()
+        .closed_loop_poles
+        .iter()
+        .map(|p| p.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let got = v["points"][0]["max_real_exponent"].as_f64().unwrap();
+    assert!((got - max_re).abs() < 1e-9, "{got} vs {max_re}");
+    assert!((got - 1.17e-3).abs() < 5e-6);
+    assert_eq!(v["points"][0]["stability"], "unstable");
+    refused_json("/api/floquet", json!({"loop": "lateral", "e": []}), "e");
+    refused_json(
+        "/api/floquet",
+        json!({"loop": "lateral", "e": [0.1, 1.5]}),
+        "e[1]",
+    );
+    refused_json(
+        "/api/floquet",
+        json!({"loop": "lateral", "e": vec![0.1; 42]}),
+        "e",
+    );
+    refused_json(
+        "/api/floquet",
+        json!({"loop": "lateral", "e": [0.1], "model": "nonlinear"}),
+        "model",
+    );
+}
