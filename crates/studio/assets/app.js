@@ -399,7 +399,7 @@ function plot(svg, W, H, xs, series, opts) {
     let d = "";
     const step = Math.max(1, Math.floor(xs.length / 2000));
     for (let i = 0; i < xs.length; i += step) if (Number.isFinite(ys[i])) d += (d ? " L " : "M ") + px(xs[i]).toFixed(1) + " " + py(ys[i]).toFixed(1);
-    el("path", { class: "curve", d, stroke: j ? "#b3541e" : "#1d5fa8", style: j ? "stroke:#b3541e" : "" }, svg);
+    el("path", { class: j ? "curve alt" : "curve", d }, svg);
   });
   el("text", { class: "tick", x: pad.l + 4, y: pad.t + 10 }, svg).textContent = opts.label || "";
 }
