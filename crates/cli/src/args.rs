@@ -234,6 +234,10 @@ pub struct SimulateArgs {
     /// Write the time series to this CSV file (streamed; renamed into place at the end).
     #[arg(long)]
     pub csv: Option<PathBuf>,
+    /// Write a figure of the run's φ, θ, ψ to this SVG file (log10 |angle| when the run
+    /// diverges; the run is recorded a second time for it).
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
     /// Print one JSON document instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -254,6 +258,10 @@ pub struct SweepArgs {
     /// Write the metrics CSV to this file instead of stdout.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Write a map of the cases within / outside the pointing budget (after the transient)
+    /// over e × i to this SVG file.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
 }
 
 /// `dualspin report`.

@@ -39,6 +39,9 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         &args.run.overrides(args.e, args.i_deg),
     )
     .map_err(study_error)?;
+    if let Some(svg) = &args.svg {
+        crate::commands::refuse_input_as_output("--svg", svg, &args.run.input_files())?;
+    }
     let mut csv = match &args.csv {
         Some(path) => Some({
             crate::commands::refuse_input_as_output("--csv", path, &args.run.input_files())?;
@@ -61,6 +64,9 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     if let Some(w) = csv {
         w.finish().context("--csv")?;
     }
+    if let Some(path) = &args.svg {
+        write_svg(&study, &result, path)?;
+    }
     if args.json {
         crate::output::print_json(&result)?;
         return Ok(());
@@ -69,6 +75,30 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         StudyResult::Linear(report) => print_linear(report),
         StudyResult::Nonlinear { nonlinear, linear } => print_nonlinear(&study, nonlinear, linear),
     }
+}
+
+/// The figure of the run's angles (`report::content::runs_view`), written atomically.
+fn write_svg(study: &Study, result: &StudyResult, path: &std::path::Path) -> Result<()> {
+    let rec = study.record().map_err(study_error)?;
+    let (angles, diverged, what) = match (&rec.nonlinear, result) {
+        (Some((nl, deg)), _) => (deg.as_slice(), nl.diverged, "nonlinear model".to_string()),
+        (None, r) => (
+            rec.linear.angles_deg.as_slice(),
+            r.linear().diverged,
+            format!("{} model", study.model()),
+        ),
+    };
+    let title = format!(
+        "{} loop, {what}, e = {}, i = {} deg",
+        study.loop_id(),
+        study.e(),
+        study.i_deg()
+    );
+    let fig =
+        report::content::runs_view::run_angles_plot(&title, &rec.linear.t_s, angles, diverged);
+    sim::output::write_file(path, &fig.to_svg()?)
+        .with_context(|| format!("--svg {}", path.display()))?;
+    Ok(())
 }
 
 fn print_linear(report: &RunReport) -> Result<()> {

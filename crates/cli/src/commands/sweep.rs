@@ -120,6 +120,9 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     if let Some(out) = &args.out {
         crate::commands::refuse_input_as_output("--out", out, &args.run.input_files())?;
     }
+    if let Some(svg) = &args.svg {
+        crate::commands::refuse_input_as_output("--svg", svg, &args.run.input_files())?;
+    }
     check_grid_size(e_values.len(), i_values.len())?;
     let cases = grid(&e_values, &i_values);
     // Build every case first, so a bad argument fails before any work.
@@ -157,18 +160,40 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         }
         r.map(|r| (r, t0.elapsed().as_secs_f64()))
     };
+    let mut budget = Vec::with_capacity(cases.len());
     let written = run_ordered(&studies, run_case, |k, r| {
         let (e, i) = cases[k];
-        let text = match r {
-            Ok((StudyResult::Linear(report), wall)) => row(e, i, &report, wall),
-            Ok((other, wall)) => row(e, i, other.linear(), wall),
-            Err(err) => failed_row(e, i, &err.to_string()),
+        let within = |rep: &RunReport| rep.pointing.within_budget_after_transient;
+        let (text, within_budget) = match r {
+            Ok((StudyResult::Linear(report), wall)) => {
+                (row(e, i, &report, wall), Some(within(&report)))
+            }
+            Ok((other, wall)) => (
+                row(e, i, other.linear(), wall),
+                Some(within(other.linear())),
+            ),
+            Err(err) => (failed_row(e, i, &err.to_string()), None),
         };
+        budget.push(report::content::runs_view::BudgetCase {
+            e,
+            i_deg: i,
+            within_budget,
+        });
         rows.line(&text)
     });
     if let Some(b) = bar {
         b.finish_and_clear();
     }
     written?;
-    rows.finish()
+    rows.finish()?;
+    if let Some(path) = &args.svg {
+        let title = format!(
+            "{} loop on the {} model: pointing budget after the transient",
+            args.run.loop_id, args.run.model
+        );
+        let fig = report::content::runs_view::budget_map(&title, &budget);
+        sim::output::write_file(path, &fig.to_svg()?)
+            .with_context(|| format!("--svg {}", path.display()))?;
+    }
+    Ok(())
 }

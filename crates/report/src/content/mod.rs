@@ -15,5 +15,6 @@ pub mod header;
 pub mod locus_view;
 pub mod responses;
 pub mod rlocus_set;
+pub mod runs_view;
 pub mod simulation;
 pub mod tuned;

@@ -3,6 +3,7 @@
 pub mod clip;
 pub mod diagram;
 mod frame;
+pub mod gridmap;
 pub mod locus;
 pub mod polemap;
 pub mod style;
@@ -11,6 +12,7 @@ pub mod timeseries;
 
 pub use clip::Window;
 pub use diagram::{BlockDiagram, Edge, Node, NodeKind};
+pub use gridmap::{Cell, GridMapFigure};
 pub use locus::{AsymptoteLines, GainMarker, LocusFigure};
 pub use polemap::PoleMapFigure;
 pub use timeseries::{Series, TimeSeriesPlot};
