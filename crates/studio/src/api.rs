@@ -114,24 +114,31 @@ pub async fn design(
     let b = body(b)?;
     let src = scenario_of(&state);
     blocking(move || {
-        let m = request::object(&b)?;
-        let mut allowed = DESIGN_FIELDS.to_vec();
-        allowed.extend(["requirements", "response"]);
-        request::only(&m, "", &allowed)?;
-        let d = request::design(&m, &src.scenario)?;
-        let mut options = EvaluationOptions {
-            requirements: request::requirements(&m)?,
-            ..EvaluationOptions::default()
-        };
-        response_options(&m, &mut options)?;
-        let evaluation = d.design.evaluate(&options)?;
-        Ok(Json(DesignResponse {
-            loop_id: d.loop_id,
-            evaluation,
-        })
-        .into_response())
+        let json = design_answer(&src.scenario, &b)?;
+        Ok(([(header::CONTENT_TYPE, "application/json")], json).into_response())
     })
     .await
+}
+
+/// The work of `POST /api/design` without the HTTP: the body read and validated, the design
+/// evaluated, the answer serialised (what a drag costs the server; `benches/studio.rs`).
+pub fn design_answer(sc: &Scenario, body: &[u8]) -> Result<Vec<u8>> {
+    let m = request::object(body)?;
+    let mut allowed = DESIGN_FIELDS.to_vec();
+    allowed.extend(["requirements", "response"]);
+    request::only(&m, "", &allowed)?;
+    let d = request::design(&m, sc)?;
+    let mut options = EvaluationOptions {
+        requirements: request::requirements(&m)?,
+        ..EvaluationOptions::default()
+    };
+    response_options(&m, &mut options)?;
+    let evaluation = d.design.evaluate(&options)?;
+    serde_json::to_vec(&DesignResponse {
+        loop_id: d.loop_id,
+        evaluation,
+    })
+    .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))
 }
 
 fn response_options(m: &Map<String, Value>, o: &mut EvaluationOptions) -> Result<()> {

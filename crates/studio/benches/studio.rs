@@ -1,0 +1,108 @@
+//! The studio's performance, measured (never asserted in a timed test):
+//! 1. **drag update, server time**: `api::design_answer` (validate the body, evaluate the
+//!    design: locus, poles table, 500 s doublet response, Bode and margins; serialise the
+//!    answer) for 400 positions of the lateral loop's zero, as a drag sends them; the 50th,
+//!    95th and 99th percentiles (target: p95 < 20 ms);
+//! 2. **load test on loopback**: the real server on port 0, 50 concurrent clients sending
+//!    10 000 `POST /api/design` requests in all (each its own connection), bounded at 120 s;
+//!    errors counted, latency percentiles (target: no error, p99 < 100 ms).
+//!
+//! `cargo bench -p dualspin-studio --bench studio` (release profile). Numbers seen are
+//! recorded in `bench/README.md`.
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+fn percentile(sorted_ms: &[f64], p: f64) -> f64 {
+    let k = ((p / 100.0) * (sorted_ms.len() - 1) as f64).round() as usize;
+    sorted_ms[k]
+}
+
+fn body(zero: f64) -> String {
+    format!(
+        r#"{{"loop": "lateral", "gain": 1.5e6, "zeros": [{zero}], "poles": [-25.9, -2.63], "feedback": "positive", "requirements": {{"min_zeta": 0.1}}}}"#
+    )
+}
+
+fn summary(name: &str, mut ms: Vec<f64>) {
+    ms.sort_by(f64::total_cmp);
+    println!(
+        "{name}: n = {}, p50 {:.2} ms, p95 {:.2} ms, p99 {:.2} ms, max {:.2} ms",
+        ms.len(),
+        percentile(&ms, 50.0),
+        percentile(&ms, 95.0),
+        percentile(&ms, 99.0),
+        ms[ms.len() - 1]
+    );
+}
+
+fn drag_update() {
+    let sc = scenario::Scenario::paper_default();
+    let mut ms = Vec::new();
+    let mut bytes = 0;
+    for k in 0..400 {
+        let zero = -4.1 - 4.0 * f64::from(k) / 400.0;
+        let b = body(zero);
+        let t0 = Instant::now();
+        let answer = studio::api::design_answer(&sc, b.as_bytes()).expect("a valid design");
+        ms.push(t0.elapsed().as_secs_f64() * 1e3);
+        bytes = answer.len();
+    }
+    summary(&format!("drag update (server time, answer {} kB)", bytes / 1000), ms);
+}
+
+fn load_test() {
+    const CLIENTS: usize = 50;
+    const REQUESTS: usize = 10_000;
+    const LIMIT: Duration = Duration::from_secs(120);
+    let server = studio::start(studio::Config::paper_default(0)).expect("binds port 0");
+    let addr = server.addr;
+    let next = AtomicUsize::new(0);
+    let errors = AtomicUsize::new(0);
+    let t0 = Instant::now();
+    let latencies: Vec<Vec<f64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..CLIENTS)
+            .map(|_| {
+                s.spawn(|| {
+                    let mut ms = Vec::new();
+                    loop {
+                        let k = next.fetch_add(1, Ordering::Relaxed);
+                        if k >= REQUESTS || t0.elapsed() > LIMIT {
+                            return ms;
+                        }
+                        let b = body(-2.0 - 6.0 * (k % 997) as f64 / 997.0);
+                        let t = Instant::now();
+                        let a = common::request(addr, "POST", "/api/design", b.as_bytes());
+                        ms.push(t.elapsed().as_secs_f64() * 1e3);
+                        if a.status != 200 || a.body.is_empty() {
+                            errors.fetch_add(1, Ordering::Relaxed);
+                        }
+                    }
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().expect("a client thread")).collect()
+    });
+    let wall = t0.elapsed().as_secs_f64();
+    let all: Vec<f64> = latencies.into_iter().flatten().collect();
+    println!(
+        "load test: {CLIENTS} clients, {} requests in {wall:.1} s ({:.0} req/s), {} errors",
+        all.len(),
+        all.len() as f64 / wall,
+        errors.load(Ordering::Relaxed)
+    );
+    summary("load test latency (client side)", all);
+}
+
+fn main() {
+    // `cargo test --benches` runs this with `--bench` absent: keep that quick.
+    if !std::env::args().any(|a| a == "--bench") {
+        println!("studio bench: run with `cargo bench -p dualspin-studio --bench studio`");
+        return;
+    }
+    drag_update();
+    load_test();
+}
