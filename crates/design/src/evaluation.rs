@@ -74,6 +74,10 @@ pub struct EvaluationOptions {
     pub doublet_width_s: f64,
     /// Bode grid points ([`lti::margins::DEFAULT_POINTS`]).
     pub bode_points: usize,
+    /// The locus' largest step as a fraction of its view
+    /// ([`RootLocusOptions::step_fraction`], default the engine's 0.01). Only the sampling of
+    /// the drawn branches depends on it: features, closed-loop poles and gain queries are exact.
+    pub locus_step_fraction: f64,
     /// The requirements each pole is checked against.
     pub requirements: Requirements,
 }
@@ -87,6 +91,7 @@ impl Default for EvaluationOptions {
             doublet_amplitude_v: 1.0,
             doublet_width_s: 1.0,
             bode_points: lti::margins::DEFAULT_POINTS,
+            locus_step_fraction: RootLocusOptions::default().step_fraction,
             requirements: Requirements::default(),
         }
     }
@@ -201,6 +206,7 @@ impl Loop {
             &RootLocusOptions {
                 sign: options.gain_sign,
                 max_points: LIMITS.max_locus_points,
+                step_fraction: options.locus_step_fraction,
                 ..RootLocusOptions::default()
             },
         )?;

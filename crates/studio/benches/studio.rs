@@ -51,7 +51,51 @@ fn drag_update() {
         ms.push(t0.elapsed().as_secs_f64() * 1e3);
         bytes = answer.len();
     }
-    summary(&format!("drag update (server time, answer {} kB)", bytes / 1000), ms);
+    summary(
+        &format!("drag update (server time, answer {} kB)", bytes / 1000),
+        ms,
+    );
+    // The same designs through the library alone: the evaluation without the JSON.
+    let lp = sc.loop_named("lateral").expect("the paper's lateral loop");
+    let mut ms = Vec::new();
+    for k in 0..400 {
+        let zero = -4.1 - 4.0 * f64::from(k) / 400.0;
+        let c = design::Compensator::real(1.5e6, &[zero], &[-25.9, -2.63]).expect("real roots");
+        let t0 = Instant::now();
+        let ev = lp
+            .with_compensator(c)
+            .evaluate(&design::EvaluationOptions::default())
+            .expect("evaluates");
+        ms.push(t0.elapsed().as_secs_f64() * 1e3);
+        std::hint::black_box(ev);
+    }
+    summary("  of which Loop::evaluate", ms);
+    let lp = lp.with_compensator(
+        design::Compensator::real(1.5e6, &[-5.0], &[-25.9, -2.63]).expect("real roots"),
+    );
+    let time = |name: &str, f: &dyn Fn()| {
+        let ms: Vec<f64> = (0..100)
+            .map(|_| {
+                let t0 = Instant::now();
+                f();
+                t0.elapsed().as_secs_f64() * 1e3
+            })
+            .collect();
+        summary(name, ms);
+    };
+    time("    root locus", &|| {
+        std::hint::black_box(lp.root_locus(lti::rlocus::GainSign::Both).expect("locus"));
+    });
+    time("    closed-loop analysis (poles, PBH tests)", &|| {
+        std::hint::black_box(lp.closed_loop_analysis().expect("analysis"));
+    });
+    time("    500 s doublet response", &|| {
+        let cl = lp.closed_loop().expect("closed loop");
+        let grid = lti::timeresp::TimeGrid::until(500.0, 0.1).expect("grid");
+        std::hint::black_box(
+            lti::timeresp::doublet_response(&cl, 0, 1.0, 1.0, &grid).expect("response"),
+        );
+    });
 }
 
 fn load_test() {
@@ -73,7 +117,8 @@ fn load_test() {
                         if k >= REQUESTS || t0.elapsed() > LIMIT {
                             return ms;
                         }
-                        let b = body(-2.0 - 6.0 * (k % 997) as f64 / 997.0);
+                        // Every body differs (no two requests ask for the same design).
+                        let b = body(-2.0 - 6.0 * k as f64 / REQUESTS as f64);
                         let t = Instant::now();
                         let a = common::request(addr, "POST", "/api/design", b.as_bytes());
                         ms.push(t.elapsed().as_secs_f64() * 1e3);
@@ -84,7 +129,10 @@ fn load_test() {
                 })
             })
             .collect();
-        handles.into_iter().map(|h| h.join().expect("a client thread")).collect()
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a client thread"))
+            .collect()
     });
     let wall = t0.elapsed().as_secs_f64();
     let all: Vec<f64> = latencies.into_iter().flatten().collect();
@@ -104,5 +152,7 @@ fn main() {
         return;
     }
     drag_update();
-    load_test();
+    if std::env::var_os("STUDIO_BENCH_DRAG_ONLY").is_none() {
+        load_test();
+    }
 }

@@ -21,6 +21,11 @@ use sim::floquet::chart::{chart_points, stability_chart};
 use sim::{Overrides, Study};
 use std::sync::Arc;
 
+/// The drawn locus' largest step, as a fraction of its view: 0.02, twice the engine's default
+/// (13 px on the page's 640 px plot, still within its 5° turn limit), which halves the cost of
+/// a drag update; the closed-loop poles and features do not depend on it.
+pub const LOCUS_STEP_FRACTION: f64 = 0.02;
+
 /// Most eccentricities of one Floquet request (each case is about 0.1 s of work).
 pub const MAX_FLOQUET_CASES: usize = 41;
 
@@ -130,6 +135,7 @@ pub fn design_answer(sc: &Scenario, body: &[u8]) -> Result<Vec<u8>> {
     let d = request::design(&m, sc)?;
     let mut options = EvaluationOptions {
         requirements: request::requirements(&m)?,
+        locus_step_fraction: LOCUS_STEP_FRACTION,
         ..EvaluationOptions::default()
     };
     response_options(&m, &mut options)?;
