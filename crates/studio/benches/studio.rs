@@ -55,7 +55,7 @@ fn drag_update() {
         &format!("drag update (server time, answer {} kB)", bytes / 1000),
         ms,
     );
-    // The same designs through the library alone: the evaluation without the JSON.
+    // The same designs through the library alone (no JSON), at the engine's default step.
     let lp = sc.loop_named("lateral").expect("the paper's lateral loop");
     let mut ms = Vec::new();
     for k in 0..400 {
@@ -69,7 +69,10 @@ fn drag_update() {
         ms.push(t0.elapsed().as_secs_f64() * 1e3);
         std::hint::black_box(ev);
     }
-    summary("  of which Loop::evaluate", ms);
+    summary(
+        "  Loop::evaluate alone, at the engine's locus step 0.01",
+        ms,
+    );
     let lp = lp.with_compensator(
         design::Compensator::real(1.5e6, &[-5.0], &[-25.9, -2.63]).expect("real roots"),
     );
