@@ -83,6 +83,10 @@ pub enum Command {
         #[command(subcommand)]
         action: MonteCarloAction,
     },
+    /// The interactive design studio: a local web page (root locus with draggable zeros and
+    /// poles, requirement regions, poles table, doublet response, Bode margins, the verdict in
+    /// the elliptical orbit) and its JSON API; prints its URL, serves until Ctrl-C.
+    Studio(StudioArgs),
     /// Scenario files.
     Scenario {
         /// What to do with scenarios.
@@ -242,6 +246,10 @@ pub struct SimulateArgs {
     /// Write the time series to this CSV file (streamed; renamed into place at the end).
     #[arg(long)]
     pub csv: Option<PathBuf>,
+    /// Write a figure of the run's φ, θ, ψ to this SVG file (log10 |angle| when the run
+    /// diverges; the run is recorded a second time for it).
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
     /// Print one JSON document instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -276,6 +284,10 @@ pub struct SweepArgs {
     /// Write the metrics CSV to this file instead of stdout.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Write a map of the cases within / outside the pointing budget (after the transient)
+    /// over e × i to this SVG file.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
 }
 
 /// `dualspin report`.
@@ -326,6 +338,31 @@ pub struct RlocusArgs {
     /// Output directory for --all.
     #[arg(long, requires = "all")]
     pub out: Option<PathBuf>,
+    /// The compensator's zeros instead of the loop's: comma-separated, each real (`-0.498`) or
+    /// a complex pair given once (`-1+2j` means -1±2j); `""` for none.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "all")]
+    pub zeros: Option<String>,
+    /// The compensator's poles instead of the loop's (same form as --zeros).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "all")]
+    pub poles: Option<String>,
+    /// The compensator gain K instead of the loop's.
+    #[arg(long, allow_negative_numbers = true, conflicts_with = "all")]
+    pub gain: Option<f64>,
+    /// The feedback sign instead of the loop's: negative (δe = δe_ref − C y) or positive.
+    #[arg(long, value_enum, conflicts_with = "all")]
+    pub feedback: Option<lti::FeedbackSign>,
+    /// The gains where a branch crosses the damping ratio ζ = Z (0 to 1), each with every
+    /// closed-loop pole there.
+    #[arg(long, allow_negative_numbers = true, conflicts_with = "all")]
+    pub at_zeta: Option<f64>,
+    /// The gain that puts a closed-loop pole at RE,IM (rlocfind), with every closed-loop pole
+    /// there.
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "all")]
+    pub at_point: Option<String>,
+    /// The gains where a branch crosses the 2 % settling-time line Re s = −4/S (S in s), each
+    /// with every closed-loop pole there.
+    #[arg(long, allow_negative_numbers = true, conflicts_with = "all")]
+    pub at_settling: Option<f64>,
     /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
     #[arg(long)]
     pub scenario: Option<PathBuf>,
@@ -368,6 +405,20 @@ pub struct DesignArgs {
     /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
     #[arg(long)]
     pub scenario: Option<PathBuf>,
+}
+
+/// `dualspin studio`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct StudioArgs {
+    /// Scenario file (TOML); the embedded Palapa B2R scenario if absent.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Port (0: any free port).
+    #[arg(long, default_value_t = studio::DEFAULT_PORT)]
+    pub port: u16,
+    /// Address to listen on; anything but a loopback address exposes the studio to the network.
+    #[arg(long, default_value = "127.0.0.1")]
+    pub bind: std::net::IpAddr,
 }
 
 /// `dualspin floquet`.

@@ -43,6 +43,17 @@ pub fn run(cli: Cli) -> Result<()> {
                 zoom: a.zoom.as_deref(),
                 all: a.all,
                 out: a.out.as_deref(),
+                design: rlocus::DesignFlags {
+                    zeros: a.zeros.as_deref(),
+                    poles: a.poles.as_deref(),
+                    gain: a.gain,
+                    feedback: a.feedback,
+                },
+                queries: rlocus::QueryFlags {
+                    at_zeta: a.at_zeta,
+                    at_point: a.at_point.as_deref(),
+                    at_settling: a.at_settling,
+                },
             },
         ),
         Command::Design(a) if a.system => system::design(&load(a.scenario.as_deref())?, a.json),
@@ -63,6 +74,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Simulate(args) => simulate::run(&args),
         Command::Sweep(args) => sweep::run(&args),
         Command::Floquet(args) => floquet::run(&args),
+        Command::Studio(a) => studio_cmd(&a),
         Command::Linearize { scenario, json } => linearize::run(&load(scenario.as_deref())?, json),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
@@ -95,6 +107,25 @@ pub fn run(cli: Cli) -> Result<()> {
             }
         },
     }
+}
+
+/// `dualspin studio`: serves until Ctrl-C.
+fn studio_cmd(a: &crate::args::StudioArgs) -> Result<()> {
+    let mut config = match &a.scenario {
+        None => studio::Config::paper_default(a.port),
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("--scenario {}", p.display()))?;
+            studio::Config::from_text(text, a.port)
+                .with_context(|| format!("scenario {}", p.display()))?
+        }
+    };
+    config.bind = a.bind;
+    studio::serve(config, |url| {
+        // The URL is the one line a user (or a test) waits for: print it and flush.
+        let _ = crate::output::write_out(format_args!("dualspin studio: {url} (Ctrl-C stops)\n"));
+    })?;
+    Ok(())
 }
 
 /// The scenario from `path`, or the embedded default.

@@ -29,13 +29,13 @@
 //!
 //! # Margins
 //! At three break points, each loop gain in the 1 + L convention (L = −σ C G with σ the feedback
-//! factor, [`lti::margins`]): the actuator δe (both loops broken together), the θ path with the
+//! factor, [`lti::margins::crossings`]): the actuator δe (both loops broken together), the θ path with the
 //! DANDE loop closed, the r path with the pitch loop closed. Grid points within
 //! [`CANCEL_EXCLUDE_REL`] of an unreachable undamped mode are dropped: there L has a pole–zero
 //! pair 1e-13 or less apart whose spike is arithmetic, not loop gain.
 
 use crate::{Compensator, DesignError, Loop, SensedState};
-use lti::margins::{Margins, frequency_grid, margins};
+use lti::margins::crossings::{Margins, frequency_grid, margins};
 use lti::{Complex64, FeedbackSign, StateSpace};
 use model::states::DELTA_E;
 use serde::Serialize;

@@ -16,6 +16,7 @@ pub mod locus_view;
 pub mod montecarlo;
 pub mod responses;
 pub mod rlocus_set;
+pub mod runs_view;
 pub mod simulation;
 pub mod summary;
 pub mod tuned;
