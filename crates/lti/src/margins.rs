@@ -24,8 +24,6 @@
 
 use crate::{Complex64, LtiError, Polynomial};
 
-/// Margins of a loop given as a function `ω ↦ L(jω)` on a caller's grid (the attitude system's
-/// break points of a state-space loop, where no polynomial form is at hand).
 pub mod crossings;
 use serde::Serialize;
 

@@ -1,4 +1,6 @@
-//! Classical stability margins of a single loop transfer function given as a function `L(jω)` (negative-feedback
+//! Classical stability margins of a single loop transfer function given as a function `L(jω)`
+//! on a caller's grid (the attitude system's break points of a state-space loop, where no
+//! polynomial form is at hand; [`super::LoopGain`] is the polynomial loop's) (negative-feedback
 //! convention: the closed loop is stable when `1 + L` has no zeros in the right half plane).
 //!
 //! - **Gain margin** at each phase crossover ω_pc (where `L(jω)` crosses the negative real axis,
