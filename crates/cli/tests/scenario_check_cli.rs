@@ -177,3 +177,15 @@ fn a_compensator_beyond_the_verified_order_is_refused() {
         &["loops.lateral", "at most 20 poles"],
     );
 }
+
+#[test]
+fn a_loop_the_spacecraft_leaves_unreachable_is_refused() {
+    // a13 = 0: r no longer drives p, so δe cannot reach the lateral loop's sensed state.
+    check_refuses(
+        "a13zero",
+        "spacecraft.paper",
+        "a13",
+        "0.0",
+        &["loops.lateral", "check [spacecraft]"],
+    );
+}

@@ -320,16 +320,17 @@ impl Campaign {
             Ok(p) => p,
             Err(e) => return reject(format!("physical parameters: {e}")),
         };
-        match scenario.orbit_at(orbit.e, orbit.i_deg) {
-            Ok(o) if o.perigee_radius_km() <= orbit::EARTH_EQUATORIAL_RADIUS_KM => {
-                return reject(format!(
-                    "perigee below the surface: radius {:.1} km under {} km",
-                    o.perigee_radius_km(),
-                    orbit::EARTH_EQUATORIAL_RADIUS_KM
-                ));
-            }
-            Ok(_) => {}
-            Err(e) => return reject(format!("orbit: {e}")),
+        // The perigee first, by its own count (the scenario's orbit check refuses it too).
+        let n = std::f64::consts::TAU / scenario.orbit.period_s;
+        let perigee_km = (orbit::EARTH_MU_KM3_S2 / (n * n)).cbrt() * (1.0 - orbit.e);
+        if (0.0..1.0).contains(&orbit.e) && perigee_km <= orbit::EARTH_EQUATORIAL_RADIUS_KM {
+            return reject(format!(
+                "perigee below the surface: radius {perigee_km:.1} km under {} km",
+                orbit::EARTH_EQUATORIAL_RADIUS_KM
+            ));
+        }
+        if let Err(e) = scenario.orbit_at(orbit.e, orbit.i_deg) {
+            return reject(format!("orbit: {e}"));
         }
         let h = values.is_rotor_kgm2
             * (values.rotor_rate_rel_platform_rad_s + values.mean_motion_rad_s)

@@ -75,9 +75,16 @@ impl Scenario {
         }
         let mut loops = BTreeMap::new();
         for (name, spec) in self.loops.iter() {
-            let err = model_err(format!("loops.{name}"));
             let l = self.build_loop(name, spec)?;
-            loops.insert(name, l.analyze().map_err(|e| err(&e))?);
+            let analysed = l.analyze().map_err(|e| ScenarioError::Model {
+                field: format!("loops.{name}"),
+                reason: format!(
+                    "the loop cannot be analysed on the {} model ({e}); the spacecraft's entries may leave δe unable to reach the sensed state {}: check [spacecraft]",
+                    spec.model.name(),
+                    spec.sensed.name()
+                ),
+            })?;
+            loops.insert(name, analysed);
         }
         let findings = model::findings().map_err(|e| model_err("findings".into())(&e))?;
         Ok(ScenarioAnalysis {

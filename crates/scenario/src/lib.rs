@@ -39,9 +39,16 @@ impl Scenario {
     }
 
     /// Reads and validates a scenario from TOML text.
+    ///
+    /// Validation ends with [`Scenario::analyze`] (every model and loop, a few milliseconds):
+    /// a file accepted here is one every command can run, and one that a later step would fail
+    /// on is refused now, the error naming the loop or model (a matrix entry of 0 that leaves
+    /// δe unable to reach a loop's sensed state, say).
     pub fn from_toml(text: &str) -> Result<Self, ScenarioError> {
         let table = reader::parse_table(text)?;
-        parse::scenario(&reader::Section::root(&table))
+        let scenario = parse::scenario(&reader::Section::root(&table))?;
+        scenario.analyze()?;
+        Ok(scenario)
     }
 
     /// Reads and validates a scenario file.

@@ -6,8 +6,10 @@
 //! deleted or duplicated, random bytes inserted. Properties:
 //! * the reader never panics; a refusal names a field (`section.key`) or a TOML line;
 //! * **a scenario the reader accepts is analysed by every model and loop without error**
-//!   (`Scenario::analyze`, what `dualspin analyze` runs): `scenario check` rejects everything
-//!   a later command would fail on.
+//!   (`Scenario::analyze`, what `dualspin analyze` runs), and its orbit builds: `scenario
+//!   check` rejects everything a later command would fail on. (The reader now ends with that
+//!   analysis; the harness found the case that made it do so: `a13 = 0` leaves δe unable to
+//!   reach p, and the lateral loop's analysis failed after the file had been accepted.)
 //!
 //! CSV inputs are random lines of numbers, garbage and separators: the reader never panics and
 //! an accepted signal has finite, strictly increasing times.
