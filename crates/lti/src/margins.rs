@@ -18,9 +18,9 @@
 //! A logarithmic grid from `ω_lo = 0.01 min|root|` to `ω_hi = 100 max|root|` over the nonzero
 //! roots of `N` and `D` (1 rad/s either side when there are none), plus nine points across each
 //! lightly damped root (`|r|(1 + m ζ)`, `m = −4..4`) so that a sharp resonance cannot hide a
-//! pair of crossings between two grid points. Every sign change of `log|L|` (gain crossover)
-//! and of `Im L` where `Re L < 0` (phase crossover) is refined by bisection in `ln ω` to
-//! 1e-13 relative.
+//! pair of crossings between two grid points. Every sign change of `|L| − 1` (gain crossover)
+//! and of `Im L` where `Re L < 0` (phase crossover) is refined by bisection
+//! ([`crossings::margins`], to [`crossings::BISECTION_REL_TOL`] relative).
 
 use crate::{Complex64, LtiError, Polynomial};
 
@@ -196,35 +196,33 @@ impl LoopGain {
         })
     }
 
-    /// Every gain and phase crossover on [`grid`](Self::grid)`(points)`, refined.
+    /// Every gain and phase crossover on [`grid`](Self::grid)`(points)`, found and refined by
+    /// [`crossings::margins`] (the one crossing finder), with this module's conventions: the
+    /// gain margin also as a factor, the phase margin `180° + arg L` wrapped into `(−180°, 180°]`.
     pub fn margins(&self, points: usize) -> Result<Margins, LtiError> {
         let w = self.grid(points)?;
-        let log_mag = |x: f64| self.at(x).norm().ln();
-        let imag = |x: f64| self.at(x).im;
-        let mut gain_margins = Vec::new();
-        let mut phase_margins = Vec::new();
-        for pair in w.windows(2) {
-            let (a, b) = (pair[0], pair[1]);
-            if changes_sign(log_mag(a), log_mag(b)) {
-                let wc = bisect(&log_mag, a, b);
-                let pm = wrap_deg(180.0 + self.at(wc).arg().to_degrees());
-                phase_margins.push(PhaseMargin {
-                    omega_rad_s: wc,
-                    margin_deg: pm,
-                });
-            }
-            if changes_sign(imag(a), imag(b)) {
-                let wp = bisect(&imag, a, b);
-                let l = self.at(wp);
-                if l.re < 0.0 {
-                    gain_margins.push(GainMargin {
-                        omega_rad_s: wp,
-                        factor: 1.0 / l.norm(),
-                        margin_db: -20.0 * l.norm().log10(),
-                    });
-                }
-            }
-        }
+        let finite = |x: f64| {
+            let v = self.at(x);
+            (v.re.is_finite() && v.im.is_finite()).then_some(v)
+        };
+        let found = crossings::margins(finite, &w);
+        let gain_margins: Vec<GainMargin> = found
+            .gain_margins_db
+            .iter()
+            .map(|c| GainMargin {
+                omega_rad_s: c.w_rad_s,
+                factor: 1.0 / self.at(c.w_rad_s).norm(),
+                margin_db: c.margin,
+            })
+            .collect();
+        let phase_margins: Vec<PhaseMargin> = found
+            .phase_margins_deg
+            .iter()
+            .map(|c| PhaseMargin {
+                omega_rad_s: c.w_rad_s,
+                margin_deg: wrap_deg(180.0 + self.at(c.w_rad_s).arg().to_degrees()),
+            })
+            .collect();
         let gain_margin = gain_margins
             .iter()
             .copied()
@@ -240,32 +238,6 @@ impl LoopGain {
             phase_margin,
         })
     }
-}
-
-fn changes_sign(fa: f64, fb: f64) -> bool {
-    fa.is_finite() && fb.is_finite() && (fa == 0.0 || fa.signum() != fb.signum()) && fb != 0.0
-}
-
-/// The root of `f` in `[a, b]` (a sign change), by bisection in `ln ω` to 1e-13 relative.
-fn bisect(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    let (mut lo, mut hi) = (a.ln(), b.ln());
-    let f_lo_sign = f(a).signum();
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if (hi - lo) < 1e-13 {
-            break;
-        }
-        let fm = f(mid.exp());
-        if fm == 0.0 {
-            return mid.exp();
-        }
-        if fm.signum() == f_lo_sign {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    (0.5 * (lo + hi)).exp()
 }
 
 /// An angle in degrees wrapped into `(−180, 180]`.
