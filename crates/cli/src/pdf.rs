@@ -56,6 +56,9 @@ pub fn print(browser: &Path, dir: &Path) -> Result<PathBuf> {
     let dir = std::fs::canonicalize(dir).with_context(|| format!("--pdf: {}", dir.display()))?;
     let profile = tempdir(&dir)?;
     let tmp_pdf = dir.join(format!(".report.pdf.tmp-{}", std::process::id()));
+    // Both removed by an interrupt too (`sim::output::temporaries`).
+    sim::output::temporaries::register(&profile);
+    sim::output::temporaries::register(&tmp_pdf);
     let status = Command::new(browser)
         .args(FLAGS)
         .arg(format!("--user-data-dir={}", profile.display()))
@@ -66,10 +69,12 @@ pub fn print(browser: &Path, dir: &Path) -> Result<PathBuf> {
         .status();
     // Best effort: the profile is ours and temporary.
     let _ = std::fs::remove_dir_all(&profile);
+    sim::output::temporaries::release(&profile);
     let ok = matches!(&status, Ok(s) if s.success())
         && std::fs::read(&tmp_pdf).is_ok_and(|b| b.starts_with(b"%PDF"));
     if !ok {
         let _ = std::fs::remove_file(&tmp_pdf);
+        sim::output::temporaries::release(&tmp_pdf);
         match status {
             Err(e) => bail!("--pdf: running {}: {e}", browser.display()),
             Ok(s) => bail!(
@@ -79,10 +84,12 @@ pub fn print(browser: &Path, dir: &Path) -> Result<PathBuf> {
         }
     }
     let target = dir.join("report.pdf");
-    std::fs::rename(&tmp_pdf, &target).with_context(|| {
+    let renamed = std::fs::rename(&tmp_pdf, &target);
+    if renamed.is_err() {
         let _ = std::fs::remove_file(&tmp_pdf);
-        format!("--pdf: renaming into {}", target.display())
-    })?;
+    }
+    sim::output::temporaries::release(&tmp_pdf);
+    renamed.with_context(|| format!("--pdf: renaming into {}", target.display()))?;
     Ok(target)
 }
 

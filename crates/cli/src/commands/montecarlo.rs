@@ -13,7 +13,7 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use montecarlo::merge::{MERGED_FILE, merge_dir};
 use montecarlo::{Campaign, CampaignSpec, Shard, Status, Summary, run_shard};
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::path::Path;
 
 /// Runs one `montecarlo` subcommand.
@@ -61,7 +61,10 @@ fn run_cases(a: &MonteCarloRunArgs) -> Result<()> {
     let c = campaign(&a.campaign, a.cases)?;
     let (start, end) = shard.range(a.cases);
     let sp = c.spec();
-    eprintln!(
+    // A closed standard error cannot be reported anywhere: the failure is ignored (eprintln!
+    // would panic).
+    let _ = writeln!(
+        std::io::stderr(),
         "montecarlo: cases {start}..{end} of {} (shard {}/{}), {} loop ({}), seed {}, {} orbit(s) \
          at dt {} s, {} dispersed parameter(s), {} thread(s) -> {}",
         sp.cases,
@@ -162,7 +165,8 @@ fn merge(a: &MonteCarloMergeArgs) -> Result<()> {
     if let Some(dir) = &a.report {
         let doc = report::content::montecarlo::document(&table, &s)?;
         report::document::writer::write(&doc, dir)?;
-        eprintln!(
+        let _ = writeln!(
+            std::io::stderr(),
             "wrote the campaign's report to {}",
             dir.join("index.html").display()
         );
