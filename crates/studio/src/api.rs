@@ -4,7 +4,7 @@
 
 use crate::State;
 use crate::error::ApiError;
-use crate::request::{self, DESIGN_FIELDS};
+use crate::request;
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
 use axum::http::{StatusCode, header};
@@ -128,11 +128,7 @@ pub async fn design(
 /// The work of `POST /api/design` without the HTTP: the body read and validated, the design
 /// evaluated, the answer serialised (what a drag costs the server; `benches/studio.rs`).
 pub fn design_answer(sc: &Scenario, body: &[u8]) -> Result<Vec<u8>> {
-    let m = request::object(body)?;
-    let mut allowed = DESIGN_FIELDS.to_vec();
-    allowed.extend(["requirements", "response"]);
-    request::only(&m, "", &allowed)?;
-    let d = request::design(&m, sc)?;
+    let (m, d) = request::design_body(body, sc, &["requirements", "response"])?;
     let mut options = EvaluationOptions {
         requirements: request::requirements(&m)?,
         locus_step_fraction: LOCUS_STEP_FRACTION,
@@ -195,11 +191,8 @@ pub async fn gain(
     let b = body(b)?;
     let src = scenario_of(&state);
     blocking(move || {
-        let m = request::object(&b)?;
-        let mut allowed = DESIGN_FIELDS.to_vec();
-        allowed.extend(["at_zeta", "at_point", "at_settling_s"]);
-        request::only(&m, "", &allowed)?;
-        let d = request::design(&m, &src.scenario)?;
+        let (m, d) =
+            request::design_body(&b, &src.scenario, &["at_zeta", "at_point", "at_settling_s"])?;
         let query = gain_query(&m)?;
         let locus = d.design.root_locus(lti::rlocus::GainSign::Both)?;
         let answers = d.design.gain_query(&locus, query)?;
@@ -264,11 +257,7 @@ pub async fn floquet(
     let b = body(b)?;
     let src = scenario_of(&state);
     blocking(move || {
-        let m = request::object(&b)?;
-        let mut allowed = DESIGN_FIELDS.to_vec();
-        allowed.extend(["e", "i_deg", "model"]);
-        request::only(&m, "", &allowed)?;
-        let d = request::design(&m, &src.scenario)?;
+        let (m, d) = request::design_body(&b, &src.scenario, &["e", "i_deg", "model"])?;
         let e = e_list(&m)?;
         let i_deg = request::opt_number(&m, "i_deg", "i_deg")?;
         let model = match m.get("model") {
@@ -353,9 +342,7 @@ pub async fn export(
     let b = body(b)?;
     let src = scenario_of(&state);
     blocking(move || {
-        let m = request::object(&b)?;
-        request::only(&m, "", &DESIGN_FIELDS)?;
-        let d = request::design(&m, &src.scenario)?;
+        let (_, d) = request::design_body(&b, &src.scenario, &[])?;
         let text = scenario::edit::with_loop_design(
             &src.text,
             d.loop_id,

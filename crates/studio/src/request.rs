@@ -220,6 +220,20 @@ fn roots(m: &Map<String, Value>, key: &'static str) -> Result<Option<Vec<Complex
 /// The design fields every design request shares.
 pub const DESIGN_FIELDS: [&str; 5] = ["loop", "gain", "zeros", "poles", "feedback"];
 
+/// A design request's body: a JSON object with the design's fields and `extra` ones only, and
+/// its design on `scenario`'s loops ([`design`]).
+pub fn design_body(
+    body: &[u8],
+    scenario: &Scenario,
+    extra: &[&str],
+) -> Result<(Map<String, Value>, DesignRequest), ApiError> {
+    let m = object(body)?;
+    let allowed: Vec<&str> = DESIGN_FIELDS.iter().chain(extra).copied().collect();
+    only(&m, "", &allowed)?;
+    let d = design(&m, scenario)?;
+    Ok((m, d))
+}
+
 /// The design of a request (module docs) on `scenario`'s loops.
 pub fn design(m: &Map<String, Value>, scenario: &Scenario) -> Result<DesignRequest, ApiError> {
     let id = loop_id(m)?;
