@@ -221,7 +221,7 @@ fn roots(m: &Map<String, Value>, key: &'static str) -> Result<Option<Vec<Complex
 pub const DESIGN_FIELDS: [&str; 5] = ["loop", "gain", "zeros", "poles", "feedback"];
 
 /// A design request's body: a JSON object with the design's fields and `extra` ones only, and
-/// its design on `scenario`'s loops ([`design`]).
+/// its design on `scenario`'s loops ([`design()`]).
 pub fn design_body(
     body: &[u8],
     scenario: &Scenario,
