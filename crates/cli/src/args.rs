@@ -111,7 +111,7 @@ pub enum ScenarioAction {
 #[derive(Debug, Clone, clap::Args)]
 pub struct RunArgs {
     /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback)
-    /// (required, except for `simulate --system`).
+    /// [default: lateral, as in `floquet` and `montecarlo`; not with `simulate --system`].
     #[arg(long = "loop", value_enum)]
     pub loop_id: Option<LoopId>,
     /// Plant model: paper_eq6 (the paper's Eq. 6 with its time-varying terms; `paper` is the
@@ -165,6 +165,11 @@ pub struct RunArgs {
 }
 
 impl RunArgs {
+    /// The loop of the run: `--loop`, or the lateral loop (the default of every run command).
+    pub fn loop_id(&self) -> LoopId {
+        self.loop_id.unwrap_or(LoopId::Lateral)
+    }
+
     /// The input files of the run: the scenario and a `--input` CSV file.
     pub fn input_files(&self) -> [Option<&std::path::Path>; 2] {
         let csv = match &self.input {

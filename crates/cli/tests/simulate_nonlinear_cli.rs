@@ -161,3 +161,39 @@ fn bad_arguments_exit_with_code_2_and_name_the_argument() {
         assert!(err.contains(names), "{args:?}: {err:?} should name {names}");
     }
 }
+
+/// Issue 9's command, `simulate --model nonlinear --integrator rk4 --duration 10`, runs without
+/// `--loop` (the lateral loop is the default) and agrees with the default DOP853 run. Tolerance:
+/// fixed-step RK4 at h = 0.01 s against the fastest closed-loop pole λ ≈ 25.8 rad/s (the
+/// lateral compensator's) has a relative error of order (hλ)^4 ≈ 4.4e-3; measured 3.6e-4 on φ's
+/// peak.
+#[test]
+fn rk4_runs_the_default_loop_and_agrees_with_dop853() {
+    let run = |extra: &[&str]| -> Value {
+        let mut args = vec![
+            "simulate",
+            "--model",
+            "nonlinear",
+            "--duration",
+            "10",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let out = dualspin(&args);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
+    };
+    let rk4 = run(&["--integrator", "rk4"]);
+    let dop = run(&[]);
+    assert_eq!(rk4["nonlinear"]["loop_name"], "lateral");
+    assert_eq!(rk4["nonlinear"]["integrator"]["method"], "rk4");
+    assert_eq!(dop["nonlinear"]["integrator"]["method"], "dop853");
+    let peak = |v: &Value| num(v, &["nonlinear", "angles", "phi", "peak_deg"]);
+    let rel = (peak(&rk4) / peak(&dop) - 1.0).abs();
+    assert!(rel < 4.4e-3, "rk4 vs dop853 peak: relative {rel:e}");
+}

@@ -36,10 +36,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     if args.orbit.is_some() || args.fault.is_some() {
         anyhow::bail!("--orbit and --fault: only with --system (the complete system's evaluation)");
     }
-    let loop_id = args
-        .run
-        .loop_id
-        .context("--loop: required (or --system for the complete system)")?;
+    let loop_id = args.run.loop_id();
     let study = Study::new(&scenario, loop_id, &args.run.overrides(args.e, args.i_deg))
         .map_err(study_error)?;
     if let Some(svg) = &args.svg {

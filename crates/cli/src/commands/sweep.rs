@@ -108,7 +108,7 @@ impl Rows {
 
 /// Runs `dualspin sweep`.
 pub fn run(args: &SweepArgs) -> Result<()> {
-    let loop_id = args.run.loop_id.context("--loop: required")?;
+    let loop_id = args.run.loop_id();
     let scenario = load(args.run.scenario.as_deref())?;
     let e_values = match &args.e {
         Some(s) => parse_range("--e", s)?,

@@ -2,12 +2,16 @@
 //! external reference that a browser would fetch (links to the data files are plain anchors).
 //!
 //! The script runs at the end of `<body>` and checks that every `<svg>` has a nonzero bounding
-//! box and that no error event fired (a hook in `<head>` records them); it writes `OK <count>`
-//! or `FAIL <ids and errors>` into `#render-check` and sets its
-//! `data-status` to `ok` or `fail`, which the headless-browser check reads from the DOM.
+//! box, that every text in it prints at [`MIN_TEXT_PT`] or more when the figure is scaled to a
+//! journal column ([`COLUMN_WIDTH_IN`]: the browser's computed font size in user units times
+//! `72·COLUMN_WIDTH_IN / viewBox width`), and that no error event fired (a hook in `<head>`
+//! records them); it writes `OK <count> smallest <pt> pt` or `FAIL <ids and errors>` into
+//! `#render-check` and sets its `data-status` to `ok` or `fail`, which the headless-browser
+//! check reads from the DOM.
 
 use super::{Block, Document, Figure, Table};
 use crate::figures::diagram::escape;
+use crate::figures::style::COLUMN_WIDTH_IN;
 use std::fmt::Write;
 
 const STYLE: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:1000px;\
@@ -27,16 +31,24 @@ code{font-family:ui-monospace,monospace;font-size:.92em;background:#f3f3f3;paddi
 figure,table,tr{break-inside:avoid}h2,h3{break-after:avoid}figure{border:none;padding:0}\
 figure svg{max-width:4.5in}a{color:inherit;text-decoration:none}}";
 
+/// The smallest text a figure may print at column width, pt (journals ask for 7–8 pt).
+pub const MIN_TEXT_PT: f64 = 7.0;
+
 /// Records every error event (script errors, failed resources) for the render check.
 const ERROR_HOOK: &str = "window.__renderErrors=[];window.addEventListener('error',function(e){\
 window.__renderErrors.push(String(e.message||(e.target&&e.target.tagName)||'error'));},true);";
 
-const CHECK_SCRIPT: &str = "(function(){var s=document.querySelectorAll('svg'),bad=[];\
-for(var i=0;i<s.length;i++){var r=s[i].getBoundingClientRect();\
-if(!(r.width>0&&r.height>0)){var f=s[i].closest('figure');bad.push(f?f.id:String(i));}}\
+const CHECK_SCRIPT: &str = "(function(){var s=document.querySelectorAll('svg'),bad=[],lo=1e9;\
+for(var i=0;i<s.length;i++){var r=s[i].getBoundingClientRect(),f=s[i].closest('figure');\
+var id=f?f.id:String(i);if(!(r.width>0&&r.height>0)){bad.push(id);}\
+var vb=s[i].viewBox&&s[i].viewBox.baseVal,w=vb&&vb.width?vb.width:r.width;\
+var t=s[i].querySelectorAll('text');for(var j=0;j<t.length;j++){\
+if(!t[j].textContent.trim())continue;\
+var pt=parseFloat(getComputedStyle(t[j]).fontSize)*COLUMN_PT/w;if(pt<lo)lo=pt;\
+if(pt<MIN_PT){bad.push(id+' text \\''+t[j].textContent.slice(0,20)+'\\' prints at '+pt.toFixed(1)+' pt');break;}}}\
 bad=bad.concat(window.__renderErrors||[]);var m=document.getElementById('render-check');\
 m.setAttribute('data-status',bad.length?'fail':'ok');\
-m.textContent=bad.length?'FAIL '+bad.join(' '):'OK '+s.length;})();";
+m.textContent=bad.length?'FAIL '+bad.join('; '):'OK '+s.length+' smallest '+lo.toFixed(2)+' pt';})();";
 
 /// Plain text as HTML: escaped, runs of whitespace collapsed to one space, and `code` spans
 /// (the Markdown convention of the text) set in `<code>` instead of showing their backticks.
@@ -96,7 +108,8 @@ pub fn render(doc: &Document) -> String {
     let _ = write!(
         out,
         "<p id=\"render-check\" data-status=\"pending\">render check pending</p>\
-         <script>{CHECK_SCRIPT}</script>\n</body></html>\n"
+         <script>var COLUMN_PT={},MIN_PT={MIN_TEXT_PT};{CHECK_SCRIPT}</script>\n</body></html>\n",
+        72.0 * COLUMN_WIDTH_IN
     );
     out
 }
