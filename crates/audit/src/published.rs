@@ -4,8 +4,9 @@
 //! the single actuator δe.
 //!
 //! Conventions: a loop `δe = δe_ref ∓ C(s)·y` (negative/positive feedback) sits at the
-//! root-locus gain `k = ±K`; a closed-loop pole is unstable when `Re λ > 1e-12` 1/s and
-//! marginal when `|Re λ| ≤ 1e-12` 1/s ([`design::analysis::MARGINAL_TOL`]).
+//! root-locus gain `k = ±K`; a closed-loop pole is unstable when `Re λ > tol` and marginal
+//! when `|Re λ| ≤ tol`, `tol` the closed loop's band ([`design::analysis::marginal_tol`]:
+//! 1e-12 1/s unless the matrix's rounding floor is larger).
 
 use crate::AuditError;
 use design::SensedState;

@@ -2,15 +2,18 @@
 //! every unstable or marginal pole with its time to double or its cause.
 //!
 //! # Classification (stated tolerances)
-//! A closed-loop pole λ is
-//! - **unstable** when `Re λ > MARGINAL_TOL`: reported with its time to double `ln 2 / Re λ`;
-//! - **marginal** when `|Re λ| <= MARGINAL_TOL`: a pole at the origin or on the jω axis;
+//! A closed-loop pole λ is, with `tol = max(MARGINAL_TOL, n²·ε·‖Â‖_F)` ([`marginal_tol`]),
+//! - **unstable** when `Re λ > tol`: reported with its time to double `ln 2 / Re λ`;
+//! - **marginal** when `|Re λ| <= tol`: a pole at the origin or on the jω axis;
 //! - **stable** otherwise.
 //!
 //! `MARGINAL_TOL = 1e-12` 1/s: the acceptance bound for poles at the origin (issue 2), and far
 //! below the slowest genuine instability of the paper's loops (+9.7e-7 1/s, a doubling time of
-//! 8.3 days), far above the rounding of a structurally zero eigenvalue of these matrices
-//! (`eps·‖A‖ ≈ 1e-15`).
+//! 8.3 days). `n²·ε·‖Â‖_F` is the rounding floor of the eigenvalues of the closed-loop matrix
+//! the poles come from ([`lti::StateSpace::pole_noise_floor`]: the backward error of the QR
+//! algorithm on its balanced part): a real part inside it is rounding noise, and a pole there
+//! is marginal, never "unstable, doubling every 6.9 million days". The tolerance used is kept
+//! with every result ([`ClosedLoop::marginal_tol_per_s`]).
 //!
 //! The **cause** of a marginal or unstable pole is found by PBH tests of the closed loop
 //! against the loop's own input δe_ref and output y (the sensed state): a mode the reference
@@ -22,8 +25,14 @@ use lti::{Cancellation, Complex64, FeedbackSign, MINREAL_DEFAULT_TOL, ModeInfo, 
 use model::states::DELTA_E;
 use serde::Serialize;
 
-/// Poles with `|Re λ|` at most this (1/s) are marginal (module docs).
+/// Poles with `|Re λ|` at most this (1/s) are marginal, whatever the matrix (module docs).
 pub const MARGINAL_TOL: f64 = 1e-12;
+
+/// The marginal band of poles whose rounding floor is `noise_floor_per_s`
+/// ([`lti::StateSpace::pole_noise_floor`]): `max(MARGINAL_TOL, noise_floor_per_s)`, 1/s.
+pub fn marginal_tol(noise_floor_per_s: f64) -> f64 {
+    MARGINAL_TOL.max(noise_floor_per_s)
+}
 
 /// Largest characteristic residual `|1 + L|/(1 + |L|)` of a closed-loop pole taken as verified
 /// ([`Loop::characteristic_residual`]): the eigenvalues of a well-scaled closed loop give
@@ -39,7 +48,7 @@ pub enum PoleIssue {
         /// `ln 2 / Re λ`, s.
         time_to_double_s: f64,
     },
-    /// `|Re λ| <= MARGINAL_TOL`: neither grows nor decays.
+    /// `|Re λ| <= tol` ([`marginal_tol`]): neither grows nor decays.
     Marginal,
 }
 
@@ -76,6 +85,9 @@ pub struct ClosedLoop {
     pub modes: Vec<ModeInfo>,
     /// Whether every pole is strictly stable.
     pub stable: bool,
+    /// The marginal band `|Re λ| ≤ tol` these poles were classified with, 1/s
+    /// ([`marginal_tol`] of the closed-loop matrix's rounding floor).
+    pub marginal_tol_per_s: f64,
     /// Every unstable or marginal pole.
     pub flagged: Vec<FlaggedPole>,
     /// The smallest damping ratio among the oscillatory poles (the nutation modes).
@@ -93,7 +105,7 @@ impl ClosedLoop {
     /// cannot see it (the integrators the loop leaves alone, as the tuner's channel split
     /// counts them).
     pub fn verdict(&self) -> crate::tune::Verdict {
-        crate::tune::Verdict::of_poles(&self.closed_loop_poles, |p| {
+        crate::tune::Verdict::of_poles(&self.closed_loop_poles, self.marginal_tol_per_s, |p| {
             self.flagged
                 .iter()
                 .any(|f| f.pole == p && !f.reachable_from_input && !f.visible_to_sensor)
@@ -158,16 +170,17 @@ impl Loop {
     pub fn closed_loop_analysis(&self) -> Result<ClosedLoop, DesignError> {
         let cl = self.closed_loop_for_poles()?;
         let poles = cl.poles()?;
+        let tol = marginal_tol(cl.pole_noise_floor());
         let seen = cl.subsystem(&[DELTA_E], &[self.sensed().index()])?;
         let reach = seen.controllability_modes(PBH_DEFAULT_TOL)?;
         let see = seen.observability_modes(PBH_DEFAULT_TOL)?;
         let mut flagged = Vec::new();
         for (i, &pole) in poles.iter().enumerate() {
-            let issue = if pole.re > MARGINAL_TOL {
+            let issue = if pole.re > tol {
                 PoleIssue::Unstable {
                     time_to_double_s: std::f64::consts::LN_2 / pole.re,
                 }
-            } else if pole.re.abs() <= MARGINAL_TOL {
+            } else if pole.re.abs() <= tol {
                 PoleIssue::Marginal
             } else {
                 continue;
@@ -181,7 +194,7 @@ impl Loop {
                 visible_to_sensor: visible,
                 reach_pbh: reach[i].sigma_normalized,
                 visibility_pbh: see[i].sigma_normalized,
-                cause: cause(issue, pole, reachable, visible, self.sensed().name()),
+                cause: cause(issue, pole, tol, reachable, visible, self.sensed().name()),
             });
         }
         // Every pole the loop reaches and sees must be a root of 1 + k C0 G = 0 (the others are
@@ -205,6 +218,7 @@ impl Loop {
         Ok(ClosedLoop {
             feedback: self.feedback(),
             stable: flagged.is_empty(),
+            marginal_tol_per_s: tol,
             closed_loop_poles: poles,
             modes,
             flagged,
@@ -227,6 +241,7 @@ fn nutation_damping_sign(a: &ClosedLoop, b: &ClosedLoop) -> FeedbackSign {
 fn cause(
     issue: PoleIssue,
     pole: Complex64,
+    tol: f64,
     reachable: bool,
     visible: bool,
     sensed: &str,
@@ -235,9 +250,16 @@ fn cause(
         PoleIssue::Unstable { time_to_double_s } => {
             format!("unstable, doubling every {}", human_time(time_to_double_s))
         }
-        PoleIssue::Marginal if pole.norm() <= MARGINAL_TOL => {
-            "an integrator (pole at the origin)".into()
-        }
+        PoleIssue::Marginal if pole.norm() <= tol => "an integrator (pole at the origin)".into(),
+        PoleIssue::Marginal if pole.im == 0.0 => format!(
+            "a real pole at {:.4e} 1/s, on the axis to within the rounding floor ±{tol:.1e} 1/s of this closed loop",
+            pole.re
+        ),
+        PoleIssue::Marginal if pole.re != 0.0 => format!(
+            "undamped oscillation at {:.4e} rad/s (Re λ = {:.3e} 1/s, within the rounding floor ±{tol:.1e} 1/s of this closed loop)",
+            pole.im.abs(),
+            pole.re
+        ),
         PoleIssue::Marginal => format!("undamped oscillation at {:.4e} rad/s", pole.im.abs()),
     };
     let why = match (reachable, visible) {

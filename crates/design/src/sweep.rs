@@ -98,8 +98,8 @@ pub fn best_gain(
     let value_at = |t: f64| -> f64 {
         base.with_gain(range.sign * 10f64.powf(t))
             .and_then(|c| evaluate::closed_loop_poles(&split.reduced, &c))
-            .map_or(f64::NEG_INFINITY, |poles| {
-                evaluate::score(&poles, criterion)
+            .map_or(f64::NEG_INFINITY, |(poles, tol)| {
+                evaluate::score(&poles, tol, criterion)
             })
     };
     let (t0, t1) = (range.min_abs.log10(), range.max_abs.log10());

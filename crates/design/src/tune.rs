@@ -262,8 +262,8 @@ pub fn tune(
             structure
                 .compensator(x, sign)
                 .and_then(|c| evaluate::closed_loop_poles(&split.reduced, &c))
-                .map_or(f64::NEG_INFINITY, |poles| {
-                    evaluate::score(&poles, criterion) - tie_break * x[0]
+                .map_or(f64::NEG_INFINITY, |(poles, tol)| {
+                    evaluate::score(&poles, tol, criterion) - tie_break * x[0]
                 })
         };
         let seeds: Vec<Vec<f64>> = options

@@ -189,7 +189,7 @@ fn check_recomputed(lp: &Loop, t: &TunedDesign) {
         );
         movable.remove(i);
     }
-    let m = evaluate::measures(&movable);
+    let m = evaluate::measures(&movable, MARGINAL_TOL);
     let recomputed = match t.criterion {
         Criterion::NutationDamping => m.nutation,
         Criterion::StableNutationDamping => m.stable_nutation,

@@ -33,6 +33,26 @@ pub(crate) fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>, LtiError> 
     Ok(ev)
 }
 
+/// The rounding floor of [`eigenvalues`], 1/s for a system matrix: `n²·ε·‖Â‖_F` with `Â` the
+/// balanced active part (after exact isolation) of order `n`, and 0 when nothing is left.
+///
+/// The implicit double-shift QR algorithm is backward stable: its eigenvalues are exactly those
+/// of `Â + E` with `‖E‖_F ≤ p(n)·ε·‖Â‖_F`, `p(n)` a modest polynomial (Golub & Van Loan,
+/// *Matrix Computations*, 4th ed., §7.5.6), so a well-conditioned eigenvalue is off by about
+/// `‖E‖`. `p(n) = n` is too tight (a perfectly conditioned 7×7 test spectrum came out
+/// 1.3× beyond it, `tests/pole_noise_floor.rs`); `p(n) = n²` is the floor used. A real part within it is rounding noise, not a rate (an
+/// ill-conditioned eigenvalue can be off by more: the PBH strengths and the residual check
+/// say how well a pole is determined). Isolated eigenvalues are exact and add nothing.
+pub(crate) fn eigenvalue_noise_floor(a: &DMatrix<f64>) -> f64 {
+    let (_, active) = isolate(a);
+    if active.is_empty() {
+        return 0.0;
+    }
+    let sub = a.select_rows(&active).select_columns(&active);
+    let n = active.len() as f64;
+    n * n * f64::EPSILON * balance(&sub).norm()
+}
+
 /// Exact deflation of isolated eigenvalues (the permutation step of LAPACK `dgebal`): while
 /// some active column (or row) has no nonzero off-diagonal entry within the active set, its
 /// diagonal entry is an eigenvalue (expand `det(sI - A)` along it) and it leaves the active set.

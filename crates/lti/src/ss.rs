@@ -76,6 +76,14 @@ impl StateSpace {
         linalg::eigenvalues(&self.a)
     }
 
+    /// The rounding floor of [`poles`](Self::poles), 1/s: `n²·ε·‖Â‖_F` of the balanced part of `A`
+    /// left after exact isolation (the backward error of the QR algorithm; 0 when every
+    /// eigenvalue is isolated exactly). A pole whose real part is within it is on the axis as
+    /// far as these matrices can tell.
+    pub fn pole_noise_floor(&self) -> f64 {
+        linalg::eigenvalue_noise_floor(&self.a)
+    }
+
     /// The transfer matrix `G(s) = C (sI - A)^-1 B + D` at a complex point, by one LU solve
     /// (no transfer-function expansion). [`LtiError::InvalidArgument`] if `sI - A` is exactly
     /// singular in the LU factorisation (e.g. `s = 0` with an integrator state); near a pole the

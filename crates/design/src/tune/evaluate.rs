@@ -21,7 +21,7 @@
 //!   the unstable slow ones (a slow mode that is stable or marginal does not count).
 //! - [`Criterion::AllModesDamping`] — the smallest `ζ` among **all** movable poles: a stable real
 //!   pole counts `ζ = 1` however slow, an unstable one `ζ = −1`, a marginal one
-//!   (`|Re λ| ≤ MARGINAL_TOL`) `ζ = 0`. How slow the slowest mode is, is the decay rate's job.
+//!   (`|Re λ| ≤ tol`, [`marginal_tol`]) `ζ = 0`. How slow the slowest mode is, is the decay rate's job.
 //! - [`Criterion::DecayRate`] — the slowest decay rate `−max Re λ` over all movable poles, 1/s
 //!   (negative when a movable pole is unstable).
 //!
@@ -33,7 +33,7 @@
 //! `ζ = −1` of an unstable real pole. Reported values are always the plain criteria.
 
 use super::structure::ChannelSplit;
-use crate::analysis::{ClosedLoop, MARGINAL_TOL};
+use crate::analysis::{ClosedLoop, marginal_tol};
 use crate::{Compensator, DesignError, Loop};
 use lti::{Complex64, ModeInfo};
 use serde::Serialize;
@@ -59,13 +59,14 @@ lti::choice! {
 }
 
 lti::choice! {
-    /// Where a pole sits relative to the imaginary axis ([`MARGINAL_TOL`]).
+    /// Where a pole sits relative to the imaginary axis (the marginal band `tol`,
+    /// [`marginal_tol`]).
     pub enum Stability("stability") {
-        /// `Re λ < −MARGINAL_TOL`.
+        /// `Re λ < −tol`.
         Stable = "stable",
-        /// `|Re λ| ≤ MARGINAL_TOL`.
+        /// `|Re λ| ≤ tol`.
         Marginal = "marginal",
-        /// `Re λ > MARGINAL_TOL`.
+        /// `Re λ > tol`.
         Unstable = "unstable",
     }
 }
@@ -76,11 +77,11 @@ impl Stability {
         self as u8
     }
 
-    /// The class of one pole.
-    pub fn of(pole: Complex64) -> Self {
-        if pole.re > MARGINAL_TOL {
+    /// The class of one pole, with the marginal band `|Re λ| ≤ tol_per_s` ([`marginal_tol`]).
+    pub fn of(pole: Complex64, tol_per_s: f64) -> Self {
+        if pole.re > tol_per_s {
             Stability::Unstable
-        } else if pole.re.abs() <= MARGINAL_TOL {
+        } else if pole.re.abs() <= tol_per_s {
             Stability::Marginal
         } else {
             Stability::Stable
@@ -108,7 +109,7 @@ pub struct ModeReport {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case", tag = "kind")]
 pub enum Verdict {
-    /// Every pole has `Re λ < −MARGINAL_TOL`.
+    /// Every pole has `Re λ < −tol`.
     Stable,
     /// No pole right of the axis, but some on it (integrators, undamped oscillations).
     Marginal {
@@ -117,7 +118,7 @@ pub enum Verdict {
         /// How many of them are structural.
         structural: usize,
     },
-    /// Some pole has `Re λ > MARGINAL_TOL`.
+    /// Some pole has `Re λ > tol`.
     Unstable {
         /// How many poles are unstable.
         unstable: usize,
@@ -127,14 +128,20 @@ pub enum Verdict {
 }
 
 impl Verdict {
-    /// The verdict of a closed loop with poles `poles`; `structural(p)` tells whether a pole is
-    /// structural (no compensator on the loop's channel moves it).
-    pub fn of_poles(poles: &[Complex64], structural: impl Fn(Complex64) -> bool) -> Self {
-        let count = |st: Stability| poles.iter().filter(|p| Stability::of(**p) == st).count();
+    /// The verdict of a closed loop with poles `poles` classified with the marginal band
+    /// `tol_per_s` ([`marginal_tol`]); `structural(p)` tells whether a pole is structural (no
+    /// compensator on the loop's channel moves it).
+    pub fn of_poles(
+        poles: &[Complex64],
+        tol_per_s: f64,
+        structural: impl Fn(Complex64) -> bool,
+    ) -> Self {
+        let class = |p: &Complex64| Stability::of(*p, tol_per_s);
+        let count = |st: Stability| poles.iter().filter(|p| class(p) == st).count();
         let structural_count = |st: Stability| {
             poles
                 .iter()
-                .filter(|p| Stability::of(**p) == st && structural(**p))
+                .filter(|p| class(p) == st && structural(**p))
                 .count()
         };
         if count(Stability::Unstable) > 0 {
@@ -269,11 +276,11 @@ fn min_opt(a: Option<f64>, v: f64) -> Option<f64> {
     Some(a.map_or(v, |a| a.min(v)))
 }
 
-/// The criteria of a set of movable poles.
-pub fn measures(movable: &[Complex64]) -> Measures {
+/// The criteria of a set of movable poles, marginal within `tol_per_s` ([`marginal_tol`]).
+pub fn measures(movable: &[Complex64], tol_per_s: f64) -> Measures {
     let mut m = Measures::default();
     for p in movable {
-        let zeta = damping(*p);
+        let zeta = damping(*p, tol_per_s);
         if p.im != 0.0 {
             m.oscillatory = min_opt(m.oscillatory, zeta);
         }
@@ -283,7 +290,7 @@ pub fn measures(movable: &[Complex64]) -> Measures {
             m.nutation = min_opt(m.nutation, zeta);
             m.nutation_max_re = max(m.nutation_max_re);
         }
-        if fast || Stability::of(*p) == Stability::Unstable {
+        if fast || Stability::of(*p, tol_per_s) == Stability::Unstable {
             m.stable_nutation = min_opt(m.stable_nutation, zeta);
             m.stable_nutation_max_re = max(m.stable_nutation_max_re);
         }
@@ -303,8 +310,9 @@ pub const DESIGN_MARGIN_PER_S: f64 = 1e-6;
 
 /// The value a search maximises (module docs, "Search score"); `−∞` when the criterion has no
 /// mode to measure.
-pub fn score(movable: &[Complex64], criterion: Criterion) -> f64 {
-    let m = measures(movable);
+/// `tol_per_s` is the marginal band of these poles ([`closed_loop_poles`]).
+pub fn score(movable: &[Complex64], tol_per_s: f64, criterion: Criterion) -> f64 {
+    let m = measures(movable, tol_per_s);
     // A design must keep every measured pole at least DESIGN_MARGIN_PER_S left of the
     // imaginary axis: one closer (or across) scores below every design that does, so that no
     // optimum sits on the stability boundary (where the printed, rounded design is unstable).
@@ -324,22 +332,21 @@ pub fn score(movable: &[Complex64], criterion: Criterion) -> f64 {
     }
 }
 
-/// `ζ = −Re λ/|λ|`, and 0 for a marginal pole (`|Re λ| ≤ MARGINAL_TOL`: it neither decays nor
+/// `ζ = −Re λ/|λ|`, and 0 for a marginal pole (`|Re λ| ≤ tol_per_s`: it neither decays nor
 /// grows, whatever the rounding of its real part).
-fn damping(p: Complex64) -> f64 {
-    if p.re.abs() <= MARGINAL_TOL {
+fn damping(p: Complex64, tol_per_s: f64) -> f64 {
+    if p.re.abs() <= tol_per_s {
         0.0
     } else {
         -p.re / p.norm()
     }
 }
 
-/// The closed-loop poles of `lp` with compensator `c` (eigenvalues of the closed-loop `A`).
-pub fn closed_loop_poles(lp: &Loop, c: &Compensator) -> Result<Vec<Complex64>, DesignError> {
-    Ok(lp
-        .with_compensator(c.clone())
-        .closed_loop_for_poles()?
-        .poles()?)
+/// The closed-loop poles of `lp` with compensator `c` (eigenvalues of the closed-loop `A`)
+/// and their marginal band, 1/s ([`marginal_tol`] of the matrix's rounding floor).
+pub fn closed_loop_poles(lp: &Loop, c: &Compensator) -> Result<(Vec<Complex64>, f64), DesignError> {
+    let cl = lp.with_compensator(c.clone()).closed_loop_for_poles()?;
+    Ok((cl.poles()?, marginal_tol(cl.pole_noise_floor())))
 }
 
 /// Evaluates a design completely: the full closed loop's poles, the verdict and the analysis'
@@ -352,11 +359,14 @@ pub fn evaluate(
 ) -> Result<DesignEvaluation, DesignError> {
     let designed = lp.with_compensator(c.clone());
     let closed: ClosedLoop = designed.closed_loop_analysis()?;
-    let movable = closed_loop_poles(&split.reduced, c)?;
-    let m = measures(&movable);
+    let (movable, movable_tol) = closed_loop_poles(&split.reduced, c)?;
+    let m = measures(&movable, movable_tol);
+    // The modes are classified with the full closed loop's band (the verdict's), which the
+    // reduced loop's is never wider than by more than rounding.
+    let tol = closed.marginal_tol_per_s.max(movable_tol);
     let report = |p: Complex64, structural: bool| ModeReport {
         info: ModeInfo::of(p),
-        stability: Stability::of(p),
+        stability: Stability::of(p, tol),
         oscillatory: p.im != 0.0,
         structural,
         slow: p.norm() < SLOW_MODE_RATE,
@@ -380,7 +390,7 @@ pub fn evaluate(
     };
     // The verdict is taken from the full closed loop's poles (the analysis), the structural
     // counts from the split; both sets are the same eigenvalues up to rounding.
-    let verdict = match Verdict::of_poles(&closed.closed_loop_poles, |_| false) {
+    let verdict = match Verdict::of_poles(&closed.closed_loop_poles, tol, |_| false) {
         Verdict::Unstable { unstable, .. } => Verdict::Unstable {
             unstable,
             structural: count(Stability::Unstable),
@@ -396,7 +406,7 @@ pub fn evaluate(
         root_locus_gain: designed.root_locus_gain(),
         movable_modes_stable: movable
             .iter()
-            .all(|p| Stability::of(*p) == Stability::Stable),
+            .all(|p| Stability::of(*p, tol) == Stability::Stable),
         closed_loop_poles: closed.closed_loop_poles,
         modes,
         oscillatory_damping: m.oscillatory,
@@ -417,9 +427,10 @@ mod tests {
     fn verdict_counts_every_pole_and_reads_the_same_everywhere() {
         let z = |re: f64, im: f64| Complex64::new(re, im);
         let stable = [z(-1.0, 2.0), z(-1.0, -2.0), z(-0.5, 0.0)];
-        assert_eq!(Verdict::of_poles(&stable, |_| false), Verdict::Stable);
+        let tol = crate::analysis::MARGINAL_TOL;
+        assert_eq!(Verdict::of_poles(&stable, tol, |_| false), Verdict::Stable);
         let marginal = [z(-1.0, 0.0), z(0.0, 0.0), z(0.0, 0.0)];
-        let v = Verdict::of_poles(&marginal, |p| p.re == 0.0);
+        let v = Verdict::of_poles(&marginal, tol, |p| p.re == 0.0);
         assert_eq!(
             v,
             Verdict::Marginal {
@@ -433,7 +444,7 @@ mod tests {
         );
         // One unstable pole outweighs the marginal ones.
         let unstable = [z(0.0, 0.0), z(4.88e-4, 0.0), z(-1.0, 0.0)];
-        let v = Verdict::of_poles(&unstable, |_| false);
+        let v = Verdict::of_poles(&unstable, tol, |_| false);
         assert_eq!(
             v.to_string(),
             "unstable: 1 pole in the right half-plane (0 structural)"

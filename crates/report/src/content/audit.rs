@@ -28,7 +28,7 @@ fn model_label(m: ModelId) -> &'static str {
 pub fn audit_section(a: &ScenarioAnalysis, p: &PublishedAudit) -> Result<Section, ReportError> {
     let mut s = Section::new(2, "part-2", "Part 2 — Audit");
     s.paragraph(
-        "Conventions (dualspin everywhere): stability axes Z_S to nadir, Y_S the orbit normal and spin axis, X_S = Y_S × Z_S; states x = [p q r φ θ ψ] (rad/s, rad), inputs [δe (V), δn (rad/s)]. A loop feeds one sensed state y back into the armature voltage: negative feedback δe = δe_ref − C(s)·y, positive δe = δe_ref + C(s)·y; its root locus 1 + k·C0(s)·G(s) = 0 sits at k = K (negative) or k = −K (positive). A closed-loop pole is unstable when Re λ > 1e-12 1/s and marginal when |Re λ| ≤ 1e-12 1/s (design::analysis::MARGINAL_TOL).",
+        "Conventions (dualspin everywhere): stability axes Z_S to nadir, Y_S the orbit normal and spin axis, X_S = Y_S × Z_S; states x = [p q r φ θ ψ] (rad/s, rad), inputs [δe (V), δn (rad/s)]. A loop feeds one sensed state y back into the armature voltage: negative feedback δe = δe_ref − C(s)·y, positive δe = δe_ref + C(s)·y; its root locus 1 + k·C0(s)·G(s) = 0 sits at k = K (negative) or k = −K (positive). A closed-loop pole is unstable when Re λ > tol and marginal when |Re λ| ≤ tol, with tol = max(1e-12 1/s, n²·ε·‖A‖_F) the rounding floor of the balanced closed-loop matrix (design::analysis::marginal_tol; 1e-12 1/s for every loop of the paper).",
     );
     let mut rows = Vec::new();
     for f in &p.findings {

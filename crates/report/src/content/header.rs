@@ -80,7 +80,7 @@ pub fn header(sc: &Scenario, quick: bool, integrators: &[String]) -> Vec<(String
     h.push((
         "tolerances".into(),
         format!(
-            "marginal pole |Re λ| ≤ {:e} 1/s; PBH rank tolerance {:e}; near pole–zero cancellation {:.2e} relative; root locus step ≤ {} of the view, turn ≤ {}°; fast modes |s| > {} rad/s",
+            "marginal pole |Re λ| ≤ max({:e}, n²·ε·‖A‖_F of the balanced closed loop) 1/s; PBH rank tolerance {:e}; near pole–zero cancellation {:.2e} relative; root locus step ≤ {} of the view, turn ≤ {}°; fast modes |s| > {} rad/s",
             design::analysis::MARGINAL_TOL,
             lti::PBH_DEFAULT_TOL,
             rl.cancellation_rel_tol,
