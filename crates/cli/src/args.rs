@@ -492,9 +492,20 @@ pub struct CampaignArgs {
     /// Nominal eccentricity (default: the scenario's).
     #[arg(long, allow_negative_numbers = true)]
     pub e: Option<f64>,
-    /// Nominal inclination, deg (default: the scenario's).
+    /// Nominal inclination, deg (default: the scenario's; with --system, the orbit preset's).
     #[arg(long = "i-deg", allow_negative_numbers = true)]
     pub i_deg: Option<f64>,
+    /// Fly the complete attitude stability system (despin controller designed on the nominal
+    /// vehicle, thrusters, ANC, spin-axis control) instead of one loop; --loop, --design and
+    /// --dt are then not used. The span (--orbits) must exceed [system.evaluation] transient_s.
+    #[arg(long)]
+    pub system: bool,
+    /// The orbit preset of --system: paper, e02 or molniya [default: paper].
+    #[arg(long, value_enum, requires = "system")]
+    pub orbit: Option<OrbitPreset>,
+    /// The fault of --system at [system.faults] at_s [default: none].
+    #[arg(long, value_enum, requires = "system")]
+    pub fault: Option<Fault>,
 }
 
 /// `dualspin montecarlo run`.

@@ -75,7 +75,8 @@ pub mod prelude {
     pub use design::system::{DespinDesign, DespinSpec, Requirements, design_despin};
     pub use model::nonlinear::Thrusters;
     pub use scenario::{Fault, OrbitPreset, SystemSpec};
-    pub use sim::system::{SystemCase, SystemResult, run_system};
+    pub use sim::system::{SystemCase, SystemResult};
+    pub use sim::{SystemOverrides, SystemStudy};
 }
 
 /// Any dualspin error: one variant per library crate, each converted by `?`. Every message

@@ -14,6 +14,25 @@
 //! the scenario's orbit), the scenario's mean anomaly at epoch, the `[montecarlo]` sensor noise
 //! (default 0) and zero sensor bias and initial offsets.
 //!
+//! # The attitude system
+//! With [`CampaignSpec::system`] set, each case is instead a flight of the complete attitude
+//! stability system ([`sim::Study::system`]: despin controller, thrusters, ANC, spin-axis
+//! control; RK4 at `[system.evaluation] step_s`) in the chosen orbit preset with the chosen
+//! fault, over `orbits` of the preset's periods (longer than `[system.evaluation]
+//! transient_s`: the pointing is measured after it), no sample kept. The despin controller is
+//! designed once, on the nominal vehicle (`design::system::design_despin`), and flown on every
+//! dispersed one. Nominal values there: the preset's e, i (or `--e`/`--i-deg`) and mean anomaly
+//! (0), the `[system.thrusters]` misalignment and impulse error (`impulse_scale − 1`), the
+//! `[system.evaluation]` start; the sensor errors are `[system.sensors]`' with the noise seed
+//! drawn from (seed, k) ([`crate::sample::noise_key`]). Its metrics: N–S and E–W pointing after
+//! the transient, the 1/e damping time of p, the largest nutation angle and |δe|, and the
+//! thruster impulse (the only campaigns whose impulse is not 0). `loop_id`, `design` and `dt_s`
+//! are not used (the flight's step is the system's).
+//!
+//! A dispersion that does not exist in what is flown is refused when the campaign is built,
+//! naming the field: the thruster parameters in a loop campaign, the loop sensor's bias and
+//! noise (and a non-zero `[montecarlo] sensor_noise_sigma`) in a system campaign.
+//!
 //! Initial nutation ν: the roll rate p₀ = tan(ν)·h/J_x with h = I_S(Ω_R0 + n0) + I_Y·n0 the spin
 //! axis momentum, so the transverse momentum J_x p₀ makes the angle ν (the product of inertia
 //! I_YZ's share of the transverse momentum, 3 % for Palapa B2R, neglected).
@@ -21,12 +40,14 @@
 use crate::MonteCarloError;
 use crate::sample::{deviations, noise_key};
 use design::Compensator;
-use model::params::PhysicalParams;
+use design::system::DespinDesign;
+use model::nonlinear::Thrusters;
+use model::params::{ParamValues, PhysicalParams};
 use model::states::CONSISTENT_STATES;
-use scenario::{Dispersed, LoopId, ModelId, Scenario};
-use serde::Serialize;
+use scenario::{Dispersed, Fault, LoopId, ModelId, OrbitPreset, OrbitSpec, Scenario};
+use serde::{Deserialize, Serialize};
 use sim::nonlinear::Sensor;
-use sim::{Overrides, Span, Study};
+use sim::{Overrides, Span, Study, SystemOverrides};
 
 lti::choice! {
     /// Which compensator the campaign flies.
@@ -59,8 +80,17 @@ pub const MAX_ORBITS: f64 = 100.0;
 /// for the peak-refined metrics; the integrator's own steps are unaffected.
 pub const DEFAULT_DT_S: f64 = 0.1;
 
+/// The attitude system's orbit and fault, for a campaign that flies it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SystemTarget {
+    /// The orbit preset.
+    pub orbit: OrbitPreset,
+    /// The fault, at `[system.faults] at_s`.
+    pub fault: Fault,
+}
+
 /// What defines a campaign (every field is in the result files' fingerprint).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CampaignSpec {
     /// The loop flown.
     pub loop_id: LoopId,
@@ -78,6 +108,10 @@ pub struct CampaignSpec {
     pub e: Option<f64>,
     /// Nominal inclination, deg (`None`: the scenario's).
     pub i_deg: Option<f64>,
+    /// Fly the complete attitude system instead of one loop (module docs); absent from the
+    /// fingerprint when `None`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub system: Option<SystemTarget>,
 }
 
 /// The metrics of one case (NaN where not measured: rejected cases, failed runs, or a nutation
@@ -96,7 +130,7 @@ pub struct CaseMetrics {
     pub nutation_angle_max_deg: f64,
     /// Largest |δe|, V.
     pub peak_voltage_v: f64,
-    /// Thruster impulse spent, N s (0: the nonlinear model has no thrusters yet).
+    /// Thruster impulse spent, N s (0 for a loop: only the attitude system has thrusters).
     pub thruster_impulse_n_s: f64,
     /// Diverged (by the metrics' rules, or a failed run).
     pub diverged: bool,
@@ -136,9 +170,36 @@ pub struct CaseRecord {
 pub struct Campaign {
     spec: CampaignSpec,
     scenario: Scenario,
-    compensator: Compensator,
+    /// The loop's compensator (a loop campaign).
+    compensator: Option<Compensator>,
+    /// The despin design flown, for a system campaign.
+    despin: Option<DespinDesign>,
     nominal_e: f64,
     nominal_i_deg: f64,
+    nominal_mean_anomaly_deg: f64,
+    /// The nominal orbit's period, s (the perigee check).
+    nominal_period_s: f64,
+}
+
+/// Case k's vehicle, orbit, sensor, thrusters and start as drawn (nominal + deviations),
+/// before the physical checks ([`Campaign::draw`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Draw {
+    /// The physical parameters' values.
+    pub values: ParamValues,
+    /// The orbit (e, i, mean anomaly at epoch are the drawn ones; for a system campaign the
+    /// period is the preset's).
+    pub orbit: OrbitSpec,
+    /// The loop's sensor (loop campaigns).
+    pub sensor: Sensor,
+    /// The thrusters (system campaigns; the scenario's `[system.thrusters]` otherwise).
+    pub thrusters: Thrusters,
+    /// Initial nutation angle, deg (added to the start).
+    pub nutation_deg: f64,
+    /// Initial roll, pitch, yaw, deg (added to the start).
+    pub attitude_deg: [f64; 3],
+    /// The value of each dispersed parameter, in the spec's order.
+    pub used: Vec<f64>,
 }
 
 fn invalid(
@@ -172,6 +233,10 @@ impl Campaign {
                 spec.orbits,
             ));
         }
+        applicable(scenario, spec.system.is_some())?;
+        if let Some(target) = spec.system {
+            return Self::new_system(scenario, spec, target);
+        }
         let compensator = match spec.design {
             DesignChoice::Paper => scenario.loops.of(spec.loop_id).compensator.clone(),
             DesignChoice::Tuned => tuned(scenario, spec.loop_id)?,
@@ -181,9 +246,12 @@ impl Campaign {
         let campaign = Self {
             spec,
             scenario: scenario.clone(),
-            compensator,
+            compensator: Some(compensator),
+            despin: None,
             nominal_e,
             nominal_i_deg,
+            nominal_mean_anomaly_deg: scenario.orbit.mean_anomaly_deg,
+            nominal_period_s: scenario.orbit.period_s,
         };
         // The nominal case must build: this checks e, i, the step and the loop once, named.
         Study::new(
@@ -217,6 +285,66 @@ impl Campaign {
         Ok(campaign)
     }
 
+    /// A campaign of the attitude system (module docs): the nominal flight built once (which
+    /// checks e, i and the span, named as the flags), its despin design kept.
+    fn new_system(
+        scenario: &Scenario,
+        spec: CampaignSpec,
+        target: SystemTarget,
+    ) -> Result<Self, MonteCarloError> {
+        let base = target.orbit.orbit()?;
+        let nominal = Study::system(
+            scenario,
+            &SystemOverrides {
+                orbit: Some(target.orbit),
+                fault: Some(target.fault),
+                span: Some(Span::Orbits(spec.orbits)),
+                e: spec.e,
+                i_deg: spec.i_deg,
+                ..SystemOverrides::default()
+            },
+        )
+        .map_err(|e| match e {
+            sim::SimError::InvalidOverride {
+                field,
+                expected,
+                found,
+            } => invalid(
+                match field {
+                    "e" => "--e",
+                    "i_deg" => "--i-deg",
+                    _ => "--orbits",
+                },
+                expected,
+                found,
+            ),
+            other => other.into(),
+        })?;
+        let transient_s = scenario.system.evaluation.transient_s;
+        if nominal.duration_s() <= transient_s {
+            return Err(invalid(
+                "--orbits",
+                format!(
+                    "a span longer than [system.evaluation] transient_s = {transient_s} s (the \
+                     pointing is measured after it; one {} orbit is {} s)",
+                    target.orbit,
+                    base.period_s()
+                ),
+                format!("{} orbits = {} s", spec.orbits, nominal.duration_s()),
+            ));
+        }
+        Ok(Self {
+            nominal_e: spec.e.unwrap_or(base.eccentricity()),
+            nominal_i_deg: spec.i_deg.unwrap_or(target.orbit.inclination_deg()),
+            nominal_mean_anomaly_deg: base.mean_anomaly_at_epoch_rad().to_degrees(),
+            nominal_period_s: base.period_s(),
+            despin: Some(nominal.design().clone()),
+            compensator: None,
+            scenario: scenario.clone(),
+            spec,
+        })
+    }
+
     /// The spec.
     pub fn spec(&self) -> &CampaignSpec {
         &self.spec
@@ -227,9 +355,31 @@ impl Campaign {
         &self.scenario
     }
 
-    /// The compensator flown.
-    pub fn compensator(&self) -> &Compensator {
-        &self.compensator
+    /// The compensator flown (a loop campaign).
+    pub fn compensator(&self) -> Option<&Compensator> {
+        self.compensator.as_ref()
+    }
+
+    /// The despin design flown (a system campaign).
+    pub fn despin(&self) -> Option<&DespinDesign> {
+        self.despin.as_ref()
+    }
+
+    /// What the controller flown is, for the fingerprint: the loop's compensator, or the despin
+    /// design's gains, zero, pole and nutation frequency.
+    pub fn controller(&self) -> String {
+        match &self.despin {
+            None => format!("{:?}", self.compensator.as_ref().expect("a loop campaign")),
+            Some(d) => format!(
+                "despin K_theta {:e} z {:e} p {:e} K_n {:e} w_n {:e} zeta_f {:e}",
+                d.pitch_gain_v_per_rad,
+                d.pitch_zero_rad_s,
+                d.pitch_pole_rad_s,
+                d.dande_gain,
+                d.nutation_rad_s,
+                d.spec.dande_filter_damping
+            ),
+        }
     }
 
     /// The dispersed parameters, in the order of the cases' values.
@@ -255,27 +405,31 @@ impl Campaign {
             span: Some(Span::Orbits(self.spec.orbits)),
             dt_s: Some(self.spec.dt_s),
             model: Some(ModelId::Nonlinear),
-            compensator: Some(self.compensator.clone()),
+            compensator: self.compensator.clone(),
             sensor: Some(sensor),
             initial_offset: Some(initial_offset),
             ..Overrides::default()
         }
     }
 
-    /// Case k: drawn, checked, and run unless rejected (module docs).
-    pub fn case(&self, k: u64) -> CaseRecord {
+    /// Case k's parameters as drawn from (seed, k) (module docs), before any check.
+    pub fn draw(&self, k: u64) -> Draw {
         let mc = &self.scenario.montecarlo;
         let seed = self.spec.seed;
         let mut values = *self.scenario.spacecraft.physical.values();
         let mut orbit = self.scenario.orbit;
         orbit.e = self.nominal_e;
         orbit.i_deg = self.nominal_i_deg;
+        orbit.mean_anomaly_deg = self.nominal_mean_anomaly_deg;
+        orbit.period_s = self.nominal_period_s;
         let mut sensor = Sensor {
             bias: 0.0,
             noise_sigma: mc.sensor_noise_sigma,
             noise_step_s: mc.sensor_noise_step_s,
             noise_key: noise_key(seed, k),
         };
+        let mut thrusters = self.scenario.system.thrusters;
+        let mut impulse_error = thrusters.impulse_scale - 1.0;
         let (mut nutation_deg, mut attitude_deg) = (0.0, [0.0; 3]);
         let devs = deviations(mc, seed, k);
         let mut used = Vec::with_capacity(devs.len());
@@ -299,63 +453,122 @@ impl Campaign {
                 Dispersed::E => &mut orbit.e,
                 Dispersed::IDeg => &mut orbit.i_deg,
                 Dispersed::MeanAnomalyDeg => &mut orbit.mean_anomaly_deg,
+                Dispersed::ThrusterMisalignmentDeg => &mut thrusters.misalignment_deg,
+                Dispersed::ThrusterImpulseError => &mut impulse_error,
             };
             *target += delta;
             used.push(*target);
         }
+        thrusters.impulse_scale = 1.0 + impulse_error;
+        Draw {
+            values,
+            orbit,
+            sensor,
+            thrusters,
+            nutation_deg,
+            attitude_deg,
+            used,
+        }
+    }
+
+    /// Case k: drawn, checked, and run unless rejected (module docs).
+    pub fn case(&self, k: u64) -> CaseRecord {
+        let draw = self.draw(k);
         let record = |status, reason: String, metrics| CaseRecord {
             k,
             status,
             reason,
-            values: used.clone(),
+            values: draw.used.clone(),
             metrics,
         };
         let reject = |reason: String| record(Status::Rejected, reason, CaseMetrics::NONE);
-        if let Some(reason) = unphysical(&values, &orbit, &sensor, nutation_deg) {
+        let failed = |reason: String| {
+            record(
+                Status::Failed,
+                reason,
+                CaseMetrics {
+                    diverged: true,
+                    ..CaseMetrics::NONE
+                },
+            )
+        };
+        let (values, orbit) = (&draw.values, &draw.orbit);
+        if let Some(reason) = unphysical(values, orbit, &draw.sensor, draw.nutation_deg) {
             return reject(reason);
+        }
+        if self.despin.is_some()
+            && let Err(e) = draw.thrusters.validate()
+        {
+            return reject(format!("thrusters: {e}"));
         }
         let mut scenario = self.scenario.clone();
         scenario.orbit.mean_anomaly_deg = orbit.mean_anomaly_deg;
-        scenario.spacecraft.physical = match PhysicalParams::new(values) {
+        scenario.spacecraft.physical = match PhysicalParams::new(*values) {
             Ok(p) => p,
             Err(e) => return reject(format!("physical parameters: {e}")),
         };
         // The perigee first, by its own count (the scenario's orbit check refuses it too).
-        let n = std::f64::consts::TAU / scenario.orbit.period_s;
+        let n = std::f64::consts::TAU / orbit.period_s;
         let perigee_km = (orbit::EARTH_MU_KM3_S2 / (n * n)).cbrt() * (1.0 - orbit.e);
-        if (0.0..1.0).contains(&orbit.e) && perigee_km <= orbit::EARTH_EQUATORIAL_RADIUS_KM {
+        if perigee_km <= orbit::EARTH_EQUATORIAL_RADIUS_KM {
             return reject(format!(
                 "perigee below the surface: radius {perigee_km:.1} km under {} km",
                 orbit::EARTH_EQUATORIAL_RADIUS_KM
             ));
         }
-        if let Err(e) = scenario.orbit_at(orbit.e, orbit.i_deg) {
-            return reject(format!("orbit: {e}"));
-        }
         let h = values.is_rotor_kgm2
             * (values.rotor_rate_rel_platform_rad_s + values.mean_motion_rad_s)
             + values.iy_platform_kgm2 * values.mean_motion_rad_s;
         let mut offset = [0.0; CONSISTENT_STATES];
-        offset[model::states::P] = nutation_deg.to_radians().tan() * h / values.jx_kgm2;
-        offset[model::states::PHI] = attitude_deg[0].to_radians();
-        offset[model::states::THETA] = attitude_deg[1].to_radians();
-        offset[model::states::PSI] = attitude_deg[2].to_radians();
+        offset[model::states::P] = draw.nutation_deg.to_radians().tan() * h / values.jx_kgm2;
+        offset[model::states::PHI] = draw.attitude_deg[0].to_radians();
+        offset[model::states::THETA] = draw.attitude_deg[1].to_radians();
+        offset[model::states::PSI] = draw.attitude_deg[2].to_radians();
+        if let (Some(design), Some(target)) = (&self.despin, self.spec.system) {
+            scenario.system.thrusters = draw.thrusters;
+            scenario.system.sensors.seed = noise_key(self.spec.seed, k).word(0);
+            let study = match Study::system(
+                &scenario,
+                &SystemOverrides {
+                    orbit: Some(target.orbit),
+                    fault: Some(target.fault),
+                    span: Some(Span::Orbits(self.spec.orbits)),
+                    e: Some(orbit.e),
+                    i_deg: Some(orbit.i_deg),
+                    mean_anomaly_deg: Some(orbit.mean_anomaly_deg),
+                    design: Some(design.clone()),
+                    initial_offset: Some(offset),
+                },
+            ) {
+                Ok(s) => s,
+                Err(e) => return failed(format!("building the flight: {e}")),
+            };
+            let r = study.run_summary();
+            return record(
+                Status::Ok,
+                String::new(),
+                CaseMetrics {
+                    ns_deg: r.pointing.ns_after_transient_max_abs_deg,
+                    ew_deg: r.pointing.ew_after_transient_max_abs_deg,
+                    within_budget: r.pointing.within_budget_after_transient && !r.diverged,
+                    nutation_damping_time_s: r.nutation.damping_time_1e_s.unwrap_or(f64::NAN),
+                    nutation_angle_max_deg: r.nutation.max_deg,
+                    peak_voltage_v: r.max_abs_delta_e_v,
+                    thruster_impulse_n_s: r.thrusters.impulse_n_s,
+                    diverged: r.diverged,
+                },
+            );
+        }
+        if let Err(e) = scenario.orbit_at(orbit.e, orbit.i_deg) {
+            return reject(format!("orbit: {e}"));
+        }
         let study = match Study::new(
             &scenario,
             self.spec.loop_id,
-            &self.overrides(orbit.e, orbit.i_deg, sensor, offset),
+            &self.overrides(orbit.e, orbit.i_deg, draw.sensor, offset),
         ) {
             Ok(s) => s,
-            Err(e) => {
-                return record(
-                    Status::Failed,
-                    format!("building the run: {e}"),
-                    CaseMetrics {
-                        diverged: true,
-                        ..CaseMetrics::NONE
-                    },
-                );
-            }
+            Err(e) => return failed(format!("building the run: {e}")),
         };
         match study.run_summary().expect("a nonlinear study") {
             Ok(s) => record(
@@ -372,21 +585,52 @@ impl Campaign {
                     diverged: s.diverged,
                 },
             ),
-            Err(e) => record(
-                Status::Failed,
-                e.to_string(),
-                CaseMetrics {
-                    diverged: true,
-                    ..CaseMetrics::NONE
-                },
-            ),
+            Err(e) => failed(e.to_string()),
         }
     }
 }
 
+/// Refuses a dispersion that does not exist in what the campaign flies (module docs).
+fn applicable(scenario: &Scenario, system: bool) -> Result<(), MonteCarloError> {
+    let mc = &scenario.montecarlo;
+    for d in &mc.dispersions {
+        let field = format!("montecarlo.dispersions.{}", d.parameter);
+        match d.parameter {
+            Dispersed::ThrusterMisalignmentDeg | Dispersed::ThrusterImpulseError if !system => {
+                return Err(MonteCarloError::Dispersion {
+                    field,
+                    expected: "no thruster dispersion in a loop campaign (the loops have no \
+                               thrusters): fly the attitude system (--system) or remove it"
+                        .into(),
+                });
+            }
+            Dispersed::SensorBias | Dispersed::SensorNoiseSigma if system => {
+                return Err(MonteCarloError::Dispersion {
+                    field,
+                    expected: "no loop-sensor dispersion in a system campaign (the system's \
+                               sensors are [system.sensors]): remove it or run a loop campaign"
+                        .into(),
+                });
+            }
+            _ => {}
+        }
+    }
+    if system && mc.sensor_noise_sigma != 0.0 {
+        return Err(MonteCarloError::Dispersion {
+            field: "montecarlo.sensor_noise_sigma".into(),
+            expected: format!(
+                "0 in a system campaign (found {}; the system's sensor noise is \
+                 [system.sensors] earth_noise_deg and rate_noise_rad_s)",
+                mc.sensor_noise_sigma
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// The first physical check a drawn case fails (module docs of [`crate::sample`]), or `None`.
 fn unphysical(
-    v: &model::params::ParamValues,
+    v: &ParamValues,
     orbit: &scenario::OrbitSpec,
     sensor: &Sensor,
     nutation_deg: f64,

@@ -14,6 +14,14 @@ pub enum MonteCarloError {
         /// What was found.
         found: String,
     },
+    /// A dispersion of the scenario's `[montecarlo]` section does not apply to this campaign.
+    #[error("{field}: expected {expected}")]
+    Dispersion {
+        /// The scenario field (`montecarlo.dispersions.<parameter>`).
+        field: String,
+        /// What was expected, and how to fix it.
+        expected: String,
+    },
     /// A result file could not be read, written or understood.
     #[error("{path}: {reason}")]
     File {

@@ -48,7 +48,7 @@ pub fn fingerprint(campaign: &Campaign) -> String {
         "dualspin": env!("CARGO_PKG_VERSION"),
         "campaign": campaign.spec(),
         "parameters": campaign.parameters().iter().map(|p| p.name()).collect::<Vec<_>>(),
-        "compensator": format!("{:?}", campaign.compensator()),
+        "compensator": campaign.controller(),
         "scenario_digest": format!("{:016x}", fnv1a(scenario.as_bytes())),
     })
     .to_string()

@@ -26,7 +26,8 @@ pub mod stats;
 pub mod table;
 
 pub use campaign::{
-    Campaign, CampaignSpec, CaseMetrics, CaseRecord, DesignChoice, MAX_CASES, Status,
+    Campaign, CampaignSpec, CaseMetrics, CaseRecord, DesignChoice, Draw, MAX_CASES, Status,
+    SystemTarget,
 };
 pub use error::MonteCarloError;
 pub use execute::{ShardOutcome, run_shard};

@@ -34,6 +34,7 @@ fn campaign(cases: u64) -> Campaign {
         dt_s: 0.1,
         e: None,
         i_deg: None,
+        system: None,
     };
     Campaign::new(&sc, spec).expect("valid campaign")
 }
@@ -239,6 +240,7 @@ fn sensor_noise_and_bias_are_seeded_per_case_and_reach_the_loop() {
         dt_s: 0.1,
         e: None,
         i_deg: None,
+        system: None,
     };
     let with = |extra: &str| {
         let sc = Scenario::from_toml(&format!("{}\n{extra}", scenario::DEFAULT_TOML)).unwrap();

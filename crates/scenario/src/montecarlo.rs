@@ -16,10 +16,16 @@
 //! * `truncated_normal`: N(mean, sigma²) restricted to [lo, hi] (drawn by rejection), lo < hi,
 //!   and the interval must hold at least [`MIN_TRUNCATED_MASS`] of the normal's probability.
 //!
+//! The loop campaigns and the attitude-system campaigns (`montecarlo run --system`) read the
+//! same section; the thruster parameters exist only in the system (a loop campaign refuses
+//! them), the sensor parameters only in the loops (the system's sensors are `[system.sensors]`,
+//! its noise drawn per case from (seed, k)).
+//!
 //! Sampling, the physical checks of a drawn case and the runs live in the `montecarlo` crate;
 //! this module only reads and validates the section. Adding a dispersed parameter is one line
-//! in [`Dispersed`] (plus the line of the `montecarlo` crate's `apply` that the compiler asks
-//! for).
+//! at the end of [`Dispersed`] (the end: a parameter's random stream is keyed by its index,
+//! so earlier parameters keep their draws), plus the line of the `montecarlo` crate's
+//! `Campaign::draw` that the compiler asks for.
 
 use crate::ScenarioError;
 use crate::reader::Section;
@@ -62,8 +68,18 @@ lti::choice! {
         E = "e",
         /// Orbit inclination, deg (nominal: the run's i).
         IDeg = "i_deg",
-        /// Mean anomaly at epoch t = 0, deg (nominal: `[orbit] mean_anomaly_deg`).
+        /// Mean anomaly at epoch t = 0, deg (nominal: `[orbit] mean_anomaly_deg`; for the
+        /// attitude system, the orbit preset's, 0).
         MeanAnomalyDeg = "mean_anomaly_deg",
+        /// Thrust misalignment δ of the rotor's thrusters towards the tangential direction, deg
+        /// (nominal: `[system.thrusters] misalignment_deg`): the transverse torque is scaled by
+        /// cos δ and the rotor gets the axial torque F l sin δ (`model::nonlinear::thrusters`).
+        /// Attitude-system campaigns only; a case beyond ±10° is rejected.
+        ThrusterMisalignmentDeg = "thruster_misalignment_deg",
+        /// Relative impulse error ε of the thrusters: the thrust delivered is F (1 + ε)
+        /// (nominal: `[system.thrusters] impulse_scale` − 1). Attitude-system campaigns only; a
+        /// case with 1 + ε outside (0, 2] is rejected.
+        ThrusterImpulseError = "thruster_impulse_error",
     }
 }
 

@@ -24,6 +24,14 @@ lti::choice! {
 }
 
 impl OrbitPreset {
+    /// The inclination, deg (30° for `paper` and `e02`, 63.4° for `molniya`).
+    pub fn inclination_deg(self) -> f64 {
+        match self {
+            OrbitPreset::Paper | OrbitPreset::E02 => 30.0,
+            OrbitPreset::Molniya => 63.4,
+        }
+    }
+
     /// The orbit (RAAN 0, the run starting at perigee).
     pub fn orbit(self) -> Result<Orbit, ScenarioError> {
         let deg = f64::to_radians;
@@ -31,7 +39,7 @@ impl OrbitPreset {
             OrbitPreset::Paper => Orbit::from_period(
                 model::paper::ORBIT_PERIOD_S,
                 0.2,
-                deg(30.0),
+                deg(self.inclination_deg()),
                 0.0,
                 0.0,
                 AnomalyAtEpoch::Mean(0.0),
@@ -39,7 +47,7 @@ impl OrbitPreset {
             OrbitPreset::E02 => Orbit::from_semi_major_axis(
                 8750.0,
                 0.2,
-                deg(30.0),
+                deg(self.inclination_deg()),
                 0.0,
                 0.0,
                 AnomalyAtEpoch::Mean(0.0),
@@ -47,7 +55,7 @@ impl OrbitPreset {
             OrbitPreset::Molniya => Orbit::from_period(
                 43_082.0,
                 0.74,
-                deg(63.4),
+                deg(self.inclination_deg()),
                 0.0,
                 deg(270.0),
                 AnomalyAtEpoch::Mean(0.0),

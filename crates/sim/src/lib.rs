@@ -14,4 +14,5 @@ pub mod system;
 pub mod trend;
 
 pub use error::SimError;
+pub use study::system::{SystemOverrides, SystemStudy};
 pub use study::{InitialKind, IntegratorKind, Overrides, Span, Study, StudyResult};

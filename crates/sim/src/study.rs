@@ -10,13 +10,17 @@
 //! * `nonlinear`: the nonlinear platform–rotor closed loop ([`crate::nonlinear::report::run_nonlinear_report`]), side by
 //!   side with its linear twin (the same loop on the physical model, same frame and settings).
 //!
-//! `dualspin simulate`, `sweep` and the report build their runs here and nowhere else.
+//! `dualspin simulate`, `sweep` and the report build their runs here and nowhere else. The
+//! complete attitude stability system's flights are built here too: [`Study::system`]
+//! ([`system`]: `simulate --system` and the Monte Carlo of the system).
 //!
 //! Defaults (an override left `None`): e and i from the scenario's orbit; the scenario's
 //! duration, step and input; model `paper_eq6` (the paper's simulation model, Eq. 6 with its
 //! time-varying terms); frame `equatorial`; integrator `auto`; DOP853 tolerances
 //! [`DEFAULT_RTOL`]/[`DEFAULT_ATOL`]; Magnus step [`MAGNUS_STEP_S`]; initial state
 //! `equilibrium`.
+
+pub mod system;
 
 use crate::SimError;
 use crate::closed_loop::report::{RunReport, csv_columns, header, header_lines, run_with_metrics};

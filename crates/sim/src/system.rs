@@ -1,5 +1,6 @@
 //! The complete attitude stability system flown on the nonlinear model (docs/attitude-system.md
-//! §4): the despin controller of `design::system` (pitch lead on θ and DANDE on r, realised as
+//! §4); a flight is built and validated by [`crate::Study::system`] ([`crate::study::system`])
+//! and flown here: the despin controller of `design::system` (pitch lead on θ and DANDE on r, realised as
 //! state space), the motor's voltage limit, the rotor-mounted thrusters
 //! (`model::nonlinear::thrusters`) with ANC and spin-axis control, sensor errors and faults.
 //!
@@ -46,11 +47,11 @@
 
 use crate::SimError;
 use crate::integrate::{FixedRk, OdeSystem};
-use crate::metrics::POINTING_BUDGET_DEG;
+use crate::metrics::{AngleTracker, MetricsConfig, POINTING_BUDGET_DEG};
+use crate::study::system::SystemStudy;
 use crate::nonlinear::controller::RealisedCompensator;
 use crate::nonlinear::plant::{OrbitCache, sensed_value};
 use design::SensedState;
-use design::system::DespinDesign;
 use model::nonlinear::attitude::inertial_from_body;
 use model::nonlinear::model::{QUAT, RATE, ROTOR};
 use model::nonlinear::{
@@ -60,7 +61,7 @@ use model::nonlinear::{
 use model::states::{P, PHI, THETA};
 use nalgebra::{Matrix3, SVector, Vector3};
 use orbit::Orbit;
-use scenario::{Fault, OrbitPreset, Scenario, SystemSpec};
+use scenario::{Fault, OrbitPreset, SystemSpec};
 use serde::Serialize;
 
 /// Attitude error beyond which a run is stopped as diverged, degrees (a hundred times the
@@ -136,6 +137,10 @@ pub struct NutationFigures {
     /// Last time before the end of the transient at which the nutation exceeded 2 % of the
     /// initial, s (the 2 % time of the initial nutation; `None`: never below it in the transient).
     pub settling_2pct_s: Option<f64>,
+    /// 1/e decay time of the transverse rate p's envelope from its peak, s (the nutation
+    /// damping time of a loop's run, `crate::nonlinear::summary`; `None`: it did not decay to
+    /// 1/e within the run).
+    pub damping_time_1e_s: Option<f64>,
     /// Max nutation angle after the transient, degrees.
     pub after_transient_max_deg: f64,
     /// Max nutation angle over the run, degrees.
@@ -354,48 +359,19 @@ fn wrap(a: f64) -> f64 {
     }
 }
 
-/// Flies `design` in `case` with the scenario's `[system]` settings.
-pub fn run_system(
-    sc: &Scenario,
-    design: &DespinDesign,
-    case: &SystemCase,
-) -> Result<SystemResult, SimError> {
-    let spec: &SystemSpec = &sc.system;
+/// Flies the validated `study` ([`crate::study::system`]), keeping a sample every
+/// `output_step_s` when `keep_samples`.
+pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
+    let spec: &SystemSpec = &study.spec;
     let ev = &spec.evaluation;
-    let orbit = case_orbit(case.orbit)?;
+    let case = &study.case;
+    let orbit = study.orbit;
     let period_s = orbit.period_s();
-    let duration_s = case.duration_s.unwrap_or(ev.orbits * period_s);
-    if !(duration_s.is_finite() && duration_s > 0.0) {
-        return Err(SimError::InvalidArgument {
-            what: "duration_s",
-            expected: "a finite duration > 0 s",
-            found: duration_s.to_string(),
-        });
-    }
+    let duration_s = study.duration_s;
     let h = ev.step_s;
-    let n_steps = (duration_s / h).round();
-    if n_steps > MAX_STEPS {
-        return Err(SimError::InvalidArgument {
-            what: "duration_s",
-            expected: "at most 1e9 steps of [system.evaluation] step_s",
-            found: format!("{duration_s} s at {h} s"),
-        });
-    }
-    let n_steps = n_steps as u64;
-    let params = sc
-        .spacecraft
-        .physical
-        .with_orbit_period_s(period_s)
-        .map_err(|e| SimError::InvalidArgument {
-            what: "orbit period",
-            expected: "a period the physical parameters accept",
-            found: e.to_string(),
-        })?;
-    let model = NonlinearModel::from_params(&params).map_err(|e| SimError::InvalidArgument {
-        what: "spacecraft.physical",
-        expected: "a motor with back-EMF (k > 0)",
-        found: e.to_string(),
-    })?;
+    let n_steps = study.n_steps;
+    let params = &study.params;
+    let model = &study.model;
     let e0 = model.nominal_voltage_v();
     let limit = spec.motor_voltage_limit_v;
     let th = spec.thrusters;
@@ -405,8 +381,8 @@ pub fn run_system(
         model: model.clone(),
         seq,
         orbit: OrbitCache::new(orbit, frame),
-        pitch: RealisedCompensator::new(&design.pitch)?,
-        dande: RealisedCompensator::new(&design.dande)?,
+        pitch: study.pitch.clone(),
+        dande: study.dande.clone(),
         thrusters: th,
         dande_on: true,
         stuck_delta_e_v: None,
@@ -417,14 +393,8 @@ pub fn run_system(
         r_error_rad_s: 0.0,
         pulse_sign: 0.0,
     };
-    if sys.pitch.order() != 1 || sys.dande.order() != 2 {
-        return Err(SimError::Dimension {
-            what: "despin compensator orders (pitch, DANDE)",
-            expected: 3,
-            found: sys.pitch.order() + sys.dande.order(),
-        });
-    }
-    // Initial state: roll and pitch errors, nutation as a transverse rate p0 = ν0 |H| / J_x.
+    // Initial state: roll and pitch errors, nutation as a transverse rate p0 = ν0 |H| / J_x,
+    // plus the study's offset.
     let jx = params.jx_kgm2();
     let jz = params.jz_kgm2();
     let h_nom =
@@ -433,6 +403,9 @@ pub fn run_system(
     lin[P] = ev.initial_nutation_deg.to_radians() * h_nom / jx;
     lin[PHI] = ev.initial_pointing_deg.to_radians();
     lin[THETA] = ev.initial_pointing_deg.to_radians();
+    for (k, d) in study.initial_offset.iter().enumerate() {
+        lin[k] += d;
+    }
     let mut x = vec![0.0; DIM];
     let o0 = *sys.orbit.at(0.0);
     x[..NONLINEAR_STATES].copy_from_slice(&model.state_from_linear(&lin, &o0, seq));
@@ -447,6 +420,9 @@ pub fn run_system(
     let nutation_of = |pl: &NonlinearState, hb: &Vector3<f64>| {
         (jx * pl[RATE]).hypot(jz * pl[RATE + 2]) / hb.norm()
     };
+    // The transverse rate p's envelope gives the 1/e damping time, as for a loop's run
+    // (crate::nonlinear::summary).
+    let mut p_tracker = AngleTracker::new(MetricsConfig::new(duration_s));
     let mut out = SystemResult {
         case: *case,
         period_s,
@@ -463,6 +439,7 @@ pub fn run_system(
         nutation: NutationFigures {
             initial_deg: 0.0,
             settling_2pct_s: None,
+            damping_time_1e_s: None,
             after_transient_max_deg: 0.0,
             max_deg: 0.0,
         },
@@ -558,7 +535,8 @@ pub fn run_system(
             out.nutation.after_transient_max_deg =
                 out.nutation.after_transient_max_deg.max(deg(nut));
         }
-        if k % sample_every == 0 || k == n_steps {
+        p_tracker.push(t, deg(pl[RATE]));
+        if keep_samples && (k % sample_every == 0 || k == n_steps) {
             out.samples.push(SystemSample {
                 t_s: t,
                 roll_deg: roll,
@@ -668,5 +646,6 @@ pub fn run_system(
     out.thrusters.impulse_n_s = impulse;
     out.thrusters.propellant_kg = th.propellant_kg(impulse);
     out.thrusters.impulse_per_day_n_s = impulse / duration_s * 86_400.0;
-    Ok(out)
+    out.nutation.damping_time_1e_s = p_tracker.finish().damping_time_1e_s;
+    out
 }

@@ -7,21 +7,24 @@ use model::nonlinear::{MotorDrive, NonlinearModel, OrbitSample, Thrusters};
 use nalgebra::{Matrix3, Vector3};
 use scenario::{Fault, ModelId, OrbitPreset, Scenario};
 use sim::integrate::{FixedRk, OdeSystem};
-use sim::system::{SystemCase, SystemResult, run_system};
+use sim::system::SystemResult;
+use sim::{Span, Study, SystemOverrides};
 
 fn fly_with(sc: &Scenario, orbit: OrbitPreset, fault: Fault, duration_s: f64) -> SystemResult {
     let plant = sc.plant(ModelId::Physical).expect("plant");
     let d = design_despin(&plant, &sc.system.despin, &sc.system.requirements).expect("design");
-    run_system(
+    Study::system(
         sc,
-        &d,
-        &SystemCase {
-            orbit,
-            fault,
-            duration_s: Some(duration_s),
+        &SystemOverrides {
+            orbit: Some(orbit),
+            fault: Some(fault),
+            span: Some(Span::Seconds(duration_s)),
+            design: Some(d),
+            ..SystemOverrides::default()
         },
     )
-    .expect("run")
+    .expect("a valid flight")
+    .run()
 }
 
 #[test]

@@ -12,7 +12,8 @@ use crate::output::{out, outln, print_json};
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use montecarlo::merge::{MERGED_FILE, merge_dir};
-use montecarlo::{Campaign, CampaignSpec, Shard, Status, Summary, run_shard};
+use montecarlo::{Campaign, CampaignSpec, Shard, Status, Summary, SystemTarget, run_shard};
+use scenario::{Fault, OrbitPreset};
 use std::io::{IsTerminal, Write};
 use std::path::Path;
 
@@ -37,6 +38,10 @@ fn campaign(a: &CampaignArgs, cases: u64) -> Result<Campaign> {
         dt_s: a.dt,
         e: a.e,
         i_deg: a.i_deg,
+        system: a.system.then(|| SystemTarget {
+            orbit: a.orbit.unwrap_or(OrbitPreset::Paper),
+            fault: a.fault.unwrap_or(Fault::None),
+        }),
     };
     Ok(Campaign::new(&sc, spec)?)
 }
@@ -65,13 +70,15 @@ fn run_cases(a: &MonteCarloRunArgs) -> Result<()> {
     // would panic).
     let _ = writeln!(
         std::io::stderr(),
-        "montecarlo: cases {start}..{end} of {} (shard {}/{}), {} loop ({}), seed {}, {} orbit(s) \
+        "montecarlo: cases {start}..{end} of {} (shard {}/{}), {}, seed {}, {} orbit(s) \
          at dt {} s, {} dispersed parameter(s), {} thread(s) -> {}",
         sp.cases,
         shard.index,
         shard.count,
-        sp.loop_id,
-        sp.design,
+        match sp.system {
+            Some(t) => format!("attitude system ({} orbit, fault {})", t.orbit, t.fault),
+            None => format!("{} loop ({})", sp.loop_id, sp.design),
+        },
         sp.seed,
         sp.orbits,
         sp.dt_s,
@@ -129,28 +136,37 @@ fn sh(s: &str) -> String {
     }
 }
 
-/// The campaign flags of a fingerprint's campaign, for a command line.
-fn campaign_flags(fingerprint: &str, scenario_file: &str) -> String {
-    let v: serde_json::Value = serde_json::from_str(fingerprint).unwrap_or_default();
-    let c = &v["campaign"];
-    let mut f = format!(
-        "--loop {} --design {} --seed {} --orbits {} --dt {}",
-        c["loop_id"].as_str().unwrap_or("lateral"),
-        c["design"].as_str().unwrap_or("tuned"),
-        c["seed"],
-        c["orbits"],
-        c["dt_s"]
-    );
-    if let Some(e) = c["e"].as_f64() {
+/// The command-line flags that define `spec` (with `--scenario` when a file was given).
+fn spec_flags(sp: &CampaignSpec, scenario_file: &str) -> String {
+    let mut f = match sp.system {
+        Some(t) => format!(
+            "--system --orbit {} --fault {} --seed {} --orbits {}",
+            t.orbit, t.fault, sp.seed, sp.orbits
+        ),
+        None => format!(
+            "--loop {} --design {} --seed {} --orbits {} --dt {}",
+            sp.loop_id, sp.design, sp.seed, sp.orbits, sp.dt_s
+        ),
+    };
+    if let Some(e) = sp.e {
         f.push_str(&format!(" --e {e}"));
     }
-    if let Some(i) = c["i_deg"].as_f64() {
+    if let Some(i) = sp.i_deg {
         f.push_str(&format!(" --i-deg {i}"));
     }
     if !scenario_file.is_empty() {
         f.push_str(&format!(" --scenario {}", sh(scenario_file)));
     }
     f
+}
+
+/// The campaign flags of a fingerprint's campaign, for a command line.
+fn campaign_flags(fingerprint: &str, scenario_file: &str) -> String {
+    let v: serde_json::Value = serde_json::from_str(fingerprint).unwrap_or_default();
+    match serde_json::from_value::<CampaignSpec>(v["campaign"].clone()) {
+        Ok(sp) => spec_flags(&sp, scenario_file),
+        Err(_) => "(the fingerprint names no campaign dualspin reads)".into(),
+    }
 }
 
 fn pct(x: f64) -> String {
@@ -355,20 +371,7 @@ fn slurm(a: &MonteCarloSlurmArgs) -> Result<()> {
     };
     let dir = absolute(&a.out)?;
     let sp = c.spec();
-    let mut flags = format!(
-        "--loop {} --design {} --seed {} --orbits {} --dt {}",
-        sp.loop_id, sp.design, sp.seed, sp.orbits, sp.dt_s
-    );
-    if let Some(e) = sp.e {
-        flags.push_str(&format!(" --e {e}"));
-    }
-    if let Some(i) = sp.i_deg {
-        flags.push_str(&format!(" --i-deg {i}"));
-    }
-    let scen = scenario_file(&a.campaign);
-    if !scen.is_empty() {
-        flags.push_str(&format!(" --scenario {}", sh(&scen)));
-    }
+    let flags = spec_flags(sp, &scenario_file(&a.campaign));
     let (exe, d) = (
         sh(&exe.display().to_string()),
         sh(&dir.display().to_string()),

@@ -1,7 +1,7 @@
 //! `dualspin design --system` and `dualspin simulate --system`: the complete attitude stability
 //! system (docs/attitude-system.md). The design is `design::system::design_despin` on the
 //! scenario's consistent model with its `[system.despin]` targets; the flight is
-//! `sim::system::run_system` on the nonlinear model in one of the three evaluation orbits.
+//! built by `sim::Study::system` and flown on the nonlinear model in one of the three evaluation orbits.
 
 use crate::args::SimulateArgs;
 use crate::commands::load;
@@ -10,7 +10,8 @@ use anyhow::{Context, Result, bail};
 use design::system::{DespinDesign, design_despin};
 use scenario::{Fault, ModelId, OrbitPreset, Scenario};
 use serde::Serialize;
-use sim::system::{SystemCase, SystemResult, run_system};
+use sim::system::SystemResult;
+use sim::{Span, Study, SystemOverrides};
 
 /// The despin design of `sc`.
 pub fn despin_design(sc: &Scenario) -> Result<DespinDesign> {
@@ -178,24 +179,33 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     let d = despin_design(&sc)?;
     let preset = args.orbit.unwrap_or(OrbitPreset::Paper);
     let fault = args.fault.unwrap_or(Fault::None);
-    let orbit = sim::system::case_orbit(preset)?;
-    let duration_s = match (args.run.duration, args.run.orbits) {
-        (Some(t), _) => Some(t),
-        (None, Some(n)) => Some(n * orbit.period_s()),
+    let span = match (args.run.duration, args.run.orbits) {
+        (Some(t), _) => Some(Span::Seconds(t)),
+        (None, Some(n)) => Some(Span::Orbits(n)),
         (None, None) => None,
     };
-    if let Some(t) = duration_s.filter(|t| !(t.is_finite() && *t > 0.0)) {
-        bail!("--duration/--orbits: expected a duration > 0, found {t} s");
-    }
     if let Some(path) = &args.csv {
         crate::commands::refuse_input_as_output("--csv", path, &args.run.input_files())?;
     }
-    let case = SystemCase {
-        orbit: preset,
-        fault,
-        duration_s,
-    };
-    let r = run_system(&sc, &d, &case)?;
+    let study = Study::system(
+        &sc,
+        &SystemOverrides {
+            orbit: Some(preset),
+            fault: Some(fault),
+            span,
+            design: Some(d),
+            ..SystemOverrides::default()
+        },
+    )
+    .map_err(|e| match e {
+        sim::SimError::InvalidOverride {
+            field: "duration_s" | "orbits",
+            expected,
+            found,
+        } => anyhow::anyhow!("--duration/--orbits: expected {expected}, found {found}"),
+        other => other.into(),
+    })?;
+    let r = study.run();
     if let Some(path) = &args.csv {
         let mut text = String::from("t_s,roll_deg,pitch_deg,nutation_deg,delta_e_v,impulse_n_s\n");
         for s in &r.samples {
