@@ -47,10 +47,10 @@
 
 use crate::SimError;
 use crate::integrate::{FixedRk, OdeSystem};
-use crate::metrics::{AngleTracker, MetricsConfig, POINTING_BUDGET_DEG};
-use crate::study::system::SystemStudy;
+use crate::metrics::POINTING_BUDGET_DEG;
 use crate::nonlinear::controller::RealisedCompensator;
 use crate::nonlinear::plant::{OrbitCache, sensed_value};
+use crate::study::system::SystemStudy;
 use design::SensedState;
 use model::nonlinear::attitude::inertial_from_body;
 use model::nonlinear::model::{QUAT, RATE, ROTOR};
@@ -137,9 +137,8 @@ pub struct NutationFigures {
     /// Last time before the end of the transient at which the nutation exceeded 2 % of the
     /// initial, s (the 2 % time of the initial nutation; `None`: never below it in the transient).
     pub settling_2pct_s: Option<f64>,
-    /// 1/e decay time of the transverse rate p's envelope from its peak, s (the nutation
-    /// damping time of a loop's run, `crate::nonlinear::summary`; `None`: it did not decay to
-    /// 1/e within the run).
+    /// Last time before the end of the transient at which the nutation exceeded 1/e of the
+    /// initial, s (the nutation damping time; `None`: never below it in the transient).
     pub damping_time_1e_s: Option<f64>,
     /// Max nutation angle after the transient, degrees.
     pub after_transient_max_deg: f64,
@@ -420,9 +419,6 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
     let nutation_of = |pl: &NonlinearState, hb: &Vector3<f64>| {
         (jx * pl[RATE]).hypot(jz * pl[RATE + 2]) / hb.norm()
     };
-    // The transverse rate p's envelope gives the 1/e damping time, as for a loop's run
-    // (crate::nonlinear::summary).
-    let mut p_tracker = AngleTracker::new(MetricsConfig::new(duration_s));
     let mut out = SystemResult {
         case: *case,
         period_s,
@@ -458,6 +454,7 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
     let mut phases = [Phase::default(), Phase::default()];
     let mut impulse = 0.0;
     let mut last_above_2pct: Option<f64> = Some(0.0);
+    let mut last_above_1e: Option<f64> = Some(0.0);
     let sample_every = ((ev.output_step_s / h).round() as u64).max(1);
     let quantum_steps = (th.quantum_s / h).round();
     let mut fault_done = case.fault == Fault::None;
@@ -528,6 +525,9 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
             if deg(nut) > 0.02 * out.nutation.initial_deg {
                 last_above_2pct = Some(t);
             }
+            if deg(nut) > (-1.0f64).exp() * out.nutation.initial_deg {
+                last_above_1e = Some(t);
+            }
         } else {
             let p = &mut out.pointing;
             p.ns_after_transient_max_abs_deg = p.ns_after_transient_max_abs_deg.max(roll.abs());
@@ -535,7 +535,6 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
             out.nutation.after_transient_max_deg =
                 out.nutation.after_transient_max_deg.max(deg(nut));
         }
-        p_tracker.push(t, deg(pl[RATE]));
         if keep_samples && (k % sample_every == 0 || k == n_steps) {
             out.samples.push(SystemSample {
                 t_s: t,
@@ -646,6 +645,6 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
     out.thrusters.impulse_n_s = impulse;
     out.thrusters.propellant_kg = th.propellant_kg(impulse);
     out.thrusters.impulse_per_day_n_s = impulse / duration_s * 86_400.0;
-    out.nutation.damping_time_1e_s = p_tracker.finish().damping_time_1e_s;
+    out.nutation.damping_time_1e_s = last_above_1e.filter(|t| *t < ev.transient_s);
     out
 }

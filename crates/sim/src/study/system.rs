@@ -151,10 +151,7 @@ impl Study {
                 format!("{duration_s} s at {h} s"),
             ));
         }
-        let params = scenario
-            .spacecraft
-            .physical
-            .with_orbit_period_s(period_s)?;
+        let params = scenario.spacecraft.physical.with_orbit_period_s(period_s)?;
         let model = NonlinearModel::from_params(&params)?;
         let design = match &o.design {
             Some(d) => d.clone(),
