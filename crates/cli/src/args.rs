@@ -312,6 +312,11 @@ pub struct ReportArgs {
     /// directory dualspin did not write is refused).
     #[arg(long, value_name = "DIR", conflicts_with = "out")]
     pub figures_only: Option<PathBuf>,
+    /// Add the Monte Carlo section (pass rate with its Wilson interval, worst cases, rank
+    /// correlations, histograms, scatter plots) of the campaign in this result directory
+    /// (`dualspin montecarlo run --out DIR`; its shards are merged and checked complete).
+    #[arg(long, value_name = "DIR")]
+    pub montecarlo: Option<PathBuf>,
 }
 
 /// `dualspin rlocus`.

@@ -31,6 +31,7 @@ pub fn run(cli: Cli) -> Result<()> {
                 quick: a.quick,
                 pdf: a.pdf,
                 figures_only: a.figures_only.as_deref(),
+                montecarlo: a.montecarlo.as_deref(),
             },
         ),
         Command::Rlocus(a) => rlocus::run(

@@ -241,3 +241,233 @@ fn the_slurm_script_runs_the_array_then_the_merge() {
         assert!(s.contains(line), "missing {line:?} in\n{s}");
     }
 }
+
+const SYSTEM_DISPERSIONS: &str = r#"
+[montecarlo]
+seed = 4
+[montecarlo.dispersions]
+jx_kgm2 = { distribution = "normal", sigma = 10.0 }
+thruster_misalignment_deg = { distribution = "normal", sigma = 1.0 }
+thruster_impulse_error = { distribution = "uniform", lo = -0.05, hi = 0.05 }
+"#;
+
+/// The default scenario with a 100 s transient (short flights still measure the pointing) and
+/// `extra` appended.
+fn system_scenario_file(dir: &std::path::Path, extra: &str) -> String {
+    let p = dir.join("mc-system.toml");
+    let base = scenario::DEFAULT_TOML.replacen("transient_s = 600.0", "transient_s = 100.0", 1);
+    assert_ne!(base, scenario::DEFAULT_TOML);
+    std::fs::write(&p, format!("{base}\n{extra}")).unwrap();
+    p.display().to_string()
+}
+
+/// A campaign of the attitude system: the shards merge to the single-process table, a case
+/// re-run alone prints the row's values, the thrusters' impulse is measured, the Slurm script
+/// and the merge's re-run commands carry --system, and `report --montecarlo DIR` lays out the
+/// campaign in the report.
+#[test]
+fn a_system_campaign_runs_merges_reruns_and_reports() {
+    let dir = scratch("system");
+    let sc = system_scenario_file(&dir, SYSTEM_DISPERSIONS);
+    let (one, two) = (dir.join("one"), dir.join("two"));
+    let campaign = [
+        "--scenario",
+        &sc,
+        "--system",
+        "--orbit",
+        "paper",
+        "--orbits",
+        "0.025",
+    ];
+    fn with<'a>(campaign: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
+        [campaign, extra].concat()
+    }
+    let mut args = vec!["montecarlo", "run"];
+    args.extend(with(
+        &campaign,
+        &["--cases", "6", "--out", one.to_str().unwrap()],
+    ));
+    run(&args, &[]);
+    for shard in ["0/2", "1/2"] {
+        let mut args = vec!["montecarlo", "run"];
+        args.extend(with(
+            &campaign,
+            &[
+                "--cases",
+                "6",
+                "--shard",
+                shard,
+                "--out",
+                two.to_str().unwrap(),
+            ],
+        ));
+        run(&args, &[]);
+    }
+    let a = json(&["montecarlo", "merge", one.to_str().unwrap(), "--json"]);
+    json(&["montecarlo", "merge", two.to_str().unwrap(), "--json"]);
+    assert_eq!(
+        std::fs::read(one.join("merged.parquet")).unwrap(),
+        std::fs::read(two.join("merged.parquet")).unwrap()
+    );
+    assert_eq!(a["campaign"]["campaign"]["system"]["orbit"], "paper");
+    assert_eq!(a["summary"]["run"], 6);
+    let rerun = a["worst"][0]["rerun"].as_str().unwrap();
+    assert!(
+        rerun.contains("--system --orbit paper --fault none"),
+        "{rerun}"
+    );
+    // The worst case alone, value for value.
+    let k = a["worst"][0]["case"]["k"].as_u64().unwrap().to_string();
+    let mut args = vec!["montecarlo", "case", &k];
+    args.extend(with(&campaign, &["--seed", "4", "--json"]));
+    let case = json(&args);
+    assert_eq!(case["metrics"]["ns_deg"], a["worst"][0]["case"]["ns_deg"]);
+    assert!(case["metrics"]["thruster_impulse_n_s"].as_f64().unwrap() > 0.0);
+    assert!(case["parameters"]["thruster_misalignment_deg"].is_f64());
+    // The Slurm script runs the system's shards.
+    let mut args = vec!["montecarlo", "slurm"];
+    args.extend(with(
+        &campaign,
+        &["--cases", "6", "--tasks", "2", "--out", "/tmp/x"],
+    ));
+    let script = run(&args, &[]);
+    assert!(
+        script.contains("--system --orbit paper --fault none --seed 4 --orbits 0.025"),
+        "{script}"
+    );
+    // The report's Monte Carlo section, with the thruster impulse histogram.
+    let rep = dir.join("report");
+    run(
+        &[
+            "report",
+            "--quick",
+            "--out",
+            rep.to_str().unwrap(),
+            "--montecarlo",
+            one.to_str().unwrap(),
+        ],
+        &[],
+    );
+    let html = std::fs::read_to_string(rep.join("index.html")).unwrap();
+    assert!(html.contains("Dispersion Monte Carlo"));
+    assert!(html.contains("complete attitude stability system"));
+    assert!(html.contains("6/6 run cases within") || html.contains("/6 run cases within"));
+    assert!(
+        rep.join("data/montecarlo-hist-thruster_impulse_n_s.csv")
+            .exists()
+    );
+    assert!(rep.join("data/montecarlo-scatter-ns_deg.csv").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn system_campaign_refusals_exit_2_naming_the_field() {
+    let dir = scratch("sysbad");
+    let out = dir.join("o").display().to_string();
+    let thrusters = system_scenario_file(&dir, SYSTEM_DISPERSIONS);
+    refused(
+        &[
+            "montecarlo",
+            "run",
+            "--scenario",
+            &thrusters,
+            "--cases",
+            "2",
+            "--out",
+            &out,
+        ],
+        "montecarlo.dispersions.thruster_misalignment_deg: expected no thruster dispersion in a loop campaign",
+    );
+    refused(
+        &[
+            "montecarlo",
+            "run",
+            "--scenario",
+            &thrusters,
+            "--system",
+            "--orbits",
+            "0.01",
+            "--cases",
+            "2",
+            "--out",
+            &out,
+        ],
+        "--orbits: expected a span longer than [system.evaluation] transient_s",
+    );
+    refused(
+        &[
+            "montecarlo",
+            "run",
+            "--system",
+            "--e",
+            "0.6",
+            "--cases",
+            "2",
+            "--out",
+            &out,
+        ],
+        "--e: expected an eccentricity whose perigee is above the surface",
+    );
+    refused(
+        &[
+            "montecarlo",
+            "run",
+            "--orbit",
+            "molniya",
+            "--cases",
+            "2",
+            "--out",
+            &out,
+        ],
+        "--system",
+    );
+    let sensor = scenario_file(
+        &dir,
+        "[montecarlo.dispersions]\nsensor_bias = { distribution = \"normal\", sigma = 1e-6 }\n",
+    );
+    refused(
+        &[
+            "montecarlo",
+            "run",
+            "--scenario",
+            &sensor,
+            "--system",
+            "--cases",
+            "2",
+            "--out",
+            &out,
+        ],
+        "montecarlo.dispersions.sensor_bias: expected no loop-sensor dispersion",
+    );
+    let bad = scenario_file(
+        &dir,
+        "[montecarlo.dispersions]\nthruster_impulse_error = { distribution = \"uniform\", lo = 0.1, hi = 0.0 }\n",
+    );
+    refused(
+        &[
+            "montecarlo",
+            "run",
+            "--scenario",
+            &bad,
+            "--system",
+            "--cases",
+            "2",
+            "--out",
+            &out,
+        ],
+        "montecarlo.dispersions.thruster_impulse_error.hi: expected an upper bound > lo",
+    );
+    refused(
+        &[
+            "report",
+            "--quick",
+            "--out",
+            &out,
+            "--montecarlo",
+            &dir.join("none").display().to_string(),
+        ],
+        "--montecarlo",
+    );
+    assert!(!PathBuf::from(&out).exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

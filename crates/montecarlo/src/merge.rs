@@ -24,12 +24,13 @@ pub const MERGED_FILE: &str = "merged.parquet";
 pub const WORST_CASES: usize = 5;
 
 /// The metrics correlated with the parameters (the numeric ones that vary).
-pub const CORRELATED_METRICS: [&str; 5] = [
+pub const CORRELATED_METRICS: [&str; 6] = [
     "ns_deg",
     "ew_deg",
     "nutation_damping_time_s",
     "nutation_angle_max_deg",
     "peak_voltage_v",
+    "thruster_impulse_n_s",
 ];
 
 /// Reads and checks the shard tables of `dir` (module docs).

@@ -70,18 +70,25 @@ fn run_cases(a: &MonteCarloRunArgs) -> Result<()> {
     // would panic).
     let _ = writeln!(
         std::io::stderr(),
-        "montecarlo: cases {start}..{end} of {} (shard {}/{}), {}, seed {}, {} orbit(s) \
-         at dt {} s, {} dispersed parameter(s), {} thread(s) -> {}",
+        "montecarlo: cases {start}..{end} of {} (shard {}/{}), {}, seed {}, {} orbit(s), {} \
+         dispersed parameter(s), {} thread(s) -> {}",
         sp.cases,
         shard.index,
         shard.count,
         match sp.system {
-            Some(t) => format!("attitude system ({} orbit, fault {})", t.orbit, t.fault),
-            None => format!("{} loop ({})", sp.loop_id, sp.design),
+            Some(t) => format!(
+                "attitude system ({} orbit, fault {}, RK4 step {} s)",
+                t.orbit,
+                t.fault,
+                c.scenario().system.evaluation.step_s
+            ),
+            None => format!(
+                "{} loop ({}, output step {} s)",
+                sp.loop_id, sp.design, sp.dt_s
+            ),
         },
         sp.seed,
         sp.orbits,
-        sp.dt_s,
         c.parameters().len(),
         montecarlo::execute::threads(),
         a.out.display()

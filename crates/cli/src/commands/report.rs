@@ -7,7 +7,7 @@
 use crate::output::outln;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use report::content::build::{ReportOptions, build_report};
+use report::content::build::{MergedCampaign, ReportOptions, build_report_with};
 use scenario::Scenario;
 use std::io::IsTerminal;
 use std::path::Path;
@@ -22,6 +22,9 @@ pub struct Request<'a> {
     pub pdf: bool,
     /// Only the figures, into this directory.
     pub figures_only: Option<&'a Path>,
+    /// A Monte Carlo result directory whose merged campaign gets the report's Monte Carlo
+    /// section.
+    pub montecarlo: Option<&'a Path>,
 }
 
 /// Builds and writes the report of `scenario` as `req` asks.
@@ -33,6 +36,16 @@ pub fn run(scenario: &Scenario, req: &Request) -> Result<()> {
     } else {
         None
     };
+    // The campaign is read (and checked complete) before the report's work starts.
+    let campaign = match req.montecarlo {
+        Some(dir) => {
+            let table = montecarlo::merge::merge_dir(dir)
+                .with_context(|| format!("--montecarlo {}", dir.display()))?;
+            let summary = montecarlo::Summary::of(&table);
+            Some((table, summary))
+        }
+        None => None,
+    };
     let started = std::time::Instant::now();
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = ProgressBar::new(report::content::build::STEPS.len() as u64);
@@ -43,9 +56,12 @@ pub fn run(scenario: &Scenario, req: &Request) -> Result<()> {
         );
         b
     });
-    let doc = build_report(
+    let doc = build_report_with(
         scenario,
         &ReportOptions { quick },
+        campaign
+            .as_ref()
+            .map(|(table, summary)| MergedCampaign { table, summary }),
         &mut |done, _total, next| {
             if let Some(b) = &bar {
                 b.set_position(done as u64);

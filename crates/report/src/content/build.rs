@@ -50,11 +50,32 @@ pub const STEPS: [&str; 7] = [
     "corrected design",
 ];
 
+/// A merged Monte Carlo campaign for the report's Monte Carlo section (`dualspin report
+/// --montecarlo DIR`): its table and the summary computed from it (`montecarlo::merge`).
+#[derive(Debug, Clone, Copy)]
+pub struct MergedCampaign<'a> {
+    /// The merged case table.
+    pub table: &'a montecarlo::table::Table,
+    /// Its summary.
+    pub summary: &'a montecarlo::Summary,
+}
+
 /// Builds the report of `sc`; `progress(done, total, next step)` is called before each step
 /// and once at the end (`done == total`).
 pub fn build_report(
     sc: &Scenario,
     options: &ReportOptions,
+    progress: &mut dyn FnMut(usize, usize, &str),
+) -> Result<Document, ReportError> {
+    build_report_with(sc, options, None, progress)
+}
+
+/// [`build_report`] with the Monte Carlo section of a merged `campaign` after Part 3 and the
+/// Floquet charts (the section of `dualspin montecarlo merge --report`, the same layout).
+pub fn build_report_with(
+    sc: &Scenario,
+    options: &ReportOptions,
+    campaign: Option<MergedCampaign<'_>>,
     progress: &mut dyn FnMut(usize, usize, &str),
 ) -> Result<Document, ReportError> {
     let total = STEPS.len();
@@ -102,6 +123,9 @@ pub fn build_report(
     sections.push(corrected);
     let charts = ::audit::floquet::paper_loop_charts(sc, options.quick)?;
     sections.push(super::floquet::floquet_section(sc, &charts)?);
+    if let Some(c) = campaign {
+        sections.push(super::montecarlo::section(c.table, c.summary)?);
+    }
     let mut integrators = vec![format!(
         "linear responses: exact zero-order-hold discretisation (lti::timeresp), step {} s over {} s",
         span.dt_s, span.duration_s
@@ -127,6 +151,7 @@ fn intro(sc: &Scenario) -> Section {
         "dualspin rlocus --all --out DIR: the paper's root-locus figure set alone".into(),
         "dualspin analyze [--json]: the open-loop modes and closed-loop verdicts behind Part 2".into(),
         "dualspin simulate --loop NAME --e E --i-deg I: one orbit run of Part 1's simulations".into(),
+        "dualspin report --montecarlo DIR: this report with the Monte Carlo section of the merged campaign in DIR (dualspin montecarlo run/merge; a loop or the attitude system with --system)".into(),
     ]));
     s
 }

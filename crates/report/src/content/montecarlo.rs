@@ -9,7 +9,7 @@ use crate::document::{DataFile, Document, Figure, Section, Table};
 use crate::figures::{Histogram, ScatterPlot};
 use montecarlo::merge::CORRELATED_METRICS;
 use montecarlo::table::{METRIC_COLUMNS, Table as CaseTable, metric};
-use montecarlo::{Status, Summary};
+use montecarlo::{CampaignSpec, Status, Summary};
 
 /// Bins of each histogram: √n rounded, between 5 and 40.
 fn bins(n: usize) -> usize {
@@ -22,7 +22,29 @@ fn label(metric: &str) -> &'static str {
         "ew_deg" => "E-W pointing after the transient, deg",
         "nutation_damping_time_s" => "nutation damping time (1/e), s",
         "nutation_angle_max_deg" => "largest nutation angle, deg",
-        _ => "peak voltage |δe|, V",
+        "peak_voltage_v" => "peak voltage |δe|, V",
+        _ => "thruster impulse, N s",
+    }
+}
+
+/// What the campaign flew, read from its fingerprint.
+fn flown(table: &CaseTable) -> String {
+    let v: serde_json::Value = serde_json::from_str(&table.fingerprint).unwrap_or_default();
+    match serde_json::from_value::<CampaignSpec>(v["campaign"].clone()) {
+        Ok(sp) => match sp.system {
+            Some(t) => format!(
+                "Each case flies the complete attitude stability system (despin controller \
+                 designed on the nominal vehicle, thrusters with ANC and spin-axis control) on the \
+                 nonlinear model in the {} orbit, fault {}, for {} orbits; seed {}.",
+                t.orbit, t.fault, sp.orbits, sp.seed
+            ),
+            None => format!(
+                "Each case flies the {} loop ({} design) on the nonlinear model for {} orbits; \
+                 seed {}.",
+                sp.loop_id, sp.design, sp.orbits, sp.seed
+            ),
+        },
+        Err(_) => String::new(),
     }
 }
 
@@ -45,8 +67,13 @@ pub fn section(table: &CaseTable, s: &Summary) -> Result<Section, ReportError> {
         _ => "No case was run.".to_string(),
     };
     sec.paragraph(format!(
-        "{} cases drawn: {} rejected as unphysical (never run), {} run, {} failed, {} diverged. {rate}",
-        s.cases, s.rejected, s.run, s.failed, s.diverged
+        "{} {} cases drawn: {} rejected as unphysical (never run), {} run, {} failed, {} diverged. {rate}",
+        flown(table),
+        s.cases,
+        s.rejected,
+        s.run,
+        s.failed,
+        s.diverged
     ));
     sec.table(Table {
         id: "montecarlo-rejections".into(),
@@ -103,7 +130,12 @@ pub fn section(table: &CaseTable, s: &Summary) -> Result<Section, ReportError> {
         .iter()
         .filter(|r| r.status == Status::Ok)
         .collect();
-    for m in CORRELATED_METRICS {
+    // The thruster impulse only where thrusters fired (the attitude system's campaigns).
+    let fired = ok.iter().any(|r| r.metrics.thruster_impulse_n_s > 0.0);
+    for m in CORRELATED_METRICS
+        .into_iter()
+        .filter(|m| fired || *m != "thruster_impulse_n_s")
+    {
         let col = METRIC_COLUMNS
             .iter()
             .position(|c| *c == m)
