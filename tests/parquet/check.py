@@ -56,3 +56,32 @@ with tempfile.TemporaryDirectory() as tmp:
             else:
                 assert v == r[m], (m, v, r[m])
     print(f"parquet: pyarrow read {len(rows)} cases, {len(cols)} columns; they match dualspin's JSON")
+
+    # A campaign of the attitude system with the thruster dispersions: their columns, and a
+    # thruster impulse that is a whole number of quanta of the dispersed thrust.
+    system = tmp / "system.toml"
+    system.write_text(
+        run("scenario", "show").replace("transient_s = 600.0", "transient_s = 100.0", 1)
+        + "[montecarlo]\nseed = 9\n[montecarlo.dispersions]\n"
+        + 'thruster_misalignment_deg = { distribution = "normal", sigma = 1.0 }\n'
+        + 'thruster_impulse_error = { distribution = "uniform", lo = -0.05, hi = 0.05 }\n'
+    )
+    sys_campaign = ["--scenario", str(system), "--system", "--orbit", "paper", "--orbits", "0.025"]
+    run("montecarlo", "run", *sys_campaign, "--cases", "4", "--out", str(tmp / "sys"))
+    run("montecarlo", "merge", str(tmp / "sys"), "--json")
+    table = pq.read_table(tmp / "sys" / "merged.parquet")
+    fingerprint = json.loads(table.schema.metadata[b"dualspin.campaign"])
+    assert fingerprint["campaign"]["system"] == {"orbit": "paper", "fault": "none"}, fingerprint
+    params = ["thruster_misalignment_deg", "thruster_impulse_error"]
+    assert table.column_names[3:5] == params, table.column_names
+    for r in table.to_pylist():
+        assert r["status"] == "ok", r
+        # 22 N thrusters, 0.02 s quantum (the [system.thrusters] defaults).
+        quanta = r["thruster_impulse_n_s"] / (22.0 * (1.0 + r["thruster_impulse_error"]) * 0.02)
+        assert quanta >= 1 and abs(quanta - round(quanta)) < 1e-9, (quanta, r)
+        case = json.loads(run("montecarlo", "case", str(r["k"]), *sys_campaign, "--seed", "9", "--json"))
+        for p in params:
+            assert case["parameters"][p] == r[p], (p, r, case)
+        for m, v in case["metrics"].items():
+            assert (v is None and math.isnan(r[m])) or v == r[m], (m, v, r[m])
+    print(f"parquet: pyarrow read the attitude system's campaign ({table.num_rows} cases); it matches dualspin's JSON")

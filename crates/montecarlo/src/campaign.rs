@@ -25,7 +25,8 @@
 //! (0), the `[system.thrusters]` misalignment and impulse error (`impulse_scale − 1`), the
 //! `[system.evaluation]` start; the sensor errors are `[system.sensors]`' with the noise seed
 //! drawn from (seed, k) ([`crate::sample::noise_key`]). Its metrics: N–S and E–W pointing after
-//! the transient, the 1/e damping time of p, the largest nutation angle and |δe|, and the
+//! the transient, the nutation damping time (the last time in the transient at which the
+//! nutation angle exceeds 1/e of its initial value), the largest nutation angle and |δe|, and the
 //! thruster impulse (the only campaigns whose impulse is not 0). `loop_id`, `design` and `dt_s`
 //! are not used (the flight's step is the system's).
 //!
@@ -118,13 +119,16 @@ pub struct CampaignSpec {
 /// that did not decay to 1/e within the run).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct CaseMetrics {
-    /// Largest |φ| after φ's transient (N–S pointing), deg.
+    /// Largest |φ| after φ's transient (N–S pointing), deg (the system: after
+    /// `[system.evaluation] transient_s`).
     pub ns_deg: f64,
     /// Largest |θ| after θ's transient (E–W pointing), deg.
     pub ew_deg: f64,
     /// Both within the 0.047° budget after the transients.
     pub within_budget: bool,
-    /// 1/e decay time of the nutation from its peak, s.
+    /// Nutation damping time, s: for a loop the 1/e decay time of p's envelope from its peak;
+    /// for the attitude system the last time in the transient at which the nutation angle
+    /// exceeds 1/e of its initial value (module docs).
     pub nutation_damping_time_s: f64,
     /// Largest nutation angle, deg.
     pub nutation_angle_max_deg: f64,

@@ -6,7 +6,9 @@
 //! DOUBLE per dispersed parameter, named after it (`jx_kgm2`, `e`, …), holding the value the
 //! case used (nominal + deviation); then `ns_deg`, `ew_deg` DOUBLE, `within_budget` BOOLEAN,
 //! `nutation_damping_time_s`, `nutation_angle_max_deg`, `peak_voltage_v`,
-//! `thruster_impulse_n_s` DOUBLE, `diverged` BOOLEAN ([`crate::CaseMetrics`]). Rows are in
+//! `thruster_impulse_n_s` DOUBLE, `diverged` BOOLEAN ([`crate::CaseMetrics`]; the thruster
+//! impulse is 0 except in campaigns of the attitude system, whose dispersed thruster parameters,
+//! `thruster_misalignment_deg` and `thruster_impulse_error`, are parameter columns like any). Rows are in
 //! increasing k, in one row group, uncompressed (the build carries no codec).
 //!
 //! The file's key–value metadata `dualspin.campaign` holds the campaign's fingerprint (a JSON
