@@ -77,9 +77,16 @@ fi
 
 "$bin" scenario show > "$S/campaign.toml"
 cat tests/slurm/dispersions.toml >> "$S/campaign.toml"
-# CI's size; MC_CASES, MC_ORBITS, MC_DESIGN, MC_TASKS run a bigger campaign the same way.
-campaign=(--scenario "$S/campaign.toml" --cases "${MC_CASES:-24}" --orbits "${MC_ORBITS:-0.05}"
-    --design "${MC_DESIGN:-paper}")
+# CI's size; MC_CASES, MC_ORBITS, MC_DESIGN, MC_TASKS run a bigger campaign the same way, and
+# MC_SYSTEM=1 a campaign of the attitude system (--system; its span must exceed the 600 s
+# transient, so MC_ORBITS defaults to 0.1 of the paper orbit there).
+if [ "${MC_SYSTEM:-0}" = 1 ]; then
+    campaign=(--scenario "$S/campaign.toml" --cases "${MC_CASES:-24}" --orbits "${MC_ORBITS:-0.1}"
+        --system --orbit paper)
+else
+    campaign=(--scenario "$S/campaign.toml" --cases "${MC_CASES:-24}" --orbits "${MC_ORBITS:-0.05}"
+        --design "${MC_DESIGN:-paper}")
+fi
 "$bin" montecarlo slurm "${campaign[@]}" --tasks "${MC_TASKS:-4}" --out "$S/array" --binary "$bin" > "$S/array.sh"
 mkdir -p "$S/array"
 job=$(sbatch --parsable "$S/array.sh")
