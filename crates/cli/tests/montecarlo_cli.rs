@@ -351,7 +351,13 @@ fn a_system_campaign_runs_merges_reruns_and_reports() {
     let html = std::fs::read_to_string(rep.join("index.html")).unwrap();
     assert!(html.contains("Dispersion Monte Carlo"));
     assert!(html.contains("complete attitude stability system"));
-    assert!(html.contains("6/6 run cases within") || html.contains("/6 run cases within"));
+    let passed = a["summary"]["passed"].as_u64().unwrap();
+    assert!(html.contains(&format!("{passed}/6 run cases within")));
+    // The summary of findings points to the section.
+    assert!(html.contains(&format!(
+        "{passed}/6 cases run hold the 0.047° pointing budget"
+    )));
+    assert!(html.contains("Monte Carlo section"));
     assert!(
         rep.join("data/montecarlo-hist-thruster_impulse_n_s.csv")
             .exists()

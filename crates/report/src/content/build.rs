@@ -117,7 +117,11 @@ pub fn build_report_with(
     progress(total, total, "done");
 
     let summary = Summary::of(&claims, &published, &corrected_design)?;
-    let mut sections = vec![summary::summary_section(&summary), intro(sc)];
+    let mut summary_section = summary::summary_section(&summary);
+    if let (Some(c), Some(Block::Linked(items))) = (campaign, summary_section.blocks.last_mut()) {
+        items.push(super::montecarlo::summary_item(c.table, c.summary));
+    }
+    let mut sections = vec![summary_section, intro(sc)];
     sections.extend(part1(figures, &claims));
     sections.push(audit);
     sections.push(corrected);

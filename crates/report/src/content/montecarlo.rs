@@ -5,7 +5,7 @@
 //! layout (and the histograms' bin counts).
 
 use crate::ReportError;
-use crate::document::{DataFile, Document, Figure, Section, Table};
+use crate::document::{DataFile, Document, Figure, LinkedItem, Section, Table};
 use crate::figures::{Histogram, ScatterPlot};
 use montecarlo::merge::CORRELATED_METRICS;
 use montecarlo::table::{METRIC_COLUMNS, Table as CaseTable, metric};
@@ -50,6 +50,41 @@ fn flown(table: &CaseTable) -> String {
 
 fn pct(x: f64) -> String {
     format!("{:.2} %", 100.0 * x)
+}
+
+/// The report summary's point for the campaign (linked to its section).
+pub fn summary_item(table: &CaseTable, s: &Summary) -> LinkedItem {
+    let rate = match (s.pass_rate, s.pass_rate_95) {
+        (Some(p), Some((lo, hi))) => format!(
+            "{}/{} cases run hold the 0.047° pointing budget after the transient, {} (95 % Wilson interval {} to {})",
+            s.passed,
+            s.run,
+            pct(p),
+            pct(lo),
+            pct(hi)
+        ),
+        _ => "no case was run".into(),
+    };
+    let worst = s.worst.first().map_or(String::new(), |w| {
+        format!(
+            "; worst case k = {} (N-S {:.3e}°, E-W {:.3e}°{})",
+            w.k,
+            w.ns_deg,
+            w.ew_deg,
+            if w.diverged { ", diverged" } else { "" }
+        )
+    });
+    LinkedItem {
+        lead: "Monte Carlo:".into(),
+        text: format!(
+            "{} {rate}; {} of {} draws rejected as unphysical{worst}.",
+            flown(table),
+            s.rejected,
+            s.cases
+        ),
+        target: "montecarlo".into(),
+        link_text: "Monte Carlo section".into(),
+    }
 }
 
 /// The section of the campaign `table` with summary `s`.
