@@ -1,7 +1,7 @@
 //! The complete attitude stability system flown on the nonlinear model (docs/attitude-system.md
 //! §4); a flight is built and validated by [`crate::Study::system`] ([`crate::study::system`])
-//! and flown here: the despin controller of `design::system` (pitch lead on θ and DANDE on r, realised as
-//! state space), the motor's voltage limit, the rotor-mounted thrusters
+//! and flown here: the despin controller of `design::system` (pitch lead on θ and DANDE on r,
+//! realised as state space), the motor's voltage limit, the rotor-mounted thrusters
 //! (`model::nonlinear::thrusters`) with ANC and spin-axis control, sensor errors and faults.
 //!
 //! # State and integration

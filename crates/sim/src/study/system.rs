@@ -225,3 +225,131 @@ impl SystemStudy {
         fly(self, false)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn field(o: SystemOverrides) -> &'static str {
+        match Study::system(&Scenario::paper_default(), &o) {
+            Err(SimError::InvalidOverride { field, .. }) => field,
+            other => panic!("expected an invalid override, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn bad_overrides_are_named() {
+        let o = SystemOverrides::default;
+        assert_eq!(
+            field(SystemOverrides {
+                e: Some(1.0),
+                ..o()
+            }),
+            "e"
+        );
+        // The paper orbit's a = 8078 km: e = 0.3 puts the perigee at 5655 km, under the surface.
+        assert_eq!(
+            field(SystemOverrides {
+                e: Some(0.3),
+                ..o()
+            }),
+            "e"
+        );
+        assert_eq!(
+            field(SystemOverrides {
+                i_deg: Some(181.0),
+                ..o()
+            }),
+            "i_deg"
+        );
+        assert_eq!(
+            field(SystemOverrides {
+                mean_anomaly_deg: Some(f64::NAN),
+                ..o()
+            }),
+            "mean_anomaly_deg"
+        );
+        assert_eq!(
+            field(SystemOverrides {
+                span: Some(Span::Orbits(-1.0)),
+                ..o()
+            }),
+            "orbits"
+        );
+        assert_eq!(
+            field(SystemOverrides {
+                span: Some(Span::Seconds(1e12)),
+                ..o()
+            }),
+            "duration_s"
+        );
+        let mut offset = [0.0; CONSISTENT_STATES];
+        offset[3] = f64::INFINITY;
+        assert_eq!(
+            field(SystemOverrides {
+                initial_offset: Some(offset),
+                ..o()
+            }),
+            "initial_offset"
+        );
+    }
+
+    #[test]
+    fn the_summary_flight_is_the_recorded_one_without_its_samples() {
+        let study = Study::system(
+            &Scenario::paper_default(),
+            &SystemOverrides {
+                span: Some(Span::Seconds(200.0)),
+                ..SystemOverrides::default()
+            },
+        )
+        .expect("valid");
+        let (full, summary) = (study.run(), study.run_summary());
+        assert!(!full.samples.is_empty() && summary.samples.is_empty());
+        assert_eq!(
+            SystemResult {
+                samples: Vec::new(),
+                ..full
+            },
+            summary
+        );
+        // 200 s at 0.02 s.
+        assert_eq!(summary.steps, 10_000);
+    }
+
+    #[test]
+    fn an_offset_and_an_orbit_override_reach_the_flight() {
+        let sc = Scenario::paper_default();
+        let fly = |o: SystemOverrides| {
+            Study::system(
+                &sc,
+                &SystemOverrides {
+                    span: Some(Span::Seconds(100.0)),
+                    ..o
+                },
+            )
+            .expect("valid")
+            .run_summary()
+        };
+        let nominal = fly(SystemOverrides::default());
+        // An extra 0.01° of initial nutation as p0 = ν |H| / J_x (the start's own rule).
+        let p = &sc.spacecraft.physical;
+        let h = p.jy_total_kgm2() * p.mean_motion_rad_s() + p.rotor_momentum_rel_nms();
+        let mut offset = [0.0; CONSISTENT_STATES];
+        offset[model::states::P] = 0.01f64.to_radians() * h / p.jx_kgm2();
+        let nutated = fly(SystemOverrides {
+            initial_offset: Some(offset),
+            ..SystemOverrides::default()
+        });
+        // 0.01° + 0.01° of nutation at the start, to the state mapping's rounding and the
+        // I_YZ coupling's share (1e-3 relative).
+        let ratio = nutated.nutation.initial_deg / nominal.nutation.initial_deg;
+        assert!((ratio - 2.0).abs() < 2e-3, "{ratio}");
+        let e01 = fly(SystemOverrides {
+            e: Some(0.1),
+            ..SystemOverrides::default()
+        });
+        assert_eq!(e01.period_s, nominal.period_s);
+        assert!(e01.perigee_altitude_km > nominal.perigee_altitude_km + 500.0);
+    }
+}
