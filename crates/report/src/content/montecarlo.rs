@@ -5,11 +5,11 @@
 //! layout (and the histograms' bin counts).
 
 use crate::ReportError;
-use crate::document::{DataFile, Document, Figure, Section, Table};
+use crate::document::{DataFile, Document, Figure, LinkedItem, Section, Table};
 use crate::figures::{Histogram, ScatterPlot};
 use montecarlo::merge::CORRELATED_METRICS;
 use montecarlo::table::{METRIC_COLUMNS, Table as CaseTable, metric};
-use montecarlo::{Status, Summary};
+use montecarlo::{CampaignSpec, Status, Summary};
 
 /// Bins of each histogram: √n rounded, between 5 and 40.
 fn bins(n: usize) -> usize {
@@ -22,12 +22,69 @@ fn label(metric: &str) -> &'static str {
         "ew_deg" => "E-W pointing after the transient, deg",
         "nutation_damping_time_s" => "nutation damping time (1/e), s",
         "nutation_angle_max_deg" => "largest nutation angle, deg",
-        _ => "peak voltage |δe|, V",
+        "peak_voltage_v" => "peak voltage |δe|, V",
+        _ => "thruster impulse, N s",
+    }
+}
+
+/// What the campaign flew, read from its fingerprint.
+fn flown(table: &CaseTable) -> String {
+    let v: serde_json::Value = serde_json::from_str(&table.fingerprint).unwrap_or_default();
+    match serde_json::from_value::<CampaignSpec>(v["campaign"].clone()) {
+        Ok(sp) => match sp.system {
+            Some(t) => format!(
+                "Each case flies the complete attitude stability system (despin controller \
+                 designed on the nominal vehicle, thrusters with ANC and spin-axis control) on the \
+                 nonlinear model in the {} orbit, fault {}, for {} orbits; seed {}.",
+                t.orbit, t.fault, sp.orbits, sp.seed
+            ),
+            None => format!(
+                "Each case flies the {} loop ({} design) on the nonlinear model for {} orbits; \
+                 seed {}.",
+                sp.loop_id, sp.design, sp.orbits, sp.seed
+            ),
+        },
+        Err(_) => String::new(),
     }
 }
 
 fn pct(x: f64) -> String {
     format!("{:.2} %", 100.0 * x)
+}
+
+/// The report summary's point for the campaign (linked to its section).
+pub fn summary_item(table: &CaseTable, s: &Summary) -> LinkedItem {
+    let rate = match (s.pass_rate, s.pass_rate_95) {
+        (Some(p), Some((lo, hi))) => format!(
+            "{}/{} cases run hold the 0.047° pointing budget after the transient, {} (95 % Wilson interval {} to {})",
+            s.passed,
+            s.run,
+            pct(p),
+            pct(lo),
+            pct(hi)
+        ),
+        _ => "no case was run".into(),
+    };
+    let worst = s.worst.first().map_or(String::new(), |w| {
+        format!(
+            "; worst case k = {} (N-S {:.3e}°, E-W {:.3e}°{})",
+            w.k,
+            w.ns_deg,
+            w.ew_deg,
+            if w.diverged { ", diverged" } else { "" }
+        )
+    });
+    LinkedItem {
+        lead: "Monte Carlo:".into(),
+        text: format!(
+            "{} {rate}; {} of {} draws rejected as unphysical{worst}.",
+            flown(table),
+            s.rejected,
+            s.cases
+        ),
+        target: "montecarlo".into(),
+        link_text: "Monte Carlo section".into(),
+    }
 }
 
 /// The section of the campaign `table` with summary `s`.
@@ -45,8 +102,13 @@ pub fn section(table: &CaseTable, s: &Summary) -> Result<Section, ReportError> {
         _ => "No case was run.".to_string(),
     };
     sec.paragraph(format!(
-        "{} cases drawn: {} rejected as unphysical (never run), {} run, {} failed, {} diverged. {rate}",
-        s.cases, s.rejected, s.run, s.failed, s.diverged
+        "{} {} cases drawn: {} rejected as unphysical (never run), {} run, {} failed, {} diverged. {rate}",
+        flown(table),
+        s.cases,
+        s.rejected,
+        s.run,
+        s.failed,
+        s.diverged
     ));
     sec.table(Table {
         id: "montecarlo-rejections".into(),
@@ -103,7 +165,12 @@ pub fn section(table: &CaseTable, s: &Summary) -> Result<Section, ReportError> {
         .iter()
         .filter(|r| r.status == Status::Ok)
         .collect();
-    for m in CORRELATED_METRICS {
+    // The thruster impulse only where thrusters fired (the attitude system's campaigns).
+    let fired = ok.iter().any(|r| r.metrics.thruster_impulse_n_s > 0.0);
+    for m in CORRELATED_METRICS
+        .into_iter()
+        .filter(|m| fired || *m != "thruster_impulse_n_s")
+    {
         let col = METRIC_COLUMNS
             .iter()
             .position(|c| *c == m)
