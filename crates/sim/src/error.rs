@@ -55,6 +55,13 @@ pub enum SimError {
         /// The budget.
         max_steps: u64,
     },
+    /// The run's observer asked it to stop ([`crate::closed_loop::simulate_while`],
+    /// [`crate::study::Study::run_while`]): a cancelled run, not a failed one.
+    #[error("the run was cancelled at t = {t_s} s")]
+    Cancelled {
+        /// The last time reached, s.
+        t_s: f64,
+    },
     /// A file could not be read or written.
     #[error("{path}: {reason}")]
     Io {

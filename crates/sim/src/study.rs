@@ -19,7 +19,9 @@
 //! `equilibrium`.
 
 use crate::SimError;
-use crate::closed_loop::report::{RunReport, csv_columns, header, header_lines, run_with_metrics};
+use crate::closed_loop::report::{
+    RunReport, csv_columns, header, header_lines, run_with_metrics, run_with_metrics_while,
+};
 use crate::closed_loop::run::{DEFAULT_ATOL, DEFAULT_RTOL, MAGNUS_STEP_S, sample_count};
 use crate::closed_loop::{
     AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, RunInfo, simulate,
@@ -483,6 +485,29 @@ impl Study {
     /// file, renamed into place by [`CsvWriter::finish`]).
     pub fn csv_writer(&self, path: &Path) -> Result<CsvWriter, SimError> {
         CsvWriter::create(path, &self.csv_header_lines(), &self.csv_columns())
+    }
+
+    /// Runs a linear study as [`Study::run`] does (the same metrics, pointing and report),
+    /// handing every output sample to `observe` ([`crate::closed_loop::Sample`]: its index out
+    /// of [`Study::samples`], time and closed-loop state), which may stop it: when `observe`
+    /// returns `ControlFlow::Break`, the run ends after that sample with
+    /// [`SimError::Cancelled`]. This is how a caller shows progress and cancels (the studio's
+    /// orbit runs). A nonlinear study is refused (`model`): its integrator is not observable.
+    pub fn run_while(
+        &self,
+        csv: Option<&mut CsvWriter>,
+        observe: &mut dyn FnMut(&crate::closed_loop::Sample<'_>) -> std::ops::ControlFlow<()>,
+    ) -> Result<StudyResult, SimError> {
+        if self.nonlinear.is_some() {
+            return Err(invalid(
+                "model",
+                "a linear model (paper_eq2, paper_eq6, physical) for an observed run",
+                self.model,
+            ));
+        }
+        let mut r = run_with_metrics_while(&self.linear, &self.orbit, &self.config, csv, observe)?;
+        r.header.i_deg = self.i_deg;
+        Ok(StudyResult::Linear(r))
     }
 
     /// Runs the study, writing every sample to `csv` if given and calling `progress(k)` with

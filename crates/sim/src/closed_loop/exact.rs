@@ -21,6 +21,7 @@ use lti::StateSpace;
 use lti::timeresp::Discretized;
 use nalgebra::DMatrix;
 use scenario::ReferenceInput;
+use std::ops::ControlFlow;
 
 /// Largest augmented dimension with a compile-time specialised loop; larger ones use the
 /// general loop.
@@ -89,8 +90,9 @@ fn hold(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Result<Discretized, SimEr
 }
 
 /// Runs `n_samples` samples at spacing `dt_s` from `z0` (closed-loop state, length n), calling
-/// `sink(k, t, z, δe_ref)` per sample. Requires a nominal (time-invariant) run.
-pub fn run_exact<S: FnMut(u64, f64, &[f64], f64)>(
+/// `sink(k, t, z, δe_ref)` per sample. Requires a nominal (time-invariant) run. A sink
+/// returning `ControlFlow::Break` ends the run there with [`SimError::Cancelled`].
+pub fn run_exact<S: FnMut(u64, f64, &[f64], f64) -> ControlFlow<()>>(
     cl: &ClosedLoop,
     z0: &[f64],
     dt_s: f64,
@@ -205,7 +207,7 @@ fn run_fixed<const N: usize, U, P, S>(
 where
     U: Fn(u64) -> f64,
     P: FnMut(u64, &mut [f64], &[f64]) -> Result<(), SimError>,
-    S: FnMut(u64, f64, &[f64], f64),
+    S: FnMut(u64, f64, &[f64], f64) -> ControlFlow<()>,
 {
     let &Recurrence {
         phi,
@@ -254,7 +256,9 @@ where
     let mut next_split = interior.iter().peekable();
     let mut k: u64 = 0;
     let mut u = u_at(0);
-    sink(0, 0.0, &x[..n], u);
+    if sink(0, 0.0, &x[..n], u).is_break() {
+        return Err(SimError::Cancelled { t_s: 0.0 });
+    }
     while k + 1 < n_samples {
         let split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
         if k + (BLOCK as u64) < n_samples
@@ -284,7 +288,11 @@ where
                     return Ok(());
                 }
                 let ub = if b + 1 == BLOCK { u_at(kb) } else { u };
-                sink(kb, kb as f64 * dt_s, &y[..n], ub);
+                if sink(kb, kb as f64 * dt_s, &y[..n], ub).is_break() {
+                    return Err(SimError::Cancelled {
+                        t_s: kb as f64 * dt_s,
+                    });
+                }
             }
             x = ys[BLOCK - 1];
             k += BLOCK as u64;
@@ -336,7 +344,11 @@ where
             stats.non_finite_at_s = Some(k as f64 * dt_s);
             return Ok(());
         }
-        sink(k, k as f64 * dt_s, &x[..n], u);
+        if sink(k, k as f64 * dt_s, &x[..n], u).is_break() {
+            return Err(SimError::Cancelled {
+                t_s: k as f64 * dt_s,
+            });
+        }
     }
     z.copy_from_slice(&x);
     Ok(())
@@ -352,7 +364,7 @@ fn run_general<U, P, S>(
 where
     U: Fn(u64) -> f64,
     P: FnMut(u64, &mut [f64], &[f64]) -> Result<(), SimError>,
-    S: FnMut(u64, f64, &[f64], f64),
+    S: FnMut(u64, f64, &[f64], f64) -> ControlFlow<()>,
 {
     let &Recurrence {
         phi,
@@ -373,7 +385,11 @@ where
             stats.non_finite_at_s = Some(k as f64 * dt_s);
             return Ok(());
         }
-        sink(k, k as f64 * dt_s, &z[..n], u);
+        if sink(k, k as f64 * dt_s, &z[..n], u).is_break() {
+            return Err(SimError::Cancelled {
+                t_s: k as f64 * dt_s,
+            });
+        }
         if k + 1 == n_samples {
             break;
         }

@@ -14,7 +14,7 @@
 //! and [`RunReport::metrics_step_s`] says which step was used). At the default 0.01 s output
 //! step every loop here has m = 1 (ω_max ≤ 26 rad/s).
 
-use super::{ClosedLoop, RunConfig, RunInfo, Sample, simulate};
+use super::{ClosedLoop, RunConfig, RunInfo, Sample, simulate_while};
 use crate::SimError;
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig, Pointing};
 use crate::output::CsvWriter;
@@ -25,6 +25,7 @@ use model::states::{PHI, PSI, THETA};
 use model::timevarying::TimeVaryingModel;
 use orbit::Orbit;
 use serde::Serialize;
+use std::ops::ControlFlow;
 
 /// What a run was (recorded in every output).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -192,8 +193,26 @@ pub fn run_with_metrics(
     cl: &ClosedLoop,
     orbit: &Orbit,
     cfg: &RunConfig,
-    mut csv: Option<&mut CsvWriter>,
+    csv: Option<&mut CsvWriter>,
     progress: &dyn Fn(u64),
+) -> Result<RunReport, SimError> {
+    run_with_metrics_while(cl, orbit, cfg, csv, &mut |s| {
+        if s.index & 0xffff == 0 {
+            progress(s.index);
+        }
+        ControlFlow::Continue(())
+    })
+}
+
+/// [`run_with_metrics`] handing every output sample (at `cfg.dt_s`, after its CSV row) to
+/// `observe`, which may stop the run: `ControlFlow::Break` ends it with
+/// [`SimError::Cancelled`] (the CSV, if any, is left unfinished for the caller to drop).
+pub fn run_with_metrics_while(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+    mut csv: Option<&mut CsvWriter>,
+    observe: &mut dyn FnMut(&Sample<'_>) -> ControlFlow<()>,
 ) -> Result<RunReport, SimError> {
     let mc = MetricsConfig::new(cfg.duration_s);
     let mut trackers = [
@@ -211,13 +230,13 @@ pub fn run_with_metrics(
         ..cfg.clone()
     };
     let mut rows = 0u64;
-    let mut info: RunInfo = simulate(cl, orbit, &fine, |s| {
+    let mut info: RunInfo = simulate_while(cl, orbit, &fine, |s| {
         let deg = |i: usize| s.z[i].to_degrees();
         trackers[0].push(s.t_s, deg(PHI));
         trackers[1].push(s.t_s, deg(THETA));
         trackers[2].push(s.t_s, deg(PSI));
         if !s.index.is_multiple_of(sub) {
-            return;
+            return ControlFlow::Continue(());
         }
         let s = &Sample {
             index: s.index / sub,
@@ -244,9 +263,7 @@ pub fn run_with_metrics(
                 csv_error = Some(e);
             }
         }
-        if s.index & 0xffff == 0 {
-            progress(s.index);
-        }
+        observe(s)
     })?;
     debug_assert!(np <= cl.n_states());
     info.samples = rows;

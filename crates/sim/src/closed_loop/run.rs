@@ -34,6 +34,7 @@ use model::timevarying::{ReferenceFrame, TimeVaryingModel, Variation};
 use orbit::Orbit;
 use scenario::ReferenceInput;
 use serde::Serialize;
+use std::ops::ControlFlow;
 
 /// Relative tolerance of DOP853 runs by default (the peer comparison's scipy setting).
 pub const DEFAULT_RTOL: f64 = 1e-10;
@@ -207,6 +208,22 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
     cfg: &RunConfig,
     mut sink: F,
 ) -> Result<RunInfo, SimError> {
+    simulate_while(cl, orbit, cfg, |s| {
+        sink(s);
+        ControlFlow::Continue(())
+    })
+}
+
+/// [`simulate`] with a sink that may stop the run: when it returns `ControlFlow::Break` after
+/// a sample, the run ends there (no further step is taken) and returns
+/// [`SimError::Cancelled`] with that sample's time. Every integrator honours it at each
+/// output sample; the cost is one branch per sample.
+pub fn simulate_while<F: FnMut(&Sample<'_>) -> ControlFlow<()>>(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+    mut sink: F,
+) -> Result<RunInfo, SimError> {
     let n_samples = sample_count(cfg)?;
     let n = cl.n_states();
     let mut z = match &cfg.initial {
@@ -269,7 +286,7 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
                 z,
                 delta_e_ref_v: u,
                 delta_n_rad_s: 0.0,
-            });
+            })
         })?;
         info.samples = count;
         info.integrator.step_s = Some(cfg.dt_s);
@@ -295,10 +312,12 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
             z,
             delta_e_ref_v: cfg.input.value_at(t + GRID_SNAP * cfg.dt_s),
             delta_n_rad_s: out_var.delta_n_rad_s,
-        });
+        })
     };
     let mut count = 0;
-    emit(0, &z, &mut count);
+    if emit(0, &z, &mut count).is_break() {
+        return Err(SimError::Cancelled { t_s: 0.0 });
+    }
     let t_end = (n_samples - 1) as f64 * cfg.dt_s;
     let mut sys = VaryingClosedLoop::new(cl, *orbit, &cfg.input);
     let result = match integrator {
@@ -380,7 +399,10 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
                     res = Err(SimError::NonFiniteState { t_s: t1 });
                     break 'outer;
                 }
-                emit(k + 1, &z, &mut count);
+                if emit(k + 1, &z, &mut count).is_break() {
+                    res = Err(SimError::Cancelled { t_s: t1 });
+                    break 'outer;
+                }
             }
             res
         }
@@ -421,7 +443,7 @@ fn dop853_segment(
     t: f64,
     b: f64,
     dt: f64,
-    emit: &mut dyn FnMut(u64, &[f64]),
+    emit: &mut dyn FnMut(u64, &[f64]) -> ControlFlow<()>,
 ) -> Result<Stats, SimError> {
     let mut stats = Stats::default();
     let mut start = t;
@@ -436,7 +458,9 @@ fn dop853_segment(
             }
             let s = rk.integrate(sys, t, z, tg, Output::Ends, |_, _| {})?;
             add(&mut stats, &s);
-            emit(k, z);
+            if emit(k, z).is_break() {
+                return Err(SimError::Cancelled { t_s: tg });
+            }
             start = tg;
             k
         }
@@ -445,11 +469,14 @@ fn dop853_segment(
         return Ok(stats);
     }
     let mut j: u64 = 0;
-    let s = rk.integrate(sys, start, z, b, Output::Uniform { step_s: dt }, |_, x| {
-        if j > 0 {
-            emit(k0 + j, x);
-        }
+    let s = rk.integrate_while(sys, start, z, b, Output::Uniform { step_s: dt }, |_, x| {
+        let flow = if j > 0 {
+            emit(k0 + j, x)
+        } else {
+            ControlFlow::Continue(())
+        };
         j += 1;
+        flow
     })?;
     add(&mut stats, &s);
     Ok(stats)

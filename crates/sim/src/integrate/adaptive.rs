@@ -32,6 +32,7 @@ use super::dop853_coeffs as d8;
 use super::tableau::{DenseOutput, ErrorEstimator, Tableau};
 use super::{OdeSystem, Stats, combine_sparse, nonzeros};
 use crate::SimError;
+use std::ops::ControlFlow;
 
 /// Tolerances and controller settings of an adaptive run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -314,6 +315,25 @@ impl AdaptiveRk {
         output: Output,
         mut sink: F,
     ) -> Result<Stats, SimError> {
+        self.integrate_while(sys, t0_s, x, t_end_s, output, |t, x| {
+            sink(t, x);
+            ControlFlow::Continue(())
+        })
+    }
+
+    /// [`Self::integrate`] with a sink that may stop the run: when it returns
+    /// `ControlFlow::Break`, the integration ends there with [`SimError::Cancelled`] at that
+    /// output's time (`x` holds the state of the last accepted step).
+    pub fn integrate_while<S: OdeSystem, F: FnMut(f64, &[f64]) -> ControlFlow<()>>(
+        &mut self,
+        sys: &mut S,
+        t0_s: f64,
+        x: &mut [f64],
+        t_end_s: f64,
+        output: Output,
+        mut sink: F,
+    ) -> Result<Stats, SimError> {
+        let cancelled = |t_s: f64| Err(SimError::Cancelled { t_s });
         check_dims(sys.dim(), x.len(), self.y_new.len())?;
         if !(t0_s.is_finite() && t_end_s.is_finite() && t_end_s > t0_s) {
             return Err(SimError::InvalidArgument {
@@ -362,7 +382,9 @@ impl AdaptiveRk {
                 self.initial_step(sys, t0_s, x, span)
             }
         };
-        sink(t0_s, x);
+        if sink(t0_s, x).is_break() {
+            return cancelled(t0_s);
+        }
         let mut next_out: u64 = 1;
         let q = f64::from(tab.controller_order);
         let alpha = 1.0 / q - 0.75 * c.beta;
@@ -407,7 +429,9 @@ impl AdaptiveRk {
                             break;
                         }
                         if (t_out - t_new).abs() <= tol {
-                            sink(t_out, &self.y_new);
+                            if sink(t_out, &self.y_new).is_break() {
+                                return cancelled(t_out);
+                            }
                         } else {
                             if !prepared {
                                 stats.n_rhs += self.dense.prepare(
@@ -423,7 +447,9 @@ impl AdaptiveRk {
                                 prepared = true;
                             }
                             self.dense.eval(&tab, (t_out - t) / h, x, &mut self.scratch);
-                            sink(t_out, &self.scratch);
+                            if sink(t_out, &self.scratch).is_break() {
+                                return cancelled(t_out);
+                            }
                         }
                         next_out += 1;
                     }
@@ -435,8 +461,10 @@ impl AdaptiveRk {
                     sys.rhs(t, x, &mut self.k[0]);
                     stats.n_rhs += 1;
                 }
-                if output == Output::Steps || (last && output == Output::Ends) {
-                    sink(t, x);
+                if (output == Output::Steps || (last && output == Output::Ends))
+                    && sink(t, x).is_break()
+                {
+                    return cancelled(t);
                 }
                 if last {
                     return Ok(stats);
