@@ -11,12 +11,25 @@
 //!
 //! Everything a caller can size is bounded ([`Limits`]), so one evaluation is at most a few
 //! milliseconds of work on the paper's loops.
+//!
+//! # Interactive resolution
+//! What is drawn may be coarser than what is computed, never what is read as a number:
+//! * the response is computed at every step of its grid (exact discretisation) and, with
+//!   [`EvaluationOptions::response_buckets`], only a min–max selection of those exact samples
+//!   is returned ([`lti::timeresp::decimate`]: first, lowest, highest and last sample of each
+//!   of the buckets, two per pixel of the plot), so the drawn envelope is exact to half a pixel;
+//! * the locus' drawn branches are marched at [`EvaluationOptions::locus_step_fraction`] and
+//!   [`EvaluationOptions::locus_max_turn_deg`] (a plot's pixel size); its features (asymptotes,
+//!   breakaway points, jω crossings) are solved for, not sampled;
+//! * the closed-loop poles, the verdict, the poles table, the margins and every gain query are
+//!   computed from the design itself and do not depend on either.
 
 use crate::analysis::FlaggedPole;
 use crate::{Compensator, DesignError, Loop};
 use lti::margins::{Bode, LoopGain, Margins};
 use lti::rlocus::{GainSign, RootLocus, RootLocusOptions};
-use lti::timeresp::{TimeGrid, doublet_response};
+use lti::timeresp::decimate::MinMax;
+use lti::timeresp::{TimeGrid, doublet_stream};
 use lti::{Complex64, FeedbackSign, ModeInfo};
 use serde::Serialize;
 
@@ -78,6 +91,12 @@ pub struct EvaluationOptions {
     /// ([`RootLocusOptions::step_fraction`], default the engine's 0.01). Only the sampling of
     /// the drawn branches depends on it: features, closed-loop poles and gain queries are exact.
     pub locus_step_fraction: f64,
+    /// The locus' largest turn between consecutive segments, degrees
+    /// ([`RootLocusOptions::max_turn_deg`], default the engine's 5°). A turn of `a` degrees
+    /// leaves the chord within `1 − cos(a/2)` of the local radius of curvature from the arc.
+    pub locus_max_turn_deg: f64,
+    /// Min–max buckets of the returned response (module docs), `None`: every sample.
+    pub response_buckets: Option<usize>,
     /// The requirements each pole is checked against.
     pub requirements: Requirements,
 }
@@ -92,6 +111,8 @@ impl Default for EvaluationOptions {
             doublet_width_s: 1.0,
             bode_points: lti::margins::DEFAULT_POINTS,
             locus_step_fraction: RootLocusOptions::default().step_fraction,
+            locus_max_turn_deg: RootLocusOptions::default().max_turn_deg,
+            response_buckets: None,
             requirements: Requirements::default(),
         }
     }
@@ -131,13 +152,16 @@ pub struct PoleRow {
     pub meets: RequirementsMet,
 }
 
-/// A sampled single-output time response.
+/// A sampled single-output time response: every sample of the grid, or an exact min–max
+/// selection of them (module docs).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SampledResponse {
-    /// Times, s.
+    /// Times, s (grid times `k·step`).
     pub t: Vec<f64>,
     /// The sensed state, rad or rad/s.
     pub y: Vec<f64>,
+    /// Samples computed (`t.len()` when none was dropped).
+    pub samples: usize,
 }
 
 /// One design, evaluated (module docs).
@@ -190,6 +214,37 @@ impl Loop {
 
     /// Evaluates this loop (module docs).
     pub fn evaluate(&self, options: &EvaluationOptions) -> Result<Evaluation, DesignError> {
+        let locus = self.design_locus(options)?;
+        self.evaluate_with_locus(options, locus)
+    }
+
+    /// The root locus [`Loop::evaluate`] draws. It depends on the compensator's zeros and poles
+    /// and on the locus options, not on the gain or the feedback sign (both signs are swept), so
+    /// a caller may keep it while only the gain changes.
+    pub fn design_locus(&self, options: &EvaluationOptions) -> Result<RootLocus, DesignError> {
+        check_limits(self.compensator())?;
+        let (n, d) = self.root_locus_open_loop()?;
+        Ok(RootLocus::compute(
+            &n,
+            &d,
+            &RootLocusOptions {
+                sign: options.gain_sign,
+                max_points: LIMITS.max_locus_points,
+                step_fraction: options.locus_step_fraction,
+                max_turn_deg: options.locus_max_turn_deg,
+                ..RootLocusOptions::default()
+            },
+        )?)
+    }
+
+    /// [`Loop::evaluate`] with the locus given: [`Loop::design_locus`] of this loop's zeros and
+    /// poles at the same options (a locus of another compensator would be drawn wrongly; the
+    /// numbers shown do not depend on it).
+    pub fn evaluate_with_locus(
+        &self,
+        options: &EvaluationOptions,
+        locus: RootLocus,
+    ) -> Result<Evaluation, DesignError> {
         check_limits(self.compensator())?;
         let grid = TimeGrid::until(options.response_duration_s, options.response_step_s)?;
         if grid.n_samples() > LIMITS.max_response_samples {
@@ -200,16 +255,6 @@ impl Loop {
             });
         }
         let (n, d) = self.root_locus_open_loop()?;
-        let locus = RootLocus::compute(
-            &n,
-            &d,
-            &RootLocusOptions {
-                sign: options.gain_sign,
-                max_points: LIMITS.max_locus_points,
-                step_fraction: options.locus_step_fraction,
-                ..RootLocusOptions::default()
-            },
-        )?;
         let k = self.root_locus_gain();
         let analysis = self.closed_loop_analysis()?;
         let poles: Vec<PoleRow> = analysis
@@ -224,17 +269,7 @@ impl Loop {
             })
             .collect();
         let cl = self.closed_loop()?;
-        let r = doublet_response(
-            &cl,
-            0,
-            options.doublet_amplitude_v,
-            options.doublet_width_s,
-            &grid,
-        )?;
-        let response = SampledResponse {
-            t: r.t_s.clone(),
-            y: r.output(self.sensed().index()),
-        };
+        let response = self.doublet(&cl, options, &grid)?;
         let lg = LoopGain::new(&n, &d, k)?;
         let bode = lg.bode(options.bode_points)?;
         let margins = lg.margins(options.bode_points)?;
@@ -253,6 +288,49 @@ impl Loop {
             bode,
             margins,
         })
+    }
+}
+
+impl Loop {
+    /// The sensed state's doublet response on `grid`, streamed (only that output is kept) and
+    /// selected by min–max buckets when asked.
+    fn doublet(
+        &self,
+        cl: &lti::StateSpace,
+        options: &EvaluationOptions,
+        grid: &TimeGrid,
+    ) -> Result<SampledResponse, DesignError> {
+        let out = self.sensed().index();
+        let samples = grid.n_samples();
+        let t_end = (samples - 1) as f64 * grid.step_s();
+        let mut all = (Vec::new(), Vec::new());
+        let mut buckets = options
+            .response_buckets
+            .filter(|&b| 4 * b < samples)
+            .map(|b| MinMax::new(0.0, t_end, b));
+        if buckets.is_none() {
+            all.0.reserve(samples);
+            all.1.reserve(samples);
+        }
+        doublet_stream(
+            cl,
+            0,
+            options.doublet_amplitude_v,
+            options.doublet_width_s,
+            grid,
+            |t, _, y| match &mut buckets {
+                Some(m) => m.push(t, y[out]),
+                None => {
+                    all.0.push(t);
+                    all.1.push(y[out]);
+                }
+            },
+        )?;
+        let (t, y) = match buckets {
+            Some(m) => m.finish().into_iter().unzip(),
+            None => all,
+        };
+        Ok(SampledResponse { t, y, samples })
     }
 }
 
@@ -390,6 +468,39 @@ mod tests {
         for (g, w) in ev.closed_loop_poles.iter().zip(&at_k) {
             assert!((g - w).norm() < 1e-9);
         }
+    }
+
+    #[test]
+    fn the_selected_response_is_exact_samples_with_the_same_extremes() {
+        let lp = double_integrator();
+        let full = lp.evaluate(&EvaluationOptions::default()).unwrap();
+        let few = lp
+            .evaluate(&EvaluationOptions {
+                response_buckets: Some(100),
+                locus_step_fraction: 0.025,
+                locus_max_turn_deg: 10.0,
+                ..EvaluationOptions::default()
+            })
+            .unwrap();
+        assert_eq!((full.response.samples, few.response.samples), (5001, 5001));
+        assert_eq!(full.response.t.len(), 5001);
+        assert!(few.response.t.len() <= 400 && few.response.t.len() > 100);
+        // Every returned point is the full response's sample at that grid time, bit for bit.
+        for (t, y) in few.response.t.iter().zip(&few.response.y) {
+            let k = (t / 0.1).round() as usize;
+            assert_eq!((full.response.t[k], full.response.y[k]), (*t, *y));
+        }
+        let ext = |v: &[f64]| {
+            v.iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)))
+        };
+        assert_eq!(ext(&few.response.y), ext(&full.response.y));
+        assert_eq!(few.response.t.last(), full.response.t.last());
+        // The numbers shown do not depend on the drawn resolution.
+        assert_eq!(few.closed_loop_poles, full.closed_loop_poles);
+        assert_eq!(few.verdict, full.verdict);
+        assert_eq!(few.poles, full.poles);
+        assert_eq!(few.margins, full.margins);
     }
 
     #[test]

@@ -25,6 +25,7 @@
 //! # Ok::<(), lti::LtiError>(())
 //! ```
 
+pub mod decimate;
 pub mod discretize;
 pub mod response;
 pub mod stepinfo;

@@ -21,10 +21,16 @@ fn percentile(sorted_ms: &[f64], p: f64) -> f64 {
     sorted_ms[k]
 }
 
-fn body(zero: f64) -> String {
+/// The page's request during a drag of the lateral loop's zero: its plot sizes (locus 640 px
+/// wide, 16 px steps; response 560 px wide) as `assets/app.js` sends them.
+fn body_with_gain(zero: f64, gain: f64) -> String {
     format!(
-        r#"{{"loop": "lateral", "gain": 1.5e6, "zeros": [{zero}], "poles": [-25.9, -2.63], "feedback": "positive", "requirements": {{"min_zeta": 0.1}}}}"#
+        r#"{{"loop": "lateral", "gain": {gain:e}, "zeros": [{zero}], "poles": [-25.9, -2.63], "feedback": "positive", "requirements": {{"min_zeta": 0.1}}, "locus": {{"width_px": 640, "step_px": 16}}, "response": {{"width_px": 560}}}}"#
     )
+}
+
+fn body(zero: f64) -> String {
+    body_with_gain(zero, 1.5e6)
 }
 
 fn summary(name: &str, mut ms: Vec<f64>) {
@@ -55,6 +61,20 @@ fn drag_update() {
         &format!("drag update (server time, answer {} kB)", bytes / 1000),
         ms,
     );
+    // A closed-loop pole dragged along its branch: only the gain changes, so the locus is
+    // reused from the server's cache.
+    let cache = studio::api::Cache::default();
+    let mut ms = Vec::new();
+    for k in 0..400 {
+        let gain = 1.0e6 + 1.0e6 * f64::from(k) / 400.0;
+        let b = body_with_gain(-4.1, gain);
+        let t0 = Instant::now();
+        let answer =
+            studio::api::design_answer_cached(&sc, &cache, b.as_bytes()).expect("a valid design");
+        ms.push(t0.elapsed().as_secs_f64() * 1e3);
+        std::hint::black_box(answer);
+    }
+    summary("gain drag (server time, locus cached)", ms);
     // The same designs through the library alone (no JSON), at the engine's default step.
     let lp = sc.loop_named("lateral").expect("the paper's lateral loop");
     let mut ms = Vec::new();

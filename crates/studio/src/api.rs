@@ -5,6 +5,7 @@
 use crate::State;
 use crate::error::ApiError;
 use crate::request;
+use crate::runs;
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
 use axum::http::{StatusCode, header};
@@ -21,10 +22,22 @@ use sim::floquet::chart::{chart_points, stability_chart};
 use sim::{Overrides, Study};
 use std::sync::Arc;
 
-/// The drawn locus' largest step, as a fraction of its view: 0.02, twice the engine's default
-/// (13 px on the page's 640 px plot, still within its 5° turn limit), which halves the cost of
-/// a drag update; the closed-loop poles and features do not depend on it.
+/// The drawn locus' largest step, as a fraction of its view, when the request sets no
+/// `locus` resolution: 0.02, twice the engine's default (13 px on the page's 640 px plot);
+/// the closed-loop poles and features do not depend on it.
 pub const LOCUS_STEP_FRACTION: f64 = 0.02;
+
+/// The locus' largest turn at an interactive resolution (`locus` set): 10°, twice the
+/// engine's 5°. The chord then stays within 1 − cos 5° = 0.38 % of the local radius of
+/// curvature from the true arc (under half a pixel for any arc of radius under 130 px).
+pub const INTERACTIVE_TURN_DEG: f64 = 10.0;
+
+/// Min–max buckets per pixel of a response plot (`response.width_px`): two, as the report's
+/// figures use ([`lti::timeresp::decimate`]).
+pub const BUCKETS_PER_PX: usize = 2;
+
+/// Largest plot width a request may give, px (a 4K screen's width).
+pub const MAX_PLOT_PX: f64 = 4096.0;
 
 /// Most eccentricities of one Floquet request (each case is about 0.1 s of work).
 pub const MAX_FLOQUET_CASES: usize = 41;
@@ -119,28 +132,159 @@ pub async fn design(
     let b = body(b)?;
     let src = scenario_of(&state);
     blocking(move || {
-        let json = design_answer(&src.scenario, &b)?;
-        Ok(([(header::CONTENT_TYPE, "application/json")], json).into_response())
+        let json = design_answer_cached(&src.scenario, &src.cache, &b)?;
+        Ok((
+            [(header::CONTENT_TYPE, "application/json")],
+            Bytes::from_owner(json),
+        )
+            .into_response())
     })
     .await
 }
 
-/// The work of `POST /api/design` without the HTTP: the body read and validated, the design
-/// evaluated, the answer serialised (what a drag costs the server; `benches/studio.rs`).
+/// A small store of the last results, most recent first (a drag revisits few designs; undo
+/// and redo revisit them exactly).
+#[derive(Debug)]
+pub struct Recent<T: ?Sized> {
+    capacity: usize,
+    items: std::sync::Mutex<std::collections::VecDeque<(String, Arc<T>)>>,
+}
+
+impl<T: ?Sized> Recent<T> {
+    /// A store of at most `capacity` items.
+    pub fn new(capacity: usize) -> Self {
+        Self {
+            capacity,
+            items: std::sync::Mutex::new(std::collections::VecDeque::with_capacity(capacity)),
+        }
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, std::collections::VecDeque<(String, Arc<T>)>> {
+        self.items.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// The item stored under `key`, moved to the front.
+    pub fn get(&self, key: &str) -> Option<Arc<T>> {
+        let mut items = self.lock();
+        let i = items.iter().position(|(k, _)| k == key)?;
+        let item = items.remove(i)?;
+        let v = Arc::clone(&item.1);
+        items.push_front(item);
+        Some(v)
+    }
+
+    /// Stores `value` under `key` (dropping the oldest beyond the capacity); returns it.
+    pub fn put(&self, key: String, value: Arc<T>) -> Arc<T> {
+        let mut items = self.lock();
+        items.retain(|(k, _)| *k != key);
+        items.push_front((key, Arc::clone(&value)));
+        items.truncate(self.capacity);
+        value
+    }
+}
+
+/// The design answers and loci of the current scenario (a new scenario starts empty).
+#[derive(Debug)]
+pub struct Cache {
+    /// Serialised `/api/design` answers by design and options: 32 of about 100 kB.
+    pub answers: Recent<[u8]>,
+    /// Loci by loop, zeros, poles and resolution: 16.
+    pub loci: Recent<lti::rlocus::RootLocus>,
+}
+
+impl Default for Cache {
+    fn default() -> Self {
+        Self {
+            answers: Recent::new(32),
+            loci: Recent::new(16),
+        }
+    }
+}
+
+/// The work of `POST /api/design` without the HTTP and with no cache: the body read and
+/// validated, the design evaluated, the answer serialised (`benches/studio.rs`).
 pub fn design_answer(sc: &Scenario, body: &[u8]) -> Result<Vec<u8>> {
-    let (m, d) = request::design_body(body, sc, &["requirements", "response"])?;
+    design_answer_cached(sc, &Cache::default(), body).map(|a| a.to_vec())
+}
+
+/// [`design_answer`] through `cache`: an answer already computed for the same design and
+/// options is returned as it was; otherwise a locus already computed for the same zeros, poles
+/// and resolution is reused (a gain drag moves neither) and the answer is kept.
+pub fn design_answer_cached(sc: &Scenario, cache: &Cache, body: &[u8]) -> Result<Arc<[u8]>> {
+    let (m, d) = request::design_body(body, sc, &["requirements", "response", "locus"])?;
     let mut options = EvaluationOptions {
         requirements: request::requirements(&m)?,
         locus_step_fraction: LOCUS_STEP_FRACTION,
         ..EvaluationOptions::default()
     };
     response_options(&m, &mut options)?;
-    let evaluation = d.design.evaluate(&options)?;
-    serde_json::to_vec(&DesignResponse {
-        loop_id: d.loop_id,
-        evaluation,
-    })
-    .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))
+    locus_options(&m, &mut options)?;
+    let c = d.design.compensator();
+    let key = format!(
+        "{}|{c:?}|{:?}|{options:?}",
+        d.loop_id,
+        d.design.feedback()
+    );
+    if let Some(a) = cache.answers.get(&key) {
+        return Ok(a);
+    }
+    let locus_key = format!(
+        "{}|{:?}|{:?}|{:?}|{}|{}",
+        d.loop_id,
+        c.zeros(),
+        c.poles(),
+        options.gain_sign,
+        options.locus_step_fraction,
+        options.locus_max_turn_deg
+    );
+    let locus = match cache.loci.get(&locus_key) {
+        Some(l) => l,
+        None => cache
+            .loci
+            .put(locus_key, Arc::new(d.design.design_locus(&options)?)),
+    };
+    let evaluation = d.design.evaluate_with_locus(&options, (*locus).clone())?;
+    // The answer is about 100 kB at the page's resolution: start with room for it.
+    let mut out = Vec::with_capacity(128 * 1024);
+    serde_json::to_writer(
+        &mut out,
+        &DesignResponse {
+            loop_id: d.loop_id,
+            evaluation,
+        },
+    )
+    .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))?;
+    Ok(cache.answers.put(key, Arc::from(out)))
+}
+
+/// The optional `locus` object: `{"width_px": W, "step_px": S}`, the plot's width and the
+/// largest drawn step in pixels (step fraction S/W, turns of at most [`INTERACTIVE_TURN_DEG`]).
+fn locus_options(m: &Map<String, Value>, o: &mut EvaluationOptions) -> Result<()> {
+    let r = match m.get("locus") {
+        None | Some(Value::Null) => return Ok(()),
+        Some(Value::Object(r)) => r,
+        Some(_) => {
+            return Err(ApiError::field(
+                "locus",
+                "locus: expected an object {\"width_px\": …, \"step_px\": …}",
+            ));
+        }
+    };
+    request::only(r, "locus.", &["width_px", "step_px"])?;
+    let px = |x: f64| (1.0..=MAX_PLOT_PX).contains(&x);
+    let w = request::opt_checked(r, "width_px", "locus.width_px", px, "a width of 1 to 4096 px")?
+        .ok_or_else(|| ApiError::field("locus.width_px", "locus.width_px: required"))?;
+    let step = request::opt_checked(
+        r,
+        "step_px",
+        "locus.step_px",
+        |s| (1.0..=64.0).contains(&s),
+        "a step of 1 to 64 px",
+    )?
+    .unwrap_or(16.0);
+    o.locus_step_fraction = step / w;
+    o.locus_max_turn_deg = INTERACTIVE_TURN_DEG;
+    Ok(())
 }
 
 fn response_options(m: &Map<String, Value>, o: &mut EvaluationOptions) -> Result<()> {
@@ -154,7 +298,16 @@ fn response_options(m: &Map<String, Value>, o: &mut EvaluationOptions) -> Result
             ));
         }
     };
-    request::only(r, "response.", &["duration_s", "step_s"])?;
+    request::only(r, "response.", &["duration_s", "step_s", "width_px"])?;
+    if let Some(w) = request::opt_checked(
+        r,
+        "width_px",
+        "response.width_px",
+        |x| (1.0..=MAX_PLOT_PX).contains(&x),
+        "a plot width of 1 to 4096 px",
+    )? {
+        o.response_buckets = Some(BUCKETS_PER_PX * w.round() as usize);
+    }
     let positive = |x: f64| x > 0.0;
     if let Some(d) = request::opt_checked(
         r,
@@ -260,21 +413,7 @@ pub async fn floquet(
         let (m, d) = request::design_body(&b, &src.scenario, &["e", "i_deg", "model"])?;
         let e = e_list(&m)?;
         let i_deg = request::opt_number(&m, "i_deg", "i_deg")?;
-        let model = match m.get("model") {
-            None | Some(Value::Null) => model::ModelId::PaperEq6,
-            Some(Value::String(s)) => model::ModelId::parse(s)
-                .filter(|id| id.is_linear())
-                .ok_or_else(|| {
-                    ApiError::field(
-                        "model",
-                        format!(
-                            "model: expected one of {}, found \"{s}\"",
-                            model::ModelId::LINEAR.map(model::ModelId::name).join(", ")
-                        ),
-                    )
-                })?,
-            Some(_) => return Err(ApiError::field("model", "model: expected a model name")),
-        };
+        let model = linear_model(&m)?.unwrap_or(model::ModelId::PaperEq6);
         let sc = designed(&src.scenario, d.loop_id, &d.design);
         let o = Overrides {
             i_deg,
@@ -329,6 +468,90 @@ fn e_list(m: &Map<String, Value>) -> Result<Vec<f64>> {
         .collect()
 }
 
+/// `POST /api/run`: a design plus optionally `e` (default 0.2), `i_deg` (default the
+/// scenario's), `orbits` (default 10, at most 100) and `model` (a linear model; default
+/// `paper_eq6`): starts the orbit run ([`crate::runs`]) and answers its status, 202.
+pub async fn run_start(
+    extract::State(state): extract::State<State>,
+    b: std::result::Result<Bytes, BytesRejection>,
+) -> Result<Response> {
+    let b = body(b)?;
+    let src = scenario_of(&state);
+    let jobs = Arc::clone(&state.jobs);
+    blocking(move || {
+        let (m, d) = request::design_body(&b, &src.scenario, &["e", "i_deg", "orbits", "model"])?;
+        let e = request::opt_checked(
+            &m,
+            "e",
+            "e",
+            |e| (0.0..1.0).contains(&e),
+            "an eccentricity 0 <= e < 1",
+        )?
+        .unwrap_or(runs::DEFAULT_E);
+        let orbits = request::opt_checked(
+            &m,
+            "orbits",
+            "orbits",
+            |n| n > 0.0 && n <= runs::MAX_ORBITS,
+            "a number of orbits in (0, 100]",
+        )?
+        .unwrap_or(runs::DEFAULT_ORBITS);
+        let i_deg = request::opt_number(&m, "i_deg", "i_deg")?;
+        let model = linear_model(&m)?.unwrap_or(model::ModelId::PaperEq6);
+        let sc = designed(&src.scenario, d.loop_id, &d.design);
+        let o = Overrides {
+            e: Some(e),
+            i_deg,
+            span: Some(sim::Span::Orbits(orbits)),
+            dt_s: Some(runs::RUN_DT_S),
+            model: Some(model),
+            ..Overrides::default()
+        };
+        let study = Study::new(&sc, d.loop_id, &o)?;
+        let status = jobs.start(runs::RunRequest { study, orbits })?;
+        Ok((StatusCode::ACCEPTED, Json(status)).into_response())
+    })
+    .await
+}
+
+/// `GET /api/run/{id}`: the run's status, progress and, once done, its result.
+pub async fn run_status(
+    extract::State(state): extract::State<State>,
+    extract::Path(id): extract::Path<String>,
+) -> Result<Response> {
+    Ok(Json(state.jobs.status(&id)?).into_response())
+}
+
+/// `DELETE /api/run/{id}`: cancels a running run (202, `cancelling`) or forgets a finished
+/// one (200, `deleted`).
+pub async fn run_cancel(
+    extract::State(state): extract::State<State>,
+    extract::Path(id): extract::Path<String>,
+) -> Result<Response> {
+    let (status, v) = state.jobs.cancel(&id)?;
+    Ok((status, Json(v)).into_response())
+}
+
+/// The optional `model` field: a linear model's name.
+fn linear_model(m: &Map<String, Value>) -> Result<Option<model::ModelId>> {
+    match m.get("model") {
+        None | Some(Value::Null) => Ok(None),
+        Some(Value::String(s)) => model::ModelId::parse(s)
+            .filter(|id| id.is_linear())
+            .map(Some)
+            .ok_or_else(|| {
+                ApiError::field(
+                    "model",
+                    format!(
+                        "model: expected one of {}, found \"{s}\"",
+                        model::ModelId::LINEAR.map(model::ModelId::name).join(", ")
+                    ),
+                )
+            }),
+        Some(_) => Err(ApiError::field("model", "model: expected a model name")),
+    }
+}
+
 /// The scenario with loop `id` set to `lp`'s compensator and sign.
 fn designed(sc: &Scenario, id: LoopId, lp: &Loop) -> Scenario {
     sc.with_loop_design(id, lp.compensator().clone(), lp.feedback())
@@ -377,7 +600,7 @@ pub async fn load(
     let sc = blocking(move || {
         let sc =
             Scenario::from_toml(&text).map_err(|e| ApiError::field("scenario", e.to_string()))?;
-        Ok(crate::Source { scenario: sc, text })
+        Ok(crate::Source::new(sc, text))
     })
     .await?;
     let v = loops_json(&sc.scenario);
@@ -392,6 +615,6 @@ pub async fn load(
 pub async fn not_found() -> ApiError {
     ApiError::status(
         StatusCode::NOT_FOUND,
-        "no such resource; see docs/studio-api.md (GET /, GET /api/loops, POST /api/design, /api/gain, /api/floquet, /api/scenario/export, /api/scenario/load)",
+        "no such resource; see docs/studio-api.md (GET /, GET /api/loops, POST /api/design, /api/gain, /api/floquet, /api/run, GET and DELETE /api/run/{id}, POST /api/scenario/export, /api/scenario/load)",
     )
 }

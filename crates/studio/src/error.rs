@@ -56,6 +56,19 @@ impl ApiError {
         }
     }
 
+    /// An error with a status other than 400 naming `field` (a 404 for an unknown run id).
+    pub fn status_field(
+        status: StatusCode,
+        field: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Self {
+        Self {
+            status,
+            field: Some(field.into()),
+            message: message.into(),
+        }
+    }
+
     /// The HTTP status.
     pub fn http_status(&self) -> StatusCode {
         self.status

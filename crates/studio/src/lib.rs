@@ -21,6 +21,7 @@ pub mod api;
 pub mod error;
 pub mod page;
 pub mod request;
+pub mod runs;
 
 pub use error::{ApiError, StudioError};
 
@@ -40,23 +41,37 @@ pub const MAX_BODY_BYTES: usize = 64 * 1024;
 pub const DEFAULT_PORT: u16 = 8737;
 
 /// The scenario the studio designs on, with the text it was read from (the export rewrites
-/// that text).
-#[derive(Debug, Clone)]
+/// that text) and the answers computed on it.
+#[derive(Debug)]
 pub struct Source {
     /// The validated scenario.
     pub scenario: Scenario,
     /// Its TOML text.
     pub text: String,
+    /// Recent design answers and loci on this scenario.
+    pub cache: api::Cache,
+}
+
+impl Source {
+    /// A scenario and its text, with an empty cache.
+    pub fn new(scenario: Scenario, text: String) -> Self {
+        Self {
+            scenario,
+            text,
+            cache: api::Cache::default(),
+        }
+    }
 }
 
 /// The server's shared state.
 #[derive(Debug, Clone)]
 pub struct State {
     source: Arc<RwLock<Arc<Source>>>,
+    jobs: Arc<runs::Jobs>,
 }
 
 /// How to start the studio.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Config {
     /// The scenario and its text.
     pub source: Source,
@@ -70,10 +85,10 @@ impl Config {
     /// The paper's embedded scenario on 127.0.0.1:`port`.
     pub fn paper_default(port: u16) -> Self {
         Self {
-            source: Source {
-                scenario: Scenario::paper_default(),
-                text: scenario::DEFAULT_TOML.to_string(),
-            },
+            source: Source::new(
+                Scenario::paper_default(),
+                scenario::DEFAULT_TOML.to_string(),
+            ),
             bind: IpAddr::V4(Ipv4Addr::LOCALHOST),
             port,
         }
@@ -82,10 +97,7 @@ impl Config {
     /// A scenario file's text on 127.0.0.1:`port`.
     pub fn from_text(text: String, port: u16) -> Result<Self, StudioError> {
         Ok(Self {
-            source: Source {
-                scenario: Scenario::from_toml(&text)?,
-                text,
-            },
+            source: Source::new(Scenario::from_toml(&text)?, text),
             ..Self::paper_default(port)
         })
     }
@@ -95,6 +107,7 @@ impl Config {
 pub fn router(source: Source) -> Router {
     let state = State {
         source: Arc::new(RwLock::new(Arc::new(source))),
+        jobs: Arc::new(runs::Jobs::default()),
     };
     Router::new()
         .route("/", get(page::index))
@@ -104,6 +117,8 @@ pub fn router(source: Source) -> Router {
         .route("/api/design", post(api::design))
         .route("/api/gain", post(api::gain))
         .route("/api/floquet", post(api::floquet))
+        .route("/api/run", post(api::run_start))
+        .route("/api/run/{id}", get(api::run_status).delete(api::run_cancel))
         .route("/api/scenario/export", post(api::export))
         .route("/api/scenario/load", post(api::load))
         .fallback(api::not_found)

@@ -3,7 +3,8 @@
 //! Long series are thinned for drawing by min–max decimation: the x range is cut into
 //! [`DRAW_BUCKETS`] buckets and each bucket keeps its first, lowest, highest and last point in
 //! their original order, so the drawn envelope is exact to one bucket (a fraction of a pixel at
-//! the figure's width) however many samples there are. The CSV keeps every sample.
+//! the figure's width) however many samples there are ([`lti::timeresp::decimate`]). The CSV keeps
+//! every sample.
 
 use super::clip::{Window, clip_polyline};
 use super::frame::{self, LegendEntry, Swatch};
@@ -326,63 +327,12 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-/// Min–max decimation of `(x, y)` over `[x_min, x_max]` into `buckets` buckets (module docs).
-/// Series of at most `4·buckets` points are returned whole.
-pub fn decimate(x: &[f64], y: &[f64], x_min: f64, x_max: f64, buckets: usize) -> Vec<(f64, f64)> {
-    let n = x.len().min(y.len());
-    if n <= 4 * buckets || x_max <= x_min || buckets == 0 {
-        return x.iter().copied().zip(y.iter().copied()).take(n).collect();
-    }
-    let width = (x_max - x_min) / buckets as f64;
-    let bucket_of = |v: f64| (((v - x_min) / width).floor().max(0.0) as usize).min(buckets - 1);
-    let mut out = Vec::with_capacity(4 * buckets + 4);
-    let mut k = 0;
-    while k < n {
-        let b = bucket_of(x[k]);
-        let start = k;
-        let (mut lo, mut hi) = (k, k);
-        while k < n && bucket_of(x[k]) == b {
-            if y[k] < y[lo] {
-                lo = k;
-            }
-            if y[k] > y[hi] {
-                hi = k;
-            }
-            k += 1;
-        }
-        let mut idx = [start, lo, hi, k - 1];
-        idx.sort_unstable();
-        let mut last = usize::MAX;
-        for i in idx {
-            if i != last {
-                out.push((x[i], y[i]));
-                last = i;
-            }
-        }
-    }
-    out
-}
+/// Min–max decimation (module docs), the one in `lti`.
+pub use lti::timeresp::decimate::decimate;
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn decimation_keeps_the_extremes_of_every_bucket() {
-        // A 1 Hz sine sampled at 1 kHz for 100 s: every bucket of 0.5 s holds a full half
-        // period, so the decimated curve still reaches ±1 (to the sampling, cos(2π·0.5e-3)).
-        let x: Vec<f64> = (0..100_001).map(|k| k as f64 * 1e-3).collect();
-        let y: Vec<f64> = x
-            .iter()
-            .map(|t| (std::f64::consts::TAU * t).sin())
-            .collect();
-        let d = decimate(&x, &y, 0.0, 100.0, 200);
-        assert!(d.len() <= 4 * 200 + 4);
-        let max = d.iter().map(|p| p.1).fold(f64::MIN, f64::max);
-        let min = d.iter().map(|p| p.1).fold(f64::MAX, f64::min);
-        assert!(max > 0.99999 && min < -0.99999);
-        assert!(d.windows(2).all(|w| w[0].0 <= w[1].0), "order preserved");
-    }
 
     #[test]
     fn svg_has_the_title_labels_and_legend() {
