@@ -112,7 +112,7 @@ pub fn run(cli: Cli) -> Result<()> {
 /// `dualspin studio`: serves until Ctrl-C.
 fn studio_cmd(a: &crate::args::StudioArgs) -> Result<()> {
     let mut config = match &a.scenario {
-        None => studio::Config::paper_default(a.port),
+        None => studio::Config::paper_default(a.port)?,
         Some(p) => {
             let text = std::fs::read_to_string(p)
                 .with_context(|| format!("--scenario {}", p.display()))?;

@@ -7,7 +7,7 @@
 //! reader accepts ([`crate::reader::Section::opt_root_list`]). The result is read back and
 //! validated before it is returned.
 
-use crate::{LoopId, Scenario, ScenarioError};
+use crate::{LoopId, ModelId, Scenario, ScenarioError};
 use design::Compensator;
 use lti::FeedbackSign;
 use toml::Value;
@@ -29,11 +29,13 @@ impl Scenario {
     }
 }
 
-/// The scenario text `text` with loop `id` set to `compensator` and `feedback`, as TOML
-/// (module docs). Errors if `text` is not a valid scenario or the result is not.
+/// The scenario text `text` with loop `id` set to `compensator` and `feedback` (and, if given,
+/// its plant `model`), as TOML (module docs). Errors if `text` is not a valid scenario or the
+/// result is not.
 pub fn with_loop_design(
     text: &str,
     id: LoopId,
+    model: Option<ModelId>,
     compensator: &Compensator,
     feedback: FeedbackSign,
 ) -> Result<String, ScenarioError> {
@@ -59,6 +61,9 @@ pub fn with_loop_design(
             found: crate::reader::describe(entry),
         });
     };
+    if let Some(m) = model {
+        lp.insert("model".into(), Value::String(m.name().into()));
+    }
     lp.insert("gain".into(), Value::Float(compensator.gain()));
     lp.insert("zeros".into(), roots(compensator.zeros()));
     lp.insert("poles".into(), roots(compensator.poles()));
@@ -104,6 +109,7 @@ mod tests {
         let text = with_loop_design(
             DEFAULT_TOML,
             LoopId::Longitudinal,
+            None,
             &c,
             FeedbackSign::Positive,
         )
@@ -111,11 +117,24 @@ mod tests {
         let back = Scenario::from_toml(&text).unwrap();
         let want = Scenario::paper_default().with_loop_design(
             LoopId::Longitudinal,
-            c,
+            c.clone(),
             FeedbackSign::Positive,
         );
         assert_eq!(back, want);
         assert_ne!(back, Scenario::paper_default());
+        // With a model, the loop's plant changes too and nothing else.
+        let text = with_loop_design(
+            DEFAULT_TOML,
+            LoopId::Longitudinal,
+            Some(ModelId::Physical),
+            &c,
+            FeedbackSign::Positive,
+        )
+        .unwrap();
+        let back = Scenario::from_toml(&text).unwrap();
+        let mut want = want;
+        want.loops.longitudinal.model = ModelId::Physical;
+        assert_eq!(back, want);
     }
 
     #[test]

@@ -45,15 +45,24 @@ fn summary(name: &str, mut ms: Vec<f64>) {
     );
 }
 
+fn source() -> studio::Source {
+    studio::Source::new(
+        scenario::Scenario::paper_default(),
+        scenario::DEFAULT_TOML.to_string(),
+    )
+    .expect("the paper scenario")
+}
+
 fn drag_update() {
     let sc = scenario::Scenario::paper_default();
+    let src = source();
     let mut ms = Vec::new();
     let mut bytes = 0;
     for k in 0..400 {
         let zero = -4.1 - 4.0 * f64::from(k) / 400.0;
         let b = body(zero);
         let t0 = Instant::now();
-        let answer = studio::api::design_answer(&sc, b.as_bytes()).expect("a valid design");
+        let answer = studio::api::design_answer(&src, b.as_bytes()).expect("a valid design");
         ms.push(t0.elapsed().as_secs_f64() * 1e3);
         bytes = answer.len();
     }
@@ -63,14 +72,14 @@ fn drag_update() {
     );
     // A closed-loop pole dragged along its branch: only the gain changes, so the locus is
     // reused from the server's cache.
-    let cache = studio::api::Cache::default();
+    let cached = source();
     let mut ms = Vec::new();
     for k in 0..400 {
         let gain = 1.0e6 + 1.0e6 * f64::from(k) / 400.0;
         let b = body_with_gain(-4.1, gain);
         let t0 = Instant::now();
         let answer =
-            studio::api::design_answer_cached(&sc, &cache, b.as_bytes()).expect("a valid design");
+            studio::api::design_answer_cached(&cached, b.as_bytes()).expect("a valid design");
         ms.push(t0.elapsed().as_secs_f64() * 1e3);
         std::hint::black_box(answer);
     }
@@ -125,7 +134,7 @@ fn load_test() {
     const CLIENTS: usize = 50;
     const REQUESTS: usize = 10_000;
     const LIMIT: Duration = Duration::from_secs(120);
-    let server = studio::start(studio::Config::paper_default(0)).expect("binds port 0");
+    let server = studio::start(studio::Config::paper_default(0).expect("the paper scenario")).expect("binds port 0");
     let addr = server.addr;
     let next = AtomicUsize::new(0);
     let errors = AtomicUsize::new(0);

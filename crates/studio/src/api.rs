@@ -3,6 +3,7 @@
 //! blocking thread, and returns JSON. The API is documented in `docs/studio-api.md`.
 
 use crate::State;
+use crate::loops::Kind;
 use crate::error::ApiError;
 use crate::request;
 use crate::runs;
@@ -12,7 +13,7 @@ use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::{Json, extract};
 use design::evaluation::{EvaluationOptions, LIMITS};
-use design::{GainQuery, Loop};
+use design::GainQuery;
 use lti::Complex64;
 use scenario::{LoopId, Scenario};
 use serde::Serialize;
@@ -79,27 +80,31 @@ fn scenario_of(state: &State) -> Arc<crate::Source> {
 /// limits of a request.
 pub async fn loops(extract::State(state): extract::State<State>) -> Response {
     let src = scenario_of(&state);
-    Json(loops_json(&src.scenario)).into_response()
+    Json(loops_json(&src)).into_response()
 }
 
-fn loops_json(sc: &Scenario) -> Value {
-    let loops: Vec<Value> = sc
+fn loops_json(src: &crate::Source) -> Value {
+    let loops: Vec<Value> = src
         .loops
+        .choices
         .iter()
-        .iter()
-        .map(|(name, spec)| {
+        .map(|c| {
+            let comp = c.lp.compensator();
             json!({
-                "loop": name,
-                "model": spec.model,
-                "sensed": spec.sensed,
-                "gain": spec.compensator.gain(),
-                "zeros": roots_json(spec.compensator.zeros()),
-                "poles": roots_json(spec.compensator.poles()),
-                "feedback": spec.feedback,
+                "loop": c.name,
+                "kind": c.kind,
+                "model": c.model,
+                "sensed": c.lp.sensed(),
+                "gain": comp.gain(),
+                "zeros": roots_json(comp.zeros()),
+                "poles": roots_json(comp.poles()),
+                "feedback": c.lp.feedback(),
+                "drag": c.drag,
+                "orbit_run": c.scenario_loop.is_some(),
             })
         })
         .collect();
-    json!({ "scenario": sc.name, "loops": loops, "limits": LIMITS })
+    json!({ "scenario": src.scenario.name, "loops": loops, "limits": LIMITS })
 }
 
 /// Roots in the request form: reals as numbers, pairs once as `[re, im]`.
@@ -117,9 +122,9 @@ fn roots_json(set: &[Complex64]) -> Vec<Value> {
 }
 
 #[derive(Serialize)]
-struct DesignResponse {
+struct DesignResponse<'a> {
     #[serde(rename = "loop")]
-    loop_id: LoopId,
+    loop_name: &'a str,
     #[serde(flatten)]
     evaluation: design::Evaluation,
 }
@@ -132,7 +137,7 @@ pub async fn design(
     let b = body(b)?;
     let src = scenario_of(&state);
     blocking(move || {
-        let json = design_answer_cached(&src.scenario, &src.cache, &b)?;
+        let json = design_answer_cached(&src, &b)?;
         Ok((
             [(header::CONTENT_TYPE, "application/json")],
             Bytes::from_owner(json),
@@ -203,34 +208,53 @@ impl Default for Cache {
 
 /// The work of `POST /api/design` without the HTTP and with no cache: the body read and
 /// validated, the design evaluated, the answer serialised (`benches/studio.rs`).
-pub fn design_answer(sc: &Scenario, body: &[u8]) -> Result<Vec<u8>> {
-    design_answer_cached(sc, &Cache::default(), body).map(|a| a.to_vec())
+pub fn design_answer(src: &crate::Source, body: &[u8]) -> Result<Vec<u8>> {
+    let (m, d) = request::design_body(body, &src.loops, &["requirements", "response", "locus"])?;
+    let options = design_options(&m)?;
+    let locus = d.design.design_locus(&options)?;
+    serialise(&d, d.design.evaluate_with_locus(&options, locus)?)
+}
+
+fn design_options(m: &Map<String, Value>) -> Result<EvaluationOptions> {
+    let mut options = EvaluationOptions {
+        requirements: request::requirements(m)?,
+        locus_step_fraction: LOCUS_STEP_FRACTION,
+        ..EvaluationOptions::default()
+    };
+    response_options(m, &mut options)?;
+    locus_options(m, &mut options)?;
+    Ok(options)
+}
+
+fn serialise(d: &request::DesignRequest, evaluation: design::Evaluation) -> Result<Vec<u8>> {
+    // The answer is about 200 kB at the page's resolution: start with room for it.
+    let mut out = Vec::with_capacity(256 * 1024);
+    serde_json::to_writer(
+        &mut out,
+        &DesignResponse {
+            loop_name: &d.name,
+            evaluation,
+        },
+    )
+    .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))?;
+    Ok(out)
 }
 
 /// [`design_answer`] through `cache`: an answer already computed for the same design and
 /// options is returned as it was; otherwise a locus already computed for the same zeros, poles
 /// and resolution is reused (a gain drag moves neither) and the answer is kept.
-pub fn design_answer_cached(sc: &Scenario, cache: &Cache, body: &[u8]) -> Result<Arc<[u8]>> {
-    let (m, d) = request::design_body(body, sc, &["requirements", "response", "locus"])?;
-    let mut options = EvaluationOptions {
-        requirements: request::requirements(&m)?,
-        locus_step_fraction: LOCUS_STEP_FRACTION,
-        ..EvaluationOptions::default()
-    };
-    response_options(&m, &mut options)?;
-    locus_options(&m, &mut options)?;
+pub fn design_answer_cached(src: &crate::Source, body: &[u8]) -> Result<Arc<[u8]>> {
+    let cache = &src.cache;
+    let (m, d) = request::design_body(body, &src.loops, &["requirements", "response", "locus"])?;
+    let options = design_options(&m)?;
     let c = d.design.compensator();
-    let key = format!(
-        "{}|{c:?}|{:?}|{options:?}",
-        d.loop_id,
-        d.design.feedback()
-    );
+    let key = format!("{}|{c:?}|{:?}|{options:?}", d.name, d.design.feedback());
     if let Some(a) = cache.answers.get(&key) {
         return Ok(a);
     }
     let locus_key = format!(
         "{}|{:?}|{:?}|{:?}|{}|{}",
-        d.loop_id,
+        d.name,
         c.zeros(),
         c.poles(),
         options.gain_sign,
@@ -244,16 +268,7 @@ pub fn design_answer_cached(sc: &Scenario, cache: &Cache, body: &[u8]) -> Result
             .put(locus_key, Arc::new(d.design.design_locus(&options)?)),
     };
     let evaluation = d.design.evaluate_with_locus(&options, (*locus).clone())?;
-    // The answer is about 100 kB at the page's resolution: start with room for it.
-    let mut out = Vec::with_capacity(128 * 1024);
-    serde_json::to_writer(
-        &mut out,
-        &DesignResponse {
-            loop_id: d.loop_id,
-            evaluation,
-        },
-    )
-    .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))?;
+    let out = serialise(&d, evaluation)?;
     Ok(cache.answers.put(key, Arc::from(out)))
 }
 
@@ -345,11 +360,11 @@ pub async fn gain(
     let src = scenario_of(&state);
     blocking(move || {
         let (m, d) =
-            request::design_body(&b, &src.scenario, &["at_zeta", "at_point", "at_settling_s"])?;
+            request::design_body(&b, &src.loops, &["at_zeta", "at_point", "at_settling_s"])?;
         let query = gain_query(&m)?;
         let locus = d.design.root_locus(lti::rlocus::GainSign::Both)?;
         let answers = d.design.gain_query(&locus, query)?;
-        Ok(Json(json!({ "loop": d.loop_id, "answers": answers })).into_response())
+        Ok(Json(json!({ "loop": d.name, "answers": answers })).into_response())
     })
     .await
 }
@@ -410,18 +425,19 @@ pub async fn floquet(
     let b = body(b)?;
     let src = scenario_of(&state);
     blocking(move || {
-        let (m, d) = request::design_body(&b, &src.scenario, &["e", "i_deg", "model"])?;
+        let (m, d) = request::design_body(&b, &src.loops, &["e", "i_deg", "model"])?;
+        let id = d.scenario_loop("a Floquet verdict")?;
         let e = e_list(&m)?;
         let i_deg = request::opt_number(&m, "i_deg", "i_deg")?;
-        let model = linear_model(&m)?.unwrap_or(model::ModelId::PaperEq6);
-        let sc = designed(&src.scenario, d.loop_id, &d.design);
+        let model = linear_model(&m)?.unwrap_or(default_model(&d));
+        let sc = designed(&src.scenario, id, &d);
         let o = Overrides {
             i_deg,
             model: Some(model),
             input: Some(scenario::InputChoice::Kind(scenario::InputKind::None)),
             ..Overrides::default()
         };
-        let study = Study::new(&sc, d.loop_id, &o)?;
+        let study = Study::new(&sc, id, &o)?;
         let orbits = e
             .iter()
             .map(|&e| sc.orbit_at(e, study.i_deg()))
@@ -429,7 +445,7 @@ pub async fn floquet(
             .map_err(|err| ApiError::field("e", format!("e: {err}")))?;
         let analyses = stability_chart(study.closed_loop(), &orbits, &FloquetOptions::default())?;
         Ok(Json(json!({
-            "loop": d.loop_id,
+            "loop": d.name,
             "model": model,
             "i_deg": study.i_deg(),
             "points": chart_points(&orbits, &analyses),
@@ -479,7 +495,8 @@ pub async fn run_start(
     let src = scenario_of(&state);
     let jobs = Arc::clone(&state.jobs);
     blocking(move || {
-        let (m, d) = request::design_body(&b, &src.scenario, &["e", "i_deg", "orbits", "model"])?;
+        let (m, d) = request::design_body(&b, &src.loops, &["e", "i_deg", "orbits", "model"])?;
+        let id = d.scenario_loop("an orbit run")?;
         let e = request::opt_checked(
             &m,
             "e",
@@ -497,8 +514,8 @@ pub async fn run_start(
         )?
         .unwrap_or(runs::DEFAULT_ORBITS);
         let i_deg = request::opt_number(&m, "i_deg", "i_deg")?;
-        let model = linear_model(&m)?.unwrap_or(model::ModelId::PaperEq6);
-        let sc = designed(&src.scenario, d.loop_id, &d.design);
+        let model = linear_model(&m)?.unwrap_or(default_model(&d));
+        let sc = designed(&src.scenario, id, &d);
         let o = Overrides {
             e: Some(e),
             i_deg,
@@ -507,8 +524,12 @@ pub async fn run_start(
             model: Some(model),
             ..Overrides::default()
         };
-        let study = Study::new(&sc, d.loop_id, &o)?;
-        let status = jobs.start(runs::RunRequest { study, orbits })?;
+        let study = Study::new(&sc, id, &o)?;
+        let status = jobs.start(runs::RunRequest {
+            name: d.name.clone(),
+            study,
+            orbits,
+        })?;
         Ok((StatusCode::ACCEPTED, Json(status)).into_response())
     })
     .await
@@ -552,9 +573,22 @@ fn linear_model(m: &Map<String, Value>) -> Result<Option<model::ModelId>> {
     }
 }
 
-/// The scenario with loop `id` set to `lp`'s compensator and sign.
-fn designed(sc: &Scenario, id: LoopId, lp: &Loop) -> Scenario {
-    sc.with_loop_design(id, lp.compensator().clone(), lp.feedback())
+/// The model a loop's runs use by default: the paper's simulation model (Eq. 6 with its
+/// time-varying terms) for the paper's loops, the consistent model for the tuned ones.
+fn default_model(d: &request::DesignRequest) -> model::ModelId {
+    match d.kind {
+        Kind::Paper => model::ModelId::PaperEq6,
+        Kind::Tuned | Kind::Despin => model::ModelId::Physical,
+    }
+}
+
+/// The scenario with loop `id` set to the request's compensator and sign (and, for a tuned
+/// loop, its plant model: the consistent one).
+fn designed(sc: &Scenario, id: LoopId, d: &request::DesignRequest) -> Scenario {
+    let lp = &d.design;
+    let mut s = sc.with_loop_design(id, lp.compensator().clone(), lp.feedback());
+    s.loops.of_mut(id).model = d.model;
+    s
 }
 
 /// `POST /api/scenario/export`: the scenario file with the design, as TOML.
@@ -565,10 +599,12 @@ pub async fn export(
     let b = body(b)?;
     let src = scenario_of(&state);
     blocking(move || {
-        let (_, d) = request::design_body(&b, &src.scenario, &[])?;
+        let (_, d) = request::design_body(&b, &src.loops, &[])?;
+        let id = d.scenario_loop("an export")?;
         let text = scenario::edit::with_loop_design(
             &src.text,
-            d.loop_id,
+            id,
+            Some(d.model),
             d.design.compensator(),
             d.design.feedback(),
         )?;
@@ -600,10 +636,10 @@ pub async fn load(
     let sc = blocking(move || {
         let sc =
             Scenario::from_toml(&text).map_err(|e| ApiError::field("scenario", e.to_string()))?;
-        Ok(crate::Source::new(sc, text))
+        crate::Source::new(sc, text).map_err(|e| ApiError::field("scenario", e.to_string()))
     })
     .await?;
-    let v = loops_json(&sc.scenario);
+    let v = loops_json(&sc);
     match state.source.write() {
         Ok(mut g) => *g = Arc::new(sc),
         Err(p) => *p.into_inner() = Arc::new(sc),

@@ -24,6 +24,9 @@ pub enum StudioError {
     /// The scenario is invalid.
     #[error(transparent)]
     Scenario(#[from] scenario::ScenarioError),
+    /// The tuned or despin loops could not be built on the scenario.
+    #[error("the studio's loops: {0}")]
+    Loops(String),
 }
 
 /// An API error: an HTTP status and `{"error": {"field": …, "message": …}}`.

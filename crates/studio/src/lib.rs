@@ -19,6 +19,7 @@
 
 pub mod api;
 pub mod error;
+pub mod loops;
 pub mod page;
 pub mod request;
 pub mod runs;
@@ -48,18 +49,22 @@ pub struct Source {
     pub scenario: Scenario,
     /// Its TOML text.
     pub text: String,
+    /// The loops the page offers on it (paper, tuned, despin: [`loops`]).
+    pub loops: loops::Catalogue,
     /// Recent design answers and loci on this scenario.
     pub cache: api::Cache,
 }
 
 impl Source {
-    /// A scenario and its text, with an empty cache.
-    pub fn new(scenario: Scenario, text: String) -> Self {
-        Self {
+    /// A scenario and its text, its loops built (the tuner runs: about 1.6 s), with an empty
+    /// cache.
+    pub fn new(scenario: Scenario, text: String) -> Result<Self, StudioError> {
+        Ok(Self {
+            loops: loops::Catalogue::of(&scenario)?,
             scenario,
             text,
             cache: api::Cache::default(),
-        }
+        })
     }
 }
 
@@ -83,22 +88,16 @@ pub struct Config {
 
 impl Config {
     /// The paper's embedded scenario on 127.0.0.1:`port`.
-    pub fn paper_default(port: u16) -> Self {
-        Self {
-            source: Source::new(
-                Scenario::paper_default(),
-                scenario::DEFAULT_TOML.to_string(),
-            ),
-            bind: IpAddr::V4(Ipv4Addr::LOCALHOST),
-            port,
-        }
+    pub fn paper_default(port: u16) -> Result<Self, StudioError> {
+        Self::from_text(scenario::DEFAULT_TOML.to_string(), port)
     }
 
     /// A scenario file's text on 127.0.0.1:`port`.
     pub fn from_text(text: String, port: u16) -> Result<Self, StudioError> {
         Ok(Self {
-            source: Source::new(Scenario::from_toml(&text)?, text),
-            ..Self::paper_default(port)
+            source: Source::new(Scenario::from_toml(&text)?, text)?,
+            bind: IpAddr::V4(Ipv4Addr::LOCALHOST),
+            port,
         })
     }
 }

@@ -6,25 +6,49 @@
 //! {"loop": "longitudinal", "gain": -29800, "zeros": [-0.498], "poles": [-1.0],
 //!  "feedback": "negative"}
 //! ```
-//! `loop` is required; `gain` (the compensator gain K), `zeros`, `poles` (1/s; a real number,
+//! `loop` is required (a name of the [`Catalogue`]: `lateral`, `lateral_tuned`, `despin`, …);
+//! `gain` (the compensator gain K), `zeros`, `poles` (1/s; a real number,
 //! or `[re, im]` with `im > 0` for the conjugate pair re ± j·im, each pair given once) and
 //! `feedback` (`negative`: δe = δe_ref − C(s)·y, or `positive`) default to the scenario loop's
-//! own. Unknown fields are refused (a typo must not be ignored silently).
+//! own (the starting design of that loop). Unknown fields are refused (a typo must not be
+//! ignored silently).
 
 use crate::error::ApiError;
+use crate::loops::{Catalogue, Kind};
 use design::evaluation::{LIMITS, Requirements};
 use design::{Compensator, Loop};
 use lti::{Complex64, FeedbackSign};
-use scenario::{LoopId, Scenario};
+use scenario::LoopId;
 use serde_json::{Map, Value};
 
-/// A validated design on one of the scenario's loops.
+/// A validated design on one of the studio's loops.
 #[derive(Debug, Clone)]
 pub struct DesignRequest {
-    /// The loop.
-    pub loop_id: LoopId,
+    /// The loop's name.
+    pub name: String,
+    /// The scenario loop it stands for (`None`: the despin loop).
+    pub scenario_loop: Option<LoopId>,
+    /// Its kind.
+    pub kind: Kind,
+    /// The model of its plant.
+    pub model: model::ModelId,
     /// The loop with the request's compensator and sign.
     pub design: Loop,
+}
+
+impl DesignRequest {
+    /// The scenario loop, or a 400 naming `loop` for the despin loop, which `what` (an export,
+    /// an orbit run) cannot use.
+    pub fn scenario_loop(&self, what: &str) -> Result<LoopId, ApiError> {
+        self.scenario_loop.ok_or_else(|| {
+            ApiError::field(
+                "loop",
+                format!(
+                    "loop: {what} needs one of the scenario's loops (the paper's or the tuned ones); the despin loop's design is the scenario's [system.despin] specification (`dualspin system` flies it)"
+                ),
+            )
+        })
+    }
 }
 
 /// The JSON object of a body, or a 400.
@@ -130,13 +154,14 @@ fn opt_choice<T>(
     }
 }
 
-/// The loop named by `loop` (required).
-pub fn loop_id(m: &Map<String, Value>) -> Result<LoopId, ApiError> {
-    opt_choice(m, "loop", &LoopId::NAMES, LoopId::parse)?.ok_or_else(|| {
-        ApiError::field(
-            "loop",
-            format!("loop: required, one of {}", LoopId::NAMES.join(", ")),
-        )
+/// The loop named by `loop` (required), one of `loops`.
+pub fn loop_choice<'a>(
+    m: &Map<String, Value>,
+    loops: &'a Catalogue,
+) -> Result<&'a crate::loops::Choice, ApiError> {
+    let names = loops.names();
+    opt_choice(m, "loop", &names, |s| loops.get(s))?.ok_or_else(|| {
+        ApiError::field("loop", format!("loop: required, one of {}", names.join(", ")))
     })
 }
 
@@ -224,20 +249,20 @@ pub const DESIGN_FIELDS: [&str; 5] = ["loop", "gain", "zeros", "poles", "feedbac
 /// its design on `scenario`'s loops ([`design()`]).
 pub fn design_body(
     body: &[u8],
-    scenario: &Scenario,
+    loops: &Catalogue,
     extra: &[&str],
 ) -> Result<(Map<String, Value>, DesignRequest), ApiError> {
     let m = object(body)?;
     let allowed: Vec<&str> = DESIGN_FIELDS.iter().chain(extra).copied().collect();
     only(&m, "", &allowed)?;
-    let d = design(&m, scenario)?;
+    let d = design(&m, loops)?;
     Ok((m, d))
 }
 
-/// The design of a request (module docs) on `scenario`'s loops.
-pub fn design(m: &Map<String, Value>, scenario: &Scenario) -> Result<DesignRequest, ApiError> {
-    let id = loop_id(m)?;
-    let lp = scenario.loop_named(id.name())?;
+/// The design of a request (module docs) on one of `loops`.
+pub fn design(m: &Map<String, Value>, loops: &Catalogue) -> Result<DesignRequest, ApiError> {
+    let choice = loop_choice(m, loops)?;
+    let lp = &choice.lp;
     let c = lp.compensator();
     let gain = opt_checked(
         m,
@@ -254,7 +279,10 @@ pub fn design(m: &Map<String, Value>, scenario: &Scenario) -> Result<DesignReque
     let comp = Compensator::new(gain, zeros, poles)?;
     let design = lp.with_design(comp, feedback)?;
     Ok(DesignRequest {
-        loop_id: id,
+        name: choice.name.clone(),
+        scenario_loop: choice.scenario_loop,
+        kind: choice.kind,
+        model: choice.model,
         design,
     })
 }

@@ -110,6 +110,8 @@ pub struct Jobs {
 /// What a run is asked for, validated (the handler builds it from the body).
 #[derive(Debug, Clone)]
 pub struct RunRequest {
+    /// The loop's name in the request.
+    pub name: String,
     /// The built study.
     pub study: Study,
     /// Orbits asked for.
@@ -246,7 +248,7 @@ fn execute(run: &RunRequest, done: &AtomicU64, cancel: &AtomicBool) -> Outcome {
                 json!({"t_s": t, "deg": y})
             });
             Outcome::Done(json!({
-                "loop": study.loop_id(),
+                "loop": run.name,
                 "model": study.model(),
                 "e": study.e(),
                 "i_deg": study.i_deg(),

@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 
 fn server() -> SocketAddr {
     static S: OnceLock<studio::Running> = OnceLock::new();
-    S.get_or_init(|| studio::start(studio::Config::paper_default(0)).expect("binds port 0"))
+    S.get_or_init(|| studio::start(studio::Config::paper_default(0).expect("the paper scenario")).expect("binds port 0"))
         .addr
 }
 
@@ -323,4 +323,136 @@ fn floquet_at_e_0_gives_the_closed_loop_poles_and_bad_e_is_named() {
         json!({"loop": "lateral", "e": [0.1], "model": "nonlinear"}),
         "model",
     );
+}
+
+/// The tuned loops as the report's Part 3 tunes them, by the library.
+fn tuned_lateral() -> design::Loop {
+    let sc = scenario::Scenario::paper_default();
+    let loops = audit::corrected::consistent_loops(&sc).unwrap();
+    let t = audit::corrected::tune_loops(&loops[1..2], &audit::AuditOptions::default()).unwrap();
+    let lp = &t[0].paper;
+    assert_eq!(lp.name(), "lateral");
+    lp.with_compensator(t[0].tuned.evaluation.compensator.clone())
+}
+
+fn sorted_poles(lp: &design::Loop) -> Vec<[f64; 2]> {
+    lp.closed_loop_analysis()
+        .unwrap()
+        .closed_loop_poles
+        .iter()
+        .map(|p| [p.re, p.im])
+        .collect()
+}
+
+fn close(a: &[[f64; 2]], b: &[[f64; 2]], rel: f64) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(p, q)| {
+            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt()
+                <= rel * (1.0 + (q[0].powi(2) + q[1].powi(2)).sqrt())
+        })
+}
+
+#[test]
+fn the_tuned_and_despin_loops_are_offered_and_evaluated_as_the_library_does() {
+    let (s, v) = {
+        let a = request(server(), "GET", "/api/loops", b"");
+        (a.status, a.json())
+    };
+    assert_eq!(s, 200);
+    let names: Vec<&str> = v["loops"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l["loop"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "longitudinal",
+            "lateral",
+            "directional",
+            "longitudinal_tuned",
+            "lateral_tuned",
+            "directional_tuned",
+            "despin"
+        ]
+    );
+    let tuned = tuned_lateral();
+    let lt = &v["loops"][4];
+    assert_eq!(lt["kind"], "tuned");
+    assert_eq!(lt["model"], "physical");
+    assert_eq!(lt["gain"].as_f64(), Some(tuned.compensator().gain()));
+    assert!(lt["drag"].as_str().unwrap().contains("consistent"));
+    // Its design answer: the library's closed loop of the tuned compensator on Eq. physical.
+    let a = post(server(), "/api/design", &json!({"loop": "lateral_tuned"})).json();
+    assert_eq!(a["loop"], "lateral_tuned");
+    assert!(close(&pairs(&a["closed_loop_poles"]), &sorted_poles(&tuned), 1e-12));
+    // The despin loop: the DANDE loop with the pitch loop closed, the joint system's poles.
+    let sc = scenario::Scenario::paper_default();
+    let plant = sc.plant(model::ModelId::Physical).unwrap();
+    let d = design::system::design_despin(&plant, &sc.system.despin, &sc.system.requirements)
+        .unwrap();
+    let a = post(server(), "/api/design", &json!({"loop": "despin"})).json();
+    assert_eq!(a["compensator"]["gain"].as_f64(), Some(d.dande_gain));
+    let mut joint = d.closed_loop().unwrap().poles().unwrap();
+    lti::poly::roots::sort_roots(&mut joint);
+    let joint: Vec<[f64; 2]> = joint.iter().map(|p| [p.re, p.im]).collect();
+    assert!(close(&pairs(&a["closed_loop_poles"]), &joint, 1e-9));
+    // It has no scenario loop to export, run or chart.
+    for path in ["/api/scenario/export", "/api/run"] {
+        refused_json(path, json!({"loop": "despin"}), "loop");
+    }
+    refused_json("/api/floquet", json!({"loop": "despin", "e": [0.1]}), "loop");
+}
+
+#[test]
+fn a_tuned_export_carries_its_model() {
+    let tuned = tuned_lateral();
+    let a = post(
+        server(),
+        "/api/scenario/export",
+        &json!({"loop": "lateral_tuned"}),
+    );
+    assert_eq!(a.status, 200);
+    let sc = scenario::Scenario::from_toml(std::str::from_utf8(&a.body).unwrap()).unwrap();
+    assert_eq!(sc.loops.lateral.model, model::ModelId::Physical);
+    let back = sc.loop_named("lateral").unwrap();
+    assert!(close(&sorted_poles(&back), &sorted_poles(&tuned), 1e-12));
+}
+
+#[test]
+fn the_page_resolution_changes_what_is_drawn_not_the_numbers() {
+    let plain = post(server(), "/api/design", &eq5()).json();
+    let mut body = eq5();
+    body["locus"] = json!({"width_px": 640, "step_px": 16});
+    body["response"] = json!({"width_px": 560});
+    let page = post(server(), "/api/design", &body).json();
+    for k in ["closed_loop_poles", "verdict", "poles", "margins", "stable", "bode"] {
+        assert_eq!(page[k], plain[k], "{k}");
+    }
+    let (t, y) = (&page["response"]["t"], &page["response"]["y"]);
+    let (t0, y0) = (&plain["response"]["t"], &plain["response"]["y"]);
+    assert_eq!(page["response"]["samples"], 5001);
+    let n = t.as_array().unwrap().len();
+    assert!(n <= 4 * 1120 && n < 5001, "{n}");
+    for (ti, yi) in t.as_array().unwrap().iter().zip(y.as_array().unwrap()) {
+        let k = (ti.as_f64().unwrap() / 0.1).round() as usize;
+        assert_eq!((&t0[k], &y0[k]), (ti, yi), "an exact sample");
+    }
+    // The same request again is answered from the cache, byte for byte.
+    let again = post(server(), "/api/design", &body);
+    assert_eq!(again.json(), page);
+    for (bad, field) in [
+        (json!({"width_px": 0}), "locus.width_px"),
+        (json!({"step_px": 8}), "locus.width_px"),
+        (json!({"width_px": 640, "step_px": 0.5}), "locus.step_px"),
+        (json!({"width_px": 640, "px": 1}), "locus.px"),
+    ] {
+        let mut b = eq5();
+        b["locus"] = bad;
+        refused_json("/api/design", b, field);
+    }
+    let mut b = eq5();
+    b["response"] = json!({"width_px": 1e5});
+    refused_json("/api/design", b, "response.width_px");
 }

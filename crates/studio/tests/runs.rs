@@ -9,7 +9,7 @@ use std::net::SocketAddr;
 use std::time::{Duration, Instant};
 
 fn server() -> studio::Running {
-    studio::start(studio::Config::paper_default(0)).expect("binds port 0")
+    studio::start(studio::Config::paper_default(0).expect("the paper scenario")).expect("binds port 0")
 }
 
 fn get(addr: SocketAddr, path: &str) -> (u16, Value) {
