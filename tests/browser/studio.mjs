@@ -9,7 +9,11 @@
 //    --scenario` on the exported scenario gives the same poles;
 // 4. undo restores the previous design;
 // 5. the screenshots before and after are PNGs of plausible size that differ;
-// 6. the page logged no console message and threw no exception.
+// 6. a tuned loop is offered: choosing it, dragging its zero changes its poles, and `dualspin
+//    analyze` on its export (model physical) gives the page's poles;
+// 7. the orbit run panel shows a long run's progress and cancels it, then runs 10 orbits to
+//    the end with a pointing verdict equal to `dualspin simulate` on the export;
+// 8. the page logged no console message and threw no exception.
 //
 // Usage: node --experimental-websocket tests/browser/studio.mjs DUALSPIN_BINARY OUT_DIR
 // Exit code 1 on a failed check, 2 on a usage or environment problem.
@@ -184,10 +188,14 @@ async function main() {
   execFileSync(bin, ["simulate", "--scenario", file, "--loop", "lateral", "--duration", "500", "--dt", "0.1", "--csv", csv]);
   const rows = readFileSync(csv, "utf8").split("\n").filter((l) => l && !l.startsWith("#") && !l.startsWith("t_s"));
   const p = rows.map((l) => Number(l.split(",")[1]));
-  // The first 100 s (1001 samples; a design dragged into instability grows without bound later).
-  const n = 1001, pw = p.slice(0, n), yw = after.y.slice(0, n);
-  check(pw.length === n && yw.length === n && maxDiff(pw, yw) <= 1e-9 * maxAbs(pw),
-    `the page's response equals \`dualspin simulate\` on the export (first ${n} samples, largest difference ${maxDiff(pw, yw).toExponential(2)} of peak ${maxAbs(pw).toExponential(2)})`);
+  // The page gets exact samples min–max selected for its plot: each (t, y) is compared with
+  // simulate's sample at t (the grid index t/0.1), over the first 100 s (a design dragged into
+  // instability grows without bound later).
+  const picked = after.t.map((t, i) => [Math.round(t / 0.1), after.y[i]]).filter(([k]) => k <= 1000);
+  const pw = picked.map(([k]) => p[k]), yw = picked.map(([, y]) => y);
+  const peak = maxAbs(p.slice(0, 1001));
+  check(picked.length > 100 && picked.every(([k], i) => Math.abs(after.t[i] - 0.1 * k) < 1e-9) && maxDiff(pw, yw) <= 1e-9 * peak && Math.abs(maxAbs(yw) - peak) <= 1e-9 * peak,
+    `the page's response samples equal \`dualspin simulate\` on the export and keep its peak (${picked.length} samples of the first 100 s, largest difference ${maxDiff(pw, yw).toExponential(2)} of peak ${peak.toExponential(2)})`);
 
   const shot2 = await shot("studio-after.png");
   for (const [name, b] of [["before", shot1], ["after", shot2]]) {
@@ -203,6 +211,54 @@ async function main() {
   seq = await settled(seq);
   const undone = await state();
   check(undone.gain === before.gain && JSON.stringify(undone.design.zeros) === JSON.stringify(before.design.zeros) && close(undone.poles, before.poles, 1e-12), "undo twice restores the paper's design");
+
+  // A tuned loop: choose it, drag its zero, export, and `dualspin analyze` gives its poles.
+  await evaluate(`(() => { const s = document.getElementById("loop"); s.value = "lateral_tuned"; s.dispatchEvent(new Event("change")); })()`);
+  seq = await settled(seq);
+  const tunedStart = await state();
+  check(tunedStart.design.loop === "lateral_tuned" && tunedStart.gain !== before.gain,
+    `the tuned lateral loop is offered (K = ${tunedStart.gain}) and explained: ${await evaluate(`document.getElementById("loop-note").textContent`)}`);
+  await drag("#locus .comp-zero", -30, 0);
+  seq = await settled(seq);
+  await sleep(300);
+  seq = await settledIfBusy(evaluate, seq);
+  const tuned = await state();
+  check(!close(tuned.poles, tunedStart.poles, 1e-6), "dragging the tuned loop's zero changed its closed-loop poles");
+  const tunedToml = await evaluate(`studioExport()`);
+  const tunedFile = join(outDir, "design-tuned.toml");
+  writeFileSync(tunedFile, tunedToml);
+  const tunedLib = JSON.parse(execFileSync(bin, ["analyze", "--scenario", tunedFile, "--json"]).toString()).loops.lateral.closed_loop_poles;
+  check(close(tuned.poles, tunedLib, 1e-12), "`dualspin analyze` on the tuned export (model physical) gives the page's poles");
+
+  // The orbit run panel: a long run cancelled after it showed progress, then a 10-orbit run to
+  // the end, whose pointing equals `dualspin simulate` on the export.
+  const runState = () => evaluate(`JSON.stringify({run: document.body.dataset.run || "", progress: Number(document.getElementById("run-progress").value), status: document.getElementById("run-status").textContent, verdict: document.getElementById("run-verdict").textContent})`).then(JSON.parse);
+  const waitRun = async (want, ms) => {
+    for (let i = 0; i < ms / 50; i++) {
+      const r = await runState();
+      if (want(r)) return r;
+      await sleep(50);
+    }
+    throw new Error(`the orbit run did not reach the state wanted: ${JSON.stringify(await runState())}`);
+  };
+  await evaluate(`document.getElementById("run-orbits").value = "100"; document.getElementById("run-start").click()`);
+  const moving = await waitRun((r) => r.run === "running" && r.progress > 0, 20_000);
+  check(moving.progress > 0 && moving.progress < 1, `the run shows its progress (${moving.status})`);
+  await evaluate(`document.getElementById("run-cancel").click()`);
+  const stopped = await waitRun((r) => r.run === "cancelled", 20_000);
+  check(/cancelled at t = /.test(stopped.verdict) && stopped.progress < 1, `cancel stops it (${stopped.verdict}, ${stopped.status})`);
+  await evaluate(`document.getElementById("run-orbits").value = "10"; document.getElementById("run-start").click()`);
+  const finished = await waitRun((r) => r.run === "done" || r.run === "failed", 60_000);
+  check(finished.run === "done" && /pointing budget/.test(finished.verdict), `a 10-orbit run finishes with the pointing verdict: ${finished.verdict}`);
+  const page = await evaluate(`JSON.stringify(studio.runResult.pointing)`).then(JSON.parse);
+  const sim = JSON.parse(execFileSync(bin, ["simulate", "--scenario", tunedFile, "--loop", "lateral", "--model", "physical",
+    "--e", "0.2", "--i-deg", "30", "--orbits", "10", "--dt", "0.1", "--json"]).toString()).pointing;
+  check(page.ns_max_abs_deg === sim.ns_max_abs_deg && page.ew_after_transient_max_abs_deg === sim.ew_after_transient_max_abs_deg,
+    `the run's pointing equals \`dualspin simulate\` on the export (N–S ${page.ns_max_abs_deg}°, E–W after transient ${page.ew_after_transient_max_abs_deg}°)`);
+  await evaluate(`document.getElementById("run-verdict").scrollIntoView()`);
+  await sleep(100);
+  const shot3 = await shot("studio-orbit-run.png");
+  check(shot3.length >= MIN_PNG_BYTES && !shot3.equals(shot2), `screenshot of the run is a PNG of ${shot3.length} bytes, unlike the others`);
 
   const distinct = [...new Set(consoleMessages)];
   check(distinct.length === 0, `no console messages${distinct.length ? ": " + distinct.slice(0, 3).join("; ") : ""}`);

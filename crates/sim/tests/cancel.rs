@@ -3,9 +3,9 @@
 //! `SimError::Cancelled` at its time, and an observer that never stops changes nothing.
 
 use scenario::{LoopId, Scenario};
+use sim::SimError;
 use sim::closed_loop::{Integrator, simulate_while};
 use sim::study::{IntegratorKind, Overrides, Span, Study};
-use sim::SimError;
 use std::ops::ControlFlow;
 
 /// One orbit of the lateral loop at 1 s output: e and the integrator chosen per case.

@@ -14,6 +14,7 @@ const studio = {
   history: [], future: [],
   seq: 0,
   inFlight: false, pending: false,
+  run: null,          // the orbit run: {id, status, ...} from /api/run
 };
 window.studio = studio;
 
@@ -75,6 +76,10 @@ async function evaluate() {
   try {
     const body = designBody();
     body.requirements = requirements();
+    // The plots' sizes: the server marches the locus in 16 px steps of the 640 px plot and
+    // sends the response's exact samples min–max selected for the 560 px plot.
+    body.locus = { width_px: LW, step_px: 16 };
+    body.response = { width_px: 560 };
     const t0 = performance.now();
     const ev = await api("/api/design", body);
     studio.last = ev;
@@ -435,6 +440,64 @@ async function floquet() {
   } catch (err) { $("floquet-status").textContent = "error: " + err.message; }
 }
 
+// ---- orbit run ----
+// POST /api/run starts it; GET /api/run/{id} is polled for progress; DELETE cancels.
+async function startRun() {
+  const body = { ...designBody(), e: Number($("run-e").value), i_deg: Number($("run-i").value), orbits: Number($("run-orbits").value) };
+  $("run-verdict").textContent = "";
+  try {
+    const r = await api("/api/run", body);
+    studio.run = r;
+    $("run-cancel").disabled = false;
+    document.body.dataset.run = "running";
+    pollRun(r.id);
+  } catch (e) { $("run-status").textContent = "error: " + e.message; }
+}
+async function pollRun(id) {
+  let r;
+  try { r = await api(`/api/run/${id}`); } catch (e) { $("run-status").textContent = "error: " + e.message; return; }
+  if (!studio.run || studio.run.id !== id) return;
+  studio.run = r;
+  $("run-progress").value = r.progress;
+  $("run-status").textContent = `${r.status}: ${(100 * r.progress).toFixed(0)} % (t = ${fmt(r.t_s, 5)} s, ${r.elapsed_s.toFixed(1)} s)`;
+  if (r.status === "running" || r.status === "cancelling") { setTimeout(() => pollRun(id), 100); return; }
+  $("run-cancel").disabled = true;
+  if (r.status === "done") drawRun(r.result);
+  if (r.status === "cancelled") $("run-verdict").textContent = `cancelled at t = ${fmt(r.cancelled_at_s, 5)} s`;
+  if (r.status === "failed") $("run-verdict").textContent = "failed: " + r.error.message;
+  document.body.dataset.run = r.status;
+}
+async function cancelRun() {
+  if (!studio.run) return;
+  try { await fetch(`/api/run/${studio.run.id}`, { method: "DELETE" }); } catch (e) { $("run-status").textContent = "error: " + e.message; }
+}
+function drawRun(res) {
+  const v = $("run-verdict");
+  v.textContent = res.verdict;
+  v.className = res.pointing.within_budget_after_transient ? "stable" : "unstable";
+  // φ and θ on one time axis (their envelopes), the budget ±0.047° as lines.
+  const svg = $("run");
+  const phi = res.angles.phi, theta = res.angles.theta, b = res.pointing.budget_deg;
+  // φ and θ have their own sample times (each its own min–max selection): one frame, two lines.
+  const all = [...phi.deg, ...theta.deg, b, -b].filter(Number.isFinite);
+  let y0 = Math.min(...all), y1 = Math.max(...all);
+  plot(svg, 560, 220, [0, res.duration_s], [[y0, y1]], { label: `φ (N–S) blue, θ (E–W) orange, deg vs t, s; ±${b}° budget dashed`, hline: 0 });
+  svg.querySelector("path.curve").remove();
+  // The frame plot() drew: the same 5 % margin on each side.
+  const m = 0.05 * (y1 - y0); y0 -= m; y1 += m;
+  const pad = { l: 58, r: 8, t: 8, b: 22 };
+  const px = (t) => pad.l + t / res.duration_s * (560 - pad.l - pad.r);
+  const py = (y) => pad.t + (y1 - y) / (y1 - y0) * (220 - pad.t - pad.b);
+  const line = (s, cls) => {
+    let d = "";
+    s.t_s.forEach((t, i) => { if (Number.isFinite(s.deg[i])) d += (d ? " L " : "M ") + px(t).toFixed(1) + " " + py(s.deg[i]).toFixed(1); });
+    el("path", { class: cls, d }, svg);
+  };
+  line(phi, "curve"); line(theta, "curve alt");
+  for (const y of [b, -b]) if (y > y0 && y < y1) el("line", { class: "budget", x1: pad.l, x2: 560 - pad.r, y1: py(y), y2: py(y) }, svg);
+  studio.runResult = res;
+}
+
 // ---- export / load ----
 async function exportScenario() {
   const text = await api("/api/scenario/export", designBody());
@@ -457,6 +520,8 @@ async function loadScenario(file) {
 
 function selectLoop(name) {
   const l = studio.loops.find((x) => x.loop === name) || studio.loops[0];
+  $("loop-note").textContent = l.drag;
+  for (const id of ["export", "floquet", "run-start"]) $(id).disabled = !l.orbit_run;
   studio.design = { loop: l.loop, gain: l.gain, zeros: copy(l.zeros), poles: copy(l.poles), feedback: l.feedback };
   studio.view = null;
   commit(); syncControls(); evaluate().then(() => { fitView(); drawLocus(); });
@@ -467,7 +532,7 @@ async function main() {
   studio.loops = r.loops;
   for (const l of r.loops) {
     const o = document.createElement("option");
-    o.value = l.loop; o.textContent = `${l.loop} (${l.sensed} on ${l.model})`;
+    o.value = l.loop; o.textContent = `${l.loop} (${l.kind}: ${l.sensed} on ${l.model})`;
     $("loop").appendChild(o);
   }
   $("loop").addEventListener("change", () => selectLoop($("loop").value));
@@ -491,6 +556,8 @@ async function main() {
   $("reset-view").addEventListener("click", () => { fitView(); drawLocus(); });
   for (const id of ["req-zeta", "req-ts", "req-wn-min", "req-wn-max"]) $(id).addEventListener("change", evaluate);
   $("floquet").addEventListener("click", floquet);
+  $("run-start").addEventListener("click", startRun);
+  $("run-cancel").addEventListener("click", cancelRun);
   $("export").addEventListener("click", () => exportScenario().catch((e) => status("error: " + e.message)));
   $("load").addEventListener("change", (e) => { if (e.target.files[0]) loadScenario(e.target.files[0]); });
   setupLocusView();

@@ -134,7 +134,8 @@ fn load_test() {
     const CLIENTS: usize = 50;
     const REQUESTS: usize = 10_000;
     const LIMIT: Duration = Duration::from_secs(120);
-    let server = studio::start(studio::Config::paper_default(0).expect("the paper scenario")).expect("binds port 0");
+    let server = studio::start(studio::Config::paper_default(0).expect("the paper scenario"))
+        .expect("binds port 0");
     let addr = server.addr;
     let next = AtomicUsize::new(0);
     let errors = AtomicUsize::new(0);

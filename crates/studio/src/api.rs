@@ -3,8 +3,8 @@
 //! blocking thread, and returns JSON. The API is documented in `docs/studio-api.md`.
 
 use crate::State;
-use crate::loops::Kind;
 use crate::error::ApiError;
+use crate::loops::Kind;
 use crate::request;
 use crate::runs;
 use axum::body::Bytes;
@@ -12,8 +12,8 @@ use axum::extract::rejection::BytesRejection;
 use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::{Json, extract};
-use design::evaluation::{EvaluationOptions, LIMITS};
 use design::GainQuery;
+use design::evaluation::{EvaluationOptions, LIMITS};
 use lti::Complex64;
 use scenario::{LoopId, Scenario};
 use serde::Serialize;
@@ -287,8 +287,14 @@ fn locus_options(m: &Map<String, Value>, o: &mut EvaluationOptions) -> Result<()
     };
     request::only(r, "locus.", &["width_px", "step_px"])?;
     let px = |x: f64| (1.0..=MAX_PLOT_PX).contains(&x);
-    let w = request::opt_checked(r, "width_px", "locus.width_px", px, "a width of 1 to 4096 px")?
-        .ok_or_else(|| ApiError::field("locus.width_px", "locus.width_px: required"))?;
+    let w = request::opt_checked(
+        r,
+        "width_px",
+        "locus.width_px",
+        px,
+        "a width of 1 to 4096 px",
+    )?
+    .ok_or_else(|| ApiError::field("locus.width_px", "locus.width_px: required"))?;
     let step = request::opt_checked(
         r,
         "step_px",

@@ -3,9 +3,11 @@
 //! The binary serves one page (HTML, JavaScript and CSS embedded with `include_str!`: it works
 //! offline and loads nothing from the network) and a JSON API the page uses
 //! (`docs/studio-api.md`). The page draws; every number it shows comes from the API, and every
-//! handler computes through the library ([`api`]): `design::Loop::evaluate` (locus, poles
-//! table, verdict, doublet response, margins), `Loop::gain_query`, `scenario::edit` (export) and
-//! `sim::floquet` (the verdict in the elliptical orbit).
+//! handler computes through the library ([`api`]): `design::Loop::evaluate_with_locus` (locus,
+//! poles table, verdict, doublet response, margins), `Loop::gain_query`, `scenario::edit`
+//! (export), `sim::floquet` (the verdict in the elliptical orbit) and `sim::Study::run_while`
+//! (the orbit runs, as cancellable jobs: [`runs`]). The loops offered are the paper's, the
+//! tuned ones and the despin loop ([`loops`]).
 //!
 //! Conventions are the library's: the root locus of `1 + k·C0(s)·G(s) = 0`; negative
 //! feedback is `δe = δe_ref − C(s)·y`, where the design sits at `k = K`, positive feedback at
@@ -13,7 +15,8 @@
 //!
 //! Bounds: bodies over [`MAX_BODY_BYTES`] are refused with 413; a design has at most 10 zeros
 //! and 10 poles, `|K| ≤ 1e12`, at most 20 001 response samples ([`design::evaluation::LIMITS`]);
-//! a Floquet request at most [`api::MAX_FLOQUET_CASES`] orbits. The server binds 127.0.0.1
+//! a Floquet request at most [`api::MAX_FLOQUET_CASES`] orbits; at most
+//! [`runs::MAX_RUNNING`] orbit runs at once, each of at most [`runs::MAX_ORBITS`] orbits. The server binds 127.0.0.1
 //! unless told otherwise; it keeps one scenario (the one it started with, or the last one
 //! loaded), shared by every page connected to it: a local, single-user tool.
 
@@ -117,7 +120,10 @@ pub fn router(source: Source) -> Router {
         .route("/api/gain", post(api::gain))
         .route("/api/floquet", post(api::floquet))
         .route("/api/run", post(api::run_start))
-        .route("/api/run/{id}", get(api::run_status).delete(api::run_cancel))
+        .route(
+            "/api/run/{id}",
+            get(api::run_status).delete(api::run_cancel),
+        )
         .route("/api/scenario/export", post(api::export))
         .route("/api/scenario/load", post(api::load))
         .fallback(api::not_found)

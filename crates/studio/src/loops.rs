@@ -61,7 +61,8 @@ pub struct Catalogue {
     pub choices: Vec<Choice>,
 }
 
-const PAPER_DRAG: &str = "the scenario's loop on its printed model: dragging redesigns the paper's compensator";
+const PAPER_DRAG: &str =
+    "the scenario's loop on its printed model: dragging redesigns the paper's compensator";
 const TUNED_DRAG: &str = "the same sensed state on the consistent 7-state model, starting at the tuner's design: dragging redesigns it on that model";
 const DESPIN_DRAG: &str = "the DANDE band-pass on r around the consistent model with the pitch lead loop held closed: dragging moves the DANDE filter; the poles are the joint system's";
 
@@ -80,8 +81,8 @@ impl Catalogue {
             });
         }
         let fail = |what: &str, e: String| StudioError::Loops(format!("{what}: {e}"));
-        let consistent =
-            audit::corrected::consistent_loops(sc).map_err(|e| fail("the tuned loops", e.to_string()))?;
+        let consistent = audit::corrected::consistent_loops(sc)
+            .map_err(|e| fail("the tuned loops", e.to_string()))?;
         let tuned = audit::corrected::tune_loops(&consistent, &audit::AuditOptions::default())
             .map_err(|e| fail("the tuned loops", e.to_string()))?;
         for t in tuned {

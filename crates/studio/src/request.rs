@@ -161,7 +161,10 @@ pub fn loop_choice<'a>(
 ) -> Result<&'a crate::loops::Choice, ApiError> {
     let names = loops.names();
     opt_choice(m, "loop", &names, |s| loops.get(s))?.ok_or_else(|| {
-        ApiError::field("loop", format!("loop: required, one of {}", names.join(", ")))
+        ApiError::field(
+            "loop",
+            format!("loop: required, one of {}", names.join(", ")),
+        )
     })
 }
 

@@ -10,8 +10,11 @@ use std::sync::OnceLock;
 
 fn server() -> SocketAddr {
     static S: OnceLock<studio::Running> = OnceLock::new();
-    S.get_or_init(|| studio::start(studio::Config::paper_default(0).expect("the paper scenario")).expect("binds port 0"))
-        .addr
+    S.get_or_init(|| {
+        studio::start(studio::Config::paper_default(0).expect("the paper scenario"))
+            .expect("binds port 0")
+    })
+    .addr
 }
 
 fn eq5() -> Value {
@@ -386,12 +389,16 @@ fn the_tuned_and_despin_loops_are_offered_and_evaluated_as_the_library_does() {
     // Its design answer: the library's closed loop of the tuned compensator on Eq. physical.
     let a = post(server(), "/api/design", &json!({"loop": "lateral_tuned"})).json();
     assert_eq!(a["loop"], "lateral_tuned");
-    assert!(close(&pairs(&a["closed_loop_poles"]), &sorted_poles(&tuned), 1e-12));
+    assert!(close(
+        &pairs(&a["closed_loop_poles"]),
+        &sorted_poles(&tuned),
+        1e-12
+    ));
     // The despin loop: the DANDE loop with the pitch loop closed, the joint system's poles.
     let sc = scenario::Scenario::paper_default();
     let plant = sc.plant(model::ModelId::Physical).unwrap();
-    let d = design::system::design_despin(&plant, &sc.system.despin, &sc.system.requirements)
-        .unwrap();
+    let d =
+        design::system::design_despin(&plant, &sc.system.despin, &sc.system.requirements).unwrap();
     let a = post(server(), "/api/design", &json!({"loop": "despin"})).json();
     assert_eq!(a["compensator"]["gain"].as_f64(), Some(d.dande_gain));
     let mut joint = d.closed_loop().unwrap().poles().unwrap();
@@ -402,7 +409,11 @@ fn the_tuned_and_despin_loops_are_offered_and_evaluated_as_the_library_does() {
     for path in ["/api/scenario/export", "/api/run"] {
         refused_json(path, json!({"loop": "despin"}), "loop");
     }
-    refused_json("/api/floquet", json!({"loop": "despin", "e": [0.1]}), "loop");
+    refused_json(
+        "/api/floquet",
+        json!({"loop": "despin", "e": [0.1]}),
+        "loop",
+    );
 }
 
 #[test]
@@ -427,7 +438,14 @@ fn the_page_resolution_changes_what_is_drawn_not_the_numbers() {
     body["locus"] = json!({"width_px": 640, "step_px": 16});
     body["response"] = json!({"width_px": 560});
     let page = post(server(), "/api/design", &body).json();
-    for k in ["closed_loop_poles", "verdict", "poles", "margins", "stable", "bode"] {
+    for k in [
+        "closed_loop_poles",
+        "verdict",
+        "poles",
+        "margins",
+        "stable",
+        "bode",
+    ] {
         assert_eq!(page[k], plain[k], "{k}");
     }
     let (t, y) = (&page["response"]["t"], &page["response"]["y"]);

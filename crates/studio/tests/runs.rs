@@ -9,7 +9,8 @@ use std::net::SocketAddr;
 use std::time::{Duration, Instant};
 
 fn server() -> studio::Running {
-    studio::start(studio::Config::paper_default(0).expect("the paper scenario")).expect("binds port 0")
+    studio::start(studio::Config::paper_default(0).expect("the paper scenario"))
+        .expect("binds port 0")
 }
 
 fn get(addr: SocketAddr, path: &str) -> (u16, Value) {
@@ -26,7 +27,10 @@ fn wait(addr: SocketAddr, id: &str) -> Value {
         if v["status"] != "running" && v["status"] != "cancelling" {
             return v;
         }
-        assert!(t0.elapsed() < Duration::from_secs(120), "run {id} did not end");
+        assert!(
+            t0.elapsed() < Duration::from_secs(120),
+            "run {id} did not end"
+        );
         std::thread::sleep(Duration::from_millis(20));
     }
 }
@@ -61,8 +65,14 @@ fn a_finished_run_is_the_librarys_study() {
     let study = sim::Study::new(&sc, scenario::LoopId::Lateral, &o).unwrap();
     let lib = study.run(None, &|_| {}).unwrap();
     let p = &lib.linear().pointing;
-    assert_eq!(r["pointing"]["ns_max_abs_deg"].as_f64(), Some(p.ns_max_abs_deg));
-    assert_eq!(r["pointing"]["ew_max_abs_deg"].as_f64(), Some(p.ew_max_abs_deg));
+    assert_eq!(
+        r["pointing"]["ns_max_abs_deg"].as_f64(),
+        Some(p.ns_max_abs_deg)
+    );
+    assert_eq!(
+        r["pointing"]["ew_max_abs_deg"].as_f64(),
+        Some(p.ew_max_abs_deg)
+    );
     assert_eq!(
         r["pointing"]["within_budget_after_transient"].as_bool(),
         Some(p.within_budget_after_transient)
@@ -83,7 +93,10 @@ fn a_finished_run_is_the_librarys_study() {
     assert!(drawn <= p.ns_max_abs_deg * (1.0 + 1e-12) && drawn >= 0.99 * p.ns_max_abs_deg);
     // A finished run is forgotten on DELETE.
     let a = request(s.addr, "DELETE", &format!("/api/run/{id}"), b"");
-    assert_eq!((a.status, a.json()["status"].clone()), (200, json!("deleted")));
+    assert_eq!(
+        (a.status, a.json()["status"].clone()),
+        (200, json!("deleted"))
+    );
     assert_eq!(get(s.addr, &format!("/api/run/{id}")).0, 404);
 }
 
@@ -125,7 +138,11 @@ fn run_errors_name_the_field_and_runs_are_bounded() {
     bad(json!({"loop": "lateral", "orbits": 0}), 400, "orbits");
     bad(json!({"loop": "lateral", "orbits": 101}), 400, "orbits");
     bad(json!({"loop": "lateral", "i_deg": 200}), 400, "i_deg");
-    bad(json!({"loop": "lateral", "model": "nonlinear"}), 400, "model");
+    bad(
+        json!({"loop": "lateral", "model": "nonlinear"}),
+        400,
+        "model",
+    );
     bad(json!({"loop": "lateral", "orbit": 3}), 400, "orbit");
     bad(json!({"loop": "pitch"}), 400, "loop");
     for id in ["12345", "abc"] {
@@ -140,9 +157,17 @@ fn run_errors_name_the_field_and_runs_are_bounded() {
         .collect();
     let a = post(s.addr, "/api/run", &json!({"loop": "lateral", "orbits": 1}));
     assert_eq!(a.status, 429, "{}", String::from_utf8_lossy(&a.body));
-    assert!(a.json()["error"]["message"].as_str().unwrap().contains("at most"));
+    assert!(
+        a.json()["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("at most")
+    );
     for id in &ids {
-        assert_eq!(request(s.addr, "DELETE", &format!("/api/run/{id}"), b"").status, 202);
+        assert_eq!(
+            request(s.addr, "DELETE", &format!("/api/run/{id}"), b"").status,
+            202
+        );
     }
     for id in &ids {
         assert_eq!(wait(s.addr, id)["status"], "cancelled");

@@ -31,7 +31,9 @@ pub mod report;
 pub mod run;
 pub mod varying;
 
-pub use run::{InitialState, Integrator, IntegratorInfo, RunConfig, RunInfo, Sample, simulate, simulate_while};
+pub use run::{
+    InitialState, Integrator, IntegratorInfo, RunConfig, RunInfo, Sample, simulate, simulate_while,
+};
 
 use crate::SimError;
 use design::{Compensator, Loop, SensedState};
