@@ -452,7 +452,7 @@ fn the_page_resolution_changes_what_is_drawn_not_the_numbers() {
     let (t0, y0) = (&plain["response"]["t"], &plain["response"]["y"]);
     assert_eq!(page["response"]["samples"], 5001);
     let n = t.as_array().unwrap().len();
-    assert!(n <= 4 * 1120 && n < 5001, "{n}");
+    assert!(n <= 4 * 1120, "{n} points of 5001");
     for (ti, yi) in t.as_array().unwrap().iter().zip(y.as_array().unwrap()) {
         let k = (ti.as_f64().unwrap() / 0.1).round() as usize;
         assert_eq!((&t0[k], &y0[k]), (ti, yi), "an exact sample");
