@@ -1,8 +1,10 @@
 //! The studio's performance, measured (never asserted in a timed test):
 //! 1. **drag update, server time**: `api::design_answer` (validate the body, evaluate the
 //!    design: locus, poles table, 500 s doublet response, Bode and margins; serialise the
-//!    answer) for 400 positions of the lateral loop's zero, as a drag sends them; the 50th,
-//!    95th and 99th percentiles (target: p95 < 20 ms);
+//!    answer) for 400 positions of the lateral loop's zero, as a drag sends them with the
+//!    page's plot sizes (locus 640 px at 16 px steps, response 560 px); the 50th, 95th and
+//!    99th percentiles (target: p95 < 20 ms) and the mean CPU time per call; then a gain drag
+//!    (`api::design_answer_cached`: the locus reused) and the library's parts;
 //! 2. **load test on loopback**: the real server on port 0, 50 concurrent clients sending
 //!    10 000 `POST /api/design` requests in all (each its own connection), bounded at 120 s;
 //!    errors counted, latency percentiles (target: no error, p99 < 100 ms).
@@ -15,6 +17,36 @@ mod common;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
+
+/// CPU time of the calling thread, ns (Linux `/proc/thread-self/schedstat`, first field):
+/// unlike wall time it does not grow with other processes' load.
+fn thread_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
+/// CPU time of the whole process (user + system), s (`/proc/self/stat` fields 14 and 15, at
+/// the usual 100 ticks per second).
+fn process_cpu_s() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: u64 = f.get(11)?.parse::<u64>().ok()? + f.get(12)?.parse::<u64>().ok()?;
+    Some(ticks as f64 / 100.0)
+}
+
+fn cpu_per_call(name: &str, cpu0: Option<u64>, calls: usize) {
+    if let (Some(a), Some(b)) = (cpu0, thread_cpu_ns()) {
+        println!(
+            "{name}: mean CPU time {:.2} ms per call (this thread, load-independent)",
+            (b - a) as f64 / 1e6 / calls as f64
+        );
+    }
+}
 
 fn percentile(sorted_ms: &[f64], p: f64) -> f64 {
     let k = ((p / 100.0) * (sorted_ms.len() - 1) as f64).round() as usize;
@@ -58,6 +90,7 @@ fn drag_update() {
     let src = source();
     let mut ms = Vec::new();
     let mut bytes = 0;
+    let cpu0 = thread_cpu_ns();
     for k in 0..400 {
         let zero = -4.1 - 4.0 * f64::from(k) / 400.0;
         let b = body(zero);
@@ -66,6 +99,7 @@ fn drag_update() {
         ms.push(t0.elapsed().as_secs_f64() * 1e3);
         bytes = answer.len();
     }
+    cpu_per_call("drag update", cpu0, 400);
     summary(
         &format!("drag update (server time, answer {} kB)", bytes / 1000),
         ms,
@@ -74,6 +108,7 @@ fn drag_update() {
     // reused from the server's cache.
     let cached = source();
     let mut ms = Vec::new();
+    let cpu0 = thread_cpu_ns();
     for k in 0..400 {
         let gain = 1.0e6 + 1.0e6 * f64::from(k) / 400.0;
         let b = body_with_gain(-4.1, gain);
@@ -83,6 +118,7 @@ fn drag_update() {
         ms.push(t0.elapsed().as_secs_f64() * 1e3);
         std::hint::black_box(answer);
     }
+    cpu_per_call("gain drag", cpu0, 400);
     summary("gain drag (server time, locus cached)", ms);
     // The same designs through the library alone (no JSON), at the engine's default step.
     let lp = sc.loop_named("lateral").expect("the paper's lateral loop");
@@ -140,6 +176,7 @@ fn load_test() {
     let next = AtomicUsize::new(0);
     let errors = AtomicUsize::new(0);
     let t0 = Instant::now();
+    let cpu0 = process_cpu_s();
     let latencies: Vec<Vec<f64>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..CLIENTS)
             .map(|_| {
@@ -168,6 +205,7 @@ fn load_test() {
             .collect()
     });
     let wall = t0.elapsed().as_secs_f64();
+    let cpu = process_cpu_s().zip(cpu0).map(|(b, a)| b - a);
     let all: Vec<f64> = latencies.into_iter().flatten().collect();
     println!(
         "load test: {CLIENTS} clients, {} requests in {wall:.1} s ({:.0} req/s), {} errors",
@@ -175,6 +213,12 @@ fn load_test() {
         all.len() as f64 / wall,
         errors.load(Ordering::Relaxed)
     );
+    if let Some(c) = cpu {
+        println!(
+            "load test: process CPU {c:.1} s (server and the 50 clients), {:.2} ms per request",
+            1e3 * c / all.len() as f64
+        );
+    }
     summary("load test latency (client side)", all);
 }
 
