@@ -10,6 +10,10 @@
 //! * `nonlinear`: the nonlinear platform–rotor closed loop ([`crate::nonlinear::report::run_nonlinear_report`]), side by
 //!   side with its linear twin (the same loop on the physical model, same frame and settings).
 //!
+//! [`Study::run_while`] runs a linear study the same way, handing every output sample to an
+//! observer that may cancel it ([`SimError::Cancelled`]): progress and cancellation for a
+//! caller that shows a run as it goes (the studio's orbit runs).
+//!
 //! `dualspin simulate`, `sweep` and the report build their runs here and nowhere else.
 //!
 //! Defaults (an override left `None`): e and i from the scenario's orbit; the scenario's
