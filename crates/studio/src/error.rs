@@ -24,6 +24,9 @@ pub enum StudioError {
     /// The scenario is invalid.
     #[error(transparent)]
     Scenario(#[from] scenario::ScenarioError),
+    /// The tuned or despin loops could not be built on the scenario.
+    #[error("the studio's loops: {0}")]
+    Loops(String),
 }
 
 /// An API error: an HTTP status and `{"error": {"field": …, "message": …}}`.
@@ -52,6 +55,19 @@ impl ApiError {
         Self {
             status,
             field: None,
+            message: message.into(),
+        }
+    }
+
+    /// An error with a status other than 400 naming `field` (a 404 for an unknown run id).
+    pub fn status_field(
+        status: StatusCode,
+        field: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Self {
+        Self {
+            status,
+            field: Some(field.into()),
             message: message.into(),
         }
     }

@@ -3,9 +3,11 @@
 //! The binary serves one page (HTML, JavaScript and CSS embedded with `include_str!`: it works
 //! offline and loads nothing from the network) and a JSON API the page uses
 //! (`docs/studio-api.md`). The page draws; every number it shows comes from the API, and every
-//! handler computes through the library ([`api`]): `design::Loop::evaluate` (locus, poles
-//! table, verdict, doublet response, margins), `Loop::gain_query`, `scenario::edit` (export) and
-//! `sim::floquet` (the verdict in the elliptical orbit).
+//! handler computes through the library ([`api`]): `design::Loop::evaluate_with_locus` (locus,
+//! poles table, verdict, doublet response, margins), `Loop::gain_query`, `scenario::edit`
+//! (export), `sim::floquet` (the verdict in the elliptical orbit) and `sim::Study::run_while`
+//! (the orbit runs, as cancellable jobs: [`runs`]). The loops offered are the paper's, the
+//! tuned ones and the despin loop ([`loops`]).
 //!
 //! Conventions are the library's: the root locus of `1 + k·C0(s)·G(s) = 0`; negative
 //! feedback is `δe = δe_ref − C(s)·y`, where the design sits at `k = K`, positive feedback at
@@ -13,14 +15,17 @@
 //!
 //! Bounds: bodies over [`MAX_BODY_BYTES`] are refused with 413; a design has at most 10 zeros
 //! and 10 poles, `|K| ≤ 1e12`, at most 20 001 response samples ([`design::evaluation::LIMITS`]);
-//! a Floquet request at most [`api::MAX_FLOQUET_CASES`] orbits. The server binds 127.0.0.1
+//! a Floquet request at most [`api::MAX_FLOQUET_CASES`] orbits; at most
+//! [`runs::MAX_RUNNING`] orbit runs at once, each of at most [`runs::MAX_ORBITS`] orbits. The server binds 127.0.0.1
 //! unless told otherwise; it keeps one scenario (the one it started with, or the last one
 //! loaded), shared by every page connected to it: a local, single-user tool.
 
 pub mod api;
 pub mod error;
+pub mod loops;
 pub mod page;
 pub mod request;
+pub mod runs;
 
 pub use error::{ApiError, StudioError};
 
@@ -40,23 +45,41 @@ pub const MAX_BODY_BYTES: usize = 64 * 1024;
 pub const DEFAULT_PORT: u16 = 8737;
 
 /// The scenario the studio designs on, with the text it was read from (the export rewrites
-/// that text).
-#[derive(Debug, Clone)]
+/// that text) and the answers computed on it.
+#[derive(Debug)]
 pub struct Source {
     /// The validated scenario.
     pub scenario: Scenario,
     /// Its TOML text.
     pub text: String,
+    /// The loops the page offers on it (paper, tuned, despin: [`loops`]).
+    pub loops: loops::Catalogue,
+    /// Recent design answers and loci on this scenario.
+    pub cache: api::Cache,
+}
+
+impl Source {
+    /// A scenario and its text, its loops built (the tuner runs: about 1.6 s), with an empty
+    /// cache.
+    pub fn new(scenario: Scenario, text: String) -> Result<Self, StudioError> {
+        Ok(Self {
+            loops: loops::Catalogue::of(&scenario)?,
+            scenario,
+            text,
+            cache: api::Cache::default(),
+        })
+    }
 }
 
 /// The server's shared state.
 #[derive(Debug, Clone)]
 pub struct State {
     source: Arc<RwLock<Arc<Source>>>,
+    jobs: Arc<runs::Jobs>,
 }
 
 /// How to start the studio.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Config {
     /// The scenario and its text.
     pub source: Source,
@@ -68,25 +91,16 @@ pub struct Config {
 
 impl Config {
     /// The paper's embedded scenario on 127.0.0.1:`port`.
-    pub fn paper_default(port: u16) -> Self {
-        Self {
-            source: Source {
-                scenario: Scenario::paper_default(),
-                text: scenario::DEFAULT_TOML.to_string(),
-            },
-            bind: IpAddr::V4(Ipv4Addr::LOCALHOST),
-            port,
-        }
+    pub fn paper_default(port: u16) -> Result<Self, StudioError> {
+        Self::from_text(scenario::DEFAULT_TOML.to_string(), port)
     }
 
     /// A scenario file's text on 127.0.0.1:`port`.
     pub fn from_text(text: String, port: u16) -> Result<Self, StudioError> {
         Ok(Self {
-            source: Source {
-                scenario: Scenario::from_toml(&text)?,
-                text,
-            },
-            ..Self::paper_default(port)
+            source: Source::new(Scenario::from_toml(&text)?, text)?,
+            bind: IpAddr::V4(Ipv4Addr::LOCALHOST),
+            port,
         })
     }
 }
@@ -95,6 +109,7 @@ impl Config {
 pub fn router(source: Source) -> Router {
     let state = State {
         source: Arc::new(RwLock::new(Arc::new(source))),
+        jobs: Arc::new(runs::Jobs::default()),
     };
     Router::new()
         .route("/", get(page::index))
@@ -104,6 +119,11 @@ pub fn router(source: Source) -> Router {
         .route("/api/design", post(api::design))
         .route("/api/gain", post(api::gain))
         .route("/api/floquet", post(api::floquet))
+        .route("/api/run", post(api::run_start))
+        .route(
+            "/api/run/{id}",
+            get(api::run_status).delete(api::run_cancel),
+        )
         .route("/api/scenario/export", post(api::export))
         .route("/api/scenario/load", post(api::load))
         .fallback(api::not_found)
