@@ -75,17 +75,27 @@ pub struct FloquetOptions {
     pub stiffness_limit: f64,
     /// Most period sweeps of orthogonal iteration before giving up (the paper's loops need 2–4).
     pub max_periods: usize,
+    /// Let the stiffness limit ignore an isolated fastest real mode and take that mode's
+    /// multiplier from `ln det M` (module docs, step 3). Default on; off, every factor
+    /// resolves every mode (the reference the rule is tested against).
+    pub fast_mode_by_determinant: bool,
 }
 
 impl Default for FloquetOptions {
     fn default() -> Self {
         Self {
-            max_step_s: 4.0,
+            max_step_s: 8.0,
             stiffness_limit: 20.0,
             max_periods: 64,
+            fast_mode_by_determinant: true,
         }
     }
 }
+
+/// Largest `h ρ_retained` under the determinant rule (module docs, step 3): the rounding of the
+/// unresolved fast direction, ε e^(h ρ_retained) ≈ 5e-12, stays below the
+/// [`periodic_qr::DECOUPLED_FAST`] the iteration's last row must reach.
+pub const DETERMINANT_SPAN_LIMIT: f64 = 10.0;
 
 /// Largest number of intervals per period (memory: K n² values twice, 2·1e6·100·8 B = 1.6 GB
 /// at n = 10 would be too much; 2e5 intervals are 320 MB at n = 10).
@@ -107,6 +117,8 @@ pub struct Spectrum {
     /// ln λ of each multiplier (real part ln|λ|, imaginary part arg λ ∈ (−π, π]), by
     /// decreasing |λ|.
     pub log_multipliers: Vec<Complex64>,
+    /// Whether the fastest mode's multiplier came from `ln det M` (module docs, step 3).
+    pub fast_by_determinant: bool,
 }
 
 impl Spectrum {
@@ -124,41 +136,67 @@ impl Spectrum {
     }
 }
 
-/// ρ = the largest |Re λ(A(t))| at four instants of the period (t = 0, T/4, T/2, 3T/4), 1/s.
-fn stiffness<S: PeriodicSystem>(sys: &S) -> f64 {
+/// How stiff `A(t)` is, from its eigenvalues at four instants of the period (t = 0, T/4, T/2,
+/// 3T/4), 1/s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stiffness {
+    /// ρ: the largest |Re λ|.
+    pub all: f64,
+    /// The largest |Re λ| without the one eigenvalue of smallest real part, when that one is
+    /// real, simple and strictly below the others at every instant (else [`Self::all`]).
+    pub retained: f64,
+    /// That fastest eigenvalue's real part and the next one's, averaged over the instants
+    /// (`None` when it is not isolated).
+    pub fast: Option<(f64, f64)>,
+}
+
+/// The stiffness of `sys` (see [`Stiffness`]).
+pub fn stiffness<S: PeriodicSystem>(sys: &S) -> Stiffness {
     let n = sys.dim();
     let mut s = sys.clone();
     let mut a = DMatrix::zeros(n, n);
     let t = sys.period_s();
-    let mut rho: f64 = 0.0;
+    let (mut all, mut retained): (f64, f64) = (0.0, 0.0);
+    let (mut fast_sum, mut next_sum, mut isolated) = (0.0, 0.0, n > 1);
     for q in 0..4 {
         s.a_at(q as f64 * t / 4.0, &mut a);
         let ev = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 1000 * n)
             .map(|sc| sc.complex_eigenvalues());
-        rho = match ev {
-            Some(ev) => ev.iter().fold(rho, |r, l| r.max(l.re.abs())),
+        match ev {
+            Some(ev) => {
+                let mut ev: Vec<Complex64> = ev.iter().copied().collect();
+                ev.sort_by(|x, y| x.re.total_cmp(&y.re));
+                all = ev.iter().fold(all, |r, l| r.max(l.re.abs()));
+                retained = ev[1.min(n - 1)..]
+                    .iter()
+                    .fold(retained, |r, l| r.max(l.re.abs()));
+                if n > 1 && ev[0].im == 0.0 && ev[0].re < ev[1].re {
+                    fast_sum += ev[0].re;
+                    next_sum += ev[1].re;
+                } else {
+                    isolated = false;
+                }
+            }
             // No Schur form: the 1-norm bounds every |λ|.
-            None => rho.max(a.column_iter().map(|c| c.abs().sum()).fold(0.0, f64::max)),
-        };
-    }
-    rho
-}
-
-/// The number of intervals for `sys` under `opts` (module docs).
-pub fn intervals_for<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Result<usize, SimError> {
-    for (what, v) in [
-        ("max_step_s", opts.max_step_s),
-        ("stiffness_limit", opts.stiffness_limit),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(SimError::InvalidArgument {
-                what,
-                expected: "a finite number > 0",
-                found: v.to_string(),
-            });
+            None => {
+                all = all.max(a.column_iter().map(|c| c.abs().sum()).fold(0.0, f64::max));
+                isolated = false;
+            }
         }
     }
-    let rho = stiffness(sys);
+    Stiffness {
+        all,
+        retained: if isolated { retained } else { all },
+        fast: isolated.then_some((fast_sum / 4.0, next_sum / 4.0)),
+    }
+}
+
+/// The number of intervals for stiffness `rho` (1/s) under `opts`.
+fn intervals_at<S: PeriodicSystem>(
+    sys: &S,
+    rho: f64,
+    opts: &FloquetOptions,
+) -> Result<usize, SimError> {
     let h = if rho > 0.0 {
         opts.max_step_s.min(opts.stiffness_limit / rho)
     } else {
@@ -175,25 +213,90 @@ pub fn intervals_for<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Resul
     Ok(k as usize)
 }
 
+fn check_options(opts: &FloquetOptions) -> Result<(), SimError> {
+    for (what, v) in [
+        ("max_step_s", opts.max_step_s),
+        ("stiffness_limit", opts.stiffness_limit),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(SimError::InvalidArgument {
+                what,
+                expected: "a finite number > 0",
+                found: v.to_string(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The number of intervals for `sys` under `opts` when every factor resolves every mode
+/// (module docs, step 1).
+pub fn intervals_for<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Result<usize, SimError> {
+    check_options(opts)?;
+    intervals_at(sys, stiffness(sys).all, opts)
+}
+
 /// The Floquet multipliers of `sys` (module docs).
 pub fn spectrum<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Result<Spectrum, SimError> {
     system::validate(sys)?;
-    let k = intervals_for(sys, opts)?;
-    let tr = transition::transitions(&system::Balanced::new(sys), k);
+    check_options(opts)?;
+    let balanced = system::Balanced::new(sys);
+    let st = stiffness(&balanced);
+    let k_all = intervals_at(sys, st.all, opts)?;
+    if let Some((fast, next)) = st.fast.filter(|_| opts.fast_mode_by_determinant) {
+        let rule = FloquetOptions {
+            stiffness_limit: opts.stiffness_limit.min(DETERMINANT_SPAN_LIMIT),
+            ..*opts
+        };
+        let k = intervals_at(sys, st.retained, &rule)?;
+        if k < k_all {
+            let tr = transition_matrices(&balanced, k)?;
+            // Not converged or not isolated: the rule does not apply, resolve every mode.
+            if let Ok(Some(logs)) = periodic_qr::log_multipliers_fast_by_determinant(&tr, opts) {
+                // The rule holds if the mode it found continues the fastest eigenvalue: its
+                // exponent nearer the instantaneous fastest real part than the next one.
+                let mu = logs.log_multipliers.last().map_or(f64::NAN, |l| l.re) / sys.period_s();
+                if (mu - fast).abs() <= 0.5 * (next - fast) {
+                    return Ok(Spectrum::from_logs(sys.period_s(), &tr, logs, true));
+                }
+            }
+        }
+    }
+    let tr = transition_matrices(&balanced, k_all)?;
+    let logs = periodic_qr::log_multipliers(&tr, opts)?;
+    Ok(Spectrum::from_logs(sys.period_s(), &tr, logs, false))
+}
+
+fn transition_matrices<S: PeriodicSystem>(
+    sys: &S,
+    k: usize,
+) -> Result<transition::Transitions, SimError> {
+    let tr = transition::transitions(sys, k);
     if tr.data.iter().any(|v| !v.is_finite()) {
         return Err(SimError::NonFiniteState {
             t_s: sys.period_s(),
         });
     }
-    let logs = periodic_qr::log_multipliers(&tr, opts)?;
-    Ok(Spectrum {
-        period_s: sys.period_s(),
-        intervals: k,
-        step_s: tr.step_s,
-        sweeps: logs.sweeps,
-        clusters: logs.clusters,
-        log_multipliers: logs.log_multipliers,
-    })
+    Ok(tr)
+}
+
+impl Spectrum {
+    fn from_logs(
+        period_s: f64,
+        tr: &transition::Transitions,
+        logs: periodic_qr::LogSpectrum,
+        fast_by_determinant: bool,
+    ) -> Self {
+        Spectrum {
+            period_s,
+            intervals: tr.intervals,
+            step_s: tr.step_s,
+            sweeps: logs.sweeps,
+            clusters: logs.clusters,
+            log_multipliers: logs.log_multipliers,
+            fast_by_determinant,
+        }
+    }
 }
 
 /// The Floquet analysis of the closed loop `cl` in `orbit`, each exponent paired with the

@@ -72,6 +72,8 @@ pub struct FloquetAnalysis {
     pub step_s: f64,
     /// Orthogonal-iteration sweeps used.
     pub sweeps: usize,
+    /// Whether the fastest mode's multiplier came from `ln det M` (see [`super`], step 3).
+    pub fast_by_determinant: bool,
     /// The modes, by increasing Re μ then Im μ (the pole order of `lti`).
     pub modes: Vec<FloquetMode>,
     /// The verdict: the worst of the modes'.
@@ -151,6 +153,7 @@ impl FloquetAnalysis {
             intervals: sp.intervals,
             step_s: sp.step_s,
             sweeps: sp.sweeps,
+            fast_by_determinant: sp.fast_by_determinant,
             stability: verdict_of(max_real_exponent),
             max_real_exponent,
             modes,

@@ -52,6 +52,13 @@ use nalgebra::DMatrix;
 /// matrix is exact to ~1e-15 relative) and above the rounding floor of W = Q_0ᵀ Q_K (≈ n ε).
 pub const DECOUPLED: f64 = 1e-13;
 
+/// Largest entry of W's last row (left of the diagonal) treated as zero under the determinant
+/// rule: the factors' rounding in the unresolved fast direction, amplified by up to
+/// e^(h ρ_retained), sets that row's floor (≈ 1e-12 at h ρ_retained ≈ 9); the other
+/// multipliers are those of the leading block, which the row perturbs by O(its size) relative
+/// (module docs), far below the target.
+pub const DECOUPLED_FAST: f64 = 1e-10;
+
 /// Largest spread of ln|λ| inside one cluster before the sweeps stop: the smallest multiplier
 /// of the cluster then keeps a relative accuracy of ε e^12 ≈ 4e-11 (module docs).
 pub const MAX_SPREAD: f64 = 12.0;
@@ -183,9 +190,32 @@ impl Reflectors {
 
 /// The multipliers of the product of `tr`'s factors (module docs).
 pub fn log_multipliers(tr: &Transitions, opts: &FloquetOptions) -> Result<LogSpectrum, SimError> {
+    iterate(tr, opts, false).map(|r| r.expect("without the determinant rule every result is kept"))
+}
+
+/// The multipliers when the factors do not resolve the fastest mode (module docs, "A fast
+/// mode by the determinant"): its logarithm is `ln det M` minus the others'. `None` when that
+/// mode does not end up alone in the last cluster (the rule does not apply: recompute with
+/// factors that resolve it).
+pub fn log_multipliers_fast_by_determinant(
+    tr: &Transitions,
+    opts: &FloquetOptions,
+) -> Result<Option<LogSpectrum>, SimError> {
+    iterate(tr, opts, true)
+}
+
+fn iterate(
+    tr: &Transitions,
+    opts: &FloquetOptions,
+    fast_by_det: bool,
+) -> Result<Option<LogSpectrum>, SimError> {
     let n = tr.n;
     let nn = n * n;
     let k_total = tr.intervals;
+    // With the determinant rule the last index is the unresolved fast mode: its ℓ comes from
+    // ln det M, never from its (rounding-level) diagonal entries.
+    let resolved = if fast_by_det && n > 1 { n - 1 } else { n };
+    let log_det = tr.log_det_total();
     let mut r_store = vec![0.0; k_total * nn];
     let mut refl = Reflectors::new(n);
     let mut q_start = DMatrix::<f64>::identity(n, n);
@@ -203,9 +233,12 @@ pub fn log_multipliers(tr: &Transitions, opts: &FloquetOptions) -> Result<LogSpe
                 refl.apply_right(m);
             }
             refl.factor(m);
-            for (j, l) in ell.iter_mut().enumerate() {
+            for (j, l) in ell.iter_mut().enumerate().take(resolved) {
                 *l += m[j * n + j].ln();
             }
+        }
+        if resolved < n {
+            ell[n - 1] = log_det - ell[..n - 1].iter().sum::<f64>();
         }
         if ell.iter().any(|l| !l.is_finite()) {
             return Err(SimError::NonFiniteState {
@@ -215,7 +248,7 @@ pub fn log_multipliers(tr: &Transitions, opts: &FloquetOptions) -> Result<LogSpe
         let mut q_end = DMatrix::<f64>::identity(n, n);
         refl.apply_right(q_end.as_mut_slice());
         let w = q_start.transpose() * &q_end;
-        let clusters = decoupled_clusters(&w);
+        let clusters = decoupled_clusters(&w, resolved);
         let spread = clusters
             .iter()
             .map(|c| {
@@ -228,8 +261,14 @@ pub fn log_multipliers(tr: &Transitions, opts: &FloquetOptions) -> Result<LogSpe
             })
             .fold(0.0, f64::max);
         if spread <= MAX_SPREAD {
+            if resolved < n && clusters.last().is_none_or(|c| c.len() != 1) {
+                return Ok(None);
+            }
             let mut logs = Vec::with_capacity(n);
             for c in &clusters {
+                if c.start >= resolved {
+                    continue;
+                }
                 if c.len() == 1 {
                     // ln λ = ℓ_j + ln W_jj (W_jj ≈ ±1: a negative real multiplier has arg π).
                     let j = c.start;
@@ -239,12 +278,15 @@ pub fn log_multipliers(tr: &Transitions, opts: &FloquetOptions) -> Result<LogSpe
                     logs.extend(cluster_log_eigenvalues(&w, &r_store, n, c.clone())?);
                 }
             }
+            if resolved < n {
+                logs.push(fast_log(log_det, &logs));
+            }
             logs.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
-            return Ok(LogSpectrum {
+            return Ok(Some(LogSpectrum {
                 log_multipliers: logs,
                 sweeps: sweep,
                 clusters: clusters.iter().map(|c| c.len()).collect(),
-            });
+            }));
         }
         if sweep == opts.max_periods {
             return Err(SimError::FloquetNoConvergence {
@@ -262,15 +304,30 @@ pub fn log_multipliers(tr: &Transitions, opts: &FloquetOptions) -> Result<LogSpe
     })
 }
 
+/// ln λ of the fast mode from `ln det M = Σ ln λ` and the other multipliers' `others`: a
+/// simple real multiplier of a real matrix, so its argument is 0 or π (det M > 0: the sign of
+/// the product of the others).
+fn fast_log(log_det: f64, others: &[Complex64]) -> Complex64 {
+    let re = log_det - others.iter().map(|l| l.re).sum::<f64>();
+    let arg: f64 = others.iter().map(|l| l.im).sum();
+    let turns = arg / std::f64::consts::TAU;
+    let negative = (turns - turns.round()).abs() > 0.25;
+    Complex64::new(re, if negative { std::f64::consts::PI } else { 0.0 })
+}
+
 /// The finest partition of 0..n into consecutive clusters such that every entry of `w` below
-/// and left of each boundary is at most [`DECOUPLED`].
-fn decoupled_clusters(w: &DMatrix<f64>) -> Vec<std::ops::Range<usize>> {
+/// and left of each boundary is at most [`DECOUPLED`]; the rows from `resolved` on (the
+/// unresolved fast mode of the determinant rule) at most [`DECOUPLED_FAST`].
+fn decoupled_clusters(w: &DMatrix<f64>, resolved: usize) -> Vec<std::ops::Range<usize>> {
     let n = w.nrows();
     let mut out = Vec::new();
     let mut start = 0;
     for b in 1..n {
         // Boundary between b−1 and b: rows b.., columns ..b.
-        let coupled = (b..n).any(|a| (0..b).any(|c| w[(a, c)].abs() > DECOUPLED));
+        let coupled = (b..n).any(|a| {
+            let limit = if a >= resolved { DECOUPLED_FAST } else { DECOUPLED };
+            (0..b).any(|c| w[(a, c)].abs() > limit)
+        });
         if !coupled {
             out.push(start..b);
             start = b;
