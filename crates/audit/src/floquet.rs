@@ -6,8 +6,16 @@
 //! largest real part of a characteristic exponent is charted against the eccentricity (0 to
 //! [`E_MAX`]), and the eccentricity where the verdict first gets worse than in the circular
 //! orbit is located (on the chart's grid, then by bisection to [`BOUNDARY_TOL`]).
+//!
+//! The same for Part 3's corrected designs ([`tuned_loop_charts`]): the re-tuned compensators
+//! ([`crate::corrected`]) on the consistent (physical) model, charted in the LVLH frame like the
+//! paper's loops, plus one analysis in the orbit their flights fly ([`crate::flights`]: e = 0.2,
+//! i = 30°, equatorially referenced axes), the exact verdict beside those simulations.
 
 use crate::AuditError;
+use crate::corrected::TunedLoop;
+use crate::flights::{EVALUATION_E, EVALUATION_I_DEG};
+use design::Compensator;
 use model::{ModelId, ReferenceFrame};
 use orbit::Orbit;
 use scenario::{InputChoice, InputKind, LoopId, Scenario};
@@ -33,14 +41,21 @@ fn orbit(sc: &Scenario, e: f64) -> Result<Orbit, AuditError> {
         })
 }
 
-/// The scenario's loop `id` closed around its own model, time-varying (the physical model in
-/// the LVLH frame), as a circular-orbit study (the chart varies the orbit).
-fn scenario_loop(sc: &Scenario, id: LoopId) -> Result<ClosedLoop, AuditError> {
+/// The scenario's loop `id` closed around `model` (the physical model in the LVLH frame), with
+/// `compensator` in place of the scenario's if given, as a circular-orbit study (the chart
+/// varies the orbit).
+fn scenario_loop(
+    sc: &Scenario,
+    id: LoopId,
+    model: ModelId,
+    compensator: Option<&Compensator>,
+) -> Result<ClosedLoop, AuditError> {
     let o = Overrides {
         e: Some(0.0),
-        model: Some(sc.loops.of(id).model),
+        model: Some(model),
         frame: Some(ReferenceFrame::Lvlh),
         input: Some(InputChoice::Kind(InputKind::None)),
+        compensator: compensator.cloned(),
         ..Overrides::default()
     };
     let study = Study::new(sc, id, &o).map_err(AuditError::sim(format!("{id}: closed loop")))?;
@@ -71,10 +86,83 @@ pub fn paper_loop_charts(sc: &Scenario, quick: bool) -> Result<Vec<LoopChart>, A
         .collect()
 }
 
+/// One re-tuned loop's chart and its verdict in the flights' orbit.
+#[derive(Debug, Clone)]
+pub struct TunedChart {
+    /// The chart on the physical model in the LVLH frame, e = 0 to [`E_MAX`].
+    pub chart: LoopChart,
+    /// The analysis in the flights' orbit (e = [`EVALUATION_E`], i = [`EVALUATION_I_DEG`],
+    /// equatorially referenced axes).
+    pub flight_orbit: FloquetAnalysis,
+}
+
+/// The charts of Part 3's re-tuned loops (`tuned`: [`crate::corrected::CorrectedDesign::tuned`]).
+pub fn tuned_loop_charts(
+    sc: &Scenario,
+    tuned: &[TunedLoop],
+    quick: bool,
+) -> Result<Vec<TunedChart>, AuditError> {
+    tuned
+        .iter()
+        .map(|t| {
+            let name = t.paper.name();
+            let id = LoopId::parse(name).ok_or_else(|| AuditError::MissingLoop {
+                name: name.to_string(),
+            })?;
+            let comp = &t.tuned.evaluation.compensator;
+            let cl = scenario_loop(sc, id, ModelId::Physical, Some(comp))?;
+            let chart = chart_of(sc, name, ModelId::Physical, &cl, quick)?;
+            let o = Overrides {
+                e: Some(EVALUATION_E),
+                i_deg: Some(EVALUATION_I_DEG),
+                model: Some(ModelId::Physical),
+                frame: Some(ReferenceFrame::Equatorial),
+                input: Some(InputChoice::Kind(InputKind::None)),
+                compensator: Some(comp.clone()),
+                ..Overrides::default()
+            };
+            let what = format!("{name} (tuned): Floquet in the flights' orbit");
+            let study = Study::new(sc, id, &o).map_err(AuditError::sim(what.clone()))?;
+            let flight_orbit = closed_loop_floquet(
+                study.closed_loop(),
+                study.orbit(),
+                &FloquetOptions::default(),
+            )
+            .map_err(AuditError::sim(what))?;
+            Ok(TunedChart {
+                chart,
+                flight_orbit,
+            })
+        })
+        .collect()
+}
+
+/// The subsection of the paper's Section 6 whose simulations judge loop `name` (6.1
+/// longitudinal, 6.2 lateral, 6.3 directional): the claims of [`crate::claims::simulation_claims`]
+/// whose section starts with it are the simulation claims the loop's Floquet verdict stands
+/// beside.
+pub fn section6_of(name: &str) -> Option<&'static str> {
+    match LoopId::parse(name)? {
+        LoopId::Longitudinal => Some("6.1"),
+        LoopId::Lateral => Some("6.2"),
+        LoopId::Directional => Some("6.3"),
+    }
+}
+
 fn loop_chart(sc: &Scenario, id: LoopId, quick: bool) -> Result<LoopChart, AuditError> {
-    let name = id.name();
-    let cl = scenario_loop(sc, id)?;
     let model = sc.loops.of(id).model;
+    let cl = scenario_loop(sc, id, model, None)?;
+    chart_of(sc, id.name(), model, &cl, quick)
+}
+
+/// The chart of the closed loop `cl` (named `name`, on `model`) over e = 0 to [`E_MAX`].
+fn chart_of(
+    sc: &Scenario,
+    name: &str,
+    model: ModelId,
+    cl: &ClosedLoop,
+    quick: bool,
+) -> Result<LoopChart, AuditError> {
     let step = if quick { 0.05 } else { E_STEP };
     let count = (E_MAX / step).round() as usize;
     let orbits = (0..=count)
@@ -83,7 +171,7 @@ fn loop_chart(sc: &Scenario, id: LoopId, quick: bool) -> Result<LoopChart, Audit
     let opts = FloquetOptions::default();
     let sim_err = |what: String| AuditError::sim(what);
     let analyses =
-        stability_chart(&cl, &orbits, &opts).map_err(sim_err(format!("{name}: Floquet chart")))?;
+        stability_chart(cl, &orbits, &opts).map_err(sim_err(format!("{name}: Floquet chart")))?;
     let points = chart_points(&orbits, &analyses);
     let boundary = match first_worse(&points) {
         Some(e_bad) if !quick => {
@@ -92,7 +180,7 @@ fn loop_chart(sc: &Scenario, id: LoopId, quick: bool) -> Result<LoopChart, Audit
             let (mut lo, mut hi) = (e_bad - step, e_bad);
             while hi - lo > BOUNDARY_TOL {
                 let mid = 0.5 * (lo + hi);
-                let a = closed_loop_floquet(&cl, &orbit(sc, mid)?, &opts)
+                let a = closed_loop_floquet(cl, &orbit(sc, mid)?, &opts)
                     .map_err(sim_err(format!("{name}: Floquet at e = {mid}")))?;
                 if a.stability.severity() > good {
                     hi = mid;

@@ -140,3 +140,85 @@ fn verdict_names_serialise_as_specified() {
     }
     assert_eq!(json["verdict"], c.verdict_name());
 }
+
+/// The Floquet accuracy: 1e-6 relative or 1e-10 1/s absolute, whichever is larger.
+fn floquet_tol(reference: f64) -> f64 {
+    (1e-6 * reference.abs()).max(1e-10)
+}
+
+/// The Floquet charts start where the eigenvalue analyses are: at e = 0 the loop is time
+/// invariant and the largest real exponent is the largest real part of a closed-loop pole —
+/// for the paper's loops as `analyze` computes them (design::analysis), for the re-tuned loops
+/// as the tuner evaluated them (design::tune::evaluate, a different code path from the
+/// simulator's closed loop the chart uses). The flights' orbit analysis has every mode.
+#[test]
+fn floquet_charts_start_at_the_closed_loop_poles() {
+    let a = quick();
+    let sc = Scenario::paper_default();
+    let paper = audit::floquet::paper_loop_charts(&sc, true).expect("paper charts");
+    for c in &paper {
+        let poles = &a.analysis.loops[c.name.as_str()].closed.closed_loop_poles;
+        let want = poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
+        let got = c.points[0].max_real_exponent;
+        assert!(
+            (got - want).abs() <= floquet_tol(want),
+            "{}: {got} vs {want}",
+            c.name
+        );
+        assert_eq!(c.points.len(), 5, "quick: e = 0, 0.05, …, 0.2");
+    }
+    let tuned = audit::floquet::tuned_loop_charts(&sc, &a.corrected.tuned, true).expect("tuned");
+    assert_eq!(tuned.len(), a.corrected.tuned.len());
+    for (c, t) in tuned.iter().zip(&a.corrected.tuned) {
+        let poles = &t.tuned.evaluation.closed_loop_poles;
+        let want = poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
+        let got = c.chart.points[0].max_real_exponent;
+        assert!(
+            (got - want).abs() <= floquet_tol(want),
+            "{} (tuned): {got} vs {want}",
+            c.chart.name
+        );
+        assert_eq!(c.flight_orbit.modes.len(), poles.len());
+        assert_eq!(c.chart.at_max.modes.len(), poles.len());
+    }
+}
+
+#[test]
+#[ignore]
+fn probe_tuned_lateral() {
+    use sim::floquet::{FloquetOptions, closed_loop_floquet};
+    let a = quick();
+    let sc = Scenario::paper_default();
+    let t = &a.corrected.tuned[1];
+    println!("{} {:?}", t.paper.name(), t.tuned.evaluation.compensator);
+    println!("poles {:?}", t.tuned.evaluation.closed_loop_poles);
+    let o = sim::Overrides {
+        e: Some(0.05),
+        model: Some(ModelId::Physical),
+        frame: Some(model::ReferenceFrame::Lvlh),
+        input: Some(scenario::InputChoice::Kind(scenario::InputKind::None)),
+        compensator: Some(t.tuned.evaluation.compensator.clone()),
+        ..sim::Overrides::default()
+    };
+    let study = sim::Study::new(&sc, scenario::LoopId::Lateral, &o).unwrap();
+    for (det, step, lim) in [
+        (true, 8.0, 20.0),
+        (false, 8.0, 20.0),
+        (false, 4.0, 20.0),
+        (false, 1.0, 10.0),
+    ] {
+        let opts = FloquetOptions {
+            fast_mode_by_determinant: det,
+            max_step_s: step,
+            stiffness_limit: lim,
+            ..FloquetOptions::default()
+        };
+        match closed_loop_floquet(study.closed_loop(), study.orbit(), &opts) {
+            Ok(f) => println!(
+                "{det} {step} {lim}: ok K {} sweeps {} fast {} max {}",
+                f.intervals, f.sweeps, f.fast_by_determinant, f.max_real_exponent
+            ),
+            Err(e) => println!("{det} {step} {lim}: {e}"),
+        }
+    }
+}

@@ -287,3 +287,76 @@ fn the_summary_comes_first_and_links_into_the_report() {
     );
     assert_eq!(all.matches("Corrected, ").count(), 3, "{all}");
 }
+
+/// The Floquet section charts the paper's loops and Part 3's re-tuned loops (Figures F1, F2),
+/// tables both with each loop's verdict and where it loses stability, names each paper loop's
+/// Section 6 simulation claims, and links to Part 1's claims and Part 3's flights; Part 1's
+/// simulations and claims link back. Every link of the document resolves to a section or figure.
+#[test]
+fn the_floquet_section_charts_both_designs_and_links_both_ways() {
+    let doc = quick();
+    let ids: Vec<String> = doc
+        .sections
+        .iter()
+        .map(|s| s.id.clone())
+        .chain(doc.figures().map(|f| f.id.clone()))
+        .collect();
+    for f in ["floquet-chart", "floquet-chart-tuned"] {
+        assert!(ids.iter().any(|i| i == f), "missing figure {f}");
+    }
+    let paper = doc.tables().find(|t| t.id == "floquet-verdicts").unwrap();
+    let tuned = doc
+        .tables()
+        .find(|t| t.id == "floquet-tuned-verdicts")
+        .unwrap();
+    assert_eq!(paper.rows.len(), 3);
+    assert_eq!(tuned.rows.len(), 3);
+    let claims_col = paper.header.len() - 1;
+    // C16–C20 judge the longitudinal loop (6.1), C21–C23 the lateral (6.2), C24–C27 the
+    // directional (6.3): audit::claims::simulation's ids, typed here.
+    for (row, first) in paper.rows.iter().zip(["C16 (6.1", "C21 (6.2", "C24 (6.3"]) {
+        assert!(row[claims_col].starts_with(first), "{row:?}");
+    }
+    let loses = tuned
+        .header
+        .iter()
+        .position(|h| h == "loses stability")
+        .unwrap();
+    for row in &tuned.rows {
+        assert_eq!(row[1], "physical");
+        assert!(
+            row[loses].starts_with("e ≈ ")
+                || row[loses].ends_with("up to e = 0.2")
+                || row[loses] == "unstable already at e = 0",
+            "{row:?}"
+        );
+    }
+    let mut links_to_floquet = 0;
+    for s in &doc.sections {
+        for b in &s.blocks {
+            if let Block::Linked(items) = b {
+                for i in items {
+                    assert!(ids.contains(&i.target), "{}: missing {}", s.id, i.target);
+                    if i.target == "floquet" && s.id != "floquet" {
+                        links_to_floquet += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        links_to_floquet >= 2,
+        "Part 1's simulations and claims link to the section"
+    );
+    let fl = doc.sections.iter().find(|s| s.id == "floquet").unwrap();
+    let targets: Vec<&str> = fl
+        .blocks
+        .iter()
+        .filter_map(|b| match b {
+            Block::Linked(items) => Some(items.iter().map(|i| i.target.as_str())),
+            _ => None,
+        })
+        .flatten()
+        .collect();
+    assert!(targets.contains(&"part-1-claims") && targets.contains(&"part-3"));
+}

@@ -318,7 +318,10 @@ fn fast_mode_by_determinant_matches_fully_resolved_factors() {
             let b = closed_loop_floquet(&cl, &o, &resolved).expect("converges");
             assert!(!b.fast_by_determinant);
             if name == "lateral" {
-                assert!(a.fast_by_determinant, "e = {e}: the rule applies to the lateral loop");
+                assert!(
+                    a.fast_by_determinant,
+                    "e = {e}: the rule applies to the lateral loop"
+                );
                 assert!(
                     a.intervals < b.intervals,
                     "e = {e}: {} vs {} intervals",
@@ -348,20 +351,31 @@ fn probe_constant() {
         &[(-0.26, 3.25), (-1.5e-6, 3.87)],
     );
     for period_s in [1.0, 100.0, 7225.67] {
-      for det in [false, true] {
-       for step in [2.0, 4.0, 6.0, 8.0] {
-        let sys = ConstantSystem::new(a.clone(), period_s).expect("square");
-        let o = FloquetOptions { max_step_s: step, fast_mode_by_determinant: det, ..FloquetOptions::default() };
-        match spectrum(&sys, &o) {
-            Ok(sp) => {
-                let fa = FloquetAnalysis::pair(&sp, &ev).expect("same size");
-                let w = fa.modes.iter().map(|m| (m.exponent - m.circular_pole).norm() / tol(m.circular_pole)).fold(0.0, f64::max);
-                println!("T {period_s} det {det} step {step}: ok worst {w:.3e} K {} sweeps {} clusters {:?} fast {}", sp.intervals, sp.sweeps, sp.clusters, sp.fast_by_determinant);
+        for det in [false, true] {
+            for step in [2.0, 4.0, 6.0, 8.0] {
+                let sys = ConstantSystem::new(a.clone(), period_s).expect("square");
+                let o = FloquetOptions {
+                    max_step_s: step,
+                    fast_mode_by_determinant: det,
+                    ..FloquetOptions::default()
+                };
+                match spectrum(&sys, &o) {
+                    Ok(sp) => {
+                        let fa = FloquetAnalysis::pair(&sp, &ev).expect("same size");
+                        let w = fa
+                            .modes
+                            .iter()
+                            .map(|m| (m.exponent - m.circular_pole).norm() / tol(m.circular_pole))
+                            .fold(0.0, f64::max);
+                        println!(
+                            "T {period_s} det {det} step {step}: ok worst {w:.3e} K {} sweeps {} clusters {:?} fast {}",
+                            sp.intervals, sp.sweeps, sp.clusters, sp.fast_by_determinant
+                        );
+                    }
+                    Err(e) => println!("T {period_s} det {det} step {step}: {e}"),
+                }
             }
-            Err(e) => println!("T {period_s} det {det} step {step}: {e}"),
         }
-       }
-      }
     }
 }
 

@@ -101,7 +101,14 @@ pub fn build_report(
     sections.push(audit);
     sections.push(corrected);
     let charts = ::audit::floquet::paper_loop_charts(sc, options.quick)?;
-    sections.push(super::floquet::floquet_section(sc, &charts)?);
+    let tuned_charts =
+        ::audit::floquet::tuned_loop_charts(sc, &corrected_design.tuned, options.quick)?;
+    sections.push(super::floquet::floquet_section(
+        sc,
+        &charts,
+        &tuned_charts,
+        &claims,
+    )?);
     let mut integrators = vec![format!(
         "linear responses: exact zero-order-hold discretisation (lti::timeresp), step {} s over {} s",
         span.dt_s, span.duration_s
@@ -165,6 +172,9 @@ fn part1(mut figures: Vec<Figure>, claims: &[Claim]) -> Vec<Section> {
     let mut out = vec![head];
     for (id, title, range) in groups {
         let mut s = Section::new(3, id, title);
+        if id == "part-1-simulation" {
+            s.blocks.push(super::floquet::link_from_simulations());
+        }
         for f in figures
             .iter()
             .filter(|f| figure_number(&f.id).is_some_and(|n| range.contains(&n)))
@@ -176,6 +186,7 @@ fn part1(mut figures: Vec<Figure>, claims: &[Claim]) -> Vec<Section> {
     let mut c = Section::new(3, "part-1-claims", "Claims of Sections 5–7");
     c.paragraph("Verdicts: reproduced (confirmed, or within 10 % for a number read off a plot), differs (by how much), contradicted (why), not measured (what would measure it).");
     c.table(claims_table(claims));
+    c.blocks.push(super::floquet::link_from_simulations());
     out.push(c);
     out
 }

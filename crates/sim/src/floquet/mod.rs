@@ -17,20 +17,41 @@
 //! one integrated Φ(T) keeps nothing below 1e-16 of the largest. So M is never formed:
 //! 1. **Transition matrices** of K equal intervals, `Φ_k = Φ(kh, (k−1)h)`, h = T/K, each one
 //!    4th-order Magnus step with an exact exponential ([`transition`], in parallel). The step
-//!    obeys `h ≤ max_step_s` (accuracy of the time variation: 1 s resolves the orbit-rate
-//!    variation to below the target, tested by halving) and `h·ρ ≤ stiffness_limit` with ρ the
-//!    largest |Re| of an eigenvalue of A(t) (so no factor spans more than e^24 and its
-//!    smallest modulus keeps its accuracy).
+//!    obeys `h ≤ max_step_s` (accuracy of the time variation: 8 s, divided by the perigee rate
+//!    in an eccentric orbit, resolves the orbit-rate variation to below the target, tested by
+//!    comparison with 0.5 s) and `h·ρ ≤ stiffness_limit` with ρ the largest |Re| of an
+//!    eigenvalue of A(t) (so no factor spans more than e^20 and its smallest modulus keeps its
+//!    accuracy).
 //! 2. **Periodic orthogonal iteration** on the factored product with deflation into clusters
 //!    ([`periodic_qr`], after Bojanczyk–Golub–Van Dooren 1992): ln λ as sums of logarithms of
 //!    the triangular factors' diagonals; the multipliers the iteration cannot separate (complex
 //!    pairs, equal moduli) from each cluster's scaled product.
+//! 3. **A fast mode by the determinant.** When the eigenvalue of A(t) with the smallest real
+//!    part is real, simple and below the others at the sampled instants (the lateral loop's
+//!    compensator pole at −25.8 1/s, ten times faster than its next mode, −2.24), the limit of
+//!    step 1 is applied to the *other* eigenvalues only, `h·ρ_retained ≤ min(stiffness_limit,
+//!    DETERMINANT_SPAN_LIMIT = 10)`. The factors then do not resolve that mode (e^(−25.8 h) is
+//!    below their rounding), but they do not need to: the QR keeps the n − 1 dominant
+//!    directions accurate, and Liouville's formula gives the rest exactly,
+//!    ```text
+//!    ln det M = ∫_0^T tr A(t) dt = Σ_k tr Ω_k = Σ_j ln λ_j   ⇒   ln λ_fast = Σ_k tr Ω_k − Σ_(j≠fast) ln λ_j
+//!    ```
+//!    (tr Ω_k = (h/2)(tr A1 + tr A2), the same Gauss rule as the Magnus step). Its error is
+//!    the sum of the other exponents' errors. W's row of the fast mode is then only decoupled
+//!    to the factors' rounding of that direction (≈ ε e^(h ρ_retained)), so it is accepted at
+//!    [`periodic_qr::DECOUPLED_FAST`]. The rule is checked, not assumed: if the iteration does
+//!    not converge, the fast mode does not end alone in the last cluster, or its exponent is
+//!    not nearer the fastest instantaneous real part than the next one, the spectrum is
+//!    recomputed with factors that resolve every mode (steps 1–2). For the lateral loop at
+//!    e = 0.2 this takes 1620 intervals instead of 9309; the two agree to 2e-5 of the
+//!    tolerance (`fast_mode_by_determinant_matches_fully_resolved_factors`).
 //!
 //! # Accuracy (stated and tested)
 //! Target: every exponent to 1e-6 relative or 1e-10 1/s absolute, whichever is larger.
 //! Sources of error: the Magnus step's truncation of the *variation* of A(t) (none for
 //! constant A); the factors' rounding (O(ε/h) absolute in μ, ×e^(ρh) for the fastest mode
-//! relative to its own size); the clusters (ε e^12/T). Tests (`crates/sim/tests/floquet.rs`):
+//! relative to its own size); the clusters (ε e^12/T); under the determinant rule, the fast
+//! exponent carries the sum of the others' errors. Tests (`crates/sim/tests/floquet.rs`):
 //! constant systems (exponents = eigenvalues, any period, to 1e-12 relative), a triangular
 //! periodic system (the period means of the diagonal, closed form), the Mathieu equation's
 //! stability boundaries against Abramowitz & Stegun Table 20.1, the paper's loops at e = 0
@@ -63,11 +84,12 @@ use orbit::Orbit;
 /// Settings of the Floquet computation (module docs give the reasons for each default).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FloquetOptions {
-    /// Longest interval h, s. Default 4 s: in a circular orbit the variation turns by
-    /// n0·h = 3.5e-3 rad per step, and [`closed_loop_floquet`] divides it by ν̇_max/n0 =
-    /// √(1+e)/(1−e)^(3/2) (the perigee rate) in an eccentric one; halving h then moves the
-    /// paper loops' exponents at e = 0.2 by < 1e-3 of the tolerance (tested). Systems with
-    /// faster variation (Mathieu: unit frequency) need a smaller step.
+    /// Longest interval h, s. Default 8 s: in a circular orbit the variation turns by
+    /// n0·h = 7e-3 rad per step, and [`closed_loop_floquet`] divides it by ν̇_max/n0 =
+    /// √(1+e)/(1−e)^(3/2) (the perigee rate) in an eccentric one; h = 0.5 s then moves the
+    /// paper loops' exponents at e = 0.2 by < 0.1 of the tolerance (tested,
+    /// `exponents_are_converged_in_the_interval_length`; Magnus 4's error falls as h⁴). Systems
+    /// with faster variation (Mathieu: unit frequency) need a smaller step.
     pub max_step_s: f64,
     /// Largest h·ρ, ρ = max |Re λ(A(t))|: a factor then spans at most e^20 in modulus, which
     /// bounds the fastest mode's relative error by ~ε e^20/(ρh) ≈ 5e-9 (observed on the
@@ -236,8 +258,29 @@ pub fn intervals_for<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Resul
     intervals_at(sys, stiffness(sys).all, opts)
 }
 
-/// The Floquet multipliers of `sys` (module docs).
+/// The Floquet multipliers of `sys` (module docs). If the iteration does not converge, it is
+/// repeated once on shorter factors ([`RETRY_STEP_DIVISOR`]).
 pub fn spectrum<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Result<Spectrum, SimError> {
+    match spectrum_once(sys, opts) {
+        Err(SimError::FloquetNoConvergence { .. }) => spectrum_once(
+            sys,
+            &FloquetOptions {
+                max_step_s: opts.max_step_s / RETRY_STEP_DIVISOR,
+                stiffness_limit: opts.stiffness_limit / 2.0,
+                ..*opts
+            },
+        ),
+        other => other,
+    }
+}
+
+/// The retry of [`spectrum`] divides the longest interval by this and halves the stiffness
+/// limit: shorter factors are closer to the identity, so their rounding — which sets the floor
+/// W's coupling entries reach — is smaller where A(t) is far from normal (a re-tuned loop's
+/// near-triple real pole at −1.23 1/s, for instance, stalls at h = 4–8 s and converges at 1 s).
+pub const RETRY_STEP_DIVISOR: f64 = 8.0;
+
+fn spectrum_once<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Result<Spectrum, SimError> {
     system::validate(sys)?;
     check_options(opts)?;
     let balanced = system::Balanced::new(sys);

@@ -325,7 +325,11 @@ fn decoupled_clusters(w: &DMatrix<f64>, resolved: usize) -> Vec<std::ops::Range<
     for b in 1..n {
         // Boundary between b−1 and b: rows b.., columns ..b.
         let coupled = (b..n).any(|a| {
-            let limit = if a >= resolved { DECOUPLED_FAST } else { DECOUPLED };
+            let limit = if a >= resolved {
+                DECOUPLED_FAST
+            } else {
+                DECOUPLED
+            };
             (0..b).any(|c| w[(a, c)].abs() > limit)
         });
         if !coupled {
