@@ -93,7 +93,7 @@ fn json_has_the_documented_keys_and_zero_eccentricity_gives_analyze_poles() {
 
 /// At e = 0.2 the exponents agree with the independent scipy computation
 /// (`tests/oracles/floquet_paper.py`) to the issue's accuracy, the imaginary parts modulo
-/// 2π/T (the oracle gives the principal branch).
+/// 2π/T (the oracle gives the principal branch); the three loops are all there.
 #[test]
 fn eccentric_orbit_exponents_match_the_oracle() {
     let oracle: serde_json::Value =
@@ -119,6 +119,40 @@ fn eccentric_orbit_exponents_match_the_oracle() {
                 .unwrap_or_else(|| panic!("{name}/{model}: {x:?} not in the oracle's {theirs:?}"));
             theirs.remove(k);
         }
+    }
+}
+
+/// At e = 0 (time invariant) the exponents agree with the oracle's circular-orbit poles: numpy's
+/// eigenvalues of the loops rebuilt independently in `tests/oracles/floquet_paper.py` (not
+/// `analyze`'s), for each of the paper's three loops (the longitudinal one on Eq. 2 and Eq. 6),
+/// to the issue's accuracy. With the test above this covers issue 10's "Done when": the three
+/// loops at e = 0 and e = 0.2 against the independent oracle.
+#[test]
+fn zero_eccentricity_exponents_match_the_oracle_poles() {
+    let oracle: serde_json::Value =
+        serde_json::from_str(include_str!("../../../tests/oracles/floquet_paper.json"))
+            .expect("oracle JSON");
+    let mut loops = Vec::new();
+    for case in oracle["cases"].as_array().expect("cases") {
+        let name = case["loop"].as_str().expect("loop");
+        let model = case["model"].as_str().expect("model");
+        let v = json(&[
+            "floquet", "--loop", name, "--model", model, "--e", "0", "--json",
+        ]);
+        let ours = complex_list(&v["cases"][0]["exponents"]);
+        let mut theirs = complex_list(&case["circular_poles"]);
+        assert_eq!(ours.len(), theirs.len(), "{name}/{model}");
+        for x in &ours {
+            let k = theirs
+                .iter()
+                .position(|p| close(*x, *p))
+                .unwrap_or_else(|| panic!("{name}/{model}: {x:?} not in the oracle's {theirs:?}"));
+            theirs.remove(k);
+        }
+        loops.push(name);
+    }
+    for name in ["longitudinal", "lateral", "directional"] {
+        assert!(loops.contains(&name), "the oracle covers the {name} loop");
     }
 }
 

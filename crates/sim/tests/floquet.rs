@@ -300,9 +300,11 @@ fn paper_loops_at_e_0_2_match_the_independent_oracle() {
 
 /// The determinant rule (`FloquetOptions::fast_mode_by_determinant`, module docs step 3)
 /// against factors that resolve every mode: the paper's loops at e = 0.1, 0.2 and 0.5. Where
-/// the rule applies (an isolated fastest real mode: the lateral loop's −25.8, the longitudinal
-/// loop's −0.506 is not the stiffness bound there) it uses fewer intervals; every exponent
-/// agrees to a small fraction of the tolerance (observed: see the printed worst).
+/// the rule applies (the lateral loop: its −25.8 1/s compensator pole is real, simple and ten
+/// times faster than the next mode) it uses fewer intervals (1620 instead of 9309 at e = 0.2);
+/// elsewhere the computation is the same. Achieved accuracy: every exponent within 2.1e-5 of
+/// the tolerance of the resolved computation (the lateral −25.76: 5.4e-10 1/s apart);
+/// asserted below 1e-3 of it (a margin of 50 for rounding on other platforms).
 #[test]
 fn fast_mode_by_determinant_matches_fully_resolved_factors() {
     let resolved = FloquetOptions {
@@ -340,72 +342,8 @@ fn fast_mode_by_determinant_matches_fully_resolved_factors() {
         }
     }
     println!("worst difference: {worst:.3e} of the tolerance");
-    assert!(worst < 0.05, "worst {worst} of the tolerance");
-}
-
-#[test]
-#[ignore]
-fn probe_constant() {
-    let (a, ev) = with_eigenvalues(
-        &[-25.8, -2.24, -2.78e-3, 0.0, 1.17e-3],
-        &[(-0.26, 3.25), (-1.5e-6, 3.87)],
+    assert!(
+        worst < 1e-3,
+        "worst {worst} of the tolerance (observed 2.1e-5)"
     );
-    for period_s in [1.0, 100.0, 7225.67] {
-        for det in [false, true] {
-            for step in [2.0, 4.0, 6.0, 8.0] {
-                let sys = ConstantSystem::new(a.clone(), period_s).expect("square");
-                let o = FloquetOptions {
-                    max_step_s: step,
-                    fast_mode_by_determinant: det,
-                    ..FloquetOptions::default()
-                };
-                match spectrum(&sys, &o) {
-                    Ok(sp) => {
-                        let fa = FloquetAnalysis::pair(&sp, &ev).expect("same size");
-                        let w = fa
-                            .modes
-                            .iter()
-                            .map(|m| (m.exponent - m.circular_pole).norm() / tol(m.circular_pole))
-                            .fold(0.0, f64::max);
-                        println!(
-                            "T {period_s} det {det} step {step}: ok worst {w:.3e} K {} sweeps {} clusters {:?} fast {}",
-                            sp.intervals, sp.sweeps, sp.clusters, sp.fast_by_determinant
-                        );
-                    }
-                    Err(e) => println!("T {period_s} det {det} step {step}: {e}"),
-                }
-            }
-        }
-    }
-}
-
-#[test]
-#[ignore]
-fn timing_probe() {
-    let o = paper_orbit(0.2);
-    let cl = paper_loop("lateral", &o);
-    for (label, opts) in [
-        ("det", FloquetOptions::default()),
-        (
-            "resolved",
-            FloquetOptions {
-                fast_mode_by_determinant: false,
-                ..FloquetOptions::default()
-            },
-        ),
-    ] {
-        let t0 = std::time::Instant::now();
-        let mut a = None;
-        for _ in 0..10 {
-            a = Some(closed_loop_floquet(&cl, &o, &opts).expect("converges"));
-        }
-        let a = a.unwrap();
-        println!(
-            "{label}: {:.2} ms, {} intervals, {} sweeps, h {}",
-            t0.elapsed().as_secs_f64() * 100.0,
-            a.intervals,
-            a.sweeps,
-            a.step_s
-        );
-    }
 }
