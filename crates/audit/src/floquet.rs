@@ -21,9 +21,8 @@ use orbit::Orbit;
 use scenario::{InputChoice, InputKind, LoopId, Scenario};
 use sim::closed_loop::ClosedLoop;
 use sim::floquet::chart::{chart_points, first_worse};
-use sim::floquet::{
-    ChartPoint, FloquetAnalysis, FloquetOptions, closed_loop_floquet, stability_chart,
-};
+use sim::floquet::{ChartPoint, FloquetAnalysis, FloquetOptions, closed_loop_floquet};
+use sim::sweep::run_parallel;
 use sim::{Overrides, Study};
 
 /// Largest eccentricity charted: the paper's evaluation orbit.
@@ -71,11 +70,16 @@ pub struct LoopChart {
     pub model: ModelId,
     /// The chart, e = 0 to [`E_MAX`].
     pub points: Vec<ChartPoint>,
-    /// The analysis at e = [`E_MAX`].
+    /// The analysis at the largest charted e ([`E_MAX`] unless that case failed).
     pub at_max: FloquetAnalysis,
+    /// The e of [`Self::at_max`].
+    pub at_max_e: f64,
     /// Where the verdict first gets worse than at e = 0 (`None`: never up to [`E_MAX`]; the
-    /// grid point, not bisected, in a quick audit).
+    /// grid point, not bisected, in a quick audit, a tuned chart or when a case failed).
     pub boundary: Option<f64>,
+    /// The eccentricities whose periodic QR iteration did not converge (no verdict; left out
+    /// of [`Self::points`]).
+    pub failed: Vec<f64>,
 }
 
 /// The charts of the paper's three loops.
@@ -96,11 +100,13 @@ pub struct TunedChart {
     pub flight_orbit: FloquetAnalysis,
 }
 
-/// The charts of Part 3's re-tuned loops (`tuned`: [`crate::corrected::CorrectedDesign::tuned`]).
+/// The charts of Part 3's re-tuned loops (`tuned`: [`crate::corrected::CorrectedDesign::tuned`]),
+/// on the coarse grid (e step 0.05, no bisection) in every audit: a re-tuned loop can need the
+/// retry on short factors (the lateral loop's near-triple pole at −1.23 1/s), which the
+/// report's run time does not afford on the fine grid.
 pub fn tuned_loop_charts(
     sc: &Scenario,
     tuned: &[TunedLoop],
-    quick: bool,
 ) -> Result<Vec<TunedChart>, AuditError> {
     tuned
         .iter()
@@ -111,7 +117,7 @@ pub fn tuned_loop_charts(
             })?;
             let comp = &t.tuned.evaluation.compensator;
             let cl = scenario_loop(sc, id, ModelId::Physical, Some(comp))?;
-            let chart = chart_of(sc, name, ModelId::Physical, &cl, quick)?;
+            let chart = chart_of(sc, name, ModelId::Physical, &cl, true)?;
             let o = Overrides {
                 e: Some(EVALUATION_E),
                 i_deg: Some(EVALUATION_I_DEG),
@@ -170,11 +176,30 @@ fn chart_of(
         .collect::<Result<Vec<_>, _>>()?;
     let opts = FloquetOptions::default();
     let sim_err = |what: String| AuditError::sim(what);
-    let analyses =
-        stability_chart(cl, &orbits, &opts).map_err(sim_err(format!("{name}: Floquet chart")))?;
-    let points = chart_points(&orbits, &analyses);
+    // Every case is kept: one whose iteration does not converge is listed, not fatal (except
+    // at e = 0, where the loop is time invariant and must converge).
+    let results = run_parallel(&orbits, |_, o| closed_loop_floquet(cl, o, &opts));
+    let mut kept_orbits = Vec::new();
+    let mut analyses = Vec::new();
+    let mut failed = Vec::new();
+    for (k, (o, r)) in orbits.iter().zip(results).enumerate() {
+        match r {
+            Ok(a) => {
+                kept_orbits.push(*o);
+                analyses.push(a);
+            }
+            Err(_) if k > 0 => failed.push(o.eccentricity()),
+            Err(source) => {
+                return Err(AuditError::Sim {
+                    what: format!("{name}: Floquet chart at e = 0"),
+                    source,
+                });
+            }
+        }
+    }
+    let points = chart_points(&kept_orbits, &analyses);
     let boundary = match first_worse(&points) {
-        Some(e_bad) if !quick => {
+        Some(e_bad) if !quick && failed.is_empty() => {
             // Bisect between the last grid point as good as e = 0 and the first worse one.
             let good = points[0].stability.severity();
             let (mut lo, mut hi) = (e_bad - step, e_bad);
@@ -199,8 +224,10 @@ fn chart_of(
     Ok(LoopChart {
         name: name.to_string(),
         model,
+        at_max_e: points.last().map_or(0.0, |p| p.e),
         points,
         at_max,
         boundary,
+        failed,
     })
 }

@@ -167,7 +167,7 @@ fn floquet_charts_start_at_the_closed_loop_poles() {
         );
         assert_eq!(c.points.len(), 5, "quick: e = 0, 0.05, …, 0.2");
     }
-    let tuned = audit::floquet::tuned_loop_charts(&sc, &a.corrected.tuned, true).expect("tuned");
+    let tuned = audit::floquet::tuned_loop_charts(&sc, &a.corrected.tuned).expect("tuned");
     assert_eq!(tuned.len(), a.corrected.tuned.len());
     for (c, t) in tuned.iter().zip(&a.corrected.tuned) {
         let poles = &t.tuned.evaluation.closed_loop_poles;

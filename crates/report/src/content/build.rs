@@ -101,8 +101,7 @@ pub fn build_report(
     sections.push(audit);
     sections.push(corrected);
     let charts = ::audit::floquet::paper_loop_charts(sc, options.quick)?;
-    let tuned_charts =
-        ::audit::floquet::tuned_loop_charts(sc, &corrected_design.tuned, options.quick)?;
+    let tuned_charts = ::audit::floquet::tuned_loop_charts(sc, &corrected_design.tuned)?;
     sections.push(super::floquet::floquet_section(
         sc,
         &charts,

@@ -52,10 +52,22 @@ fn verdict_cells(c: &LoopChart) -> Vec<String> {
             )
         })
         .collect();
-    let boundary = match c.boundary {
+    let mut boundary = match c.boundary {
         Some(e) => format!("e ≈ {} ({} → worse)", num(e), verdict(first.stability)),
         None if first.stability == Stability::Unstable => "unstable already at e = 0".into(),
-        None => format!("{} up to e = {E_MAX}", verdict(first.stability)),
+        None => format!("{} up to e = {}", verdict(first.stability), num(c.at_max_e)),
+    };
+    if !c.failed.is_empty() {
+        let es: Vec<String> = c.failed.iter().map(|e| num(*e)).collect();
+        boundary += &format!(
+            "; no verdict at e = {} (the periodic QR iteration did not converge)",
+            es.join(", ")
+        );
+    }
+    let at = if c.at_max_e == E_MAX {
+        String::new()
+    } else {
+        format!(" at e = {}", num(c.at_max_e))
     };
     vec![
         format!(
@@ -64,7 +76,7 @@ fn verdict_cells(c: &LoopChart) -> Vec<String> {
             num(first.max_real_exponent)
         ),
         format!(
-            "{} ({})",
+            "{} ({}){at}",
             verdict(c.at_max.stability),
             num(c.at_max.max_real_exponent)
         ),
@@ -184,7 +196,7 @@ pub fn floquet_section(
             &curves(&tuned_charts),
         );
         s.paragraph(format!(
-            "The corrected designs of Part 3 (the re-tuned compensators on the consistent model) charted the same way (LVLH frame), and each analysed once in the orbit its flights fly (e = {EVALUATION_E}, i = {EVALUATION_I_DEG}°, equatorially referenced axes)."
+            "The corrected designs of Part 3 (the re-tuned compensators on the consistent model) charted the same way (LVLH frame, e step 0.05, the boundary on that grid), and each analysed once in the orbit its flights fly (e = {EVALUATION_E}, i = {EVALUATION_I_DEG}°, equatorially referenced axes). The consistent model keeps a marginal cluster (its integrator and the orbital roll–yaw mode: 0, ±i n0, all multipliers 1 at e = 0) whose exponents are only good to a few 1e-10 1/s: a largest Re μ within that of zero is at the accuracy floor, not a divergence."
         ));
         s.figure(Figure {
             id: "floquet-chart-tuned".into(),
