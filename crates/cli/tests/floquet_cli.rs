@@ -141,7 +141,6 @@ fn zero_eccentricity_exponents_match_the_oracle_poles() {
         ]);
         let ours = complex_list(&v["cases"][0]["exponents"]);
         let mut theirs = complex_list(&case["circular_poles"]);
-        assert_eq!(ours.len(), theirs.len(), "{name}/{model}");
         for x in &ours {
             let k = theirs
                 .iter()
@@ -149,6 +148,12 @@ fn zero_eccentricity_exponents_match_the_oracle_poles() {
                 .unwrap_or_else(|| panic!("{name}/{model}: {x:?} not in the oracle's {theirs:?}"));
             theirs.remove(k);
         }
+        // Left over: only the decoupled zero-pole state scipy's tf2ss gives a static gain (the
+        // directional loop's compensator), which the loop does not have.
+        assert!(
+            theirs.iter().all(|p| *p == (0.0, 0.0)) && theirs.len() <= 1,
+            "{name}/{model}: oracle poles {theirs:?} not in ours"
+        );
         loops.push(name);
     }
     for name in ["longitudinal", "lateral", "directional"] {

@@ -312,10 +312,15 @@ fn the_floquet_section_charts_both_designs_and_links_both_ways() {
     assert_eq!(paper.rows.len(), 3);
     assert_eq!(tuned.rows.len(), 3);
     let claims_col = paper.header.len() - 1;
-    // C16–C20 judge the longitudinal loop (6.1), C21–C23 the lateral (6.2), C24–C27 the
-    // directional (6.3): audit::claims::simulation's ids, typed here.
-    for (row, first) in paper.rows.iter().zip(["C16 (6.1", "C21 (6.2", "C24 (6.3"]) {
-        assert!(row[claims_col].starts_with(first), "{row:?}");
+    // Section 6.1's claims judge the longitudinal loop (simulations from C16), 6.2 the lateral
+    // (from C21), 6.3 the directional (C11, a design claim of 6.3.1, and simulations from C24):
+    // audit::claims' ids, typed here.
+    for (row, id) in paper
+        .rows
+        .iter()
+        .zip(["C16 (6.1.1)", "C21 (6.2.1)", "C24 (6.3.1)"])
+    {
+        assert!(row[claims_col].contains(id), "{row:?}");
     }
     let loses = tuned
         .header

@@ -55,6 +55,7 @@ fn verdict_cells(c: &LoopChart) -> Vec<String> {
     let mut boundary = match c.boundary {
         Some(e) => format!("e ≈ {} ({} → worse)", num(e), verdict(first.stability)),
         None if first.stability == Stability::Unstable => "unstable already at e = 0".into(),
+        None if c.at_max_e == E_MAX => format!("{} up to e = {E_MAX}", verdict(first.stability)),
         None => format!("{} up to e = {}", verdict(first.stability), num(c.at_max_e)),
     };
     if !c.failed.is_empty() {
@@ -156,7 +157,7 @@ pub fn floquet_section(
     });
     let mut header = vec!["loop".into(), "model".into()];
     header.extend(verdict_header());
-    header.push("Section 6 simulation claims (Part 1)".into());
+    header.push("Section 6 claims (Part 1)".into());
     s.table(Table {
         id: "floquet-verdicts".into(),
         caption: format!(

@@ -258,10 +258,14 @@ pub fn intervals_for<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Resul
     intervals_at(sys, stiffness(sys).all, opts)
 }
 
-/// The Floquet multipliers of `sys` (module docs). If the iteration does not converge, it is
-/// repeated once on shorter factors ([`RETRY_STEP_DIVISOR`]).
+/// The Floquet multipliers of `sys` (module docs). If the iteration does not converge within
+/// [`FIRST_ATTEMPT_SWEEPS`], it is repeated once on shorter factors ([`RETRY_STEP_DIVISOR`]).
 pub fn spectrum<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Result<Spectrum, SimError> {
-    match spectrum_once(sys, opts) {
+    let first = FloquetOptions {
+        max_periods: opts.max_periods.min(FIRST_ATTEMPT_SWEEPS),
+        ..*opts
+    };
+    match spectrum_once(sys, &first) {
         Err(SimError::FloquetNoConvergence { .. }) => spectrum_once(
             sys,
             &FloquetOptions {
@@ -273,6 +277,11 @@ pub fn spectrum<S: PeriodicSystem>(sys: &S, opts: &FloquetOptions) -> Result<Spe
         other => other,
     }
 }
+
+/// Most sweeps of [`spectrum`]'s first attempt (the paper's loops need 2–5): an iteration
+/// stalled at a rounding floor stops there and is retried on shorter factors with the full
+/// [`FloquetOptions::max_periods`].
+pub const FIRST_ATTEMPT_SWEEPS: usize = 16;
 
 /// The retry of [`spectrum`] divides the longest interval by this and halves the stiffness
 /// limit: shorter factors are closer to the identity, so their rounding — which sets the floor
