@@ -297,3 +297,53 @@ fn paper_loops_at_e_0_2_match_the_independent_oracle() {
         "worst {worst} of the tolerance (observed 0.012)"
     );
 }
+
+/// The determinant rule (`FloquetOptions::fast_mode_by_determinant`, module docs step 3)
+/// against factors that resolve every mode: the paper's loops at e = 0.1, 0.2 and 0.5. Where
+/// the rule applies (the lateral loop: its −25.8 1/s compensator pole is real, simple and ten
+/// times faster than the next mode) it uses fewer intervals (1620 instead of 9309 at e = 0.2);
+/// elsewhere the computation is the same. Achieved accuracy: every exponent within 2.1e-5 of
+/// the tolerance of the resolved computation (the lateral −25.76: 5.4e-10 1/s apart);
+/// asserted below 1e-3 of it (a margin of 50 for rounding on other platforms).
+#[test]
+fn fast_mode_by_determinant_matches_fully_resolved_factors() {
+    let resolved = FloquetOptions {
+        fast_mode_by_determinant: false,
+        ..FloquetOptions::default()
+    };
+    let mut worst: f64 = 0.0;
+    for e in [0.1, 0.2, 0.5] {
+        let o = paper_orbit(e);
+        for name in ["longitudinal", "lateral", "directional"] {
+            let cl = paper_loop(name, &o);
+            let a = closed_loop_floquet(&cl, &o, &FloquetOptions::default()).expect("converges");
+            let b = closed_loop_floquet(&cl, &o, &resolved).expect("converges");
+            assert!(!b.fast_by_determinant);
+            if name == "lateral" {
+                assert!(
+                    a.fast_by_determinant,
+                    "e = {e}: the rule applies to the lateral loop"
+                );
+                assert!(
+                    a.intervals < b.intervals,
+                    "e = {e}: {} vs {} intervals",
+                    a.intervals,
+                    b.intervals
+                );
+            }
+            for (x, y) in a.modes.iter().zip(&b.modes) {
+                let err = (x.exponent - y.exponent).norm();
+                worst = worst.max(err / tol(y.exponent));
+                println!(
+                    "{name} e = {e}: {} vs {} ({err:e}) [{} / {} intervals]",
+                    x.exponent, y.exponent, a.intervals, b.intervals
+                );
+            }
+        }
+    }
+    println!("worst difference: {worst:.3e} of the tolerance");
+    assert!(
+        worst < 1e-3,
+        "worst {worst} of the tolerance (observed 2.1e-5)"
+    );
+}

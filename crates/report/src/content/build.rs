@@ -126,7 +126,13 @@ pub fn build_report_with(
     sections.push(audit);
     sections.push(corrected);
     let charts = ::audit::floquet::paper_loop_charts(sc, options.quick)?;
-    sections.push(super::floquet::floquet_section(sc, &charts)?);
+    let tuned_charts = ::audit::floquet::tuned_loop_charts(sc, &corrected_design.tuned)?;
+    sections.push(super::floquet::floquet_section(
+        sc,
+        &charts,
+        &tuned_charts,
+        &claims,
+    )?);
     if let Some(c) = campaign {
         sections.push(super::montecarlo::section(c.table, c.summary)?);
     }
@@ -194,6 +200,9 @@ fn part1(mut figures: Vec<Figure>, claims: &[Claim]) -> Vec<Section> {
     let mut out = vec![head];
     for (id, title, range) in groups {
         let mut s = Section::new(3, id, title);
+        if id == "part-1-simulation" {
+            s.blocks.push(super::floquet::link_from_simulations());
+        }
         for f in figures
             .iter()
             .filter(|f| figure_number(&f.id).is_some_and(|n| range.contains(&n)))
@@ -205,6 +214,7 @@ fn part1(mut figures: Vec<Figure>, claims: &[Claim]) -> Vec<Section> {
     let mut c = Section::new(3, "part-1-claims", "Claims of Sections 5–7");
     c.paragraph("Verdicts: reproduced (confirmed, or within 10 % for a number read off a plot), differs (by how much), contradicted (why), not measured (what would measure it).");
     c.table(claims_table(claims));
+    c.blocks.push(super::floquet::link_from_simulations());
     out.push(c);
     out
 }
