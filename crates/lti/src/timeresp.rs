@@ -3,7 +3,8 @@
 //! A continuous system `x' = A x + B u`, `y = C x + D u` is stepped on a uniform grid with the
 //! exact zero-/first-order-hold recurrence `x_{k+1} = Φ x_k + Γ0 u_k + Γ1 (u_{k+1} − u_k)`
 //! ([`Discretized`], derivation in [`discretize`]); there is no truncation error, only the
-//! rounding of one matrix exponential. Responses ([`response`]) stream one sample at a time
+//! rounding of one matrix exponential; [`modal`] runs the same recurrence in a real
+//! block-diagonal eigenbasis when `A` has a well-conditioned one. Responses ([`response`]) stream one sample at a time
 //! into a sink closure or collect into a [`Response`]; [`step_info`] computes the usual
 //! step-response characteristics.
 //!
@@ -26,10 +27,12 @@
 //! ```
 
 pub mod discretize;
+pub mod modal;
 pub mod response;
 pub mod stepinfo;
 
 pub use discretize::Discretized;
+pub use modal::{ModalBlock, ModalHold};
 pub use response::{
     Breakpoint, Response, TimeGrid, doublet_response, doublet_stream, impulse_response,
     impulse_stream, lsim, lsim_stream, step_response, step_stream,

@@ -237,6 +237,56 @@ impl AngleTracker {
         self.prev_t = t_s;
     }
 
+    /// [`Self::push`] of the samples `ys[i]` at `t = (k0 + i)·dt_s`, with the same result. A
+    /// block that extends the current trend (rising: every sample at least the previous one
+    /// and the candidate; falling: at most), lies within the first or the second half of the
+    /// run and is finite is taken in one vectorised pass: each of its samples would only have
+    /// replaced the candidate. Any other block goes sample by sample.
+    pub fn push_block(&mut self, k0: u64, dt_s: f64, ys: &[f64]) {
+        let n = ys.len();
+        let t_first = k0 as f64 * dt_s;
+        let t_last = (k0 + n as u64 - 1) as f64 * dt_s;
+        let trend_ok = self.trend == 1 || self.trend == -1;
+        let halves_ok = t_last <= self.half_s || t_first > self.half_s;
+        if n >= 2 && trend_ok && halves_ok && self.dt != 0.0 {
+            let rising = self.trend == 1;
+            let mut amax = 0.0f64;
+            let mut finite = true;
+            let mut monotone = if rising {
+                ys[0] >= self.cand.1
+            } else {
+                ys[0] <= self.cand.1
+            };
+            for y in ys {
+                let a = y.abs();
+                finite &= a < f64::MAX;
+                amax = if a > amax { a } else { amax };
+            }
+            for w in ys.windows(2) {
+                monotone &= if rising { w[1] >= w[0] } else { w[1] <= w[0] };
+            }
+            if finite && monotone {
+                self.samples += n as u64;
+                if amax > self.max_abs {
+                    self.max_abs = amax;
+                }
+                if t_last <= self.half_s {
+                    self.max_abs_first_half = self.max_abs;
+                }
+                self.cand = (t_last, ys[n - 1]);
+                self.cand_prev = ys[n - 2];
+                self.cand_next = f64::NAN;
+                self.cand_is_last = true;
+                self.prev_y = ys[n - 1];
+                self.prev_t = t_last;
+                return;
+            }
+        }
+        for (i, y) in ys.iter().enumerate() {
+            self.push((k0 + i as u64) as f64 * dt_s, *y);
+        }
+    }
+
     #[inline]
     fn hysteresis(&self, a: f64) -> f64 {
         (HYSTERESIS_REL * self.max_abs).max(4.0 * f64::EPSILON * a)

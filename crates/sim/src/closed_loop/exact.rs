@@ -57,7 +57,7 @@ pub struct ExactStats {
 }
 
 /// The augmented nominal closed loop `(A, b_ref)` and whether a bias state was added.
-fn augmented(cl: &ClosedLoop) -> (DMatrix<f64>, DMatrix<f64>, bool) {
+pub(super) fn augmented(cl: &ClosedLoop) -> (DMatrix<f64>, DMatrix<f64>, bool) {
     let n = cl.n_states();
     let bias = cl.nominal_bias();
     let with_bias = bias.iter().any(|v| *v != 0.0);
@@ -77,7 +77,7 @@ fn augmented(cl: &ClosedLoop) -> (DMatrix<f64>, DMatrix<f64>, bool) {
     (a, b, with_bias)
 }
 
-fn hold(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Result<Discretized, SimError> {
+pub(super) fn hold(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Result<Discretized, SimError> {
     let n = a.nrows();
     let sys = StateSpace::new(
         a.clone(),
@@ -111,25 +111,8 @@ pub fn run_exact<S: FnMut(u64, f64, &[f64], f64)>(
     for (zi, bi) in z.iter_mut().zip(b.column(0).iter()) {
         *zi += bi * area;
     }
-    let breaks = input.breakpoints();
     let pc = input.is_piecewise_constant();
-    // Steps containing an interior breakpoint, as (step index, breakpoints inside).
-    let mut interior: Vec<(u64, Vec<f64>)> = Vec::new();
-    if pc {
-        for &bp in &breaks {
-            let g = bp / dt_s;
-            let r = g.round();
-            if (g - r).abs() >= GRID_SNAP {
-                let k = g.floor() as u64;
-                if k + 1 < n_samples {
-                    match interior.last_mut() {
-                        Some((kk, v)) if *kk == k => v.push(bp),
-                        _ => interior.push((k, vec![bp])),
-                    }
-                }
-            }
-        }
-    }
+    let interior = interior_breaks(input, dt_s, n_samples);
     let phi = d.phi().clone();
     let g0: Vec<f64> = d.gamma0().column(0).iter().copied().collect();
     let g1: Vec<f64> = if pc {
@@ -137,28 +120,9 @@ pub fn run_exact<S: FnMut(u64, f64, &[f64], f64)>(
     } else {
         d.gamma1().column(0).iter().copied().collect()
     };
-    let u_at = |k: u64| -> f64 {
-        let t = k as f64 * dt_s;
-        if pc {
-            input.value_at(t + GRID_SNAP * dt_s)
-        } else {
-            input.value_at(t)
-        }
-    };
+    let u_at = |k: u64| input_at(input, dt_s, k);
     let mut stats = ExactStats::default();
-    let mut split = |k: u64, z: &mut [f64], bps: &[f64]| -> Result<(), SimError> {
-        let t0 = k as f64 * dt_s;
-        let mut ta = t0;
-        for tb in bps.iter().copied().chain(std::iter::once(t0 + dt_s)) {
-            let sub = hold(&a, &b, tb - ta)?;
-            let u = input.value_at(ta + GRID_SNAP * dt_s);
-            let mut next = sub.phi() * nalgebra::DVector::from_column_slice(z);
-            next += sub.gamma0().column(0) * u;
-            z.copy_from_slice(next.as_slice());
-            ta = tb;
-        }
-        Ok(())
-    };
+    let mut split = |k: u64, z: &mut [f64], bps: &[f64]| split_step(&a, &b, input, dt_s, k, z, bps);
     let r = Recurrence {
         phi: &phi,
         g0: &g0,
@@ -179,6 +143,69 @@ pub fn run_exact<S: FnMut(u64, f64, &[f64], f64)>(
     }
     fixed!(1 2 3 4 5 6 7 8 9 10 11 12);
     Ok(stats)
+}
+
+/// The steps containing an interior breakpoint of a piecewise-constant input, as (step index,
+/// breakpoints inside), in order (none for sampled inputs: the first-order hold is exact
+/// between grid points).
+pub(super) fn interior_breaks(
+    input: &ReferenceInput,
+    dt_s: f64,
+    n_samples: u64,
+) -> Vec<(u64, Vec<f64>)> {
+    let mut interior: Vec<(u64, Vec<f64>)> = Vec::new();
+    if input.is_piecewise_constant() {
+        for bp in input.breakpoints() {
+            let g = bp / dt_s;
+            let r = g.round();
+            if (g - r).abs() >= GRID_SNAP {
+                let k = g.floor() as u64;
+                if k + 1 < n_samples {
+                    match interior.last_mut() {
+                        Some((kk, v)) if *kk == k => v.push(bp),
+                        _ => interior.push((k, vec![bp])),
+                    }
+                }
+            }
+        }
+    }
+    interior
+}
+
+/// Step `k` (from `k·dt` to `(k+1)·dt`) of the augmented loop `(a, b)` split at the interior
+/// breakpoints `bps` into exact zero-order-hold sub-steps, `z` advanced in place.
+pub(super) fn split_step(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    input: &ReferenceInput,
+    dt_s: f64,
+    k: u64,
+    z: &mut [f64],
+    bps: &[f64],
+) -> Result<(), SimError> {
+    let t0 = k as f64 * dt_s;
+    let mut ta = t0;
+    for tb in bps.iter().copied().chain(std::iter::once(t0 + dt_s)) {
+        let sub = hold(a, b, tb - ta)?;
+        let u = input.value_at(ta + GRID_SNAP * dt_s);
+        let mut next = sub.phi() * nalgebra::DVector::from_column_slice(z);
+        next += sub.gamma0().column(0) * u;
+        z.copy_from_slice(next.as_slice());
+        ta = tb;
+    }
+    Ok(())
+}
+
+/// The input at grid point `k` as the exact recurrence holds it: the right limit for a
+/// piecewise-constant input (zero-order hold), the value for a sampled one (first-order hold).
+#[inline]
+pub(super) fn input_at(input: &ReferenceInput, dt_s: f64, k: u64) -> f64 {
+    let t = k as f64 * dt_s;
+    if input.is_piecewise_constant() {
+        input.value_at(t + GRID_SNAP * dt_s)
+    } else {
+        input.value_at(t)
+    }
 }
 
 /// The read-only pieces of one exact-hold run: the discretised closed loop (Φ, Γ0, Γ1), the

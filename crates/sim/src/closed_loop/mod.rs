@@ -20,12 +20,14 @@
 //!
 //! # Integrators ([`run`])
 //! * time-invariant runs (the coefficients do not vary: e = 0, and i = 0 or an LVLH frame):
-//!   exact zero-/first-order-hold discretisation on the output grid ([`exact`]);
+//!   exact zero-/first-order-hold discretisation on the output grid ([`exact`]; in blocks of
+//!   samples in the loop's real modal basis, [`modal`], for the runs with metrics);
 //! * time-varying runs: adaptive DOP853 with dense output at the output step, or the 4th-order
 //!   Magnus method with an exact exponential ([`varying`]); [`Integrator::Auto`] chooses
 //!   (see [`run`]).
 
 pub mod exact;
+pub mod modal;
 pub mod orbit_table;
 pub mod report;
 pub mod run;

@@ -14,7 +14,9 @@
 //! and [`RunReport::metrics_step_s`] says which step was used). At the default 0.01 s output
 //! step every loop here has m = 1 (ω_max ≤ 26 rad/s).
 
-use super::{ClosedLoop, RunConfig, RunInfo, Sample, simulate};
+use super::modal::{Basis, run_exact_blocks};
+use super::run::{exact_info, initial_state, resolve_integrator, sample_count};
+use super::{ClosedLoop, Integrator, RunConfig, RunInfo, Sample, simulate};
 use crate::SimError;
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig, Pointing};
 use crate::output::CsvWriter;
@@ -187,7 +189,8 @@ pub fn header_lines(h: &RunHeader, integrator: &super::Integrator) -> Vec<String
 }
 
 /// Runs `cl` with metrics on all angles, writing every sample to `csv` if given, and calling
-/// `progress(k)` every 2^16 samples.
+/// `progress(k)` every 2^16 samples. Time-invariant runs go through
+/// [`run_exact_with_metrics`] in the loop's modal basis.
 pub fn run_with_metrics(
     cl: &ClosedLoop,
     orbit: &Orbit,
@@ -195,6 +198,9 @@ pub fn run_with_metrics(
     mut csv: Option<&mut CsvWriter>,
     progress: &dyn Fn(u64),
 ) -> Result<RunReport, SimError> {
+    if resolve_integrator(cl, orbit, cfg)? == Integrator::Exact {
+        return run_exact_with_metrics(cl, orbit, cfg, csv, progress, true).map(|(r, _)| r);
+    }
     let mc = MetricsConfig::new(cfg.duration_s);
     let mut trackers = [
         AngleTracker::new(mc),
@@ -254,22 +260,132 @@ pub fn run_with_metrics(
     if let Some(e) = csv_error {
         return Err(e);
     }
-    let [phi, theta, psi] = trackers.map(|t| t.finish());
+    Ok(finish_report(cl, orbit, cfg, fine.dt_s, &trackers, info))
+}
+
+/// [`run_with_metrics`] of a time-invariant run by the exact recurrence in blocks
+/// ([`super::modal`]): in the modal basis when `modal` and the loop has a well-conditioned one,
+/// else densely. The metrics take the three angles only; the other states are formed only
+/// for a CSV file. Returns the basis used.
+pub fn run_exact_with_metrics(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+    mut csv: Option<&mut CsvWriter>,
+    progress: &dyn Fn(u64),
+    modal: bool,
+) -> Result<(RunReport, Basis), SimError> {
+    let mc = MetricsConfig::new(cfg.duration_s);
+    let mut trackers = [
+        AngleTracker::new(mc),
+        AngleTracker::new(mc),
+        AngleTracker::new(mc),
+    ];
+    let sub = metric_substeps(cl, cfg);
+    let fine = RunConfig {
+        dt_s: cfg.dt_s / sub as f64,
+        ..cfg.clone()
+    };
+    let n_fine = sample_count(&fine)?;
+    let z0 = initial_state(cl, &fine)?;
+    let n = cl.n_states();
+    // Rows: the three angles in degrees (the metrics), then every state for a CSV file.
+    let deg = 180.0 / std::f64::consts::PI;
+    let mut rows = vec![(PHI, deg), (THETA, deg), (PSI, deg)];
+    if csv.is_some() {
+        rows.extend((0..n).map(|i| (i, 1.0)));
+    }
+    let mut row = vec![0.0; csv_columns(cl).len()];
+    let mut z = vec![0.0; n];
+    let mut csv_error: Option<SimError> = None;
+    let mut emitted = 0u64;
+    let (stats, basis) = run_exact_blocks(
+        cl,
+        &z0,
+        fine.dt_s,
+        n_fine,
+        &cfg.input,
+        &rows,
+        modal,
+        |blk| {
+            for (tr, r) in trackers.iter_mut().zip(blk.rows) {
+                tr.push_block(blk.k0, fine.dt_s, &r[..blk.len]);
+            }
+            emitted += blk.len as u64;
+            let end = blk.k0 + blk.len as u64;
+            // progress(index) at every output index that is a multiple of 2^16.
+            let step = sub * 0x10000;
+            let mut next = blk.k0.div_ceil(step) * step;
+            while next < end {
+                progress(next / sub);
+                next += step;
+            }
+            let Some(w) = csv.as_deref_mut() else {
+                return;
+            };
+            for i in 0..blk.len {
+                let k = blk.k0 + i as u64;
+                if !k.is_multiple_of(sub) {
+                    continue;
+                }
+                let index = k / sub;
+                if csv_error.is_some() {
+                    continue;
+                }
+                for (s, zs) in z.iter_mut().enumerate() {
+                    *zs = blk.rows[3 + s][i];
+                }
+                row[0] = index as f64 * cfg.dt_s;
+                for s in 0..n {
+                    row[1 + s] = if (PHI..=PSI).contains(&s) {
+                        z[s].to_degrees()
+                    } else {
+                        z[s]
+                    };
+                }
+                row[1 + n] = cl.delta_e_v(&z, blk.u[i]);
+                row[2 + n] = blk.u[i];
+                row[3 + n] = 0.0;
+                if let Err(e) = w.row(&row) {
+                    csv_error = Some(e);
+                }
+            }
+        },
+    )?;
+    if let Some(e) = csv_error {
+        return Err(e);
+    }
+    let mut info = exact_info(emitted, n_fine, fine.dt_s, &stats);
+    info.samples = emitted.div_ceil(sub);
+    info.integrator.output_step_s = cfg.dt_s;
+    Ok((finish_report(cl, orbit, cfg, fine.dt_s, &trackers, info), basis))
+}
+
+/// The report of a run from its trackers (φ, θ, ψ) and its work.
+fn finish_report(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+    metrics_step_s: f64,
+    trackers: &[AngleTracker; 3],
+    info: RunInfo,
+) -> RunReport {
+    let [phi, theta, psi] = [0, 1, 2].map(|j| trackers[j].finish());
     let which = match loop_angle(cl.sensed()).0 {
         PHI => &phi,
         THETA => &theta,
         _ => &psi,
     };
     let metrics = which.clone();
-    Ok(RunReport {
+    RunReport {
         header: header(cl, orbit, cfg),
         diverged: phi.diverged || theta.diverged || psi.diverged || info.failure.is_some(),
         metrics,
         samples: info.samples,
-        metrics_step_s: fine.dt_s,
+        metrics_step_s,
         integrator: info.integrator,
         failure: info.failure,
         pointing: Pointing::from_metrics(&phi, &theta),
         angles: AllAngles { phi, theta, psi },
-    })
+    }
 }

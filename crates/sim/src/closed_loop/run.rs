@@ -200,16 +200,10 @@ pub fn sample_count(cfg: &RunConfig) -> Result<u64, SimError> {
     Ok(n as u64)
 }
 
-/// Runs `cl` in `orbit` with `cfg`, calling `sink` once per sample (module docs).
-pub fn simulate<F: FnMut(&Sample<'_>)>(
-    cl: &ClosedLoop,
-    orbit: &Orbit,
-    cfg: &RunConfig,
-    mut sink: F,
-) -> Result<RunInfo, SimError> {
-    let n_samples = sample_count(cfg)?;
+/// The initial closed-loop state of `cfg` for `cl`.
+pub(crate) fn initial_state(cl: &ClosedLoop, cfg: &RunConfig) -> Result<Vec<f64>, SimError> {
     let n = cl.n_states();
-    let mut z = match &cfg.initial {
+    Ok(match &cfg.initial {
         InitialState::Zero => vec![0.0; n],
         InitialState::Equilibrium => cl.equilibrium().unwrap_or_else(|| vec![0.0; n]),
         InitialState::Given(v) => {
@@ -222,9 +216,18 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
             }
             v.clone()
         }
-    };
+    })
+}
+
+/// The integrator `cfg` asks for, [`Integrator::Auto`] resolved (module docs); `exact` on a
+/// time-varying run is an error.
+pub(crate) fn resolve_integrator(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+) -> Result<Integrator, SimError> {
     let ti = is_time_invariant(cl, orbit);
-    let integrator = match cfg.integrator {
+    Ok(match cfg.integrator {
         Integrator::Auto if ti => Integrator::Exact,
         Integrator::Auto => Integrator::Dop853 {
             rtol: DEFAULT_RTOL,
@@ -242,7 +245,63 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
             });
         }
         other => other,
-    };
+    })
+}
+
+/// The [`RunInfo`] of an exact run at output step `dt_s` that emitted `samples` of
+/// `samples_planned` with work `stats`.
+pub(crate) fn exact_info(
+    samples: u64,
+    samples_planned: u64,
+    dt_s: f64,
+    stats: &super::exact::ExactStats,
+) -> RunInfo {
+    RunInfo {
+        samples,
+        samples_planned,
+        integrator: IntegratorInfo {
+            method: "exact_hold",
+            time_invariant: true,
+            rtol: None,
+            atol: None,
+            step_s: Some(dt_s),
+            output_step_s: dt_s,
+            n_rhs: 0,
+            n_steps: stats.steps,
+            n_rejected: 0,
+        },
+        failure: stats
+            .non_finite_at_s
+            .map(|t_s| SimError::NonFiniteState { t_s }.to_string()),
+    }
+}
+
+/// Runs `cl` in `orbit` with `cfg`, calling `sink` once per sample (module docs).
+pub fn simulate<F: FnMut(&Sample<'_>)>(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+    mut sink: F,
+) -> Result<RunInfo, SimError> {
+    let n_samples = sample_count(cfg)?;
+    let n = cl.n_states();
+    let mut z = initial_state(cl, cfg)?;
+    let ti = is_time_invariant(cl, orbit);
+    let integrator = resolve_integrator(cl, orbit, cfg)?;
+    if integrator == Integrator::Exact {
+        let mut count = 0;
+        let stats = run_exact(cl, &z, cfg.dt_s, n_samples, &cfg.input, |k, t, z, u| {
+            count += 1;
+            sink(&Sample {
+                index: k,
+                t_s: t,
+                z,
+                delta_e_ref_v: u,
+                delta_n_rad_s: 0.0,
+            });
+        })?;
+        return Ok(exact_info(count, n_samples, cfg.dt_s, &stats));
+    }
     let mut info = RunInfo {
         samples: 0,
         samples_planned: n_samples,
@@ -259,26 +318,6 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
         },
         failure: None,
     };
-    if integrator == Integrator::Exact {
-        let mut count = 0;
-        let stats = run_exact(cl, &z, cfg.dt_s, n_samples, &cfg.input, |k, t, z, u| {
-            count += 1;
-            sink(&Sample {
-                index: k,
-                t_s: t,
-                z,
-                delta_e_ref_v: u,
-                delta_n_rad_s: 0.0,
-            });
-        })?;
-        info.samples = count;
-        info.integrator.step_s = Some(cfg.dt_s);
-        info.integrator.n_steps = stats.steps;
-        info.failure = stats
-            .non_finite_at_s
-            .map(|t_s| SimError::NonFiniteState { t_s }.to_string());
-        return Ok(info);
-    }
     let area = cfg.input.impulse_area_v_s();
     for (zi, bi) in z.iter_mut().zip(&cl.b_ref) {
         *zi += bi * area;

@@ -1,0 +1,369 @@
+//! Time-invariant runs in blocks of samples, in the loop's real modal basis when it has a
+//! well-conditioned one ([`lti::timeresp::modal`]), else by the dense recurrence of [`super::exact`].
+//!
+//! The same exact-hold recurrence as [`super::exact`] (the bias augmentation, the impulse's
+//! jump, the split of steps at interior breakpoints, the first-order hold of sampled inputs),
+//! with the state in modal coordinates `w = T⁻¹ z`, laid out as one `(x_b, y_b)` pair per
+//! diagonal block `b` (a real mode has `y_b ≡ 0` and a zero coupling), so that a step is
+//!
+//! ```text
+//! x_b ← a_b x_b + c_b y_b + f_b,    y_b ← d_b x_b + e_b y_b + g_b        (all blocks b at once)
+//! ```
+//!
+//! with the forcing `(f, g) = Γ0_m u_k + Γ1_m (u_(k+1) − u_k)` computed off the dependent chain
+//! (constant once the input has settled after its last breakpoint). The states are stored
+//! per block of [`BLOCK_LEN`] samples, and only the rows the caller asks for are formed,
+//! `z_r = Σ_b T[r, x_b] x_b + T[r, y_b] y_b`, as one vectorised pass over the block: a run
+//! that only needs its three angles (the metrics) never forms the other states. A step
+//! containing an interior breakpoint is taken in the original coordinates (`z = T w`, the
+//! exact split sub-steps, `w = T⁻¹ z`).
+//!
+//! The modal basis is used for loops without a bias state (the paper models; the physical
+//! model's bias is balanced at equilibrium by modal components that cancel, measured less
+//! accurate than the dense path) when [`lti::timeresp::ModalHold`] accepts it and its drift from
+//! the dense recurrence, measured on a probe of 2000 steps and extrapolated linearly to the
+//! run's length, stays within [`MAX_DRIFT`] of the largest state.
+//!
+//! Non-finite states end the run at the first sample with a non-finite modal coordinate or
+//! requested row (that sample and the later ones are not emitted).
+
+use super::ClosedLoop;
+use super::exact::{ExactStats, augmented, hold, input_at, interior_breaks, run_exact, split_step};
+use crate::SimError;
+use lti::timeresp::{ModalBlock, ModalHold};
+use scenario::ReferenceInput;
+
+/// Samples per block handed to the sink (the block's states, 2 × blocks × 128 f64, stay in
+/// the first-level cache).
+pub const BLOCK_LEN: usize = 128;
+
+/// Most diagonal blocks of the modal path (a larger loop runs densely).
+pub const MAX_BLOCKS: usize = 12;
+
+/// Steps of the probe that measures the modal recurrence's drift from the dense one.
+const PROBE_STEPS: usize = 2000;
+
+/// Largest drift of a modal run from the dense one, relative to its largest state, accepted
+/// (extrapolated linearly from the probe): the 1e-9 of the exact runs' agreement with
+/// python-control (`tests/closed_loop_oracle.rs`).
+pub const MAX_DRIFT: f64 = 1e-9;
+
+/// Which basis a block run used.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Basis {
+    /// The real modal basis.
+    Modal,
+    /// The dense recurrence ([`super::exact`]): the modal basis was refused or not asked for.
+    Dense,
+}
+
+/// A block of consecutive samples `k0 .. k0 + len`.
+#[derive(Debug)]
+pub struct SampleBlock<'a> {
+    /// Index of the first sample.
+    pub k0: u64,
+    /// Number of samples (≤ [`BLOCK_LEN`]).
+    pub len: usize,
+    /// `rows[r][i]`: the requested state row `r` (scaled) at sample `k0 + i`.
+    pub rows: &'a [[f64; BLOCK_LEN]],
+    /// δe_ref at each sample (the right limit for piecewise-constant inputs), `len` values.
+    pub u: &'a [f64],
+}
+
+/// Runs the nominal loop `cl` from `z0` for `n_samples` samples at `dt_s`, handing blocks of
+/// samples with the state rows `rows` (each `(state index, factor)`: the row times the factor)
+/// to `sink`. `modal = false` forces the dense recurrence (for comparisons).
+#[allow(clippy::too_many_arguments)] // the run's pieces, one call site per caller
+pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
+    cl: &ClosedLoop,
+    z0: &[f64],
+    dt_s: f64,
+    n_samples: u64,
+    input: &ReferenceInput,
+    rows: &[(usize, f64)],
+    modal: bool,
+    mut sink: S,
+) -> Result<(ExactStats, Basis), SimError> {
+    let n = cl.n_states();
+    let (a, b, with_bias) = augmented(cl);
+    let d = hold(&a, &b, dt_s)?;
+    // A bias state (the physical model's roll torque, a constant 1 with eigenvalue 0) is
+    // balanced at equilibrium by modal components that cancel in z = T w; that cancellation
+    // costs more than the probe shows (θ of the physical directional loop: 1.9e-9 of the
+    // largest angle off the dense run over 300 s), so such runs stay dense.
+    let m = if modal && !with_bias {
+        ModalHold::new(&d)?
+    } else {
+        None
+    };
+    // The modal run must stay within MAX_DRIFT of the dense one over the whole run, as
+    // extrapolated from a probe (ModalHold::drift_per_step).
+    let accept = |m: &ModalHold| {
+        m.blocks().len() <= MAX_BLOCKS
+            && m.drift_per_step(&d, PROBE_STEPS) * n_samples as f64 <= MAX_DRIFT
+    };
+    let Some(m) = m.filter(accept) else {
+        return dense_blocks(cl, z0, dt_s, n_samples, input, rows, sink);
+    };
+    let na = a.nrows();
+    let mut z = vec![0.0; na];
+    z[..n].copy_from_slice(z0);
+    if with_bias {
+        z[n] = 1.0;
+    }
+    let area = input.impulse_area_v_s();
+    for (zi, bi) in z.iter_mut().zip(b.column(0).iter()) {
+        *zi += bi * area;
+    }
+    // Block layout (module docs): coordinate of x_b and y_b (None for a real mode).
+    let nb = m.blocks().len();
+    let coords: Vec<(usize, Option<usize>)> = m
+        .blocks()
+        .iter()
+        .map(|blk| match *blk {
+            ModalBlock::Real { index, .. } => (index, None),
+            ModalBlock::Pair { index, .. } => (index, Some(index + 1)),
+        })
+        .collect();
+    let mut p = Params::default();
+    for (bi, blk) in m.blocks().iter().enumerate() {
+        let (ix, iy) = coords[bi];
+        match *blk {
+            ModalBlock::Real { a, .. } => p.a[bi] = a,
+            ModalBlock::Pair { a, .. } => {
+                p.a[bi] = a[0];
+                p.c[bi] = a[1];
+                p.d[bi] = a[2];
+                p.e[bi] = a[3];
+            }
+        }
+        p.g0x[bi] = m.gamma0()[(ix, 0)];
+        p.g1x[bi] = m.gamma1()[(ix, 0)];
+        if let Some(iy) = iy {
+            p.g0y[bi] = m.gamma0()[(iy, 0)];
+            p.g1y[bi] = m.gamma1()[(iy, 0)];
+        }
+    }
+    if input.is_piecewise_constant() {
+        // Zero-order hold: no first-order term (as the dense path).
+        p.g1x = [0.0; MAX_BLOCKS];
+        p.g1y = [0.0; MAX_BLOCKS];
+    }
+    // Output rows in block coordinates, the factor folded in.
+    let tr: Vec<([f64; MAX_BLOCKS], [f64; MAX_BLOCKS])> = rows
+        .iter()
+        .map(|&(r, f)| {
+            let mut tx = [0.0; MAX_BLOCKS];
+            let mut ty = [0.0; MAX_BLOCKS];
+            for (bi, &(ix, iy)) in coords.iter().enumerate() {
+                tx[bi] = m.t()[(r, ix)] * f;
+                if let Some(iy) = iy {
+                    ty[bi] = m.t()[(r, iy)] * f;
+                }
+            }
+            (tx, ty)
+        })
+        .collect();
+    let to_modal = |z: &[f64], x: &mut [f64; MAX_BLOCKS], y: &mut [f64; MAX_BLOCKS]| {
+        let w = m.t_inv() * nalgebra::DVector::from_column_slice(z);
+        for (bi, &(ix, iy)) in coords.iter().enumerate() {
+            x[bi] = w[ix];
+            y[bi] = iy.map_or(0.0, |iy| w[iy]);
+        }
+    };
+    let to_state = |x: &[f64; MAX_BLOCKS], y: &[f64; MAX_BLOCKS], z: &mut [f64]| {
+        let mut w = nalgebra::DVector::zeros(na);
+        for (bi, &(ix, iy)) in coords.iter().enumerate() {
+            w[ix] = x[bi];
+            if let Some(iy) = iy {
+                w[iy] = y[bi];
+            }
+        }
+        z.copy_from_slice((m.t() * w).as_slice());
+    };
+    let mut x = [0.0; MAX_BLOCKS];
+    let mut y = [0.0; MAX_BLOCKS];
+    to_modal(&z, &mut x, &mut y);
+    let interior = interior_breaks(input, dt_s, n_samples);
+    let mut next_split = interior.iter().peekable();
+    // After the last breakpoint (and one step) the input holds its final value.
+    let settled_k = input
+        .breakpoints()
+        .iter()
+        .fold(0.0f64, |t, b| t.max(*b))
+        .div_euclid(dt_s) as u64
+        + 2;
+    let u_settled = input_at(input, dt_s, settled_k);
+    let (fx_settled, fy_settled) = p.forcing(u_settled, 0.0);
+    let mut xs = [[0.0; BLOCK_LEN]; MAX_BLOCKS];
+    let mut ys = [[0.0; BLOCK_LEN]; MAX_BLOCKS];
+    let mut out = vec![[0.0; BLOCK_LEN]; rows.len()];
+    let mut u = [0.0; BLOCK_LEN + 1];
+    let mut stats = ExactStats::default();
+    let mut k0: u64 = 0;
+    while k0 < n_samples {
+        let len = (n_samples - k0).min(BLOCK_LEN as u64) as usize;
+        for (i, ui) in u.iter_mut().enumerate().take(len + 1) {
+            let k = k0 + i as u64;
+            *ui = if k >= settled_k {
+                u_settled
+            } else {
+                input_at(input, dt_s, k)
+            };
+        }
+        let settled = k0 >= settled_k;
+        let mut split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
+        for i in 0..len {
+            for bi in 0..nb {
+                xs[bi][i] = x[bi];
+                ys[bi][i] = y[bi];
+            }
+            let k = k0 + i as u64;
+            if k + 1 == n_samples {
+                break;
+            }
+            if k == split_at {
+                let (_, bps) = next_split.next().expect("peeked");
+                to_state(&x, &y, &mut z);
+                split_step(&a, &b, input, dt_s, k, &mut z, bps)?;
+                to_modal(&z, &mut x, &mut y);
+                stats.split_steps += 1;
+                split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
+            } else if settled {
+                p.step(&mut x, &mut y, &fx_settled, &fy_settled);
+            } else {
+                let (fx, fy) = p.forcing(u[i], u[i + 1] - u[i]);
+                p.step(&mut x, &mut y, &fx, &fy);
+            }
+            stats.steps += 1;
+        }
+        for (o, (tx, ty)) in out.iter_mut().zip(&tr) {
+            o[..len].fill(0.0);
+            for bi in 0..nb {
+                let (cx, cy) = (tx[bi], ty[bi]);
+                for ((oi, xi), yi) in o[..len].iter_mut().zip(&xs[bi][..len]).zip(&ys[bi][..len]) {
+                    *oi += cx * xi + cy * yi;
+                }
+            }
+        }
+        // The first non-finite sample (a modal coordinate or a requested row) ends the run.
+        // `v·0` is NaN exactly for a non-finite v, so one vectorised sum screens the block.
+        let screen: f64 = (0..nb)
+            .map(|bi| {
+                xs[bi][..len]
+                    .iter()
+                    .zip(&ys[bi][..len])
+                    .fold(0.0, |s, (x, y)| s + x * 0.0 + y * 0.0)
+            })
+            .chain(out.iter().map(|o| o[..len].iter().fold(0.0, |s, v| s + v * 0.0)))
+            .sum();
+        let bad = if screen.is_nan() {
+            (0..len).find(|&i| {
+                (0..nb).any(|bi| !(xs[bi][i].is_finite() && ys[bi][i].is_finite()))
+                    || out.iter().any(|o| !o[i].is_finite())
+            })
+        } else {
+            None
+        };
+        let emit = bad.unwrap_or(len);
+        if emit > 0 {
+            sink(&SampleBlock {
+                k0,
+                len: emit,
+                rows: &out,
+                u: &u[..emit],
+            });
+        }
+        if let Some(i) = bad {
+            // As the dense path: the steps that reached the first non-finite sample.
+            stats.non_finite_at_s = Some((k0 + i as u64) as f64 * dt_s);
+            stats.steps = k0 + i as u64;
+            return Ok((stats, Basis::Modal));
+        }
+        k0 += len as u64;
+    }
+    Ok((stats, Basis::Modal))
+}
+
+/// The modal recurrence's coefficients, one lane per diagonal block (module docs).
+#[derive(Debug, Default)]
+struct Params {
+    a: [f64; MAX_BLOCKS],
+    c: [f64; MAX_BLOCKS],
+    d: [f64; MAX_BLOCKS],
+    e: [f64; MAX_BLOCKS],
+    g0x: [f64; MAX_BLOCKS],
+    g0y: [f64; MAX_BLOCKS],
+    g1x: [f64; MAX_BLOCKS],
+    g1y: [f64; MAX_BLOCKS],
+}
+
+type Lanes = [f64; MAX_BLOCKS];
+
+impl Params {
+    #[inline]
+    fn forcing(&self, u: f64, du: f64) -> (Lanes, Lanes) {
+        let mut fx = [0.0; MAX_BLOCKS];
+        let mut fy = [0.0; MAX_BLOCKS];
+        for bi in 0..MAX_BLOCKS {
+            fx[bi] = self.g0x[bi] * u + self.g1x[bi] * du;
+            fy[bi] = self.g0y[bi] * u + self.g1y[bi] * du;
+        }
+        (fx, fy)
+    }
+
+    /// One step of every block (all `MAX_BLOCKS` lanes: the unused ones hold zeros, and a
+    /// fixed width vectorises).
+    #[inline]
+    fn step(&self, x: &mut Lanes, y: &mut Lanes, fx: &Lanes, fy: &Lanes) {
+        for bi in 0..MAX_BLOCKS {
+            let (xo, yo) = (x[bi], y[bi]);
+            x[bi] = self.a[bi] * xo + self.c[bi] * yo + fx[bi];
+            y[bi] = self.d[bi] * xo + self.e[bi] * yo + fy[bi];
+        }
+    }
+}
+
+/// The dense recurrence ([`run_exact`]) with its samples gathered into blocks.
+fn dense_blocks<S: FnMut(&SampleBlock<'_>)>(
+    cl: &ClosedLoop,
+    z0: &[f64],
+    dt_s: f64,
+    n_samples: u64,
+    input: &ReferenceInput,
+    rows: &[(usize, f64)],
+    mut sink: S,
+) -> Result<(ExactStats, Basis), SimError> {
+    let mut out = vec![[0.0; BLOCK_LEN]; rows.len()];
+    let mut u = [0.0; BLOCK_LEN];
+    let mut k0 = 0u64;
+    let mut len = 0usize;
+    let stats = run_exact(cl, z0, dt_s, n_samples, input, |k, _, z, uk| {
+        if len == 0 {
+            k0 = k;
+        }
+        for (o, &(r, f)) in out.iter_mut().zip(rows) {
+            o[len] = z[r] * f;
+        }
+        u[len] = uk;
+        len += 1;
+        if len == BLOCK_LEN {
+            sink(&SampleBlock {
+                k0,
+                len,
+                rows: &out,
+                u: &u,
+            });
+            len = 0;
+        }
+    })?;
+    if len > 0 {
+        sink(&SampleBlock {
+            k0,
+            len,
+            rows: &out,
+            u: &u,
+        });
+    }
+    Ok((stats, Basis::Dense))
+}
