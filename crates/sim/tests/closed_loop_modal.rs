@@ -127,9 +127,27 @@ fn metrics_agree(m: &AngleMetrics, r: &AngleMetrics, s: f64, what: &str) {
     // value, here the largest of the three angles `s`): the two paths differ by rounding
     // amplified by κ(T) ≤ 1e6 (≈ 2e-10).
     let tol = 1e-9;
-    close(&format!("{what} peak"), Some(m.peak_deg), Some(r.peak_deg), s, tol);
-    close(&format!("{what} max"), Some(m.max_abs_deg), Some(r.max_abs_deg), s, tol);
-    close(&format!("{what} final"), Some(m.final_deg), Some(r.final_deg), s, tol);
+    close(
+        &format!("{what} peak"),
+        Some(m.peak_deg),
+        Some(r.peak_deg),
+        s,
+        tol,
+    );
+    close(
+        &format!("{what} max"),
+        Some(m.max_abs_deg),
+        Some(r.max_abs_deg),
+        s,
+        tol,
+    );
+    close(
+        &format!("{what} final"),
+        Some(m.final_deg),
+        Some(r.final_deg),
+        s,
+        tol,
+    );
     close(
         &format!("{what} long-period min"),
         Some(m.long_period_min_deg),
@@ -145,7 +163,10 @@ fn metrics_agree(m: &AngleMetrics, r: &AngleMetrics, s: f64, what: &str) {
         tol,
     );
     // Times: to one sample (a turning point can move by rounding of a flat extremum).
-    assert!((m.peak_time_s - r.peak_time_s).abs() <= 0.011, "{what} peak time");
+    assert!(
+        (m.peak_time_s - r.peak_time_s).abs() <= 0.011,
+        "{what} peak time"
+    );
     close(
         &format!("{what} damping 2 %"),
         m.damping_time_2pct_s,
@@ -165,7 +186,10 @@ fn check(cl: &ClosedLoop, orbit: &Orbit, cfg: &RunConfig) -> Basis {
     assert!(d <= 1e-9, "{}: modal vs dense states {d:e}", cl.name());
     let (z_dense, dense) = block_states(cl, cfg, false);
     assert_eq!(dense, Basis::Dense);
-    assert_eq!(z_dense, z_ref, "the dense block path is the per-sample path");
+    assert_eq!(
+        z_dense, z_ref,
+        "the dense block path is the per-sample path"
+    );
     for modal in [true, false] {
         let (r, _) = run_exact_with_metrics(cl, orbit, cfg, None, &|_| {}, modal).expect("runs");
         let got = [&r.angles.phi, &r.angles.theta, &r.angles.psi];
@@ -187,7 +211,11 @@ fn modal_path_matches_the_dense_path_on_the_paper_loops() {
     let orbit = Orbit::paper(0.0, 0.0).expect("valid");
     let cfg = config(600.0, 0.01, doublet(1.0), InitialState::Zero);
     let lateral = check(&paper_loop("lateral", &orbit), &orbit, &cfg);
-    assert_eq!(lateral, Basis::Modal, "the lateral loop has a well-conditioned eigenbasis");
+    assert_eq!(
+        lateral,
+        Basis::Modal,
+        "the lateral loop has a well-conditioned eigenbasis"
+    );
     check(&paper_loop("directional", &orbit), &orbit, &cfg);
     // Off-grid doublet halves (split steps) on the lateral loop.
     let split = config(60.0, 0.01, doublet(0.015), InitialState::Zero);
@@ -239,5 +267,8 @@ fn modal_path_matches_with_a_bias_state_and_a_sampled_input() {
     }
     // The sampled input (first-order hold) on the paper's lateral loop, in the modal basis.
     let cfg = config(300.0, 0.01, input, InitialState::Zero);
-    assert_eq!(check(&paper_loop("lateral", &orbit), &orbit, &cfg), Basis::Modal);
+    assert_eq!(
+        check(&paper_loop("lateral", &orbit), &orbit, &cfg),
+        Basis::Modal
+    );
 }

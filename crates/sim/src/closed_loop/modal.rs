@@ -19,10 +19,16 @@
 //! exact split sub-steps, `w = T⁻¹ z`).
 //!
 //! The modal basis is used for loops without a bias state (the paper models; the physical
-//! model's bias is balanced at equilibrium by modal components that cancel, measured less
-//! accurate than the dense path) when [`lti::timeresp::ModalHold`] accepts it and its drift from
-//! the dense recurrence, measured on a probe of 2000 steps and extrapolated linearly to the
-//! run's length, stays within [`MAX_DRIFT`] of the largest state.
+//! model's bias is balanced at equilibrium by modal components that cancel in `z = T w`,
+//! measured 1.9e-9 of the largest angle off the dense run over 300 s, so those run densely)
+//! when [`lti::timeresp::ModalHold`] accepts the basis and its drift from the dense
+//! recurrence, measured on a probe of 2000 steps ([`ModalHold::drift_per_step`]), is at most
+//! `n ε` per step relative to the largest state: the rounding the dense recurrence itself
+//! adds per step (an `n`-term inner product per state, Higham, *Accuracy and Stability of
+//! Numerical Algorithms*, §3.1). Both paths then accumulate rounding at the same rate; the
+//! paper's lateral loop drifts 1.0e-15 per step (n ε = 1.8e-15), so over the 60,000 steps of
+//! the tests the two agree to ~6e-11, and over the 7.2 million steps of ten orbits to ~7e-9
+//! of the largest state, the order of either path's own rounding there.
 //!
 //! Non-finite states end the run at the first sample with a non-finite modal coordinate or
 //! requested row (that sample and the later ones are not emitted).
@@ -42,11 +48,6 @@ pub const MAX_BLOCKS: usize = 12;
 
 /// Steps of the probe that measures the modal recurrence's drift from the dense one.
 const PROBE_STEPS: usize = 2000;
-
-/// Largest drift of a modal run from the dense one, relative to its largest state, accepted
-/// (extrapolated linearly from the probe): the 1e-9 of the exact runs' agreement with
-/// python-control (`tests/closed_loop_oracle.rs`).
-pub const MAX_DRIFT: f64 = 1e-9;
 
 /// Which basis a block run used.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -96,11 +97,11 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
     } else {
         None
     };
-    // The modal run must stay within MAX_DRIFT of the dense one over the whole run, as
-    // extrapolated from a probe (ModalHold::drift_per_step).
+    // The modal run may drift from the dense one per step no more than the dense recurrence's
+    // own rounding per step (module docs).
     let accept = |m: &ModalHold| {
         m.blocks().len() <= MAX_BLOCKS
-            && m.drift_per_step(&d, PROBE_STEPS) * n_samples as f64 <= MAX_DRIFT
+            && m.drift_per_step(&d, PROBE_STEPS) <= a.nrows() as f64 * f64::EPSILON
     };
     let Some(m) = m.filter(accept) else {
         return dense_blocks(cl, z0, dt_s, n_samples, input, rows, sink);
@@ -213,29 +214,67 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
         }
         let settled = k0 >= settled_k;
         let mut split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
-        for i in 0..len {
-            for bi in 0..nb {
-                xs[bi][i] = x[bi];
-                ys[bi][i] = y[bi];
+        let end = k0 + len as u64;
+        if settled && split_at >= end && end < n_samples {
+            // The hot path: constant forcing, no split, a full step after every sample.
+            match nb {
+                0..=4 => settled_block::<4>(
+                    &p,
+                    &mut x,
+                    &mut y,
+                    &fx_settled,
+                    &fy_settled,
+                    &mut xs,
+                    &mut ys,
+                    len,
+                ),
+                5..=8 => settled_block::<8>(
+                    &p,
+                    &mut x,
+                    &mut y,
+                    &fx_settled,
+                    &fy_settled,
+                    &mut xs,
+                    &mut ys,
+                    len,
+                ),
+                _ => settled_block::<MAX_BLOCKS>(
+                    &p,
+                    &mut x,
+                    &mut y,
+                    &fx_settled,
+                    &fy_settled,
+                    &mut xs,
+                    &mut ys,
+                    len,
+                ),
             }
-            let k = k0 + i as u64;
-            if k + 1 == n_samples {
-                break;
+            stats.steps += len as u64;
+        } else {
+            for i in 0..len {
+                for bi in 0..nb {
+                    xs[bi][i] = x[bi];
+                    ys[bi][i] = y[bi];
+                }
+                let k = k0 + i as u64;
+                if k + 1 == n_samples {
+                    break;
+                }
+                if k == split_at {
+                    let (_, bps) = next_split.next().expect("peeked");
+                    to_state(&x, &y, &mut z);
+                    split_step(&a, &b, input, dt_s, k, &mut z, bps)?;
+                    to_modal(&z, &mut x, &mut y);
+                    stats.split_steps += 1;
+                    split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
+                } else if settled {
+                    p.step(&mut x, &mut y, &fx_settled, &fy_settled);
+                } else {
+                    let (fx, fy) = p.forcing(u[i], u[i + 1] - u[i]);
+                    p.step(&mut x, &mut y, &fx, &fy);
+                }
+                stats.steps += 1;
             }
-            if k == split_at {
-                let (_, bps) = next_split.next().expect("peeked");
-                to_state(&x, &y, &mut z);
-                split_step(&a, &b, input, dt_s, k, &mut z, bps)?;
-                to_modal(&z, &mut x, &mut y);
-                stats.split_steps += 1;
-                split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
-            } else if settled {
-                p.step(&mut x, &mut y, &fx_settled, &fy_settled);
-            } else {
-                let (fx, fy) = p.forcing(u[i], u[i + 1] - u[i]);
-                p.step(&mut x, &mut y, &fx, &fy);
-            }
-            stats.steps += 1;
         }
         for (o, (tx, ty)) in out.iter_mut().zip(&tr) {
             o[..len].fill(0.0);
@@ -247,17 +286,19 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
             }
         }
         // The first non-finite sample (a modal coordinate or a requested row) ends the run.
-        // `v·0` is NaN exactly for a non-finite v, so one vectorised sum screens the block.
-        let screen: f64 = (0..nb)
-            .map(|bi| {
-                xs[bi][..len]
-                    .iter()
-                    .zip(&ys[bi][..len])
-                    .fold(0.0, |s, (x, y)| s + x * 0.0 + y * 0.0)
-            })
-            .chain(out.iter().map(|o| o[..len].iter().fold(0.0, |s, v| s + v * 0.0)))
-            .sum();
-        let bad = if screen.is_nan() {
+        // One pass of independent tests (vectorised) screens the block.
+        let mut screen_bad = false;
+        for bi in 0..nb {
+            for (x, y) in xs[bi][..len].iter().zip(&ys[bi][..len]) {
+                screen_bad |= !(x.is_finite() & y.is_finite());
+            }
+        }
+        for o in &out {
+            for v in &o[..len] {
+                screen_bad |= !v.is_finite();
+            }
+        }
+        let bad = if screen_bad {
             (0..len).find(|&i| {
                 (0..nb).any(|bi| !(xs[bi][i].is_finite() && ys[bi][i].is_finite()))
                     || out.iter().any(|o| !o[i].is_finite())
@@ -322,6 +363,49 @@ impl Params {
             y[bi] = self.d[bi] * xo + self.e[bi] * yo + fy[bi];
         }
     }
+}
+
+/// `len` steps of the first `NB` lanes with constant forcing `(fx, fy)`, the state before each
+/// step stored in `xs`, `ys` (lanes beyond the blocks hold zeros and stay zero). The lanes
+/// live in registers: `NB` is a compile-time width.
+#[allow(clippy::too_many_arguments)] // the recurrence's pieces, one call site
+#[inline(never)]
+fn settled_block<const NB: usize>(
+    p: &Params,
+    x: &mut Lanes,
+    y: &mut Lanes,
+    fx: &Lanes,
+    fy: &Lanes,
+    xs: &mut [[f64; BLOCK_LEN]; MAX_BLOCKS],
+    ys: &mut [[f64; BLOCK_LEN]; MAX_BLOCKS],
+    len: usize,
+) {
+    let mut a = [0.0; NB];
+    let mut c = [0.0; NB];
+    let mut d = [0.0; NB];
+    let mut e = [0.0; NB];
+    let mut gx = [0.0; NB];
+    let mut gy = [0.0; NB];
+    let mut xr = [0.0; NB];
+    let mut yr = [0.0; NB];
+    for b in 0..NB {
+        (a[b], c[b], d[b], e[b]) = (p.a[b], p.c[b], p.d[b], p.e[b]);
+        (gx[b], gy[b]) = (fx[b], fy[b]);
+        (xr[b], yr[b]) = (x[b], y[b]);
+    }
+    for i in 0..len.min(BLOCK_LEN) {
+        for b in 0..NB {
+            xs[b][i] = xr[b];
+            ys[b][i] = yr[b];
+        }
+        for b in 0..NB {
+            let (xo, yo) = (xr[b], yr[b]);
+            xr[b] = a[b] * xo + c[b] * yo + gx[b];
+            yr[b] = d[b] * xo + e[b] * yo + gy[b];
+        }
+    }
+    x[..NB].copy_from_slice(&xr);
+    y[..NB].copy_from_slice(&yr);
 }
 
 /// The dense recurrence ([`run_exact`]) with its samples gathered into blocks.

@@ -358,7 +358,10 @@ pub fn run_exact_with_metrics(
     let mut info = exact_info(emitted, n_fine, fine.dt_s, &stats);
     info.samples = emitted.div_ceil(sub);
     info.integrator.output_step_s = cfg.dt_s;
-    Ok((finish_report(cl, orbit, cfg, fine.dt_s, &trackers, info), basis))
+    Ok((
+        finish_report(cl, orbit, cfg, fine.dt_s, &trackers, info),
+        basis,
+    ))
 }
 
 /// The report of a run from its trackers (φ, θ, ψ) and its work.
