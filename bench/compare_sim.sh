@@ -7,7 +7,8 @@
 #  1. time-invariant: python-control 0.10.1 forced_response, lateral closed loop (Eq. 6,
 #     circular orbit), N orbits at dt = 0.01 s, against `dualspin simulate` on the same case
 #     (exact discretisation; our time includes process start-up, the metrics of all three
-#     angles and JSON output). Target: >= 100x faster.
+#     angles and JSON output; so does the peer's: python start-up and imports). Target: paired
+#     median >= 150x.
 #  2. time-varying: scipy solve_ivp DOP853 (rtol 1e-10, atol 1e-14) on the time-varying paper
 #     model at e = 0.2 over H orbits (default 10, the full case: about 75 s on a quiet 2-core
 #     machine), against dualspin DOP853 (same tolerances) over 10 orbits. With --tv-orbits
@@ -15,15 +16,18 @@
 #     evaluations of dualspin's 10-orbit run (same method, error norm and controller, so the
 #     same steps: measured 7,127,241 vs 7,126,677 evaluations); the output says so. Accuracy
 #     of both over H (and at most 3000 s) against a tight reference (dualspin DOP853 at rtol
-#     1e-13, atol 1e-20; scipy at rtol 1e-13 agrees with it to 2e-14). Target: >= 200x faster
-#     at equal or better accuracy.
+#     1e-13, atol 1e-20; scipy at rtol 1e-13 agrees with it to 2e-14). Target: paired median
+#     >= 300x at equal or better accuracy.
 #  3. peak memory of a 10-orbit run streaming full-rate CSV (dt = 0.01 s) to disk
 #     (/usr/bin/time -v), target < 100 MB. Skipped with --no-memory.
 #
 # Usage: bench/compare_sim.sh [--ti-orbits N] [--tv-orbits H] [--loop NAME] [--no-memory]
-# DUALSPIN_BIN selects a prebuilt binary instead of `cargo build --release`. Timings are the
-# best of 5 runs (dualspin) or one run (the peers); the machine's load is printed first (other
-# jobs on a 2-core machine slow both sides, not always equally). Results: bench/README.md.
+#                              [--pairs P]
+# DUALSPIN_BIN selects a prebuilt binary instead of `cargo build --release`. Timings are PAIRED
+# (bench/paired.py): P runs of each side (default 5), alternately ours, peer, ours, peer, ...,
+# each a whole process (start-up included on both sides); reported: the median of the P
+# paired ratios with its min-max, the machine and the load before and after. Results:
+# bench/README.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -31,12 +35,14 @@ TI_ORBITS=10
 TV_ORBITS=10
 LOOP=lateral
 MEMORY=1
+PAIRS=5
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --ti-orbits) TI_ORBITS="$2"; shift 2 ;;
     --tv-orbits) TV_ORBITS="$2"; shift 2 ;;
     --loop) LOOP="$2"; shift 2 ;;
     --no-memory) MEMORY=0; shift ;;
+    --pairs) PAIRS="$2"; shift 2 ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -65,32 +71,26 @@ WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
 PERIOD=7225.67
 
-# Best wall time of 5 runs of a command, seconds (the least disturbed by other jobs).
-best_of_5() {
-  local best=""
-  for _ in 1 2 3 4 5; do
-    local t0 t1
-    t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N)
-    best=$(python3 -c "import sys; a=float(sys.argv[1]); b='$best'; print(a if not b else min(a, float(b)))" "$(python3 -c "print($t1-$t0)")")
-  done
-  echo "$best"
-}
+# JSON argv of a command, for bench/paired.py.
+argv_json() { python3 -c 'import json, sys; print(json.dumps(sys.argv[1:]))' "$@"; }
 
 echo "== 1. time-invariant: $LOOP loop, $TI_ORBITS orbits at dt = 0.01 s"
 CORNERS='[[0,1],[0.99,1],[1,-1],[1.99,-1],[2,0]]'
 printf 't,value\n0,1\n0.99,1\n1,-1\n1.99,-1\n2,0\n' > "$WORK/doublet.csv"
-PEER_TI=$("$PY" bench/peers_sim.py ti --loop "$LOOP" --orbits "$TI_ORBITS" --dt 0.01 --corners "$CORNERS")
-echo "peer: $PEER_TI"
+PEER_TI_ARGS=("$PY" bench/peers_sim.py ti --loop "$LOOP" --orbits "$TI_ORBITS" --dt 0.01 --corners "$CORNERS")
+PEER_TI=$("${PEER_TI_ARGS[@]}")
+echo "peer (agreement run; wall_s is its forced_response alone): $PEER_TI"
 OURS_TI_ARGS=(simulate --loop "$LOOP" --orbits "$TI_ORBITS" --dt 0.01 --input "$WORK/doublet.csv" --json)
 "$BIN" "${OURS_TI_ARGS[@]}" > "$WORK/ti.json"
-T_OURS_TI=$(best_of_5 "$BIN" "${OURS_TI_ARGS[@]}")
-"$PY" - "$WORK/ti.json" "$PEER_TI" "$T_OURS_TI" <<'EOF'
+python3 bench/paired.py --pairs "$PAIRS" --label "time-invariant $LOOP, $TI_ORBITS orbits" \
+  --ours "$(argv_json "$BIN" "${OURS_TI_ARGS[@]}")" --peer "$(argv_json "${PEER_TI_ARGS[@]}")" \
+  --json "$WORK/ti_pairs.json"
+"$PY" - "$WORK/ti.json" "$PEER_TI" <<'EOF'
 import json, sys
-ours = json.load(open(sys.argv[1])); peer = json.loads(sys.argv[2]); t = float(sys.argv[3])
+ours = json.load(open(sys.argv[1])); peer = json.loads(sys.argv[2])
 phi = ours["angles"]["phi"]
 rel = lambda a, b: abs(a - b) / max(abs(b), 1e-300)
-print(f"dualspin: {t:.3f} s ({ours['samples']} samples, {ours['integrator']['method']}); "
-      f"peer {peer['wall_s']:.3f} s; ratio {peer['wall_s'] / t:.0f}x (target >= 100x)")
+print(f"dualspin: {ours['samples']} samples, {ours['integrator']['method']} (target: paired median >= 150x)")
 print(f"agreement: phi max|.| {phi['max_abs_deg']:.9e} vs {peer['phi_max_abs_deg']:.9e} deg "
       f"(rel {rel(phi['max_abs_deg'], peer['phi_max_abs_deg']):.1e}); final {phi['final_deg']:.9e} "
       f"vs {peer['phi_final_deg']:.9e} (rel {rel(phi['final_deg'], peer['phi_final_deg']):.1e})")
@@ -107,14 +107,27 @@ COMMON=(simulate --loop "$LOOP" --e 0.2 --i-deg 30 --dt 1 --initial zero)
 "$BIN" "${COMMON[@]}" --duration "$H" --integrator dop853 --rtol 1e-13 --atol 1e-20 --csv "$WORK/ref.csv" >/dev/null
 "$BIN" "${COMMON[@]}" --duration "$H" --integrator magnus4 --csv "$WORK/magnus.csv" >/dev/null
 "$BIN" "${COMMON[@]}" --duration "$H" --csv "$WORK/dop.csv" >/dev/null
-T_MAG=$(best_of_5 "$BIN" "${COMMON[@]}" --orbits 10 --integrator magnus4)
-T_DOP=$(best_of_5 "$BIN" "${COMMON[@]}" --orbits 10)
 "$BIN" "${COMMON[@]}" --orbits 10 --integrator dop853 --json > "$WORK/dop10.json"
-"$PY" - "$WORK" "$PEER_TV" "$T_MAG" "$T_DOP" "$TV_ORBITS" "$H" <<'EOF2'
+# Paired: the peer over H orbits, scaled to 10 by evaluations when H < 10 (the estimate below:
+# its time per evaluation x dualspin's 10-orbit evaluation count).
+SCALE=$(python3 -c 'import json, sys
+n10 = json.load(open(sys.argv[1]))["integrator"]["n_rhs"]
+p = json.loads(sys.argv[2])
+print(1.0 if float(sys.argv[3]) >= 10 else n10 / p["nfev"])' "$WORK/dop10.json" "$PEER_TV" "$TV_ORBITS")
+PEER_TV_ARGS=("$PY" bench/peers_sim.py tv --loop "$LOOP" --orbits "$TV_ORBITS" --e 0.2 --rtol 1e-10 --atol 1e-14 --every 1)
+python3 bench/paired.py --pairs "$PAIRS" --label "time-varying DOP853, 10 orbits (peer x $SCALE)" \
+  --ours "$(argv_json "$BIN" "${COMMON[@]}" --orbits 10)" --peer "$(argv_json "${PEER_TV_ARGS[@]}")" \
+  --peer-scale "$SCALE" --json "$WORK/tv_pairs.json"
+python3 bench/paired.py --pairs "$PAIRS" --label "time-varying Magnus 4, 10 orbits (peer x $SCALE)" \
+  --ours "$(argv_json "$BIN" "${COMMON[@]}" --orbits 10 --integrator magnus4)" --peer "$(argv_json "${PEER_TV_ARGS[@]}")" \
+  --peer-scale "$SCALE" --json "$WORK/tv_mag_pairs.json"
+"$PY" - "$WORK" "$PEER_TV" "$TV_ORBITS" "$H" <<'EOF2'
 import json, sys
 import numpy as np
-work, peer, t_mag, t_dop = sys.argv[1], json.loads(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
-h_orbits, h_acc = float(sys.argv[5]), float(sys.argv[6])
+work, peer = sys.argv[1], json.loads(sys.argv[2])
+t_dop = json.load(open(f"{work}/tv_pairs.json"))["ours_median_s"]
+t_mag = json.load(open(f"{work}/tv_mag_pairs.json"))["ours_median_s"]
+h_orbits, h_acc = float(sys.argv[3]), float(sys.argv[4])
 nfev10 = json.load(open(f"{work}/dop10.json"))["integrator"]["n_rhs"]
 def ours(name):
     lines = [l for l in open(f"{work}/{name}.csv") if not l.startswith("#")]
@@ -144,8 +157,8 @@ else:
            f"(dualspin's 10-orbit count, same controller); linear in time it would be "
            f"{peer['wall_s'] * 10.0 / h_orbits:.1f} s, an underestimate (work per orbit grows)")
 print(f"scipy 10 orbits: {peer10:.1f} s ({how})")
-print(f"dualspin 10 orbits ({nfev10} evaluations): default DOP853 {t_dop:.3f} s -> {peer10 / t_dop:.0f}x; "
-      f"Magnus 4 {t_mag:.3f} s -> {peer10 / t_mag:.0f}x (target >= 200x)")
+print(f"dualspin 10 orbits ({nfev10} evaluations), medians of the pairs above: DOP853 "
+      f"{t_dop:.3f} s, Magnus 4 {t_mag:.3f} s (target: paired median >= 300x at equal or better accuracy)")
 print(f"  against the issue's peer figure (302 s, 7.5e6 evaluations): {302 / t_dop:.0f}x (DOP853), {302 / t_mag:.0f}x (Magnus 4)")
 EOF2
 

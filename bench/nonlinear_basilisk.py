@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Side-by-side timing of dualspin's nonlinear dual-spin simulation and Basilisk 2.12.1.
 
-Usage:  python3 bench/nonlinear_basilisk.py [--orbits N] [--skip-rust] [--skip-basilisk]
+Usage:  python3 bench/nonlinear_basilisk.py [--orbits N] [--pairs P] [--skip-rust] [--skip-basilisk]
 
 1. Installs `bsk==2.12.1` (Basilisk, from PyPI) and numpy into a throw-away venv bench/.venv
    (gitignored) unless it is already there. If the install fails, the pip error is printed and
    only dualspin's timings are reported.
-2. Times dualspin: `cargo bench -p sim --bench nonlinear` (criterion; release build). The
-   open-loop group is the comparable case; the closed-loop group is issue 5's target workload.
+2. Times dualspin: the `nonlinear` criterion bench of dualspin-sim (release build), every
+   case once. The open-loop group is the comparable case; the closed-loop group is issue 5's
+   target workload.
 3. Times Basilisk on the comparable open-loop case, in a subprocess inside the venv: a rigid hub
    with the total inertia J = [[J_x,0,0],[0,I_Y+I_S,I_YZ],[0,I_YZ,J_z]] (docs/physics.md section 3
    dimensional example; Basilisk's balanced wheels expect the hub inertia to include the wheel's
@@ -21,7 +22,12 @@ Usage:  python3 bench/nonlinear_basilisk.py [--orbits N] [--skip-rust] [--skip-b
    run with a recorder measures the nutation frequency as a check of equivalence (dualspin:
    3.8686 rad/s in the body frame).
 
-Prints the timings and the ratios Basilisk / dualspin.
+4. PAIRED (issue 16): P times (default 5), alternately, ours (the open-loop group's criterion
+   median, 1 s warm-up, 3 s measurement) and one Basilisk ExecuteSimulation; the ratio of each
+   pair, their median and min-max, the machine and the load before and after. Process start-up
+   is EXCLUDED on both sides (criterion and ExecuteSimulation time the run alone).
+
+Prints the timings and the paired ratios Basilisk / dualspin.
 """
 
 import argparse
@@ -29,6 +35,7 @@ import json
 import math
 import pathlib
 import re
+import statistics
 import subprocess
 import sys
 import time
@@ -63,24 +70,48 @@ def ensure_venv():
     return None
 
 
-def rust_timings():
-    """Criterion's median times (s) of the nonlinear bench, by 'group/function'."""
-    r = subprocess.run(["cargo", "bench", "-p", "sim", "--bench", "nonlinear"], cwd=ROOT,
-                       capture_output=True, text=True)
+UNIT = {"ns": 1e-9, "µs": 1e-6, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+
+def bench_binary():
+    """Builds the nonlinear criterion bench (release) and returns its executable."""
+    r = subprocess.run(["cargo", "bench", "-p", "dualspin-sim", "--bench", "nonlinear", "--no-run",
+                        "--message-format", "json"], cwd=ROOT, capture_output=True, text=True)
     if r.returncode != 0:
-        sys.exit(f"cargo bench failed:\n{r.stderr[-2000:]}")
+        sys.exit(f"cargo bench --no-run failed:\n{r.stderr[-2000:]}")
+    for line in r.stdout.splitlines():
+        try:
+            msg = json.loads(line)
+        except ValueError:
+            continue
+        if msg.get("reason") == "compiler-artifact" and msg.get("executable") \
+                and msg["target"]["name"] == "nonlinear":
+            return msg["executable"]
+    sys.exit("cargo bench --no-run: no executable for the nonlinear bench")
+
+
+def rust_timings(exe, name_filter=None, quick=False):
+    """Criterion's median times (s) of the nonlinear bench, by 'group/function' (the in-process
+    time of one run: start-up excluded)."""
+    cmd = [exe, "--bench"]
+    if quick:
+        cmd += ["--warm-up-time", "1", "--measurement-time", "3"]
+    if name_filter:
+        cmd.append(name_filter)
+    r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"the nonlinear bench failed:\n{r.stderr[-2000:]}")
     out = {}
     name = None
-    unit = {"ns": 1e-9, "µs": 1e-6, "us": 1e-6, "ms": 1e-3, "s": 1.0}
     for line in r.stdout.splitlines():
-        if line.startswith("accuracy"):
+        if line.startswith("accuracy") and not quick:
             print("  " + line)
         m = re.match(r"^(nonlinear_\S+/\S+)\s*$", line.strip())
         if m:
             name = m.group(1)
         m = re.search(r"time:\s+\[\S+ \S+ (\S+) (\S+) \S+ \S+\]", line)
         if m and name:
-            out[name] = float(m.group(1)) * unit[m.group(2)]
+            out[name] = float(m.group(1)) * UNIT[m.group(2)]
             name = None
     return out
 
@@ -163,7 +194,7 @@ def basilisk_worker(orbits, duration_s=None, record=False):
     print(json.dumps(result))
 
 
-def run_basilisk(orbits):
+def run_basilisk(orbits, check=True):
     def call(*extra):
         r = subprocess.run([str(PY), __file__, "--basilisk-worker", str(orbits), *extra],
                            capture_output=True, text=True)
@@ -171,11 +202,13 @@ def run_basilisk(orbits):
             return None, r.stderr.strip()[-1500:]
         return json.loads(r.stdout.strip().splitlines()[-1]), None
 
-    check, err = call("--check")
-    if err:
-        return None, None, err
+    result = None
+    if check:
+        result, err = call("--check")
+        if err:
+            return None, None, err
     timed, err = call()
-    return timed, check, err
+    return timed, result, err
 
 
 def main():
@@ -185,6 +218,7 @@ def main():
     ap.add_argument("--skip-basilisk", action="store_true")
     ap.add_argument("--basilisk-worker", type=float)
     ap.add_argument("--check", action="store_true")
+    ap.add_argument("--pairs", type=int, default=5)
     args = ap.parse_args()
     if args.basilisk_worker is not None:
         if args.check:
@@ -193,35 +227,53 @@ def main():
             basilisk_worker(args.basilisk_worker)
         return
 
-    rust = {}
-    if not args.skip_rust:
-        print("dualspin: cargo bench -p sim --bench nonlinear (10 orbits, criterion median) ...", flush=True)
-        rust = rust_timings()
-        for k, v in rust.items():
+    sys.path.insert(0, str(ROOT / "bench"))
+    from paired import loadavg, machine
+
+    print(f"machine: {machine()}; load average {loadavg()}")
+    exe = None if args.skip_rust else bench_binary()
+    if exe:
+        print("dualspin: the nonlinear criterion bench, every case once (10 orbits, median) ...",
+              flush=True)
+        for k, v in rust_timings(exe).items():
             print(f"  {k:55s} {v:8.3f} s")
-
-    bsk = None
-    if not args.skip_basilisk:
-        reason = ensure_venv()
-        if reason:
-            print(f"Basilisk not run: {reason}")
-        else:
-            print(f"Basilisk 2.12.1: open loop, RK4 dt = 0.01 s, {args.orbits:g} orbits ...", flush=True)
-            timed, check, err = run_basilisk(args.orbits)
-            if err:
-                print(f"Basilisk run failed: {err}")
-            else:
-                bsk = timed["elapsed_s"] * 10.0 / args.orbits
-                print(f"  nutation frequency (60 s check run): {check['nutation_rad_s']:.5f} rad/s "
-                      "(dualspin: 3.8686)")
-                print(f"  ExecuteSimulation: {timed['elapsed_s']:.2f} s for {timed['steps']} steps "
-                      f"({timed['steps'] / timed['elapsed_s']:,.0f} steps/s); "
-                      f"10 orbits: {bsk:.1f} s")
-
-    if bsk and rust:
-        print("\nratio Basilisk / dualspin (10 orbits):")
-        for k, v in rust.items():
-            print(f"  {k:55s} {bsk / v:8.1f}x")
+    if args.skip_basilisk:
+        return
+    reason = ensure_venv()
+    if reason:
+        print(f"Basilisk not run: {reason}")
+        return
+    print(f"Basilisk 2.12.1: open loop, RK4 dt = 0.01 s, {args.orbits:g} orbits", flush=True)
+    _, check, err = run_basilisk(0.001)
+    if err:
+        print(f"Basilisk run failed: {err}")
+        return
+    print(f"  nutation frequency (60 s check run): {check['nutation_rad_s']:.5f} rad/s "
+          "(dualspin: 3.8686)")
+    if not exe:
+        return
+    # Paired: ours (criterion median of the open-loop case, quick settings), Basilisk (one
+    # ExecuteSimulation), alternately; both exclude process start-up.
+    cases = ["nonlinear_open_loop_10_orbits/dop853_default", "nonlinear_open_loop_10_orbits/rk4_dt0.01"]
+    ratios = {c: [] for c in cases}
+    load0 = loadavg()
+    for i in range(args.pairs):
+        ours = rust_timings(exe, "nonlinear_open_loop_10_orbits", quick=True)
+        timed, _, err = run_basilisk(args.orbits, check=False)
+        if err:
+            print(f"Basilisk run failed: {err}")
+            return
+        bsk = timed["elapsed_s"] * 10.0 / args.orbits
+        line = f"  pair {i + 1}/{args.pairs}: Basilisk {bsk:.2f} s ({timed['steps'] / timed['elapsed_s']:,.0f} steps/s)"
+        for c in cases:
+            ratios[c].append(bsk / ours[c])
+            line += f"; {c.split('/')[1]} {ours[c]:.3f} s ({bsk / ours[c]:.1f}x)"
+        print(line + f"  (load {loadavg()})", flush=True)
+    print(f"\nratio Basilisk / dualspin (10 orbits), median of {args.pairs} pairs (min-max); "
+          f"start-up excluded on both sides; {machine()}; load {load0} -> {loadavg()}:")
+    for c in cases:
+        r = sorted(ratios[c])
+        print(f"  {c:55s} {statistics.median(r):8.1f}x ({r[0]:.1f}x-{r[-1]:.1f}x)")
 
 
 if __name__ == "__main__":

@@ -97,6 +97,24 @@ impl EulerSequence {
         }
     }
 
+    /// [`Self::angle_from_dcm`] of the product `a · b` (C_BS = C_BI C_IS), forming only the one
+    /// or two entries that angle reads instead of the whole product (a nonlinear closed loop
+    /// reads its sensed angle at every right-hand side).
+    #[inline]
+    pub fn angle_from_product(self, a: &Matrix3<f64>, b: &Matrix3<f64>, index: usize) -> f64 {
+        let (ax, which) = self.layout();
+        let (i, j, k) = (ax[0], ax[1], ax[2]);
+        let eps = cyclic_sign(ax);
+        let c = |r: usize, s: usize| a[(r, 0)] * b[(0, s)] + a[(r, 1)] * b[(1, s)] + a[(r, 2)] * b[(2, s)];
+        if which[1] == index {
+            (-eps * c(i, k)).clamp(-1.0, 1.0).asin()
+        } else if which[0] == index {
+            (eps * c(j, k)).atan2(c(k, k))
+        } else {
+            (eps * c(i, j)).atan2(c(i, i))
+        }
+    }
+
     /// Angle rates (φ̇, θ̇, ψ̇), rad/s, from the body-axis rate of B relative to S, ω_B/S
     /// (module docs); `None` at gimbal lock.
     pub fn angle_rates(
@@ -195,6 +213,23 @@ mod tests {
         let back = quaternion_from_inertial_from_body(&m);
         for n in 0..4 {
             assert!((back[n] - q[n]).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn angle_from_product_is_the_angle_of_the_product() {
+        let a = EulerSequence::Euler321.dcm(&Vector3::new(0.3, -0.2, 1.1));
+        let b = EulerSequence::Euler123.dcm(&Vector3::new(-0.7, 0.4, 0.05));
+        for seq in [
+            EulerSequence::Euler321,
+            EulerSequence::Euler123,
+            EulerSequence::PitchFirst213,
+        ] {
+            for index in 0..3 {
+                let want = seq.angle_from_dcm(&(a * b), index);
+                // The same three-term sums, maybe added in another order: a few ulps.
+                assert!((seq.angle_from_product(&a, &b, index) - want).abs() < 1e-15);
+            }
         }
     }
 

@@ -215,39 +215,26 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
         let settled = k0 >= settled_k;
         let mut split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
         let end = k0 + len as u64;
+        let mut fused = false;
         if settled && split_at >= end && end < n_samples {
-            // The hot path: constant forcing, no split, a full step after every sample.
-            match nb {
-                0..=4 => settled_block::<4>(
-                    &p,
-                    &mut x,
-                    &mut y,
-                    &fx_settled,
-                    &fy_settled,
-                    &mut xs,
-                    &mut ys,
-                    len,
-                ),
-                5..=8 => settled_block::<8>(
-                    &p,
-                    &mut x,
-                    &mut y,
-                    &fx_settled,
-                    &fy_settled,
-                    &mut xs,
-                    &mut ys,
-                    len,
-                ),
-                _ => settled_block::<MAX_BLOCKS>(
-                    &p,
-                    &mut x,
-                    &mut y,
-                    &fx_settled,
-                    &fy_settled,
-                    &mut xs,
-                    &mut ys,
-                    len,
-                ),
+            // The hot path: constant forcing, no split, a full step after every sample; with
+            // the three rows of the metrics, the rows formed in the same pass (fused).
+            let (fx, fy) = (&fx_settled, &fy_settled);
+            if let Ok(t3) = <&[_; 3]>::try_from(tr.as_slice()) {
+                fused = true;
+                match nb {
+                    0..=4 => fused_block::<4>(&p, &mut x, &mut y, fx, fy, t3, &mut out, len),
+                    5..=8 => fused_block::<8>(&p, &mut x, &mut y, fx, fy, t3, &mut out, len),
+                    _ => fused_block::<MAX_BLOCKS>(&p, &mut x, &mut y, fx, fy, t3, &mut out, len),
+                }
+            } else {
+                match nb {
+                    0..=4 => settled_block::<4>(&p, &mut x, &mut y, fx, fy, &mut xs, &mut ys, len),
+                    5..=8 => settled_block::<8>(&p, &mut x, &mut y, fx, fy, &mut xs, &mut ys, len),
+                    _ => settled_block::<MAX_BLOCKS>(
+                        &p, &mut x, &mut y, fx, fy, &mut xs, &mut ys, len,
+                    ),
+                }
             }
             stats.steps += len as u64;
         } else {
@@ -276,7 +263,7 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
                 stats.steps += 1;
             }
         }
-        for (o, (tx, ty)) in out.iter_mut().zip(&tr) {
+        for (o, (tx, ty)) in out.iter_mut().zip(&tr).filter(|_| !fused) {
             o[..len].fill(0.0);
             for bi in 0..nb {
                 let (cx, cy) = (tx[bi], ty[bi]);
@@ -288,9 +275,13 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
         // The first non-finite sample (a modal coordinate or a requested row) ends the run.
         // One pass of independent tests (vectorised) screens the block.
         let mut screen_bad = false;
-        for bi in 0..nb {
-            for (x, y) in xs[bi][..len].iter().zip(&ys[bi][..len]) {
-                screen_bad |= !(x.is_finite() & y.is_finite());
+        if !fused {
+            // (Fused blocks stored no states: a non-finite state makes every row formed from
+            // it non-finite, inf·0 included, so the rows are screened alone.)
+            for bi in 0..nb {
+                for (x, y) in xs[bi][..len].iter().zip(&ys[bi][..len]) {
+                    screen_bad |= !(x.is_finite() & y.is_finite());
+                }
             }
         }
         for o in &out {
@@ -300,7 +291,7 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
         }
         let bad = if screen_bad {
             (0..len).find(|&i| {
-                (0..nb).any(|bi| !(xs[bi][i].is_finite() && ys[bi][i].is_finite()))
+                (!fused && (0..nb).any(|bi| !(xs[bi][i].is_finite() && ys[bi][i].is_finite())))
                     || out.iter().any(|o| !o[i].is_finite())
             })
         } else {
@@ -398,6 +389,59 @@ fn settled_block<const NB: usize>(
             xs[b][i] = xr[b];
             ys[b][i] = yr[b];
         }
+        for b in 0..NB {
+            let (xo, yo) = (xr[b], yr[b]);
+            xr[b] = a[b] * xo + c[b] * yo + gx[b];
+            yr[b] = d[b] * xo + e[b] * yo + gy[b];
+        }
+    }
+    x[..NB].copy_from_slice(&xr);
+    y[..NB].copy_from_slice(&yr);
+}
+
+/// [`settled_block`] forming the three rows `t3` (`z_r = Σ_b tx_b x_b + ty_b y_b`) at each
+/// sample into `out` instead of storing the states: one pass over the block, in registers.
+#[allow(clippy::too_many_arguments)] // the recurrence's pieces, one call site
+#[inline(never)]
+fn fused_block<const NB: usize>(
+    p: &Params,
+    x: &mut Lanes,
+    y: &mut Lanes,
+    fx: &Lanes,
+    fy: &Lanes,
+    t3: &[(Lanes, Lanes); 3],
+    out: &mut [[f64; BLOCK_LEN]],
+    len: usize,
+) {
+    let mut a = [0.0; NB];
+    let mut c = [0.0; NB];
+    let mut d = [0.0; NB];
+    let mut e = [0.0; NB];
+    let mut gx = [0.0; NB];
+    let mut gy = [0.0; NB];
+    let mut xr = [0.0; NB];
+    let mut yr = [0.0; NB];
+    let mut tx = [[0.0; NB]; 3];
+    let mut ty = [[0.0; NB]; 3];
+    for b in 0..NB {
+        (a[b], c[b], d[b], e[b]) = (p.a[b], p.c[b], p.d[b], p.e[b]);
+        (gx[b], gy[b]) = (fx[b], fy[b]);
+        (xr[b], yr[b]) = (x[b], y[b]);
+        for r in 0..3 {
+            (tx[r][b], ty[r][b]) = (t3[r].0[b], t3[r].1[b]);
+        }
+    }
+    let [o0, o1, o2] = out else {
+        unreachable!("three rows")
+    };
+    for i in 0..len.min(BLOCK_LEN) {
+        let mut s = [0.0; 3];
+        for b in 0..NB {
+            for r in 0..3 {
+                s[r] += tx[r][b] * xr[b] + ty[r][b] * yr[b];
+            }
+        }
+        (o0[i], o1[i], o2[i]) = (s[0], s[1], s[2]);
         for b in 0..NB {
             let (xo, yo) = (xr[b], yr[b]);
             xr[b] = a[b] * xo + c[b] * yo + gx[b];
