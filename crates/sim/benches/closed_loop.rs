@@ -4,8 +4,9 @@
 //!   by exact discretisation at dt = 0.01 s (7.2 million samples), samples discarded, and with
 //!   the metrics of all three angles. Peer: python-control 0.10.1 `forced_response`, 10.9 s
 //!   (target ≥ 100× faster); `bench/compare_sim.sh` measures both on this machine.
-//!   `_metrics` is the headline path (modal basis, block metrics); `_metrics_dense_blocks`
-//!   the same with the dense recurrence; `_no_sink` the per-sample dense recurrence alone.
+//!   `_metrics` is the headline path (dense recurrence in blocks, block metrics);
+//!   `_metrics_modal` the same in the modal basis; `_no_sink` the per-sample dense
+//!   recurrence alone.
 //! * `dop853_*` / `magnus4_*`: the time-varying paper model at e = 0.2, i = 30°, output every
 //!   1 s. Peer: scipy `solve_ivp` DOP853 at rtol 1e-10, atol 1e-14, 302 s (target ≥ 200×).
 //!   DOP853 is the default for time-varying runs; Magnus 4 is on request (see
@@ -74,11 +75,11 @@ fn bench(c: &mut Criterion) {
     });
     let (_, basis) =
         run_exact_with_metrics(&cl, &circular, &cfg, None, &|_| {}, true).expect("runs");
-    println!("exact_lateral_dt0.01_metrics runs in the {basis:?} basis");
-    g.bench_function("exact_lateral_dt0.01_metrics_dense_blocks", |b| {
+    println!("exact_lateral_dt0.01_metrics_modal runs in the {basis:?} basis");
+    g.bench_function("exact_lateral_dt0.01_metrics_modal", |b| {
         b.iter(|| {
             black_box(
-                run_exact_with_metrics(&cl, &circular, &cfg, None, &|_| {}, false).expect("runs"),
+                run_exact_with_metrics(&cl, &circular, &cfg, None, &|_| {}, true).expect("runs"),
             )
         })
     });

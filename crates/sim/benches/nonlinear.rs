@@ -129,6 +129,20 @@ fn bench(c: &mut Criterion) {
         });
     }
     g.finish();
+    // The work of one closed-loop run, for the floor in bench/README.md.
+    for (name, integrator) in [
+        ("dop853_default", NonlinearIntegrator::default()),
+        ("rk4_dt0.01", NonlinearIntegrator::Rk4 { step_s: 0.01 }),
+    ] {
+        let run = NonlinearRun {
+            duration_s: TEN_ORBITS_S,
+            integrator,
+            output_step_s: 10.0,
+        };
+        let traj =
+            simulate_nonlinear(&s, Some(&lp), doublet, &SVector::zeros(), &run).expect("runs");
+        println!("closed loop, {name}: {:?}", traj.stats);
+    }
     let mut g = c.benchmark_group("nonlinear_closed_loop_10_orbits");
     g.sample_size(10);
     for (name, integrator) in [

@@ -190,7 +190,9 @@ pub fn header_lines(h: &RunHeader, integrator: &super::Integrator) -> Vec<String
 
 /// Runs `cl` with metrics on all angles, writing every sample to `csv` if given, and calling
 /// `progress(k)` every 2^16 samples. Time-invariant runs go through
-/// [`run_exact_with_metrics`] in the loop's modal basis.
+/// [`run_exact_with_metrics`] by the dense recurrence in blocks: on this machine's baseline
+/// x86-64 build (SSE2, 16 vector registers) the modal kernel spills its lanes and measured
+/// slower (bench/README.md, issue 16), so the modal basis is on request.
 pub fn run_with_metrics(
     cl: &ClosedLoop,
     orbit: &Orbit,
@@ -199,7 +201,7 @@ pub fn run_with_metrics(
     progress: &dyn Fn(u64),
 ) -> Result<RunReport, SimError> {
     if resolve_integrator(cl, orbit, cfg)? == Integrator::Exact {
-        return run_exact_with_metrics(cl, orbit, cfg, csv, progress, true).map(|(r, _)| r);
+        return run_exact_with_metrics(cl, orbit, cfg, csv, progress, false).map(|(r, _)| r);
     }
     let mc = MetricsConfig::new(cfg.duration_s);
     let mut trackers = [

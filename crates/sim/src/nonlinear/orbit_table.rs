@@ -41,6 +41,8 @@ pub struct OrbitCache {
     mu_km3_s2: f64,
     normal_eci: Vector3<f64>,
     h_km2_s: Vector3<f64>,
+    /// |h|, the constant numerator of ν̇ = |h|/R² (computed once, not per sample).
+    h_norm_km2_s: f64,
     t_s: f64,
     sample: OrbitSample,
 }
@@ -58,6 +60,7 @@ impl OrbitCache {
             mu_km3_s2: orbit.mu_km3_s2(),
             normal_eci: orbit.normal_eci(),
             h_km2_s: h,
+            h_norm_km2_s: h.norm(),
             t_s: f64::NAN,
             sample: OrbitSample::new(&st, frame),
         };
@@ -113,7 +116,7 @@ impl OrbitCache {
                     let y = self.normal_eci;
                     (
                         Matrix3::from_columns(&[y.cross(&z), y, z]),
-                        self.h_km2_s.norm() / (radius * radius),
+                        self.h_norm_km2_s / (radius * radius),
                     )
                 }
                 ReferenceFrame::Equatorial => {
