@@ -146,6 +146,9 @@ enum Cont {
     Two(Matrix2<f64>),
 }
 
+/// Each block's first column in `T` and its block of `Λ_R`.
+type Layout = Vec<(usize, Cont)>;
+
 /// A group of eigenvalues that gets one diagonal block.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Group {
@@ -163,13 +166,12 @@ fn cluster_plane(a: &DMatrix<f64>, l1: f64, l2: f64, scale: f64) -> Option<[Vec<
     let shift = mid + 1e-10 * scale.max(mid.abs());
     let m = DMatrix::from_fn(n, n, |i, j| a[(i, j)] - if i == j { shift } else { 0.0 });
     let lu = m.lu();
+    // Start: (1, …, 1) and an alternating, slowly varying column (independent of the first).
     let mut x = DMatrix::from_fn(n, 2, |i, j| {
-        if j == 0 {
-            1.0
-        } else if i % 2 == 0 {
-            1.0
-        } else {
+        if j == 1 && i % 2 == 1 {
             -1.0 + 0.1 * i as f64
+        } else {
+            1.0
         }
     });
     for _ in 0..INVERSE_ITERATIONS {
@@ -199,7 +201,7 @@ fn basis(
     a: &DMatrix<f64>,
     groups: &[Group],
     scale: f64,
-) -> Option<(DMatrix<f64>, Vec<(usize, Cont)>)> {
+) -> Option<(DMatrix<f64>, Layout)> {
     let n = a.nrows();
     let mut t = DMatrix::<f64>::zeros(n, n);
     let mut kinds = Vec::with_capacity(groups.len());
@@ -209,7 +211,7 @@ fn basis(
             Group::Real(l) => {
                 let v = eigenvector(a, Complex64::new(l, 0.0), scale)?;
                 let norm = v.iter().map(|z| z.re * z.re).sum::<f64>().sqrt();
-                if !(norm > 0.0) || col >= n {
+                if norm.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) || col >= n {
                     return None;
                 }
                 for (i, z) in v.iter().enumerate() {
@@ -220,9 +222,9 @@ fn basis(
             }
             Group::Pair(l) => {
                 let v = eigenvector(a, l, scale)?;
-                let (nr, ni) = v.iter().fold((0.0, 0.0), |(r, i), z| {
-                    (r + z.re * z.re, i + z.im * z.im)
-                });
+                let (nr, ni) = v
+                    .iter()
+                    .fold((0.0, 0.0), |(r, i), z| (r + z.re * z.re, i + z.im * z.im));
                 let (nr, ni) = (nr.sqrt(), ni.sqrt());
                 if !(nr > 0.0 && ni > 0.0) || col + 1 >= n {
                     return None;
@@ -253,7 +255,10 @@ fn basis(
                     t[(i, col)] = c0[i];
                     t[(i, col + 1)] = c1[i];
                 }
-                kinds.push((col, Cont::Two(Matrix2::new(b[(0, 0)], b[(0, 1)], b[(1, 0)], b[(1, 1)]))));
+                kinds.push((
+                    col,
+                    Cont::Two(Matrix2::new(b[(0, 0)], b[(0, 1)], b[(1, 0)], b[(1, 1)])),
+                ));
                 col += 2;
             }
         }
@@ -364,7 +369,8 @@ impl ModalHold {
         } else {
             0.0
         };
-        if !(residual <= RESIDUAL_PER_CONDITION * condition * f64::EPSILON) {
+        let allowed = RESIDUAL_PER_CONDITION * condition * f64::EPSILON;
+        if residual.is_nan() || residual > allowed {
             return Ok(None);
         }
         Ok(Some(Self {
@@ -492,7 +498,9 @@ mod tests {
             ],
         );
         let d = hold(a, 0.05);
-        let m = ModalHold::new(&d).expect("eigenvalues").expect("diagonalisable");
+        let m = ModalHold::new(&d)
+            .expect("eigenvalues")
+            .expect("diagonalisable");
         assert_eq!(m.blocks().len(), 3);
         // T Φ_m T⁻¹ reproduces Φ: the dropped off-block part is rounding.
         let mut phi_m = DMatrix::zeros(4, 4);
@@ -524,7 +532,9 @@ mod tests {
             &[-1.0, 1.0, 0.3, 0.0, -1.0 - 1e-9, 0.0, 0.0, 0.0, -4.0],
         );
         let d = hold(a, 0.01);
-        let m = ModalHold::new(&d).expect("eigenvalues").expect("one cluster");
+        let m = ModalHold::new(&d)
+            .expect("eigenvalues")
+            .expect("one cluster");
         assert_eq!(m.blocks().len(), 2);
         assert!(m.condition() <= MAX_CONDITION);
         let mut phi_m = DMatrix::zeros(3, 3);
@@ -548,6 +558,10 @@ mod tests {
         // A 3×3 Jordan block (triple eigenvalue −0.5, one eigenvector): no basis of 1×1 and
         // 2×2 blocks.
         let a = DMatrix::from_row_slice(3, 3, &[-0.5, 1.0, 0.0, 0.0, -0.5, 1.0, 0.0, 0.0, -0.5]);
-        assert!(ModalHold::new(&hold(a, 0.01)).expect("eigenvalues").is_none());
+        assert!(
+            ModalHold::new(&hold(a, 0.01))
+                .expect("eigenvalues")
+                .is_none()
+        );
     }
 }

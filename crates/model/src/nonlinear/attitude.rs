@@ -105,7 +105,9 @@ impl EulerSequence {
         let (ax, which) = self.layout();
         let (i, j, k) = (ax[0], ax[1], ax[2]);
         let eps = cyclic_sign(ax);
-        let c = |r: usize, s: usize| a[(r, 0)] * b[(0, s)] + a[(r, 1)] * b[(1, s)] + a[(r, 2)] * b[(2, s)];
+        let c = |r: usize, s: usize| {
+            a[(r, 0)] * b[(0, s)] + a[(r, 1)] * b[(1, s)] + a[(r, 2)] * b[(2, s)]
+        };
         if which[1] == index {
             (-eps * c(i, k)).clamp(-1.0, 1.0).asin()
         } else if which[0] == index {

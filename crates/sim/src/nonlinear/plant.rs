@@ -46,7 +46,8 @@ pub fn sensed_value(
     orbit: &OrbitSample,
     seq: EulerSequence,
 ) -> f64 {
-    let angle = |index| seq.angle_from_product(body_from_inertial, &orbit.eci_from_stability, index);
+    let angle =
+        |index| seq.angle_from_product(body_from_inertial, &orbit.eci_from_stability, index);
     match which {
         SensedState::P => x[RATE],
         SensedState::Q => x[RATE + 1] - model.params().mean_motion_rad_s(),
