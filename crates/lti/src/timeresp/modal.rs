@@ -197,11 +197,7 @@ fn cluster_plane(a: &DMatrix<f64>, l1: f64, l2: f64, scale: f64) -> Option<[Vec<
 
 /// The basis `T` of `groups` (columns in group order) and each group's first column and
 /// width, or `None` if an eigenvector or plane cannot be computed.
-fn basis(
-    a: &DMatrix<f64>,
-    groups: &[Group],
-    scale: f64,
-) -> Option<(DMatrix<f64>, Layout)> {
+fn basis(a: &DMatrix<f64>, groups: &[Group], scale: f64) -> Option<(DMatrix<f64>, Layout)> {
     let n = a.nrows();
     let mut t = DMatrix::<f64>::zeros(n, n);
     let mut kinds = Vec::with_capacity(groups.len());
