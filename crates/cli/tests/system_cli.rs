@@ -81,7 +81,8 @@ fn bad_system_flags_exit_2_naming_the_flag() {
             "--duration",
         ),
         (vec!["design", "--system", "--loop", "lateral"], "--loop"),
-        (vec!["simulate", "--model", "physical"], "--loop"),
+        // Without --system the lateral loop is the default (issue 9); with it, a loop is refused.
+        (vec!["simulate", "--system", "--loop", "lateral"], "--loop"),
     ] {
         let o = dualspin(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
