@@ -78,6 +78,27 @@ pub(super) fn augmented(cl: &ClosedLoop) -> (DMatrix<f64>, DMatrix<f64>, bool) {
     (a, b, with_bias)
 }
 
+/// The augmented initial state: `z0`, the bias state 1 when there is one, and an impulse
+/// input's area applied through the reference column of `b` (the augmented input matrix).
+pub(super) fn initial_augmented(
+    z0: &[f64],
+    b: &DMatrix<f64>,
+    with_bias: bool,
+    input: &ReferenceInput,
+) -> Vec<f64> {
+    let n = z0.len();
+    let mut z = vec![0.0; b.nrows()];
+    z[..n].copy_from_slice(z0);
+    if with_bias {
+        z[n] = 1.0;
+    }
+    let area = input.impulse_area_v_s();
+    for (zi, bi) in z.iter_mut().zip(b.column(0).iter()) {
+        *zi += bi * area;
+    }
+    z
+}
+
 pub(super) fn hold(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Result<Discretized, SimError> {
     let n = a.nrows();
     let sys = StateSpace::new(
@@ -104,15 +125,7 @@ pub fn run_exact<S: FnMut(u64, f64, &[f64], f64) -> ControlFlow<()>>(
     let (a, b, with_bias) = augmented(cl);
     let d = hold(&a, &b, dt_s)?;
     let na = a.nrows();
-    let mut z = vec![0.0; na];
-    z[..n].copy_from_slice(z0);
-    if with_bias {
-        z[n] = 1.0;
-    }
-    let area = input.impulse_area_v_s();
-    for (zi, bi) in z.iter_mut().zip(b.column(0).iter()) {
-        *zi += bi * area;
-    }
+    let mut z = initial_augmented(z0, &b, with_bias, input);
     let pc = input.is_piecewise_constant();
     let interior = interior_breaks(input, dt_s, n_samples);
     let phi = d.phi().clone();

@@ -34,7 +34,10 @@
 //! requested row (that sample and the later ones are not emitted).
 
 use super::ClosedLoop;
-use super::exact::{ExactStats, augmented, hold, input_at, interior_breaks, run_exact, split_step};
+use super::exact::{
+    ExactStats, augmented, hold, initial_augmented, input_at, interior_breaks, run_exact,
+    split_step,
+};
 use crate::SimError;
 use lti::timeresp::{ModalBlock, ModalHold};
 use scenario::ReferenceInput;
@@ -85,7 +88,6 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
     modal: bool,
     mut sink: S,
 ) -> Result<(ExactStats, Basis), SimError> {
-    let n = cl.n_states();
     let (a, b, with_bias) = augmented(cl);
     let d = hold(&a, &b, dt_s)?;
     // A bias state (the physical model's roll torque, a constant 1 with eigenvalue 0) is
@@ -107,15 +109,7 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
         return dense_blocks(cl, z0, dt_s, n_samples, input, rows, sink);
     };
     let na = a.nrows();
-    let mut z = vec![0.0; na];
-    z[..n].copy_from_slice(z0);
-    if with_bias {
-        z[n] = 1.0;
-    }
-    let area = input.impulse_area_v_s();
-    for (zi, bi) in z.iter_mut().zip(b.column(0).iter()) {
-        *zi += bi * area;
-    }
+    let mut z = initial_augmented(z0, &b, with_bias, input);
     // Block layout (module docs): coordinate of x_b and y_b (None for a real mode).
     let nb = m.blocks().len();
     let coords: Vec<(usize, Option<usize>)> = m
