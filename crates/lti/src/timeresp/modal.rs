@@ -499,7 +499,17 @@ mod tests {
             .expect("diagonalisable");
         assert_eq!(m.blocks().len(), 3);
         // T Φ_m T⁻¹ reproduces Φ: the dropped off-block part is rounding.
-        let mut phi_m = DMatrix::zeros(4, 4);
+        let phi_m = block_matrix(&m, 4);
+        let back = m.t() * phi_m * m.t_inv();
+        // κ ε bound of the module docs, with κ of this basis (printed by the assert).
+        let tol = 10.0 * m.condition() * f64::EPSILON;
+        assert!((back - d.phi()).amax() <= tol, "κ = {}", m.condition());
+        assert!((m.t() * m.gamma0() - d.gamma0()).amax() <= tol);
+    }
+
+    /// The block-diagonal transition matrix Φ_m of `m`'s blocks, `n × n`.
+    fn block_matrix(m: &ModalHold, n: usize) -> DMatrix<f64> {
+        let mut phi_m = DMatrix::zeros(n, n);
         for b in m.blocks() {
             match *b {
                 ModalBlock::Real { index, a } => phi_m[(index, index)] = a,
@@ -511,11 +521,7 @@ mod tests {
                 }
             }
         }
-        let back = m.t() * phi_m * m.t_inv();
-        // κ ε bound of the module docs, with κ of this basis (printed by the assert).
-        let tol = 10.0 * m.condition() * f64::EPSILON;
-        assert!((back - d.phi()).amax() <= tol, "κ = {}", m.condition());
-        assert!((m.t() * m.gamma0() - d.gamma0()).amax() <= tol);
+        phi_m
     }
 
     #[test]
@@ -533,18 +539,7 @@ mod tests {
             .expect("one cluster");
         assert_eq!(m.blocks().len(), 2);
         assert!(m.condition() <= MAX_CONDITION);
-        let mut phi_m = DMatrix::zeros(3, 3);
-        for b in m.blocks() {
-            match *b {
-                ModalBlock::Real { index, a } => phi_m[(index, index)] = a,
-                ModalBlock::Pair { index: j, a } => {
-                    phi_m[(j, j)] = a[0];
-                    phi_m[(j, j + 1)] = a[1];
-                    phi_m[(j + 1, j)] = a[2];
-                    phi_m[(j + 1, j + 1)] = a[3];
-                }
-            }
-        }
+        let phi_m = block_matrix(&m, 3);
         let back = m.t() * phi_m * m.t_inv();
         assert!((back - d.phi()).amax() <= 10.0 * m.condition() * f64::EPSILON);
     }
