@@ -4,7 +4,8 @@
 Checks (exit code 1 on any failure, 2 on a usage or environment problem):
 1. the page's own render check (an inline script at the end of <body>, see
    crates/report/src/document/html.rs) reports `data-status="ok"`: every <svg> has a nonzero
-   bounding box and no error event fired while the page loaded;
+   bounding box, every text in it prints at 7 pt or more when the figure is scaled to a
+   3.5 in journal column, and no error event fired while the page loaded;
 2. the number of SVGs the browser laid out equals the number of <svg> elements in the file
    (and is at least --min-figures);
 3. Chromium logged no console message at all (the page writes none, so any message is an

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Browser check: writes a `dualspin report --quick --pdf`, renders its index.html in headless
-# Chromium and fails on console messages, figures that do not render or unclean text (see
+# Chromium and fails on console messages, figures that do not render, figure text printing
+# below 7 pt at column width or unclean text (see
 # check.py), then renders the PDF's pages and fails on a blank page or an implausible page
 # count (check_pdf.py, needs pdftoppm from poppler-utils).
 # Usage: tests/browser/check.sh [SCREENSHOT.png]   (default: target/browser-check/report.png)
