@@ -97,10 +97,8 @@ pub fn best_gain(
     let base = lp.compensator().clone();
     let value_at = |t: f64| -> f64 {
         base.with_gain(range.sign * 10f64.powf(t))
-            .and_then(|c| evaluate::closed_loop_poles(&split.reduced, &c))
-            .map_or(f64::NEG_INFINITY, |(poles, tol)| {
-                evaluate::score(&poles, tol, criterion)
-            })
+            .and_then(|c| evaluate::closed_loop_poles(&split, &c))
+            .map_or(f64::NEG_INFINITY, |set| evaluate::score(&set, criterion))
     };
     let (t0, t1) = (range.min_abs.log10(), range.max_abs.log10());
     let n = ((t1 - t0) * range.points_per_decade as f64).ceil() as usize + 1;

@@ -261,9 +261,9 @@ pub fn tune(
         let objective = |x: &[f64]| -> f64 {
             structure
                 .compensator(x, sign)
-                .and_then(|c| evaluate::closed_loop_poles(&split.reduced, &c))
-                .map_or(f64::NEG_INFINITY, |(poles, tol)| {
-                    evaluate::score(&poles, tol, criterion) - tie_break * x[0]
+                .and_then(|c| evaluate::closed_loop_poles(&split, &c))
+                .map_or(f64::NEG_INFINITY, |set| {
+                    evaluate::score(&set, criterion) - tie_break * x[0]
                 })
         };
         let seeds: Vec<Vec<f64>> = options

@@ -189,7 +189,13 @@ fn check_recomputed(lp: &Loop, t: &TunedDesign) {
         );
         movable.remove(i);
     }
-    let m = evaluate::measures(&movable, MARGINAL_TOL);
+    // The values do not depend on the open-loop roots (they only decide which slow poles the
+    // design margin covers).
+    let m = evaluate::measures(&evaluate::MovablePoles {
+        poles: movable,
+        open_loop_roots: Vec::new(),
+        tol_per_s: MARGINAL_TOL,
+    });
     let recomputed = match t.criterion {
         Criterion::NutationDamping => m.nutation,
         Criterion::StableNutationDamping => m.stable_nutation,
@@ -370,11 +376,76 @@ fn corrected_designs_on_the_physical_model_have_no_divergence() {
             "{name}: {:?}",
             t.evaluation.closed_loop_poles
         );
+        // Every slow pole the loop placed keeps the design margin (the ones it left in place,
+        // ±j n0 and the θ-loop's pole on the plant zero near the origin, are exempt).
+        let split = structure::split(&lp).unwrap();
+        let s = placed_slow_max_re(&split, &t.evaluation.compensator);
+        assert!(s <= -evaluate::DESIGN_MARGIN_PER_S, "{name}: slow Re {s}");
         assert!(t.value.unwrap() > 0.03, "{name}: {:?}", t.value);
         let paper =
             evaluate::evaluate(&lp, lp.compensator(), &structure::split(&lp).unwrap()).unwrap();
         assert!(t.value.unwrap() >= paper.stable_nutation_damping.unwrap());
     }
+}
+
+/// The largest real part among the slow poles (`|λ| < SLOW_MODE_RATE`) the loop placed.
+fn placed_slow_max_re(split: &structure::ChannelSplit, c: &Compensator) -> f64 {
+    let set = evaluate::closed_loop_poles(split, c).unwrap();
+    set.poles
+        .iter()
+        .filter(|p| p.norm() < evaluate::SLOW_MODE_RATE && set.placed(**p))
+        .map(|p| p.re)
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+#[test]
+fn directional_design_keeps_its_margin_off_the_stability_boundary() {
+    // Issue 14: on the consistent model the r-loop's slow pair crosses the imaginary axis at
+    // K = 90173.8868 (the issue's independent recomputation); the tuner's optimum used to sit
+    // on it (K = 90173.8871, Re = +9.9e-13 1/s), so the printed, rounded gain was unstable.
+    let lp = on_model("directional", ModelId::Physical);
+    let split = structure::split(&lp).unwrap();
+    let with_gain = |k: f64| lp.compensator().with_gain(k).unwrap();
+    // The crossing, by bisection on the placed slow poles' real part (monotone in K here:
+    // stable below, unstable above); 60 halvings of [5e4, 3e5] resolve it to 2e-13 of K.
+    let (mut lo, mut hi) = (5e4, 3e5);
+    assert!(placed_slow_max_re(&split, &with_gain(lo)) < 0.0);
+    assert!(placed_slow_max_re(&split, &with_gain(hi)) > 0.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if placed_slow_max_re(&split, &with_gain(mid)) < 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    // 1e-3 of K: the issue prints the crossing to 4 decimals.
+    assert!((lo - 90173.8868).abs() < 1e-3, "crossing at K = {lo}");
+    let mut structure = LoopStructure::like(lp.compensator());
+    structure.gain_sign = GainSign::Both;
+    structure.gain_abs[1] = 1e7;
+    let t = tune(
+        &lp,
+        &structure,
+        Criterion::StableNutationDamping,
+        &seeded(&lp),
+    )
+    .unwrap();
+    let c = &t.evaluation.compensator;
+    // The placed slow pair keeps the stated margin, and the design is stable outright.
+    let s = placed_slow_max_re(&split, c);
+    assert!(s <= -evaluate::DESIGN_MARGIN_PER_S, "slow pair at Re = {s}");
+    assert_eq!(t.evaluation.verdict, Verdict::Stable);
+    // The margin is a gain margin too: the tuned gain sits 0.3 % below the crossing (the pair
+    // moves 3.4e-9 1/s per unit of K there), so the gain rounded to 5 significant digits, as
+    // the tables print it, is still stable with room to spare.
+    let k = c.gain();
+    assert!(k < lo * (1.0 - 1e-3), "K = {k} vs crossing {lo}");
+    let rounded: f64 = format!("{k:.4e}").parse().unwrap();
+    assert!(placed_slow_max_re(&split, &with_gain(rounded)) < -0.5 * evaluate::DESIGN_MARGIN_PER_S);
+    // What the margin costs: the nutation damping falls from 0.20679 on the boundary to
+    // 0.2061 (the printed values of the two designs).
+    assert!((t.value.unwrap() - 0.20612).abs() < 5e-5, "{:?}", t.value);
 }
 
 #[test]

@@ -18,7 +18,8 @@
 //!   integrators), which the paper did not look at, are left out — and reported in every result.
 //! - [`Criterion::StableNutationDamping`] — the corrected criterion: the paper's, with every
 //!   movable slow mode also required not to diverge: the smallest `ζ` among the fast poles and
-//!   the unstable slow ones (a slow mode that is stable or marginal does not count).
+//!   the unstable slow ones (a slow mode that is stable or marginal does not count), and the
+//!   design margin ([`DESIGN_MARGIN_PER_S`]) kept by every slow pole the loop placed.
 //! - [`Criterion::AllModesDamping`] — the smallest `ζ` among **all** movable poles: a stable real
 //!   pole counts `ζ = 1` however slow, an unstable one `ζ = −1`, a marginal one
 //!   (`|Re λ| ≤ tol`, [`marginal_tol`]) `ζ = 0`. How slow the slowest mode is, is the decay rate's job.
@@ -30,7 +31,9 @@
 //! unstable pole among the measured ones scores `−1 − σ/(1 + σ)` with `σ = max Re λ` (1/s) of
 //! those poles: in `(−2, −1)`, below every design without such a pole, and rising as the pole
 //! moves left. A search therefore first stabilises, then damps, instead of stalling on the flat
-//! `ζ = −1` of an unstable real pole. Reported values are always the plain criteria.
+//! `ζ = −1` of an unstable real pole. The same holds for a measured pole within
+//! [`DESIGN_MARGIN_PER_S`] of the axis, so that no optimum sits on the stability boundary.
+//! Reported values are always the plain criteria.
 
 use super::structure::ChannelSplit;
 use crate::analysis::{ClosedLoop, marginal_tol};
@@ -276,10 +279,40 @@ fn min_opt(a: Option<f64>, v: f64) -> Option<f64> {
     Some(a.map_or(v, |a| a.min(v)))
 }
 
-/// The criteria of a set of movable poles, marginal within `tol_per_s` ([`marginal_tol`]).
-pub fn measures(movable: &[Complex64], tol_per_s: f64) -> Measures {
+/// The movable closed-loop poles of a design, with what they are judged against: the open-loop
+/// poles and zeros of the same reduced loop (plant and compensator) and the marginal band.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MovablePoles {
+    /// Closed-loop poles of the reduced loop, 1/s.
+    pub poles: Vec<Complex64>,
+    /// Open-loop poles and zeros of the reduced loop (the reduced plant's channel and the
+    /// compensator's), 1/s: where the root-locus branches start and end.
+    pub open_loop_roots: Vec<Complex64>,
+    /// Marginal band of `poles` ([`marginal_tol`] of the closed-loop matrix), 1/s.
+    pub tol_per_s: f64,
+}
+
+impl MovablePoles {
+    /// Whether the loop **placed** `p`: it lies farther than [`DESIGN_MARGIN_PER_S`] from every
+    /// open-loop pole and zero. A pole within the margin of an open-loop pole is one the loop
+    /// left where it was (the consistent model's orbital pair ±j n0, reached from δe only
+    /// through gravity gradient); one within the margin of an open-loop zero is held there by
+    /// it, at the end of its branch (on the consistent model the θ-loop's slow real pole sits on
+    /// the plant's zero near the origin, at −1.3e-11 1/s, whatever the gain). Neither is the
+    /// design's to put a margin left of the axis, and neither moves when the printed design is
+    /// rounded.
+    pub fn placed(&self, p: Complex64) -> bool {
+        self.open_loop_roots
+            .iter()
+            .all(|o| (p - o).norm() > DESIGN_MARGIN_PER_S)
+    }
+}
+
+/// The criteria of a set of movable poles (module docs).
+pub fn measures(set: &MovablePoles) -> Measures {
+    let tol_per_s = set.tol_per_s;
     let mut m = Measures::default();
-    for p in movable {
+    for p in &set.poles {
         let zeta = damping(*p, tol_per_s);
         if p.im != 0.0 {
             m.oscillatory = min_opt(m.oscillatory, zeta);
@@ -290,8 +323,11 @@ pub fn measures(movable: &[Complex64], tol_per_s: f64) -> Measures {
             m.nutation = min_opt(m.nutation, zeta);
             m.nutation_max_re = max(m.nutation_max_re);
         }
-        if fast || Stability::of(*p, tol_per_s) == Stability::Unstable {
+        let unstable = Stability::of(*p, tol_per_s) == Stability::Unstable;
+        if fast || unstable {
             m.stable_nutation = min_opt(m.stable_nutation, zeta);
+        }
+        if fast || unstable || set.placed(*p) {
             m.stable_nutation_max_re = max(m.stable_nutation_max_re);
         }
         m.all_modes = min_opt(m.all_modes, zeta);
@@ -302,17 +338,20 @@ pub fn measures(movable: &[Complex64], tol_per_s: f64) -> Measures {
 
 /// The stability margin the tuner asks of every pole a criterion measures, 1/s: a measured pole
 /// with Re λ > −1e-6 1/s (amplitude e-folding slower than 11.6 days, 139 of the paper's orbits)
-/// scores below every design that keeps all measured poles left of it. Slow modes that are not
-/// unstable are not measured by the damping criteria (the consistent model's orbital pair ±j n0
-/// sits on the axis whatever a δe loop does, docs/physics.md §5), so a slow pair that crosses
-/// the axis can still end within the margin: the verdict and the printed poles say so.
+/// scores below every design that keeps all measured poles left of it. For
+/// [`Criterion::StableNutationDamping`] the margin covers, besides the fast and the unstable
+/// poles whose damping it measures, every slow pole the loop **placed**
+/// ([`MovablePoles::placed`]): a slow pair the gain drives across the axis (the directional
+/// loop's, which crosses at K = 90173.8868 on the consistent model) must end at least the margin
+/// left of it, not on the boundary where the printed design is unstable. Slow poles the loop
+/// left where they were (moved by less than the margin) are exempt: no compensator on the
+/// channel can place them, and the verdict and the printed poles say where they are.
 pub const DESIGN_MARGIN_PER_S: f64 = 1e-6;
 
 /// The value a search maximises (module docs, "Search score"); `−∞` when the criterion has no
 /// mode to measure.
-/// `tol_per_s` is the marginal band of these poles ([`closed_loop_poles`]).
-pub fn score(movable: &[Complex64], tol_per_s: f64, criterion: Criterion) -> f64 {
-    let m = measures(movable, tol_per_s);
+pub fn score(set: &MovablePoles, criterion: Criterion) -> f64 {
+    let m = measures(set);
     // A design must keep every measured pole at least DESIGN_MARGIN_PER_S left of the
     // imaginary axis: one closer (or across) scores below every design that does, so that no
     // optimum sits on the stability boundary (where the printed, rounded design is unstable).
@@ -342,11 +381,30 @@ fn damping(p: Complex64, tol_per_s: f64) -> f64 {
     }
 }
 
-/// The closed-loop poles of `lp` with compensator `c` (eigenvalues of the closed-loop `A`)
-/// and their marginal band, 1/s ([`marginal_tol`] of the matrix's rounding floor).
-pub fn closed_loop_poles(lp: &Loop, c: &Compensator) -> Result<(Vec<Complex64>, f64), DesignError> {
-    let cl = lp.with_compensator(c.clone()).closed_loop_for_poles()?;
-    Ok((cl.poles()?, marginal_tol(cl.pole_noise_floor())))
+/// The movable closed-loop poles of `split`'s reduced loop with compensator `c` (eigenvalues
+/// of the closed-loop `A`), the open-loop poles and zeros they are judged against, and their marginal
+/// band ([`marginal_tol`] of the matrix's rounding floor).
+pub fn closed_loop_poles(
+    split: &ChannelSplit,
+    c: &Compensator,
+) -> Result<MovablePoles, DesignError> {
+    let cl = split
+        .reduced
+        .with_compensator(c.clone())
+        .closed_loop_for_poles()?;
+    let open_loop_roots = split
+        .reduced_plant_poles
+        .iter()
+        .chain(&split.reduced_plant_zeros)
+        .chain(c.poles())
+        .chain(c.zeros())
+        .copied()
+        .collect();
+    Ok(MovablePoles {
+        poles: cl.poles()?,
+        open_loop_roots,
+        tol_per_s: marginal_tol(cl.pole_noise_floor()),
+    })
 }
 
 /// Evaluates a design completely: the full closed loop's poles, the verdict and the analysis'
@@ -359,8 +417,9 @@ pub fn evaluate(
 ) -> Result<DesignEvaluation, DesignError> {
     let designed = lp.with_compensator(c.clone());
     let closed: ClosedLoop = designed.closed_loop_analysis()?;
-    let (movable, movable_tol) = closed_loop_poles(&split.reduced, c)?;
-    let m = measures(&movable, movable_tol);
+    let movable = closed_loop_poles(split, c)?;
+    let m = measures(&movable);
+    let movable_tol = movable.tol_per_s;
     // The modes are classified with the full closed loop's band (the verdict's), which the
     // reduced loop's is never wider than by more than rounding.
     let tol = closed.marginal_tol_per_s.max(movable_tol);
@@ -372,6 +431,7 @@ pub fn evaluate(
         slow: p.norm() < SLOW_MODE_RATE,
     };
     let mut modes: Vec<ModeReport> = movable
+        .poles
         .iter()
         .map(|&p| report(p, false))
         .chain(split.structural.iter().map(|&p| report(p, true)))
@@ -405,6 +465,7 @@ pub fn evaluate(
         compensator: c.clone(),
         root_locus_gain: designed.root_locus_gain(),
         movable_modes_stable: movable
+            .poles
             .iter()
             .all(|p| Stability::of(*p, tol) == Stability::Stable),
         closed_loop_poles: closed.closed_loop_poles,

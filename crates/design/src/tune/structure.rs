@@ -35,6 +35,13 @@ pub struct ChannelSplit {
     pub movable_states: Vec<usize>,
     /// Eigenvalues of `A[F, F]`: the structural modes.
     pub structural: Vec<Complex64>,
+    /// Eigenvalues of `A[M, M]`: the reduced plant's open-loop poles, against which a
+    /// closed-loop pole is found to be placed by the loop or left where it was
+    /// ([`evaluate::MovablePoles`](super::evaluate::MovablePoles)).
+    pub reduced_plant_poles: Vec<Complex64>,
+    /// Transmission zeros of the reduced plant's channel δe → sensed state: where the loop's
+    /// branches end at high gain.
+    pub reduced_plant_zeros: Vec<Complex64>,
 }
 
 /// States reachable along edges `j → i` for `A[i][j] ≠ 0` (`forward`) or against them.
@@ -93,6 +100,17 @@ pub fn split(lp: &Loop) -> Result<ChannelSplit, DesignError> {
     let c_m = DMatrix::from_fn(plant.n_outputs(), m, |o, j| plant.c()[(o, movable[j])]);
     let d = plant.d().clone();
     let reduced_plant = StateSpace::new(sub(&movable, &movable), b_m, c_m, d)?;
+    let reduced_plant_poles = reduced_plant.poles()?;
+    let channel = StateSpace::new(
+        reduced_plant.a().clone(),
+        reduced_plant.b().columns(DELTA_E, 1).into_owned(),
+        reduced_plant.c().rows(sensed, 1).into_owned(),
+        reduced_plant
+            .d()
+            .view((sensed, DELTA_E), (1, 1))
+            .into_owned(),
+    )?;
+    let reduced_plant_zeros = channel.zeros()?;
     let reduced = Loop::new(
         lp.name(),
         lp.model(),
@@ -105,5 +123,7 @@ pub fn split(lp: &Loop) -> Result<ChannelSplit, DesignError> {
         reduced,
         movable_states: movable,
         structural,
+        reduced_plant_poles,
+        reduced_plant_zeros,
     })
 }
