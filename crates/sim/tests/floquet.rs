@@ -347,3 +347,91 @@ fn fast_mode_by_determinant_matches_fully_resolved_factors() {
         "worst {worst} of the tolerance (observed 2.1e-5)"
     );
 }
+
+/// The re-tuned lateral loop of `design --loop lateral --tune --model physical` (its printed
+/// compensator), on the consistent model in the LVLH frame, as a circular-orbit study in `e`.
+fn retuned_lateral(e: f64) -> sim::Study {
+    use model::{ModelId, ReferenceFrame};
+    use scenario::{InputChoice, InputKind, LoopId};
+    let c = design::Compensator::real(
+        1_236_990.998_457_281_2,
+        &[-0.004_681_903_010_417_746],
+        &[-6.435_673_381_321_997, -0.065_628_098_799_353_22],
+    )
+    .expect("compensator");
+    let o = sim::Overrides {
+        e: Some(e),
+        model: Some(ModelId::Physical),
+        frame: Some(ReferenceFrame::Lvlh),
+        input: Some(InputChoice::Kind(InputKind::None)),
+        compensator: Some(c),
+        ..sim::Overrides::default()
+    };
+    sim::Study::new(&scenario::Scenario::paper_default(), LoopId::Lateral, &o).expect("study")
+}
+
+/// A near-triple real pole (−1.3545, −1.3487, −1.3403 1/s: the tuner likes breakaway points)
+/// is far from normal: W's coupling between its modes stalls at 1e-10…1e-12, above
+/// `DECOUPLED`, whatever the interval, and the iteration used to fail even on the constant
+/// system. Their moduli are 42 and 61 apart in ln|λ| per period, so the coupling is dropped at
+/// `DECOUPLED_SEPARATED`, and the exponents equal the closed-loop poles to the accuracy
+/// (observed: 1.5e-8 relative for the triple, 4e-9 for the fast pole at −2.46).
+#[test]
+fn a_far_from_normal_near_triple_pole_converges_to_the_closed_loop_poles() {
+    let study = retuned_lateral(0.0);
+    let cl = study.closed_loop();
+    let a = closed_loop_floquet(cl, study.orbit(), &FloquetOptions::default()).expect("converges");
+    let poles = cl.nominal().poles().expect("poles");
+    assert_eq!(a.modes.len(), poles.len());
+    let triple = poles
+        .iter()
+        .filter(|p| (p.re + 1.35).abs() < 0.02 && p.im == 0.0)
+        .count();
+    assert_eq!(triple, 3, "{poles:?}");
+    assert_modes_match(&a, "re-tuned lateral, e = 0");
+    // The orbital roll–yaw pair (multipliers 1, coincident as n0 T = 2π) is marginal.
+    assert_eq!(a.stability, Stability::Marginal);
+}
+
+/// The marginal band follows the multiplicity (module docs of `sim::floquet::modes`): simple
+/// multipliers get 1e-10 1/s, m coincident ones ε^(1/m)/T.
+#[test]
+fn marginal_bands_follow_the_multiplicity_of_coincident_multipliers() {
+    use sim::floquet::modes::{MARGINAL_TOL, marginal_bands};
+    let t = 7225.67;
+    let z = Complex64::new;
+    // Three multipliers at 1 (ln λ = 0, 2πi ≡ 0), a distinct pair, a simple fast one.
+    let logs = [
+        z(0.0, 0.0),
+        z(1e-9, std::f64::consts::TAU - 1e-7),
+        z(-1e-9, 1e-7),
+        z(-1.4, 2.0),
+        z(-1.4, -2.0),
+        z(-9787.3, 0.0),
+    ];
+    let b = marginal_bands(&logs, t);
+    let triple = f64::EPSILON.powf(1.0 / 3.0) / t;
+    // ε^(1/3)/T = 8.3805e-10 1/s for the triple at the paper's period.
+    assert!((triple - 8.3805e-10).abs() < 1e-13, "{triple:e}");
+    for (i, want) in [
+        triple,
+        triple,
+        triple,
+        MARGINAL_TOL,
+        MARGINAL_TOL,
+        MARGINAL_TOL,
+    ]
+    .iter()
+    .enumerate()
+    {
+        // To rounding: ε^(1/m) is one powf.
+        assert!(
+            (b[i] - want).abs() <= 1e-12 * want,
+            "mode {i}: {} vs {want}",
+            b[i]
+        );
+    }
+    // A pair 2e-4 apart is two simple multipliers.
+    let b = marginal_bands(&[z(0.0, 1e-4), z(0.0, -1e-4)], t);
+    assert_eq!(b, vec![MARGINAL_TOL, MARGINAL_TOL]);
+}

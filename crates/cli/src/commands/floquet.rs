@@ -60,8 +60,8 @@ fn verdict_line(a: &FloquetAnalysis) -> String {
             num(a.max_real_exponent)
         ),
         Stability::Marginal => format!(
-            "marginal: no Re μ > {:e} 1/s, largest {} 1/s",
-            sim::floquet::MARGINAL_TOL,
+            "marginal: no Re μ above its accuracy band (the widest {} 1/s), largest {} 1/s",
+            num(a.max_marginal_band_per_s),
             num(a.max_real_exponent)
         ),
         Stability::Unstable => {

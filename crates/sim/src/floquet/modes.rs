@@ -8,37 +8,68 @@
 //! multipliers are `e^(pT)`, so this returns the poles themselves (to rounding).
 //!
 //! # Verdict ([`Stability`])
-//! `MARGINAL_TOL = 1e-10` 1/s, the accuracy floor of the exponents (module docs of
-//! [`super`]): an exponent with `Re μ > MARGINAL_TOL` is unstable (doubling time ln 2 / Re μ),
-//! `|Re μ| ≤ MARGINAL_TOL` marginal (the loops' integrators, the orbital roll–yaw mode), else
-//! stable. The slowest genuine divergence of the paper's loops (+9.7e-7 1/s) is 1e4 times above.
-//! Caveat: m coincident multipliers forming a Jordan block are sensitive like ε^(1/m), so their
-//! exponents are only good to ~ε^(1/m)/T (2e-12 1/s for m = 2, 7e-10 for m = 3 at T = 7225.67
-//! s). The physical model's integrator and orbital roll–yaw mode (0, ±i n0, all multipliers 1
-//! at e = 0) form such a cluster: a verdict decided by |Re μ| within a few 1e-10 of zero there
-//! (e.g. +1.06e-10 1/s at e = 0.2, i = 30° in the equatorial frame) is at the accuracy floor.
+//! Each exponent is judged against its own **marginal band** `b` (1/s): `Re μ > b` is unstable
+//! (doubling time ln 2 / Re μ), `|Re μ| ≤ b` marginal (the loops' integrators, the orbital
+//! roll–yaw mode), else stable; the analysis' verdict is the worst of its modes'. The band is
+//! the accuracy floor of that exponent:
+//! ```text
+//! b = max(MARGINAL_TOL, ε^(1/m) / T),   m = #{ j : |ln λ_j − ln λ_i| ≤ COINCIDENT_LOG }
+//! ```
+//! `MARGINAL_TOL = 1e-10` 1/s is the floor of a simple multiplier (module docs of [`super`]).
+//! But m coincident multipliers forming a Jordan block are sensitive like ε^(1/m) (a
+//! perturbation ε of M splits them by ε^(1/m) of their modulus), so their exponents are only
+//! good to ~ε^(1/m)/T: 2.1e-12 1/s for m = 2 (below the floor), 8.4e-10 for m = 3, 1.7e-8 for
+//! m = 4 at T = 7225.67 s. The physical model's integrator and orbital roll–yaw mode (0, ±i n0:
+//! all three multipliers 1 at e = 0, since n0 T = 2π) form such a cluster, and at e = 0.2 it
+//! yields exponents like +1.06e-10 1/s that are rounding, not divergence. Multipliers count as
+//! coincident within `COINCIDENT_LOG = ε^(1/4)` (1.2e-4) in ln λ (the imaginary part wrapped
+//! modulo 2π): the widest spread of a defective cluster of up to four, and far below the
+//! separation of any two distinct modes of the loops (the closest, a complex pair's conjugates
+//! at Im μ T ≥ 0.05). The slowest genuine divergence of the paper's loops (+9.7e-7 1/s) is 1e3
+//! times above the widest band a three-fold cluster gets.
 
 use super::Spectrum;
 use crate::SimError;
 use lti::Complex64;
 use serde::Serialize;
 
-/// |Re μ| at most this (1/s) is marginal (module docs).
+/// |Re μ| at most this (1/s) is marginal for a simple multiplier (module docs).
 pub const MARGINAL_TOL: f64 = 1e-10;
 
+/// Multipliers closer than this in ln λ are coincident (module docs): ε^(1/4).
+pub const COINCIDENT_LOG: f64 = 1.220_703_125e-4;
+
 /// Stable, marginal or unstable: the one verdict type ([`design::tune::evaluate::Stability`]),
-/// here classified at this module's [`MARGINAL_TOL`].
+/// here classified at each mode's marginal band.
 pub use design::tune::evaluate::Stability;
 
-/// The verdict of an exponent's real part at this module's [`MARGINAL_TOL`].
-pub fn verdict_of(re_exponent: f64) -> Stability {
-    if re_exponent > MARGINAL_TOL {
+/// The verdict of an exponent's real part within the marginal band `band_per_s`.
+pub fn verdict_of(re_exponent: f64, band_per_s: f64) -> Stability {
+    if re_exponent > band_per_s {
         Stability::Unstable
-    } else if re_exponent >= -MARGINAL_TOL {
+    } else if re_exponent >= -band_per_s {
         Stability::Marginal
     } else {
         Stability::Stable
     }
+}
+
+/// The marginal band of each of `log_multipliers` over the period `period_s` (module docs).
+pub fn marginal_bands(log_multipliers: &[Complex64], period_s: f64) -> Vec<f64> {
+    let tau = std::f64::consts::TAU;
+    log_multipliers
+        .iter()
+        .map(|li| {
+            let m = log_multipliers
+                .iter()
+                .filter(|lj| {
+                    let d = *lj - li;
+                    Complex64::new(d.re, wrap(d.im, tau)).norm() <= COINCIDENT_LOG
+                })
+                .count();
+            MARGINAL_TOL.max(f64::EPSILON.powf(1.0 / m as f64) / period_s)
+        })
+        .collect()
 }
 
 /// One Floquet multiplier, its exponent and the circular-orbit pole it continues.
@@ -55,7 +86,9 @@ pub struct FloquetMode {
     /// The pole of the circular-orbit loop this mode continues, `[re, im]`.
     #[serde(serialize_with = "lti::serde_complex::one")]
     pub circular_pole: Complex64,
-    /// The verdict of this exponent.
+    /// The marginal band of this exponent, 1/s (module docs).
+    pub marginal_band_per_s: f64,
+    /// The verdict of this exponent within its band.
     pub stability: Stability,
     /// ln 2 / Re μ when unstable, s.
     pub doubling_time_s: Option<f64>,
@@ -80,6 +113,8 @@ pub struct FloquetAnalysis {
     pub stability: Stability,
     /// The largest Re μ, 1/s.
     pub max_real_exponent: f64,
+    /// The widest marginal band among the modes, 1/s.
+    pub max_marginal_band_per_s: f64,
 }
 
 /// `x` wrapped to (−w/2, w/2].
@@ -101,6 +136,7 @@ impl FloquetAnalysis {
         let t = sp.period_s;
         let w = std::f64::consts::TAU / t;
         let principal: Vec<Complex64> = sp.log_multipliers.iter().map(|l| l / t).collect();
+        let bands = marginal_bands(&sp.log_multipliers, t);
         let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(n * n);
         for (i, mu) in principal.iter().enumerate() {
             for (j, p) in circular.iter().enumerate() {
@@ -122,16 +158,18 @@ impl FloquetAnalysis {
             .iter()
             .zip(&principal)
             .zip(&pole_of)
-            .map(|((l, mu), &j)| {
+            .zip(&bands)
+            .map(|(((l, mu), &j), &band)| {
                 let p = circular[j];
                 let im = mu.im + w * ((p.im - mu.im) / w).round();
                 let exponent = Complex64::new(mu.re, im);
-                let stability = verdict_of(mu.re);
+                let stability = verdict_of(mu.re, band);
                 FloquetMode {
                     multiplier: l.exp(),
                     ln_abs_multiplier: l.re,
                     exponent,
                     circular_pole: p,
+                    marginal_band_per_s: band,
                     stability,
                     doubling_time_s: (stability == Stability::Unstable)
                         .then(|| std::f64::consts::LN_2 / mu.re),
@@ -148,14 +186,21 @@ impl FloquetAnalysis {
             .iter()
             .map(|m| m.exponent.re)
             .fold(f64::NEG_INFINITY, f64::max);
+        let stability = modes
+            .iter()
+            .map(|m| m.stability)
+            .max_by_key(|s| s.severity())
+            .unwrap_or(Stability::Stable);
+        let max_marginal_band_per_s = bands.iter().copied().fold(MARGINAL_TOL, f64::max);
         Ok(Self {
             period_s: t,
             intervals: sp.intervals,
             step_s: sp.step_s,
             sweeps: sp.sweeps,
             fast_by_determinant: sp.fast_by_determinant,
-            stability: verdict_of(max_real_exponent),
+            stability,
             max_real_exponent,
+            max_marginal_band_per_s,
             modes,
         })
     }

@@ -52,6 +52,19 @@ use nalgebra::DMatrix;
 /// matrix is exact to ~1e-15 relative) and above the rounding floor of W = Q_0ᵀ Q_K (≈ n ε).
 pub const DECOUPLED: f64 = 1e-13;
 
+/// Largest below-boundary entry of W treated as zero when it couples two modes whose moduli
+/// differ by more than e^[`MAX_SPREAD`] per period. Such an entry perturbs the smaller
+/// multiplier at first order only through the triangular form's coupling ratios, not through
+/// the moduli's ratio (for an upper-triangular `T` the eigenvector entries of mode j are
+/// `T_cj/(T_jj − T_cc)` above it and `T_ja/(T_jj − T_aa)` to its right, both bounded when
+/// `|T_cc| ≫ |T_jj|`), so dropping it changes ln λ by about its size times the eigenvector
+/// condition. Far from normal factors stall at a floor above [`DECOUPLED`]: a re-tuned lateral
+/// loop's near-triple real pole (−1.3545, −1.3487, −1.3403 1/s, ln|λ| 61 and 42 apart per
+/// period) leaves W's coupling at 1e-10…1e-12 whatever the step, and its exponents, accepted
+/// here, equal the circular loop's poles to 1.5e-8 relative (target 1e-6;
+/// `crates/sim/tests/floquet.rs`).
+pub const DECOUPLED_SEPARATED: f64 = 1e-9;
+
 /// Largest entry of W's last row (left of the diagonal) treated as zero under the determinant
 /// rule: the factors' rounding in the unresolved fast direction, amplified by up to
 /// e^(h ρ_retained), sets that row's floor (≈ 1e-12 at h ρ_retained ≈ 9); the other
@@ -248,7 +261,7 @@ fn iterate(
         let mut q_end = DMatrix::<f64>::identity(n, n);
         refl.apply_right(q_end.as_mut_slice());
         let w = q_start.transpose() * &q_end;
-        let clusters = decoupled_clusters(&w, resolved);
+        let clusters = decoupled_clusters(&w, &ell, resolved);
         let spread = clusters
             .iter()
             .map(|c| {
@@ -315,22 +328,32 @@ fn fast_log(log_det: f64, others: &[Complex64]) -> Complex64 {
     Complex64::new(re, if negative { std::f64::consts::PI } else { 0.0 })
 }
 
-/// The finest partition of 0..n into consecutive clusters such that every entry of `w` below
-/// and left of each boundary is at most [`DECOUPLED`]; the rows from `resolved` on (the
-/// unresolved fast mode of the determinant rule) at most [`DECOUPLED_FAST`].
-fn decoupled_clusters(w: &DMatrix<f64>, resolved: usize) -> Vec<std::ops::Range<usize>> {
+/// The finest partition of 0..n into consecutive clusters such that every entry `w[a][c]` below
+/// and left of each boundary is at most [`DECOUPLED`], or at most [`DECOUPLED_SEPARATED`] when
+/// the two modes it couples are separated by more than [`MAX_SPREAD`] in ln|λ|
+/// (`ℓ_c − ℓ_a`); the rows from `resolved` on (the unresolved fast mode of the determinant rule)
+/// at most [`DECOUPLED_FAST`].
+fn decoupled_clusters(
+    w: &DMatrix<f64>,
+    ell: &[f64],
+    resolved: usize,
+) -> Vec<std::ops::Range<usize>> {
     let n = w.nrows();
     let mut out = Vec::new();
     let mut start = 0;
     for b in 1..n {
         // Boundary between b−1 and b: rows b.., columns ..b.
         let coupled = (b..n).any(|a| {
-            let limit = if a >= resolved {
-                DECOUPLED_FAST
-            } else {
-                DECOUPLED
-            };
-            (0..b).any(|c| w[(a, c)].abs() > limit)
+            (0..b).any(|c| {
+                let limit = if a >= resolved {
+                    DECOUPLED_FAST
+                } else if ell[c] - ell[a] > MAX_SPREAD {
+                    DECOUPLED_SEPARATED
+                } else {
+                    DECOUPLED
+                };
+                w[(a, c)].abs() > limit
+            })
         });
         if !coupled {
             out.push(start..b);
