@@ -13,6 +13,17 @@ mod pdf;
 use clap::Parser;
 use std::process::ExitCode;
 
+/// Whether `e` is standard output, or an output written through to a pipe, closed by its reader.
+fn reader_went_away(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.is::<output::StdoutClosed>()
+            || matches!(
+                c.downcast_ref::<sim::SimError>(),
+                Some(sim::SimError::OutputClosed { .. })
+            )
+    })
+}
+
 fn main() -> ExitCode {
     // SIGINT/SIGTERM: remove the temporaries of outputs being written (the targets are only
     // ever replaced by a rename, so they hold the old file), then exit as a shell expects
@@ -25,7 +36,7 @@ fn main() -> ExitCode {
     match commands::run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         // The reader of standard output went away (`| head`): end quietly, as Unix tools do.
-        Err(e) if e.is::<output::StdoutClosed>() => ExitCode::SUCCESS,
+        Err(e) if reader_went_away(&e) => ExitCode::SUCCESS,
         Err(e) => {
             use std::io::Write;
             // A closed standard error cannot be reported anywhere: ignore that failure.

@@ -187,3 +187,31 @@ fn an_interrupted_run_keeps_the_old_file_and_leaves_no_temporary() {
     assert_eq!(temporaries(), 0, "the temporary was removed");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `/dev/stdout` onto a pipe names a FIFO through /proc's magic link (`pipe:[…]`, no path to
+/// rename onto): it is written through, as `-` is.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_csv_onto_dev_stdout_through_a_pipe_is_written_through() {
+    let o = dualspin(&["simulate", "--orbits", "0.001", "--csv", "/dev/stdout"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.starts_with('#'), "{}", &out[..out.len().min(200)]);
+    // Header lines, the column names, then rows: 0.001 orbit at the default step.
+    assert!(out.lines().filter(|l| !l.starts_with('#')).count() > 2);
+    // Its reader going away ends the run quietly, through `/dev/stdout` as through `-`.
+    for csv in ["/dev/stdout", "-"] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_dualspin"))
+            .args(["simulate", "--orbits", "1", "--csv", csv])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = [0u8; 10];
+        child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{csv}: {err}");
+        assert!(err.is_empty(), "{csv}: {err}");
+    }
+}

@@ -62,6 +62,13 @@ pub enum SimError {
         /// The last time reached, s.
         t_s: f64,
     },
+    /// The reader of an output written through (standard output, a pipe) went away
+    /// (`… --csv - | head`): the command ends quietly, as Unix tools do.
+    #[error("{path}: closed by its reader")]
+    OutputClosed {
+        /// The output.
+        path: String,
+    },
     /// A file could not be read or written.
     #[error("{path}: {reason}")]
     Io {

@@ -19,6 +19,11 @@ use std::path::{Path, PathBuf};
 const BUFFER_BYTES: usize = 1 << 20;
 
 fn io_err(path: &Path, e: &std::io::Error) -> SimError {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        return SimError::OutputClosed {
+            path: path.display().to_string(),
+        };
+    }
     SimError::Io {
         path: path.display().to_string(),
         reason: e.to_string(),
@@ -66,6 +71,29 @@ impl OutputFile {
                 ))),
             });
         }
+        // What the path finally names, every link followed by the kernel (including the
+        // magic links of /proc: `/dev/stdout` onto a pipe is a FIFO, not a path to rename onto).
+        if let Ok(m) = std::fs::metadata(path)
+            && !m.is_file()
+        {
+            if m.is_dir() {
+                return Err(SimError::Io {
+                    path: path.display().to_string(),
+                    reason: "is a directory; give a file name".into(),
+                });
+            }
+            let file = std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .map_err(|e| io_err(path, &e))?;
+            return Ok(Self {
+                target: path.to_path_buf(),
+                sink: Some(Sink::Through(BufWriter::with_capacity(
+                    BUFFER_BYTES,
+                    Box::new(file),
+                ))),
+            });
+        }
         // Follow a symbolic link to the file it names (relative links from the link's directory).
         let mut target = path.to_path_buf();
         for _ in 0..40 {
@@ -79,27 +107,6 @@ impl OutputFile {
                 }
                 _ => break,
             }
-        }
-        if let Ok(m) = std::fs::metadata(&target)
-            && !m.is_file()
-        {
-            if m.is_dir() {
-                return Err(SimError::Io {
-                    path: target.display().to_string(),
-                    reason: "is a directory; give a file name".into(),
-                });
-            }
-            let file = std::fs::OpenOptions::new()
-                .write(true)
-                .open(&target)
-                .map_err(|e| io_err(&target, &e))?;
-            return Ok(Self {
-                target,
-                sink: Some(Sink::Through(BufWriter::with_capacity(
-                    BUFFER_BYTES,
-                    Box::new(file),
-                ))),
-            });
         }
         let name = target
             .file_name()
