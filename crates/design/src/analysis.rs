@@ -209,7 +209,10 @@ impl Loop {
             })
             .map(|(_, p)| *p)
             .collect();
-        let modes: Vec<ModeInfo> = poles.iter().copied().map(ModeInfo::of).collect();
+        let modes: Vec<ModeInfo> = poles
+            .iter()
+            .map(|&p| ModeInfo::within_band(p, tol))
+            .collect();
         let min_oscillatory_damping = modes
             .iter()
             .filter(|m| m.pole_im.abs() > 0.0)

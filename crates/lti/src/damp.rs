@@ -50,6 +50,20 @@ impl ModeInfo {
         }
     }
 
+    /// Modal data of a pole judged within the marginal band `|Re λ| ≤ tol_per_s`: inside it the
+    /// real part is rounding, not decay or growth, so the pole gets `ζ = 0` and neither a time
+    /// constant nor a doubling time (a pole at +1e-12 1/s is marginal, not "doubling every
+    /// 22 000 years").
+    pub fn within_band(pole: Complex64, tol_per_s: f64) -> Self {
+        let mut m = Self::of(pole);
+        if pole.re.abs() <= tol_per_s {
+            m.zeta = m.zeta.map(|_| 0.0);
+            m.time_constant_s = None;
+            m.time_to_double_s = None;
+        }
+        m
+    }
+
     /// Whether the pole is in the open left half plane.
     pub fn is_stable(&self) -> bool {
         self.pole_re < 0.0
@@ -111,6 +125,14 @@ mod tests {
         let u = ModeInfo::of(Complex64::new(2.0, 0.0));
         assert_eq!(u.zeta, Some(-1.0));
         assert_eq!(u.time_to_double_s, Some(std::f64::consts::LN_2 / 2.0));
+        // Within a band of 1e-10 1/s, +1e-12 is marginal: ζ = 0, no doubling time.
+        let b = ModeInfo::within_band(Complex64::new(1e-12, 8.7e-4), 1e-10);
+        assert_eq!(
+            (b.zeta, b.time_to_double_s, b.time_constant_s),
+            (Some(0.0), None, None)
+        );
+        let d = ModeInfo::within_band(Complex64::new(1e-9, 0.0), 1e-10);
+        assert!((d.time_to_double_s.unwrap() - std::f64::consts::LN_2 * 1e9).abs() < 1e-3);
         let o = ModeInfo::of(Complex64::new(0.0, 0.0));
         assert_eq!((o.wn_rad_s, o.zeta, o.time_constant_s), (0.0, None, None));
     }

@@ -424,7 +424,7 @@ pub fn evaluate(
     // reduced loop's is never wider than by more than rounding.
     let tol = closed.marginal_tol_per_s.max(movable_tol);
     let report = |p: Complex64, structural: bool| ModeReport {
-        info: ModeInfo::of(p),
+        info: ModeInfo::within_band(p, tol),
         stability: Stability::of(p, tol),
         oscillatory: p.im != 0.0,
         structural,
