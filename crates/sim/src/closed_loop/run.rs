@@ -173,7 +173,17 @@ fn invalid(what: &'static str, expected: &'static str, found: f64) -> SimError {
     SimError::InvalidArgument {
         what,
         expected,
-        found: found.to_string(),
+        found: readable(found),
+    }
+}
+
+/// `x` as written by hand: plain between 1e-4 and 1e15, else in exponent form (so that a step
+/// of 1e-300 s is not printed as three hundred zeros).
+fn readable(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&x.abs()) {
+        x.to_string()
+    } else {
+        format!("{x:e}")
     }
 }
 
@@ -196,7 +206,15 @@ pub fn sample_count(cfg: &RunConfig) -> Result<u64, SimError> {
     cfg.input.validate()?;
     let n = (cfg.duration_s / cfg.dt_s + GRID_SNAP).floor() + 1.0;
     if n > 1e12 {
-        return Err(invalid("dt_s", "at most 1e12 samples per run", cfg.dt_s));
+        return Err(SimError::InvalidArgument {
+            what: "dt_s",
+            expected: "at most 1e12 samples per run (duration / dt_s): a shorter span or a larger step",
+            found: format!(
+                "dt_s = {} s over {} s, {n:e} samples",
+                readable(cfg.dt_s),
+                readable(cfg.duration_s)
+            ),
+        });
     }
     Ok(n as u64)
 }
