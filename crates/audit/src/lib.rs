@@ -9,7 +9,9 @@
 //!   re-tuned, and flown in the paper's orbit on the linear time-varying and nonlinear models;
 //! * [`loci`]: the root loci of the paper's figure set (loci, features, closed-loop poles at
 //!   the design and best gains, the zero sweep);
-//! * [`runs`]: the orbit simulations of Section 6.
+//! * [`runs`]: the orbit simulations of Section 6;
+//! * [`system`]: Part 4, the attitude stability system: the joint despin design, its loci and
+//!   its flights in the three evaluation orbits.
 //!
 //! Conventions (ARCHITECTURE.md, physics.md §1): stability axes Z nadir, Y orbit normal,
 //! states x = [p q r φ θ ψ (δΩ)], input δe (V); a loop `δe = δe_ref ∓ C(s)·y` (negative or
@@ -38,6 +40,7 @@ pub mod published;
 pub mod responses;
 pub mod runs;
 pub mod summary;
+pub mod system;
 pub mod verdict;
 
 pub use claim::Claim;

@@ -1,5 +1,6 @@
 //! Assembling the whole report: Part 1 (reproduction and claims), Part 2 (audit), Part 3
-//! (corrected design), with a progress callback per step.
+//! (corrected design), the Floquet charts, Part 4 (the attitude stability system), with a
+//! progress callback per step.
 
 use super::catalog::{FigureKind, PAPER_FIGURES};
 use super::claims::claims_table;
@@ -13,6 +14,7 @@ use ::audit::loci::PaperLoci;
 use ::audit::published::PublishedAudit;
 use ::audit::runs::SimulationRuns;
 use ::audit::summary::Summary;
+use ::audit::system::SystemAudit;
 use ::audit::{AuditOptions, Claim};
 use scenario::Scenario;
 
@@ -40,7 +42,7 @@ impl ReportOptions {
 }
 
 /// The steps of [`build_report`], for a progress bar.
-pub const STEPS: [&str; 7] = [
+pub const STEPS: [&str; 8] = [
     "analysing the models and loops",
     "open-loop responses",
     "root loci",
@@ -48,6 +50,7 @@ pub const STEPS: [&str; 7] = [
     "orbit simulations",
     "claims and audit",
     "corrected design",
+    "attitude stability system",
 ];
 
 /// A merged Monte Carlo campaign for the report's Monte Carlo section (`dualspin report
@@ -114,6 +117,8 @@ pub fn build_report_with(
     let corrected_design = CorrectedDesign::of(sc, &options.audit())?;
     let (corrected, corrected_integrators) =
         corrected::corrected_section(sc, &analysis, &corrected_design)?;
+    tick(progress);
+    let system = SystemAudit::of(sc, options.quick)?;
     progress(total, total, "done");
 
     let summary = Summary::of(&claims, &published, &corrected_design)?;
@@ -133,6 +138,9 @@ pub fn build_report_with(
         &tuned_charts,
         &claims,
     )?);
+    sections.extend(super::system::system_sections(
+        sc, &system, &published, &summary,
+    )?);
     if let Some(c) = campaign {
         sections.push(super::montecarlo::section(c.table, c.summary)?);
     }
@@ -142,6 +150,11 @@ pub fn build_report_with(
     )];
     integrators.extend(sims.integrators);
     integrators.extend(corrected_integrators);
+    integrators.push(format!(
+        "attitude stability system (Part 4): nonlinear model, RK4 at {} s, {} of each orbit",
+        sc.system.evaluation.step_s,
+        super::system::span_text(system.span)
+    ));
     Ok(Document {
         title: "dualspin report: Muliadi, Jenie & Budiyono's prolate dual-spin attitude design, reproduced, audited and corrected".into(),
         header: header::header(sc, options.quick, &integrators),

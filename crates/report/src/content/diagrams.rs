@@ -11,7 +11,13 @@ use crate::figures::{BlockDiagram, Edge, Node, NodeKind};
 use design::Loop;
 use lti::FeedbackSign;
 
-fn node(id: &str, kind: NodeKind, lines: &[&str], centre: [f64; 2], size: [f64; 2]) -> Node {
+pub(crate) fn node(
+    id: &str,
+    kind: NodeKind,
+    lines: &[&str],
+    centre: [f64; 2],
+    size: [f64; 2],
+) -> Node {
     Node {
         id: id.into(),
         kind,
@@ -21,7 +27,7 @@ fn node(id: &str, kind: NodeKind, lines: &[&str], centre: [f64; 2], size: [f64; 
     }
 }
 
-fn edge(from: &str, to: &str, via: &[[f64; 2]], label: &str, sign: &str) -> Edge {
+pub(crate) fn edge(from: &str, to: &str, via: &[[f64; 2]], label: &str, sign: &str) -> Edge {
     Edge {
         from: from.into(),
         to: to.into(),
@@ -87,7 +93,7 @@ pub fn compensator_text(l: &Loop) -> String {
 /// Width of both diagrams, diagram units: one em of [`TEXT_PT`] text is then 0.5 units
 /// (`TEXT_PT·W/(72·COLUMN_WIDTH_IN)`, [`BlockDiagram::font_px`]), and the layouts below are
 /// written in those half units.
-const WIDTH: f64 = 0.5 * 72.0 * COLUMN_WIDTH_IN / TEXT_PT;
+pub(crate) const WIDTH: f64 = 0.5 * 72.0 * COLUMN_WIDTH_IN / TEXT_PT;
 /// One em of block text, diagram units.
 const EM: f64 = 0.5;
 
@@ -105,7 +111,7 @@ fn block_width(lines: &[String]) -> f64 {
 }
 
 /// A block holding `lines`, just large enough for them.
-fn block(id: &str, lines: Vec<String>, centre: [f64; 2]) -> Node {
+pub(crate) fn block(id: &str, lines: Vec<String>, centre: [f64; 2]) -> Node {
     Node {
         id: id.into(),
         kind: NodeKind::Block,

@@ -19,4 +19,7 @@ pub mod rlocus_set;
 pub mod runs_view;
 pub mod simulation;
 pub mod summary;
+pub mod system;
+pub mod system_diagram;
+pub mod system_figures;
 pub mod tuned;
