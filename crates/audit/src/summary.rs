@@ -6,7 +6,9 @@
 //! * [`PublishedSummary`] (Part 2): the findings on the printed model, every unstable mode the
 //!   published designs leave, and the three loops sharing δe;
 //! * [`CorrectedSummary`] (Part 3): what the re-tuned loops on the consistent model achieve, and
-//!   their pointing in the paper's orbit against the budget, with the trend of each angle.
+//!   their pointing in the paper's orbit against the budget, with the trend of each angle;
+//! * [`SystemSummary`] (Part 4): whether the attitude stability system's despin design meets
+//!   its requirements, and its fault-free pointing in each orbit against the budget.
 
 use crate::corrected::CorrectedDesign;
 use crate::published::PublishedAudit;
@@ -206,6 +208,58 @@ impl CorrectedSummary {
             flight_s: c.flights.duration_s,
             loops,
         })
+    }
+}
+
+/// One orbit's fault-free flight of the attitude stability system in brief.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SystemOrbit {
+    /// The orbit.
+    pub orbit: scenario::OrbitPreset,
+    /// Max |roll| (N–S) after the transient, deg.
+    pub ns_deg: f64,
+    /// Max |pitch| (E–W) after the transient, deg.
+    pub ew_deg: f64,
+    /// Both within the budget and no divergence.
+    pub within_budget: bool,
+}
+
+/// Part 4 in brief.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SystemSummary {
+    /// Whether the despin design meets every requirement.
+    pub meets_requirements: bool,
+    /// Nutation 2 % time of the linear design, s.
+    pub nutation_settling_2pct_s: f64,
+    /// The slowest motor-reachable decay rate, 1/s.
+    pub slowest_reachable_decay_per_s: f64,
+    /// The span of each flight.
+    pub span_s: Option<f64>,
+    /// One per orbit, fault-free.
+    pub orbits: Vec<SystemOrbit>,
+}
+
+impl SystemSummary {
+    /// The summary of Part 4.
+    pub fn of(a: &crate::system::SystemAudit) -> Self {
+        let d = &a.design;
+        Self {
+            meets_requirements: d.meets_requirements(),
+            nutation_settling_2pct_s: d.nutation_settling_2pct_s,
+            slowest_reachable_decay_per_s: d.slowest_reachable_decay_per_s,
+            span_s: a.flights.first().map(|f| f.result.duration_s),
+            orbits: a
+                .flights
+                .iter()
+                .filter(|f| f.fault == scenario::Fault::None)
+                .map(|f| SystemOrbit {
+                    orbit: f.orbit,
+                    ns_deg: f.result.pointing.ns_after_transient_max_abs_deg,
+                    ew_deg: f.result.pointing.ew_after_transient_max_abs_deg,
+                    within_budget: f.result.pointing.within_budget_after_transient,
+                })
+                .collect(),
+        }
     }
 }
 

@@ -264,7 +264,7 @@ fn the_loci_mark_the_joint_designs_closed_loop_poles() {
 fn the_text_states_the_span_and_the_paper_orbits_perigee_inside_the_atmosphere() {
     let text = part4_text();
     assert!(
-        text.contains(&format!("{} s of each orbit", num(QUICK_SPAN_S))),
+        text.contains(&format!("{QUICK_SPAN_S} s of each orbit")),
         "{text}"
     );
     let t: f64 = 7225.67;
@@ -289,10 +289,10 @@ fn the_text_states_the_span_and_the_paper_orbits_perigee_inside_the_atmosphere()
         .nth(1)
         .and_then(|s| s.split(" 1/s").next())
         .expect("the rightmost pole");
-    let (re, im) = pole.split_once(['+', '−']).expect("a complex pole");
+    let (re, im) = pole.split_once('±').expect("a complex pair");
     let re: f64 = re.parse().unwrap();
     let im: f64 = im.trim_end_matches('j').parse().unwrap();
-    // 1 %: the issue prints two decimals.
+    // The issue prints two decimals (rounding ±0.005); 0.01 and 0.03 are about 1 % of each.
     assert!(
         (re - 0.76).abs() < 0.01 && (im - 2.51).abs() < 0.03,
         "{pole}"

@@ -6,7 +6,7 @@
 use super::fmt::{complex, duration, num, zeta};
 use crate::document::{LinkedItem, Section};
 use audit::Verdict;
-use audit::summary::{ClaimsSummary, CorrectedSummary, PublishedSummary, Summary};
+use audit::summary::{ClaimsSummary, CorrectedSummary, PublishedSummary, Summary, SystemSummary};
 use sim::trend::BudgetTrend;
 
 /// The anchor of the claims table's section.
@@ -15,6 +15,8 @@ pub const CLAIMS_SECTION: &str = "part-1-claims";
 pub const AUDIT_SECTION: &str = "part-2";
 /// The anchor of Part 3.
 pub const CORRECTED_SECTION: &str = "part-3";
+/// The anchor of Part 4.
+pub const SYSTEM_SECTION: &str = "part-4";
 
 fn item(lead: &str, text: String, target: &str, link_text: &str) -> LinkedItem {
     LinkedItem {
@@ -156,6 +158,40 @@ pub fn published_items(p: &PublishedSummary) -> Vec<LinkedItem> {
         "Part 2",
     ));
     out
+}
+
+/// Part 4's item: the attitude stability system's requirements and pointing in each orbit.
+pub fn system_item(s: &SystemSummary) -> LinkedItem {
+    let orbits: Vec<String> = s
+        .orbits
+        .iter()
+        .map(|o| {
+            format!(
+                "{}: N–S {}°, E–W {}° ({})",
+                o.orbit,
+                num(o.ns_deg),
+                num(o.ew_deg),
+                if o.within_budget { "within" } else { "outside" }
+            )
+        })
+        .collect();
+    item(
+        "The attitude stability system:",
+        format!(
+            "one despin-motor controller (pitch lead and DANDE, designed jointly on root loci) {} (nutation 2 % time {}, slowest motor-reachable decay {} 1/s), thrusters hold the spin axis and take over nutation when DANDE fails; on the nonlinear model over {} of each orbit, after the transient: {}.",
+            if s.meets_requirements {
+                "meets every requirement"
+            } else {
+                "misses a requirement"
+            },
+            duration(s.nutation_settling_2pct_s),
+            num(s.slowest_reachable_decay_per_s),
+            s.span_s.map_or("-".into(), duration),
+            orbits.join("; ")
+        ),
+        SYSTEM_SECTION,
+        "Part 4",
+    )
 }
 
 /// Part 3's items: one per re-tuned loop, with its pointing against the budget.

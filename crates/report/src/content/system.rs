@@ -16,8 +16,7 @@ use design::system::DespinDesign;
 use scenario::{Fault, OrbitPreset, Scenario};
 use sim::Span;
 
-/// The anchor of Part 4.
-pub const SYSTEM_SECTION: &str = "part-4";
+pub use super::summary::SYSTEM_SECTION;
 
 /// The anchor of the budget and propellant table.
 pub const BUDGET_TABLE: &str = "system-budget";
@@ -29,21 +28,41 @@ fn strings<const N: usize>(v: [&str; N]) -> Vec<String> {
 /// A span in words.
 pub fn span_text(span: Span) -> String {
     match span {
-        Span::Orbits(n) => format!("{} orbit{}", num(n), if n == 1.0 { "" } else { "s" }),
-        Span::Seconds(s) => format!("{} s", num(s)),
+        Span::Orbits(n) => format!("{n} orbit{}", if n == 1.0 { "" } else { "s" }),
+        Span::Seconds(s) => format!("{s} s"),
+    }
+}
+
+/// A real part as the modes table writes it: `≈ 0` when within the eigenvalue rounding floor
+/// `floor` of the joint closed loop (`lti::StateSpace::pole_noise_floor`), else [`num`].
+fn re_text(re: f64, floor: f64) -> String {
+    if re.abs() <= floor {
+        "≈ 0".into()
+    } else {
+        num(re)
+    }
+}
+
+/// The symbol of a sensed state.
+fn symbol(name: &str) -> &str {
+    match name {
+        "theta" => "θ",
+        "phi" => "φ",
+        "psi" => "ψ",
+        other => other,
     }
 }
 
 /// The fault as the table writes it.
 fn fault_text(sc: &Scenario, fault: Fault) -> String {
-    let at = num(sc.system.faults.at_s);
+    let at = sc.system.faults.at_s;
     match fault {
         Fault::None => "none".into(),
         Fault::DandeFails => format!("DANDE fails at {at} s"),
         Fault::MotorStuck => format!("motor stuck at {at} s"),
         Fault::MotorSaturated => format!(
             "drive saturates at {} V from {at} s",
-            num(sc.system.faults.saturated_limit_v)
+            sc.system.faults.saturated_limit_v
         ),
     }
 }
@@ -85,9 +104,9 @@ pub fn budget_table(sc: &Scenario, a: &SystemAudit) -> Table {
     Table {
         id: BUDGET_TABLE.into(),
         caption: format!(
-            "The attitude system on the nonlinear model, {} of each orbit: pointing after the {} s transient against the {POINTING_BUDGET_DEG}° budget, nutation, voltage and thrusters",
+            "The attitude system on the nonlinear model, {} of each orbit: pointing after the {} s transient against the {POINTING_BUDGET_DEG}° budget, nutation, voltage and thrusters (impulse per day over the span flown, the start's manoeuvre included)",
             span_text(a.span),
-            num(sc.system.evaluation.transient_s)
+            sc.system.evaluation.transient_s
         ),
         header: strings([
             "orbit",
@@ -107,7 +126,7 @@ pub fn budget_table(sc: &Scenario, a: &SystemAudit) -> Table {
 }
 
 /// The design's parameters, modes, margins and requirement checks.
-fn design_tables(d: &DespinDesign) -> [Table; 3] {
+fn design_tables(d: &DespinDesign, floor: f64) -> [Table; 3] {
     let modes = d
         .modes
         .iter()
@@ -115,11 +134,11 @@ fn design_tables(d: &DespinDesign) -> [Table; 3] {
         .map(|m| {
             vec![
                 if m.pole.im > 0.0 {
-                    format!("{}±{}j", num(m.pole.re), num(m.pole.im))
+                    format!("{}±{}j", re_text(m.pole.re, floor), num(m.pole.im))
                 } else {
-                    complex(m.pole)
+                    re_text(m.pole.re, floor)
                 },
-                num(m.decay_per_s),
+                re_text(m.decay_per_s, floor),
                 num(m.reach),
                 if m.motor_reachable { "yes" } else { "no" }.into(),
                 m.kind.to_string(),
@@ -161,7 +180,7 @@ fn design_tables(d: &DespinDesign) -> [Table; 3] {
     [
         Table {
             id: "system-modes".into(),
-            caption: "Closed-loop modes of the joint despin design on the consistent model (reach: PBH σ from δe_ref relative to the largest)".into(),
+            caption: format!("Closed-loop modes of the joint despin design on the consistent model (reach: PBH σ from δe_ref relative to the largest; ≈ 0: within the eigenvalue rounding floor {} 1/s)", num(floor)),
             header: strings(["pole (1/s)", "decay (1/s)", "reach", "motor-reachable", "mode"]),
             rows: modes,
         },
@@ -210,7 +229,7 @@ pub fn comparison_table(
             let c = corrected.loops.iter().find(|l| l.name == s.loop_name);
             vec![
                 format!("paper's {} loop", s.loop_name),
-                format!("{} → δe", s.sensed.name()),
+                format!("{} → δe", symbol(s.sensed.name())),
                 if s.with_sign_used.stable {
                     "stable"
                 } else {
@@ -240,7 +259,7 @@ pub fn comparison_table(
             format!(
                 "{} (rightmost pole {} 1/s, {})",
                 if z.re > 0.0 { "NOT stable" } else { "stable" },
-                complex(z),
+                super::fmt::poles(&[lti::Complex64::new(z.re, z.im.abs())]),
                 sh.model
             ),
             "-".into(),
@@ -294,7 +313,7 @@ pub fn comparison_table(
 fn pulses_text(f: &SystemFlight) -> String {
     let t = &f.result.thrusters;
     format!(
-        "{} pulses, {} N·s, {} g",
+        "thruster pulses: {}, {} N·s, {} g",
         t.pulses,
         num(t.impulse_n_s),
         num(1e3 * t.propellant_kg)
@@ -313,7 +332,7 @@ pub fn system_sections(
     let mut s = Section::new(2, SYSTEM_SECTION, "Part 4 — The attitude stability system");
     s.paragraph(format!(
         "What the paper set out to build: one despin-motor controller (pitch pointing and DANDE on the one actuator δe) designed jointly on the consistent model, and thrusters for what the motor cannot do. The motor's torque is internal and cannot change the total angular momentum H: the direction of the spin axis (N–S) is the thrusters' (spin-axis precession when the N–S error leaves {}°, ANC when DANDE is off); pitch (E–W) is the motor's. Sensors assumed: platform pitch θ and roll φ from the despun platform's Earth sensor, the nutation signal as the platform's transverse rate r (the DANDE accelerometer idealised, as the paper idealises its sensors), the direction of H from attitude determination. Details: docs/attitude-system.md; commands: dualspin design --system, dualspin simulate --system --orbit paper|e02|molniya --fault none|dande_fails|motor_stuck|motor_saturated.",
-        num(spec.spin_axis.deadband_deg)
+        spec.spin_axis.deadband_deg
     ));
     let diagram = super::system_diagram::system_diagram(d, spec)?;
     s.figure(Figure {
@@ -322,10 +341,10 @@ pub fn system_sections(
         caption: "The attitude stability system: the despin motor driven by the pitch lead on θ and DANDE on r through a voltage-limited drive; the thrusters fired by ANC and the spin-axis control.".into(),
         note: format!(
             "δe = −C_θ(s)·θ − C_n(s)·r (negative feedback on both), DANDE's share clipped to ±{} of the voltage room about e0; the thrusters' minimum on-time {} ms in quanta of {} ms, Isp {} s.",
-            num(sim::system::DANDE_SHARE),
-            num(1e3 * spec.thrusters.min_on_time_s),
-            num(1e3 * spec.thrusters.quantum_s),
-            num(spec.thrusters.isp_s)
+            sim::system::DANDE_SHARE,
+            1e3 * spec.thrusters.min_on_time_s,
+            1e3 * spec.thrusters.quantum_s,
+            spec.thrusters.isp_s
         ),
         svg: diagram.to_svg()?,
         data: vec![DataFile {
@@ -335,6 +354,13 @@ pub fn system_sections(
         }],
     });
 
+    let floor = d
+        .closed_loop()
+        .map_err(|e| ReportError::BadFigureData {
+            figure: "system-modes".into(),
+            problem: e.to_string(),
+        })?
+        .pole_noise_floor();
     let mut design = Section::new(
         3,
         "part-4-design",
@@ -342,8 +368,8 @@ pub fn system_sections(
     );
     design.paragraph(format!(
         "Designed on the consistent 7-state model in the scenario's circular orbit. Step 1, the pitch loop on the open plant: a lead with its phase peak at the crossover ω_c = {} rad/s (ratio {}), z = {}, p = {} rad/s, K_θ = {} V/rad. With the pitch loop alone the nutation pair sits at {} 1/s. Step 2, the DANDE loop on that plant: a band-pass at its nutation frequency ω_n = {} rad/s (ζ_f = {}, zero DC gain, so DANDE does not fight the orbit-rate motion), its gain K_n = {} V/rad the smallest on the locus at which nutation decays at {} 1/s{}. Nutation decay {} 1/s (2 % time {} s); slowest motor-reachable decay {} 1/s; the modes the motor cannot reach (the direction of H, the axial momentum) have Re λ ≤ {} 1/s and are the thrusters' job.",
-        num(d.spec.pitch_crossover_rad_s),
-        num(d.spec.pitch_lead_ratio),
+        d.spec.pitch_crossover_rad_s,
+        d.spec.pitch_lead_ratio,
         num(d.pitch_zero_rad_s),
         num(d.pitch_pole_rad_s),
         num(d.pitch_gain_v_per_rad),
@@ -354,19 +380,19 @@ pub fn system_sections(
             .collect::<Vec<_>>()
             .join(", "),
         num(d.nutation_rad_s),
-        num(d.spec.dande_filter_damping),
+        d.spec.dande_filter_damping,
         num(d.dande_gain),
-        num(d.spec.nutation_decay_target_per_s),
+        d.spec.nutation_decay_target_per_s,
         if d.nutation_target_reached { "" } else { " (beyond the locus: its best gain)" },
         num(d.nutation_decay_per_s),
         num(d.nutation_settling_2pct_s),
         num(d.slowest_reachable_decay_per_s),
-        num(d.unreachable_max_re_per_s)
+        re_text(d.unreachable_max_re_per_s, floor)
     ));
     for f in locus_figures(a, 2)? {
         design.figure(f);
     }
-    for t in design_tables(d) {
+    for t in design_tables(d, floor) {
         design.table(t);
     }
 
@@ -376,14 +402,14 @@ pub fn system_sections(
         .map(|f| f.result.perigee_altitude_km);
     flights.paragraph(format!(
         "On the nonlinear model (quaternion platform–rotor equations, exact gravity gradient, Kepler orbit; RK4 at {} s), LVLH stability frame, from {}° of roll and pitch error and {}° of nutation, in the three orbits: the paper's (period {} s, e = 0.2, i = 30°; its perigee altitude is {} km, inside the atmosphere: not a physical orbit), e02 (e = 0.2 with the perigee above 500 km) and Molniya (e = 0.74, i = 63.4°, the orbit the paper's motivation, coverage of southern latitudes, points to). Span flown here: {} of each orbit{}; the 30-orbit evaluation of the scenario's [system.evaluation] orbits = {} is dualspin simulate --system --orbit O --fault F (docs/attitude-system.md §4), too long for a report.",
-        num(spec.evaluation.step_s),
-        num(spec.evaluation.initial_pointing_deg),
-        num(spec.evaluation.initial_nutation_deg),
-        num(model::paper::ORBIT_PERIOD_S),
+        spec.evaluation.step_s,
+        spec.evaluation.initial_pointing_deg,
+        spec.evaluation.initial_nutation_deg,
+        model::paper::ORBIT_PERIOD_S,
         paper_orbit.map_or("-".into(), num),
         span_text(a.span),
-        if matches!(a.span, Span::Seconds(_)) { " (quick report)" } else { "" },
-        num(spec.evaluation.orbits)
+        if matches!(a.span, Span::Seconds(s) if s == audit::system::QUICK_SPAN_S) { " (quick report)" } else { "" },
+        spec.evaluation.orbits
     ));
     for f in pointing_figures(a, 4)? {
         flights.figure(f);
@@ -412,12 +438,21 @@ pub fn system_sections(
         .iter()
         .filter_map(|o| a.flight(*o, Fault::MotorStuck))
         .map(|f| match f.result.diverged_at_s {
-            Some(t) => format!("{} diverges at {}", f.orbit, duration(t)),
-            None => format!("{} does not diverge", f.orbit),
+            Some(t) => format!(
+                "{}: E–W beyond {}° at {}",
+                f.orbit,
+                sim::system::DIVERGED_DEG,
+                duration(t)
+            ),
+            None => format!(
+                "{}: E–W {}° by the end of the span, not yet diverged",
+                f.orbit,
+                num(f.result.pointing.ew_after_transient_max_abs_deg)
+            ),
         })
         .collect();
     flights.paragraph(format!(
-        "The DANDE failure: {}. With DANDE failed from the start and no manoeuvre running, ANC's pulses alone bring the nutation to {}° (Figure S7). A stuck motor loses E–W: the platform no longer follows the orbit's frame rate, which the thrusters cannot replace ({}).",
+        "The DANDE failure: {}. With DANDE failed from the start and no manoeuvre running, ANC's pulses alone bring the nutation to {}° (Figure S7). A stuck motor: the platform no longer follows the orbit's frame rate, which the thrusters cannot replace; {}.",
         faults.join("; "),
         num(a.anc.result.nutation.after_transient_max_deg),
         stuck.join(", ")

@@ -56,12 +56,14 @@ fn locus(
         window,
     };
     let fig = locus_figure(&studied.locus, &view)?;
-    let rightmost = point.rightmost();
+    let fast = point.fast_modes();
     let note = format!(
-        "The half k {} 0 of the locus, the closed-loop poles at the design gain {symbol} = {} marked; the rightmost of them at {} 1/s.",
+        "The half k {} 0 of the locus, the closed-loop poles at the design gain {symbol} = {} marked; its fast poles (|s| > {} rad/s): {} (smallest ζ {}).",
         if k < 0.0 { "<" } else { ">" },
         num(k),
-        num(rightmost.re)
+        audit::loci::FAST_WN_RAD_S,
+        super::fmt::poles(&fast.poles),
+        super::fmt::zeta(Some(fast.smallest_zeta))
     );
     let data = serde_json::json!({
         "convention": "1 + k C0(s) G(s) = 0, G = y/δe; negative feedback sits at k = K",
@@ -241,7 +243,7 @@ pub fn pointing_figures(a: &SystemAudit, first: usize) -> Result<Vec<Figure>, Re
                 num(r.perigee_altitude_km)
             ),
             format!(
-                "{} s ({} orbits) at the RK4 step, drawn every {} s; maxima measured at every step: after the {} s transient N–S {}°, E–W {}°; nutation after it at most {}°; peak armature voltage {} V; {} thruster pulses ({} manoeuvres).",
+                "{} s ({} orbits) at the RK4 step, drawn every {} s; maxima measured at every step: after the {} s transient N–S {}°, E–W {}°; nutation after it at most {}°; peak armature voltage {} V; thruster pulses: {}, precession manoeuvres: {}.",
                 num(r.duration_s),
                 num(r.orbits),
                 num(sample_step(f)),
@@ -314,7 +316,7 @@ pub fn nutation_figure(a: &SystemAudit, label: String) -> Result<Figure, ReportE
         label,
         "The nutation angle |h_n|/|H| from the evaluation's initial nutation: damped by DANDE through the despin motor in each orbit, and by ANC's thruster pulses alone when DANDE has failed (paper orbit, no initial pointing error, so no precession manoeuvre does ANC's work).".into(),
         format!(
-            "Sampled every {} s; the three orbits' DANDE curves differ by at most {}° and overlap. DANDE's 2 % time (from the nonlinear flight): {}. ANC: {} pulses ({} N·s) in {} s; nutation after {} s at most {}° (threshold {}°).",
+            "Sampled every {} s; the three orbits' DANDE curves differ by at most {}° and overlap. DANDE's 2 % time (from the nonlinear flight): {}. ANC pulses: {} ({} N·s) in {} s; nutation after {} s at most {}° (threshold {}°).",
             num(sample_step(anc)),
             num(spread(a, |x| x.nutation_deg)),
             settling.join(", "),
