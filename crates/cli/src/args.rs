@@ -50,7 +50,8 @@ pub enum Command {
         json: bool,
     },
     /// The whole report: the paper's figures reproduced and its claims checked, the model
-    /// audited, a corrected design; DIR/index.html (self-contained), DIR/report.md and the data.
+    /// audited, a corrected design, the attitude stability system flown in three orbits;
+    /// DIR/index.html (self-contained), DIR/report.md and the data.
     Report(ReportArgs),
     /// Root locus of one loop (features as a table or JSON, the locus as SVG), or the paper's
     /// whole root-locus figure set with --all.

@@ -268,7 +268,7 @@ fn the_text_states_the_span_and_the_paper_orbits_perigee_inside_the_atmosphere()
         "{text}"
     );
     let t: f64 = 7225.67;
-    let a = (398_600.4418 * t * t / (4.0 * std::f64::consts::PI.powi(2))).cbrt();
+    let a = (398_600.441_8 * t * t / (4.0 * std::f64::consts::PI.powi(2))).cbrt();
     let perigee_km = a * 0.8 - 6378.137;
     assert!((perigee_km - 84.4).abs() < 0.1, "{perigee_km}");
     assert!(
