@@ -272,7 +272,10 @@ fn the_text_states_the_span_and_the_paper_orbits_perigee_inside_the_atmosphere()
     let perigee_km = a * 0.8 - 6378.137;
     assert!((perigee_km - 84.4).abs() < 0.1, "{perigee_km}");
     assert!(
-        text.contains(&format!("{} km, inside the atmosphere", num(perigee_km))),
+        text.contains(&format!(
+            "perigee altitude {} km, below the 100 km Kármán line: inside the atmosphere",
+            num(perigee_km)
+        )),
         "{text}"
     );
     // The comparison: the paper's three loops on one δe are unstable (Part 2; issue 11:

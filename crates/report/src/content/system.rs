@@ -9,6 +9,7 @@ use super::simulation::POINTING_BUDGET_DEG;
 use super::system_figures::{locus_figures, nutation_figure, pointing_figures, voltage_figure};
 use crate::ReportError;
 use crate::document::{DataFile, Figure, Section, Table};
+use crate::figures::ticks::tick_label;
 use audit::published::PublishedAudit;
 use audit::summary::{CorrectedSummary, Summary};
 use audit::system::{SystemAudit, SystemFlight};
@@ -17,6 +18,11 @@ use scenario::{Fault, OrbitPreset, Scenario};
 use sim::Span;
 
 pub use super::summary::SYSTEM_SECTION;
+
+/// Altitude below which an orbit is inside the atmosphere, km: the Kármán line (FAI), where
+/// aerodynamic lift would need orbital speed; drag decays an orbit long before (issue 11: the
+/// paper's perigee at 84 km).
+pub const KARMAN_LINE_KM: f64 = 100.0;
 
 /// The anchor of the budget and propellant table.
 pub const BUDGET_TABLE: &str = "system-budget";
@@ -397,18 +403,39 @@ pub fn system_sections(
     }
 
     let mut flights = Section::new(3, "part-4-flights", "Flights in the three orbits");
-    let paper_orbit = a
-        .flight(OrbitPreset::Paper, Fault::None)
-        .map(|f| f.result.perigee_altitude_km);
+    let orbits: Vec<String> = OrbitPreset::ALL
+        .iter()
+        .filter_map(|o| {
+            let f = a.flight(*o, Fault::None)?;
+            let orbit = o.orbit().ok()?;
+            let r = &f.result;
+            let h = r.perigee_altitude_km;
+            Some(format!(
+                "{o} (period {} s, e = {}, i = {}°, perigee altitude {} km{})",
+                num(r.period_s),
+                tick_label(orbit.eccentricity()),
+                tick_label(orbit.inclination_rad().to_degrees()),
+                num(h),
+                if h < KARMAN_LINE_KM {
+                    format!(", below the {KARMAN_LINE_KM} km Kármán line: inside the atmosphere, not a physical orbit")
+                } else {
+                    String::new()
+                }
+            ))
+        })
+        .collect();
     flights.paragraph(format!(
-        "On the nonlinear model (quaternion platform–rotor equations, exact gravity gradient, Kepler orbit; RK4 at {} s), LVLH stability frame, from {}° of roll and pitch error and {}° of nutation, in the three orbits: the paper's (period {} s, e = 0.2, i = 30°; its perigee altitude is {} km, inside the atmosphere: not a physical orbit), e02 (e = 0.2 with the perigee above 500 km) and Molniya (e = 0.74, i = 63.4°, the orbit the paper's motivation, coverage of southern latitudes, points to). Span flown here: {} of each orbit{}; the 30-orbit evaluation of the scenario's [system.evaluation] orbits = {} is dualspin simulate --system --orbit O --fault F (docs/attitude-system.md §4), too long for a report.",
+        "On the nonlinear model (quaternion platform–rotor equations, exact gravity gradient, Kepler orbit; RK4 at {} s), LVLH stability frame, from {}° of roll and pitch error and {}° of nutation, in three orbits: {}. The paper's is the one its Section 6 flies; e02 has the same eccentricity with a physical perigee; Molniya is the orbit the paper's motivation (coverage of southern latitudes) points to. Span flown here: {} of each orbit{}; the {}-orbit evaluation of the scenario's [system.evaluation] orbits is dualspin simulate --system --orbit O --fault F (docs/attitude-system.md §4), too long for a report.",
         spec.evaluation.step_s,
         spec.evaluation.initial_pointing_deg,
         spec.evaluation.initial_nutation_deg,
-        model::paper::ORBIT_PERIOD_S,
-        paper_orbit.map_or("-".into(), num),
+        orbits.join("; "),
         span_text(a.span),
-        if matches!(a.span, Span::Seconds(s) if s == audit::system::QUICK_SPAN_S) { " (quick report)" } else { "" },
+        if matches!(a.span, Span::Seconds(s) if s == audit::system::QUICK_SPAN_S) {
+            " (quick report)"
+        } else {
+            ""
+        },
         spec.evaluation.orbits
     ));
     for f in pointing_figures(a, 4)? {
