@@ -236,12 +236,16 @@ pub fn comparison_table(
             vec![
                 format!("paper's {} loop", s.loop_name),
                 format!("{} → δe", symbol(s.sensed.name())),
-                if s.with_sign_used.stable {
-                    "stable"
-                } else {
-                    "NOT stable"
-                }
-                .into(),
+                format!(
+                    "{} ({}, {} feedback)",
+                    if s.with_sign_used.stable {
+                        "stable"
+                    } else {
+                        "NOT stable"
+                    },
+                    s.model,
+                    s.used.name()
+                ),
                 c.map_or("-".into(), |c| c.paper_verdict.to_string()),
                 c.map_or("-".into(), |c| {
                     format!(
@@ -308,7 +312,7 @@ pub fn comparison_table(
         header: strings([
             "design",
             "senses → drives",
-            "on the paper's model (Eq. 6, its sign)",
+            "as printed (the paper's model and sign)",
             "on the consistent model",
             "re-tuned (Part 3) / designed (Part 4): pointing",
         ]),
