@@ -13,6 +13,6 @@ mkdir -p "$out"
 cargo run --quiet -p dualspin-cli -- report --quick --pdf --out "$out/report"
 python3 tests/browser/check.py "$out/report/index.html" \
     --screenshot "${1:-$out/report.png}" --min-figures 41
-# 47 figures and about 20 tables, none cut: at least a page per four figures, and far fewer
+# 56 figures (with Part 4) and about 20 tables, none cut: at least a page per four figures, and far fewer
 # pages than three per figure.
 python3 tests/browser/check_pdf.py "$out/report/report.pdf" --min-pages 12 --max-pages 150
