@@ -192,18 +192,9 @@ fn fly(
     fault: Fault,
     span: Span,
 ) -> Result<SystemFlight, AuditError> {
-    let result = study(sc, design, orbit, fault, span)?.run();
-    // The vehicle of the flight, as `sim::Study::system` builds it: the scenario's parameters
-    // in a circular orbit of the flight's period.
-    let what = || format!("the vehicle in the {orbit} orbit");
-    let params = sc
-        .spacecraft
-        .physical
-        .with_orbit_period_s(result.period_s)
-        .map_err(AuditError::model(what()))?;
-    let e0_v = model::nonlinear::NonlinearModel::from_params(&params)
-        .map_err(AuditError::model(what()))?
-        .nominal_voltage_v();
+    let study = study(sc, design, orbit, fault, span)?;
+    let e0_v = study.model().nominal_voltage_v();
+    let result = study.run();
     Ok(SystemFlight {
         orbit,
         fault,

@@ -206,6 +206,11 @@ impl SystemStudy {
     pub fn design(&self) -> &DespinDesign {
         &self.design
     }
+    /// The vehicle flown: the scenario's in a circular orbit of the flight's period (its
+    /// stationary armature voltage e0 is `nominal_voltage_v()`).
+    pub fn model(&self) -> &NonlinearModel {
+        &self.model
+    }
     /// The `[system]` settings in force.
     pub fn spec(&self) -> &SystemSpec {
         &self.spec
