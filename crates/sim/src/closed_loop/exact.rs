@@ -135,7 +135,8 @@ pub fn run_exact<S: FnMut(u64, f64, &[f64], f64) -> ControlFlow<()>>(
     } else {
         d.gamma1().column(0).iter().copied().collect()
     };
-    let u_at = |k: u64| input_at(input, dt_s, k);
+    let grid = GridInput::new(input, dt_s);
+    let u_at = |k: u64| grid.at(k);
     let mut stats = ExactStats::default();
     let mut split = |k: u64, z: &mut [f64], bps: &[f64]| split_step(&a, &b, input, dt_s, k, z, bps);
     let r = Recurrence {
@@ -220,6 +221,40 @@ pub(super) fn input_at(input: &ReferenceInput, dt_s: f64, k: u64) -> f64 {
         input.value_at(t + GRID_SNAP * dt_s)
     } else {
         input.value_at(t)
+    }
+}
+
+/// The input on the grid, `u_k` ([`input_at`]), with its final value cached: after the last
+/// breakpoint (and one step) every input holds that value (a step or doublet its last level,
+/// samples their last value), so the recurrences read it without evaluating the input.
+pub(super) struct GridInput<'a> {
+    input: &'a ReferenceInput,
+    dt_s: f64,
+    /// The first grid index from which `u_k` is constant.
+    pub settled_k: u64,
+    /// `u_k` for `k ≥ settled_k`.
+    pub u_settled: f64,
+}
+
+impl<'a> GridInput<'a> {
+    pub(super) fn new(input: &'a ReferenceInput, dt_s: f64) -> Self {
+        let last = input.breakpoints().iter().fold(0.0f64, |t, b| t.max(*b));
+        let settled_k = last.div_euclid(dt_s) as u64 + 2;
+        Self {
+            input,
+            dt_s,
+            settled_k,
+            u_settled: input_at(input, dt_s, settled_k),
+        }
+    }
+
+    /// `u_k`.
+    pub(super) fn at(&self, k: u64) -> f64 {
+        if k >= self.settled_k {
+            self.u_settled
+        } else {
+            input_at(self.input, self.dt_s, k)
+        }
     }
 }
 

@@ -35,7 +35,7 @@
 
 use super::ClosedLoop;
 use super::exact::{
-    ExactStats, augmented, hold, initial_augmented, input_at, interior_breaks, run_exact,
+    ExactStats, GridInput, augmented, hold, initial_augmented, interior_breaks, run_exact,
     split_step,
 };
 use crate::SimError;
@@ -181,14 +181,8 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
     to_modal(&z, &mut x, &mut y);
     let interior = interior_breaks(input, dt_s, n_samples);
     let mut next_split = interior.iter().peekable();
-    // After the last breakpoint (and one step) the input holds its final value.
-    let settled_k = input
-        .breakpoints()
-        .iter()
-        .fold(0.0f64, |t, b| t.max(*b))
-        .div_euclid(dt_s) as u64
-        + 2;
-    let u_settled = input_at(input, dt_s, settled_k);
+    let grid = GridInput::new(input, dt_s);
+    let (settled_k, u_settled) = (grid.settled_k, grid.u_settled);
     let (fx_settled, fy_settled) = p.forcing(u_settled, 0.0);
     let mut xs = [[0.0; BLOCK_LEN]; MAX_BLOCKS];
     let mut ys = [[0.0; BLOCK_LEN]; MAX_BLOCKS];
@@ -200,11 +194,7 @@ pub fn run_exact_blocks<S: FnMut(&SampleBlock<'_>)>(
         let len = (n_samples - k0).min(BLOCK_LEN as u64) as usize;
         for (i, ui) in u.iter_mut().enumerate().take(len + 1) {
             let k = k0 + i as u64;
-            *ui = if k >= settled_k {
-                u_settled
-            } else {
-                input_at(input, dt_s, k)
-            };
+            *ui = grid.at(k);
         }
         let settled = k0 >= settled_k;
         let mut split_at = next_split.peek().map_or(u64::MAX, |(ks, _)| *ks);
