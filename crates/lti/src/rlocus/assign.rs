@@ -6,6 +6,7 @@
 //! Kuhn–Munkres with row/column potentials (Jonker–Volgenant shortest augmenting paths), `O(n^3)`,
 //! microseconds for the `n <= 10` of a root locus.
 
+use super::polish::modulus;
 use num_complex::Complex64;
 
 /// Returns `perm` with `perm[i]` the index in `next` assigned to branch `i` (whose predicted
@@ -16,18 +17,25 @@ pub(super) fn assign(predicted: &[Complex64], next: &[Complex64]) -> Vec<usize> 
     if n <= 1 {
         return (0..n).collect();
     }
-    let cost = |i: usize, j: usize| (predicted[i] - next[j]).norm();
+    // The n² distances once (the augmenting paths read each of them up to n times).
+    let costs: Vec<f64> = predicted
+        .iter()
+        .flat_map(|a| next.iter().map(move |b| modulus(a - b)))
+        .collect();
+    let cost = |i: usize, j: usize| costs[i * n + j];
     // 1-based arrays as in the classic formulation; index 0 is the virtual column.
     let inf = f64::INFINITY;
     let mut u = vec![0.0; n + 1];
     let mut v = vec![0.0; n + 1];
     let mut p = vec![0usize; n + 1]; // p[j]: row matched to column j
     let mut way = vec![0usize; n + 1];
+    let mut minv = vec![inf; n + 1];
+    let mut used = vec![false; n + 1];
     for i in 1..=n {
         p[0] = i;
         let mut j0 = 0;
-        let mut minv = vec![inf; n + 1];
-        let mut used = vec![false; n + 1];
+        minv.fill(inf);
+        used.fill(false);
         loop {
             used[j0] = true;
             let i0 = p[j0];

@@ -97,16 +97,31 @@ pub(super) fn uncertainty(c: &[f64], z: Complex64) -> f64 {
         bound = bound * r + (4 * i + 1) as f64 * ci.abs();
     }
     let bound = f64::EPSILON * bound;
-    (1..4)
-        .map(|m| {
-            let t = d[m].norm();
-            if t > 0.0 {
-                (bound / t).powf(1.0 / m as f64)
-            } else {
-                f64::INFINITY
+    let root = |m: usize| {
+        let t = modulus(d[m]);
+        if t > 0.0 {
+            let q = bound / t;
+            match m {
+                1 => q,
+                2 => q.sqrt(),
+                _ => q.cbrt(),
             }
-        })
-        .fold(f64::INFINITY, f64::min)
+        } else {
+            f64::INFINITY
+        }
+    };
+    root(1).min(root(2)).min(root(3))
+}
+
+/// `|z|`: `sqrt(re² + im²)` where the square neither overflows nor underflows (a few times
+/// cheaper than `hypot`, behind `Complex64::norm`, and within an ulp of it), `hypot` elsewhere.
+pub(super) fn modulus(z: Complex64) -> f64 {
+    let s = z.norm_sqr();
+    if s.is_finite() && s >= f64::MIN_POSITIVE {
+        s.sqrt()
+    } else {
+        z.norm()
+    }
 }
 
 /// `p(z)`, `p'(z)` and the rounding-error bound `eps sum_i (4 i + 1) |c_i| |z|^i`.

@@ -25,7 +25,7 @@
 //! around its escape gain (see [`march`]).
 
 use super::assign::assign;
-use super::polish::{polish, uncertainty};
+use super::polish::{modulus, polish, uncertainty};
 use crate::{LtiError, Polynomial};
 use num_complex::Complex64;
 
@@ -145,11 +145,9 @@ fn march_segments(p: &Params) -> Result<Sweep, LtiError> {
 /// Marches from `(t0, r0)`; with `limit = Some(t*)` it stays below `t*` and ends once a branch
 /// is `far_factor` view sizes out, otherwise it ends with the zeros/asymptotes test.
 fn segment(p: &Params, t0: f64, r0: Vec<Complex64>, limit: Option<f64>) -> Result<Sweep, LtiError> {
-    let uncertainties = |t: f64, r: &[Complex64]| -> Vec<f64> {
-        let c = combine(p.den, p.num, p.sigma * t);
-        r.iter().map(|z| uncertainty(&c, *z)).collect()
-    };
-    let mut uncs = vec![uncertainties(t0, &r0)];
+    let uncertainties =
+        |c: &[f64], r: &[Complex64]| -> Vec<f64> { r.iter().map(|z| uncertainty(c, *z)).collect() };
+    let mut uncs = vec![uncertainties(&combine(p.den, p.num, p.sigma * t0), &r0)];
     let mut ts = vec![t0];
     let mut roots = vec![r0];
     let zero_tols = zero_tolerances(p);
@@ -206,11 +204,12 @@ fn segment(p: &Params, t0: f64, r0: Vec<Complex64>, limit: Option<f64>) -> Resul
         } else {
             s_a.clone()
         };
-        let new = solve(p, t_b, &pred)?;
+        let c_b = combine(p.den, p.num, p.sigma * t_b);
+        let new = solve(p, &c_b, t_b, &pred)?;
         let perm = assign(&pred, &new);
         let s_b: Vec<Complex64> = perm.iter().map(|&j| new[j]).collect();
         let relative = if t_a == 0.0 { 1.0 } else { t_b / t_a - 1.0 };
-        let u_b = uncertainties(t_b, &s_b);
+        let u_b = uncertainties(&c_b, &s_b);
         let prev = (k >= 1 && !corner_at_a).then(|| (&roots[k - 1][..], &uncs[k - 1][..]));
         let (length_usage, turn_usage) = step_usage(p, (s_a, &uncs[k]), (&s_b, &u_b), prev);
         let usage = length_usage.max(turn_usage);
@@ -276,14 +275,13 @@ fn segment(p: &Params, t0: f64, r0: Vec<Complex64>, limit: Option<f64>) -> Resul
     })
 }
 
-/// Roots of `D + sigma t N`, warm-started at `guess`, cold on failure.
-fn solve(p: &Params, t: f64, guess: &[Complex64]) -> Result<Vec<Complex64>, LtiError> {
-    let c = combine(p.den, p.num, p.sigma * t);
+/// Roots of `c = D + sigma t N` ([`combine`]), warm-started at `guess`, cold on failure.
+fn solve(p: &Params, c: &[f64], t: f64, guess: &[Complex64]) -> Result<Vec<Complex64>, LtiError> {
     let mut z = guess.to_vec();
-    if c.len() == z.len() + 1 && polish(&c, &mut z) {
+    if c.len() == z.len() + 1 && polish(c, &mut z) {
         return Ok(z);
     }
-    let r = Polynomial::new(c).roots()?;
+    let r = Polynomial::new(c.to_vec()).roots()?;
     if r.len() != guess.len() {
         return Err(LtiError::InvalidArgument {
             what: "gain",
@@ -308,7 +306,7 @@ pub(super) fn combine(den: &Polynomial, num: &Polynomial, k: f64) -> Vec<f64> {
 /// beyond, it grows with the square of the distance `r` (the turn test alone shapes a branch
 /// out there, where it runs towards its asymptote), capped at `FAR_REL_STEP * r`.
 fn bound(p: &Params, s: Complex64) -> f64 {
-    let r = (s - p.view_centre).norm() / p.view_size;
+    let r = modulus(s - p.view_centre) / p.view_size;
     let h = p.step_fraction * p.view_size * r.max(1.0).powi(2);
     h.min((FAR_REL_STEP * r * p.view_size).max(p.step_fraction * p.view_size))
 }
@@ -328,12 +326,13 @@ fn step_usage(
     let (mut length, mut turn): (f64, f64) = (0.0, 0.0);
     for i in 0..a.0.len() {
         let d = b.0[i] - a.0[i];
-        length = length.max(d.norm() / bound(p, a.0[i]).min(bound(p, b.0[i])));
+        let d_len = modulus(d);
+        length = length.max(d_len / bound(p, a.0[i]).min(bound(p, b.0[i])));
         if let Some(prev) = prev {
             let d0 = a.0[i] - prev.0[i];
             let meaningful =
                 |len: f64, u1: f64, u2: f64| len > tiny && len > NOISE_FACTOR * u1.max(u2);
-            if meaningful(d0.norm(), prev.1[i], a.1[i]) && meaningful(d.norm(), a.1[i], b.1[i]) {
+            if meaningful(modulus(d0), prev.1[i], a.1[i]) && meaningful(d_len, a.1[i], b.1[i]) {
                 turn = turn.max((d / d0).arg().abs() / p.max_turn_rad);
             }
         }
@@ -390,7 +389,7 @@ pub(super) fn classify(p: &Params, zero_tols: &[f64], s: &[Complex64]) -> Vec<En
     let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
     for (i, si) in s.iter().enumerate() {
         for (j, z) in p.zeros.iter().enumerate() {
-            let d = (si - z).norm();
+            let d = modulus(si - z);
             if d <= zero_tols[j] {
                 pairs.push((d, i, j));
             }
@@ -412,7 +411,7 @@ pub(super) fn classify(p: &Params, zero_tols: &[f64], s: &[Complex64]) -> Vec<En
                 continue;
             }
             let v = si - Complex64::new(c, 0.0);
-            if v.norm() < far {
+            if modulus(v) < far {
                 continue;
             }
             if let Some(idx) = p.asymptote_angles_rad.iter().position(|phi| {
