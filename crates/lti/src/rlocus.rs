@@ -75,6 +75,7 @@ mod assign;
 mod best_damping;
 mod cancel;
 mod data;
+pub mod drawn;
 mod features;
 mod options;
 mod polish;
