@@ -19,8 +19,10 @@
 //!   is returned ([`lti::timeresp::decimate`]: first, lowest, highest and last sample of each
 //!   of the buckets, two per pixel of the plot), so the drawn envelope is exact to half a pixel;
 //! * the locus' drawn branches are marched at [`EvaluationOptions::locus_step_fraction`] and
-//!   [`EvaluationOptions::locus_max_turn_deg`] (a plot's pixel size); its features (asymptotes,
-//!   breakaway points, jω crossings) are solved for, not sampled;
+//!   [`EvaluationOptions::locus_max_turn_deg`] (a plot's pixel size) and, with
+//!   [`EvaluationOptions::locus_plot_px`], their points are rounded to a power of ten within a
+//!   tenth of a pixel ([`lti::rlocus::drawn`]); its features (asymptotes, breakaway points, jω
+//!   crossings) are solved for, not sampled, and never rounded;
 //! * the closed-loop poles, the verdict, the poles table, the margins and every gain query are
 //!   computed from the design itself and do not depend on either.
 
@@ -97,6 +99,10 @@ pub struct EvaluationOptions {
     pub locus_max_turn_deg: f64,
     /// Min–max buckets of the returned response (module docs), `None`: every sample.
     pub response_buckets: Option<usize>,
+    /// The width, px, of the plot the locus is drawn in: its branch points are rounded to a
+    /// power of ten at most a tenth of a pixel of the view ([`lti::rlocus::drawn`]); `None`:
+    /// as computed.
+    pub locus_plot_px: Option<f64>,
     /// The requirements each pole is checked against.
     pub requirements: Requirements,
 }
@@ -113,6 +119,7 @@ impl Default for EvaluationOptions {
             locus_step_fraction: RootLocusOptions::default().step_fraction,
             locus_max_turn_deg: RootLocusOptions::default().max_turn_deg,
             response_buckets: None,
+            locus_plot_px: None,
             requirements: Requirements::default(),
         }
     }
@@ -243,9 +250,15 @@ impl Loop {
     pub fn evaluate_with_locus(
         &self,
         options: &EvaluationOptions,
-        locus: RootLocus,
+        mut locus: RootLocus,
     ) -> Result<Evaluation, DesignError> {
         check_limits(self.compensator())?;
+        if let Some(q) = options
+            .locus_plot_px
+            .and_then(|w| lti::rlocus::drawn::pixel_quantum(locus.view.size, w))
+        {
+            locus.round_branches(q);
+        }
         let grid = TimeGrid::until(options.response_duration_s, options.response_step_s)?;
         if grid.n_samples() > LIMITS.max_response_samples {
             return Err(DesignError::InvalidArgument {
@@ -292,15 +305,17 @@ impl Loop {
 }
 
 impl Loop {
-    /// The sensed state's doublet response on `grid`, streamed (only that output is kept) and
-    /// selected by min–max buckets when asked.
+    /// The sensed state's doublet response on `grid`, streamed and selected by min–max buckets
+    /// when asked. It runs on the closed loop's channel from `δe_ref` to the sensed state alone
+    /// (the same `A`, one column of `B`, one row of `C`): the other outputs are never formed,
+    /// so a step costs `n² + 2n` products instead of `n² + n·(p + m)`.
     fn doublet(
         &self,
         cl: &lti::StateSpace,
         options: &EvaluationOptions,
         grid: &TimeGrid,
     ) -> Result<SampledResponse, DesignError> {
-        let out = self.sensed().index();
+        let channel = cl.subsystem(&[0], &[self.sensed().index()])?;
         let samples = grid.n_samples();
         let t_end = (samples - 1) as f64 * grid.step_s();
         let mut all = (Vec::new(), Vec::new());
@@ -313,16 +328,16 @@ impl Loop {
             all.1.reserve(samples);
         }
         doublet_stream(
-            cl,
+            &channel,
             0,
             options.doublet_amplitude_v,
             options.doublet_width_s,
             grid,
             |t, _, y| match &mut buckets {
-                Some(m) => m.push(t, y[out]),
+                Some(m) => m.push(t, y[0]),
                 None => {
                     all.0.push(t);
-                    all.1.push(y[out]);
+                    all.1.push(y[0]);
                 }
             },
         )?;
@@ -501,6 +516,28 @@ mod tests {
         assert_eq!(few.verdict, full.verdict);
         assert_eq!(few.poles, full.poles);
         assert_eq!(few.margins, full.margins);
+    }
+
+    #[test]
+    fn the_response_is_the_full_closed_loops_sensed_output() {
+        // The evaluation runs the doublet on the one channel δe_ref → sensed state; the full
+        // closed loop (every input and output) must give the same sensed output. The two
+        // discretisations exponentiate augmented matrices of different sizes, so they agree
+        // to rounding: 1e-12 of the peak (the exponentials are accurate to ~1e-15 and the
+        // 5000-step recurrence of this stable loop does not amplify that beyond ~1e-13).
+        let lp = double_integrator();
+        let ev = lp.evaluate(&EvaluationOptions::default()).unwrap();
+        let cl = lp.closed_loop().unwrap();
+        assert!(cl.n_inputs() > 1 && cl.n_outputs() > 1, "a multi-channel loop");
+        let grid = TimeGrid::until(500.0, 0.1).unwrap();
+        let full = lti::timeresp::doublet_response(&cl, 0, 1.0, 1.0, &grid).unwrap();
+        let out = lp.sensed().index();
+        let peak = full.y.column(out).amax();
+        assert!(peak > 1e-3);
+        assert_eq!(ev.response.t, full.t_s);
+        for (k, y) in ev.response.y.iter().enumerate() {
+            assert!((y - full.y[(k, out)]).abs() <= 1e-12 * peak, "sample {k}");
+        }
     }
 
     #[test]
