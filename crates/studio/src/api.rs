@@ -68,6 +68,21 @@ async fn blocking<T: Send + 'static>(f: impl FnOnce() -> Result<T> + Send + 'sta
         .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))?
 }
 
+/// [`blocking`] for a drag update: first waits (asynchronously, in arrival order) for one of
+/// the [`crate::interactive_permits`], so at most that many compute at once on the blocking
+/// pool while the runtime's workers keep accepting and answering connections.
+async fn interactive<T: Send + 'static>(
+    state: &State,
+    f: impl FnOnce() -> Result<T> + Send + 'static,
+) -> Result<T> {
+    let _permit = state
+        .interactive
+        .acquire()
+        .await
+        .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))?;
+    blocking(f).await
+}
+
 fn scenario_of(state: &State) -> Arc<crate::Source> {
     state
         .source
@@ -136,7 +151,7 @@ pub async fn design(
 ) -> Result<Response> {
     let b = body(b)?;
     let src = scenario_of(&state);
-    blocking(move || {
+    interactive(&state, move || {
         let json = design_answer_cached(&src, &b)?;
         Ok((
             [(header::CONTENT_TYPE, "application/json")],
@@ -305,6 +320,7 @@ fn locus_options(m: &Map<String, Value>, o: &mut EvaluationOptions) -> Result<()
     .unwrap_or(16.0);
     o.locus_step_fraction = step / w;
     o.locus_max_turn_deg = INTERACTIVE_TURN_DEG;
+    o.locus_plot_px = Some(w);
     Ok(())
 }
 
@@ -364,7 +380,7 @@ pub async fn gain(
 ) -> Result<Response> {
     let b = body(b)?;
     let src = scenario_of(&state);
-    blocking(move || {
+    interactive(&state, move || {
         let (m, d) =
             request::design_body(&b, &src.loops, &["at_zeta", "at_point", "at_settling_s"])?;
         let query = gain_query(&m)?;

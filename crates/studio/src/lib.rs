@@ -76,6 +76,16 @@ impl Source {
 pub struct State {
     source: Arc<RwLock<Arc<Source>>>,
     jobs: Arc<runs::Jobs>,
+    /// Permits to compute a drag update ([`api::design`], [`api::gain`]): one per core.
+    interactive: Arc<tokio::sync::Semaphore>,
+}
+
+/// How many drag updates compute at once: the cores available (at least one). A request
+/// beyond them waits for a permit in arrival order (tokio's semaphore is fair) instead of
+/// sharing the cores with every other one: under load each answer then takes its own compute
+/// time after a FIFO wait, rather than all of them finishing late together.
+pub fn interactive_permits() -> usize {
+    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
 }
 
 /// How to start the studio.
@@ -110,6 +120,7 @@ pub fn router(source: Source) -> Router {
     let state = State {
         source: Arc::new(RwLock::new(Arc::new(source))),
         jobs: Arc::new(runs::Jobs::default()),
+        interactive: Arc::new(tokio::sync::Semaphore::new(interactive_permits())),
     };
     Router::new()
         .route("/", get(page::index))
