@@ -6,8 +6,10 @@
 //!    99th percentiles (target: p95 < 20 ms) and the mean CPU time per call; then a gain drag
 //!    (`api::design_answer_cached`: the locus reused) and the library's parts;
 //! 2. **load test on loopback**: the real server on port 0, 50 concurrent clients sending
-//!    10 000 `POST /api/design` requests in all (each its own connection), bounded at 120 s;
-//!    errors counted, latency percentiles (target: no error, p99 < 100 ms).
+//!    10 000 `POST /api/design` requests in all (each client one keep-alive connection, as a
+//!    browser keeps one; `STUDIO_BENCH_CONNECTION=close`: a connection per request), bounded at
+//!    120 s; errors counted, latency percentiles (target: no error, p99 < 100 ms), the
+//!    process's CPU time per request split into the clients' threads and the server.
 //!
 //! `cargo bench -p dualspin-studio --bench studio` (release profile). Numbers seen are
 //! recorded in `bench/README.md`.
@@ -166,10 +168,59 @@ fn drag_update() {
     });
 }
 
+/// One client's requests: `(latencies in ms, its thread's CPU time in ns)`. It keeps one
+/// connection open as a browser does (HTTP/1.1 keep-alive, reconnecting after an error), or,
+/// with `close`, opens one per request.
+fn client(
+    addr: std::net::SocketAddr,
+    close: bool,
+    next: &AtomicUsize,
+    errors: &AtomicUsize,
+    t0: Instant,
+    limit: Duration,
+    requests: usize,
+) -> (Vec<f64>, u64) {
+    let cpu0 = thread_cpu_ns();
+    let mut conn = None;
+    let mut ms = Vec::new();
+    loop {
+        let k = next.fetch_add(1, Ordering::Relaxed);
+        if k >= requests || t0.elapsed() > limit {
+            break;
+        }
+        // Every body differs (no two requests ask for the same design).
+        let b = body(-2.0 - 6.0 * k as f64 / requests as f64);
+        let t = Instant::now();
+        let ok = if close {
+            let a = common::request(addr, "POST", "/api/design", b.as_bytes());
+            a.status == 200 && !a.body.is_empty()
+        } else {
+            if conn.is_none() {
+                conn = common::KeepAlive::connect(addr).ok();
+            }
+            let a = conn.as_mut().map(|c| c.post("/api/design", b.as_bytes()));
+            match a {
+                Some(Ok(a)) => a.status == 200 && !a.body.is_empty(),
+                _ => {
+                    conn = None;
+                    false
+                }
+            }
+        };
+        ms.push(t.elapsed().as_secs_f64() * 1e3);
+        if !ok {
+            errors.fetch_add(1, Ordering::Relaxed);
+        }
+    }
+    let cpu = thread_cpu_ns().zip(cpu0).map_or(0, |(b, a)| b - a);
+    (ms, cpu)
+}
+
 fn load_test() {
     const CLIENTS: usize = 50;
     const REQUESTS: usize = 10_000;
     const LIMIT: Duration = Duration::from_secs(120);
+    let close = std::env::var("STUDIO_BENCH_CONNECTION").is_ok_and(|v| v == "close");
     let server = studio::start(studio::Config::paper_default(0).expect("the paper scenario"))
         .expect("binds port 0");
     let addr = server.addr;
@@ -177,27 +228,9 @@ fn load_test() {
     let errors = AtomicUsize::new(0);
     let t0 = Instant::now();
     let cpu0 = process_cpu_s();
-    let latencies: Vec<Vec<f64>> = std::thread::scope(|s| {
+    let results: Vec<(Vec<f64>, u64)> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..CLIENTS)
-            .map(|_| {
-                s.spawn(|| {
-                    let mut ms = Vec::new();
-                    loop {
-                        let k = next.fetch_add(1, Ordering::Relaxed);
-                        if k >= REQUESTS || t0.elapsed() > LIMIT {
-                            return ms;
-                        }
-                        // Every body differs (no two requests ask for the same design).
-                        let b = body(-2.0 - 6.0 * k as f64 / REQUESTS as f64);
-                        let t = Instant::now();
-                        let a = common::request(addr, "POST", "/api/design", b.as_bytes());
-                        ms.push(t.elapsed().as_secs_f64() * 1e3);
-                        if a.status != 200 || a.body.is_empty() {
-                            errors.fetch_add(1, Ordering::Relaxed);
-                        }
-                    }
-                })
-            })
+            .map(|_| s.spawn(|| client(addr, close, &next, &errors, t0, LIMIT, REQUESTS)))
             .collect();
         handles
             .into_iter()
@@ -206,17 +239,27 @@ fn load_test() {
     });
     let wall = t0.elapsed().as_secs_f64();
     let cpu = process_cpu_s().zip(cpu0).map(|(b, a)| b - a);
-    let all: Vec<f64> = latencies.into_iter().flatten().collect();
+    let client_cpu_s = results.iter().map(|r| r.1).sum::<u64>() as f64 / 1e9;
+    let all: Vec<f64> = results.into_iter().flat_map(|r| r.0).collect();
+    let n = all.len() as f64;
     println!(
-        "load test: {CLIENTS} clients, {} requests in {wall:.1} s ({:.0} req/s), {} errors",
+        "load test: {CLIENTS} clients ({}), {} requests in {wall:.1} s ({:.0} req/s), {} errors; {} compute at once",
+        if close {
+            "a connection per request"
+        } else {
+            "one keep-alive connection each"
+        },
         all.len(),
-        all.len() as f64 / wall,
-        errors.load(Ordering::Relaxed)
+        n / wall,
+        errors.load(Ordering::Relaxed),
+        studio::interactive_permits()
     );
     if let Some(c) = cpu {
         println!(
-            "load test: process CPU {c:.1} s (server and the 50 clients), {:.2} ms per request",
-            1e3 * c / all.len() as f64
+            "load test: process CPU {c:.1} s, {:.2} ms per request: the clients' threads {:.2} ms, the server {:.2} ms",
+            1e3 * c / n,
+            1e3 * client_cpu_s / n,
+            1e3 * (c - client_cpu_s) / n
         );
     }
     summary("load test latency (client side)", all);
@@ -228,7 +271,9 @@ fn main() {
         println!("studio bench: run with `cargo bench -p dualspin-studio --bench studio`");
         return;
     }
-    drag_update();
+    if std::env::var_os("STUDIO_BENCH_LOAD_ONLY").is_none() {
+        drag_update();
+    }
     if std::env::var_os("STUDIO_BENCH_DRAG_ONLY").is_none() {
         load_test();
     }

@@ -457,6 +457,36 @@ fn the_page_resolution_changes_what_is_drawn_not_the_numbers() {
         let k = (ti.as_f64().unwrap() / 0.1).round() as usize;
         assert_eq!((&t0[k], &y0[k]), (ti, yi), "an exact sample");
     }
+    // The drawn branches are the library's locus at the page's step and turn, each point
+    // rounded to the power of ten q <= view.size / 6400 (a tenth of a 640 px pixel): within
+    // q/2 of the computed point (plus 1e-15 relative: the rounding's own division).
+    let lp = scenario::Scenario::paper_default()
+        .loop_named("longitudinal")
+        .unwrap()
+        .with_compensator(design::Compensator::real(-29800.0, &[-0.498], &[-1.0]).unwrap());
+    let exact = lp
+        .design_locus(&design::EvaluationOptions {
+            locus_step_fraction: 16.0 / 640.0,
+            locus_max_turn_deg: studio::api::INTERACTIVE_TURN_DEG,
+            ..design::EvaluationOptions::default()
+        })
+        .unwrap();
+    let q = 10f64.powf((exact.view.size / 6400.0).log10().floor());
+    let drawn = page["locus"]["branches"].as_array().unwrap();
+    assert_eq!(drawn.len(), exact.branches.len());
+    let mut points = 0;
+    for (d, e) in drawn.iter().zip(&exact.branches) {
+        let d = pairs(d);
+        assert_eq!(d.len(), e.len());
+        for (p, z) in d.iter().zip(e) {
+            for (r, x) in [(p[0], z.re), (p[1], z.im)] {
+                assert!((r - x).abs() <= 0.5 * q + 1e-15 * x.abs(), "{r} vs {x}, q = {q}");
+            }
+            points += 1;
+        }
+    }
+    assert!(points > 100, "{points} points");
+    assert_eq!(page["locus"]["gains"].as_array().unwrap().len(), exact.gains.len());
     // The same request again is answered from the cache, byte for byte.
     let again = post(server(), "/api/design", &body);
     assert_eq!(again.json(), page);
@@ -473,4 +503,22 @@ fn the_page_resolution_changes_what_is_drawn_not_the_numbers() {
     let mut b = eq5();
     b["response"] = json!({"width_px": 1e5});
     refused_json("/api/design", b, "response.width_px");
+}
+
+#[test]
+fn one_keep_alive_connection_answers_design_after_design() {
+    // As a browser does: several designs on one HTTP/1.1 connection, each answer the same
+    // as on a connection of its own (the closed-loop poles compared exactly: the same
+    // computation).
+    let mut conn = common::KeepAlive::connect(server()).unwrap();
+    for zero in [-0.498, -0.3, -0.7] {
+        let mut b = eq5();
+        b["zeros"] = json!([zero]);
+        let kept = conn.post("/api/design", b.to_string().as_bytes()).unwrap();
+        assert_eq!(kept.status, 200);
+        let fresh = post(server(), "/api/design", &b).json();
+        let kept = kept.json();
+        assert_eq!(kept["closed_loop_poles"], fresh["closed_loop_poles"]);
+        assert_eq!(kept["compensator"]["zeros"][0][0].as_f64(), Some(zero));
+    }
 }

@@ -1,9 +1,63 @@
 //! A minimal HTTP/1.1 client over `std::net` for the studio's tests and benches (no client
-//! crate needed): one request per connection, `Connection: close`, the whole answer read.
+//! crate needed): [`request`] sends one request per connection (`Connection: close`, the
+//! whole answer read); a [`KeepAlive`] connection sends many, one after the other, as a
+//! browser does (each answer read to its `Content-Length`).
 #![allow(dead_code)]
 
-use std::io::{Read, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
+
+/// One persistent connection (HTTP/1.1 keep-alive).
+#[derive(Debug)]
+pub struct KeepAlive {
+    addr: SocketAddr,
+    stream: BufReader<TcpStream>,
+}
+
+impl KeepAlive {
+    /// Connects to the studio.
+    pub fn connect(addr: SocketAddr) -> std::io::Result<Self> {
+        let s = TcpStream::connect(addr)?;
+        s.set_nodelay(true)?;
+        Ok(Self {
+            addr,
+            stream: BufReader::new(s),
+        })
+    }
+
+    /// Sends `POST path` with `body` and reads the answer (which must carry a
+    /// `Content-Length`, as the studio's do); an I/O error or a malformed answer is an `Err`.
+    pub fn post(&mut self, path: &str, body: &[u8]) -> std::io::Result<Answer> {
+        let head = format!(
+            "POST {path} HTTP/1.1\r\nHost: {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n",
+            self.addr,
+            body.len()
+        );
+        let s = self.stream.get_mut();
+        s.write_all(head.as_bytes())?;
+        s.write_all(body)?;
+        let bad = |what: &str| std::io::Error::new(std::io::ErrorKind::InvalidData, what.to_string());
+        let mut raw = Vec::new();
+        loop {
+            let before = raw.len();
+            self.stream.read_until(b'\n', &mut raw)?;
+            if raw.len() == before {
+                return Err(bad("the connection closed before the answer's head"));
+            }
+            if raw.ends_with(b"\r\n\r\n") {
+                break;
+            }
+        }
+        let mut answer = parse(&raw);
+        let length: usize = answer
+            .header("content-length")
+            .and_then(|v| v.parse().ok())
+            .ok_or_else(|| bad("an answer without Content-Length"))?;
+        answer.body = vec![0; length];
+        self.stream.read_exact(&mut answer.body)?;
+        Ok(answer)
+    }
+}
 
 /// One answer.
 #[derive(Debug)]
