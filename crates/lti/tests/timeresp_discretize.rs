@@ -247,3 +247,42 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn piecewise_run_is_advance_and_output_step_by_step() {
+    // The piecewise-constant run computes its steps by rows of Φ and C; stepping the same
+    // discretisation with `advance` and `output` (by columns) must give the same numbers,
+    // compared exactly: the products are added in the same order. 3 states, 2 inputs, 2
+    // outputs with a feedthrough; a step input on input 1 switching on the grid.
+    let sys = StateSpace::new(
+        DMatrix::from_row_slice(3, 3, &[-0.3, 1.2, 0.0, -1.1, -0.2, 0.4, 0.05, 0.0, -2.0]),
+        DMatrix::from_row_slice(3, 2, &[0.0, 1.0, 0.7, 0.0, -0.2, 0.3]),
+        DMatrix::from_row_slice(2, 3, &[1.0, 0.0, 0.5, 0.0, -2.0, 1.0]),
+        DMatrix::from_row_slice(2, 2, &[0.0, 0.25, 0.0, 0.0]),
+    )
+    .unwrap();
+    let dis = Discretized::new(&sys, 0.1).unwrap();
+    let pieces = [
+        Breakpoint {
+            start_s: 0.0,
+            value: 1.5,
+        },
+        Breakpoint {
+            start_s: 2.0,
+            value: -0.5,
+        },
+    ];
+    let mut run = Vec::new();
+    dis.run_piecewise_constant(&[0.1, -0.2, 0.3], 1, &pieces, 60, |_, x, y| {
+        run.push((x.to_vec(), y.to_vec()));
+    })
+    .unwrap();
+    let (mut x, mut x_next, mut y) = (vec![0.1, -0.2, 0.3], vec![0.0; 3], vec![0.0; 2]);
+    for (k, (xr, yr)) in run.iter().enumerate() {
+        let u = [0.0, if k < 20 { 1.5 } else { -0.5 }];
+        dis.output(&x, &u, &mut y);
+        assert_eq!((&x, &y), (xr, yr), "sample {k}");
+        dis.advance(&x, &u, &u, &mut x_next);
+        std::mem::swap(&mut x, &mut x_next);
+    }
+}

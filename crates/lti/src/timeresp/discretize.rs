@@ -162,6 +162,14 @@ impl Discretized {
     pub(crate) fn b(&self) -> &DMatrix<f64> {
         &self.b
     }
+    /// The output matrix.
+    pub(crate) fn c(&self) -> &DMatrix<f64> {
+        &self.c
+    }
+    /// The feedthrough matrix.
+    pub(crate) fn d(&self) -> &DMatrix<f64> {
+        &self.d
+    }
 
     /// One exact step with the input linear from `u_k` to `u_next`:
     /// `x_next = Φ x + Γ0 u_k + Γ1 (u_next − u_k)`. Pass `u_next = u_k` for a held input.

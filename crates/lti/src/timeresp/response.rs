@@ -237,17 +237,25 @@ impl Discretized {
         let mut x_next = vec![0.0; n];
         let mut u = vec![0.0; m];
         let mut y = vec![0.0; p];
+        // Φ and C by rows: each new state and output is one dot product accumulated in a
+        // register, in the same order (j ascending) as `advance` and `output` add their
+        // columns, so the samples are the same numbers (up to the sign of an exact zero).
+        let phi_rows = self.phi().transpose();
+        let c_rows = self.c().transpose();
         for k in 0..n_samples {
             let gk = k as f64;
             u[input] = value_at(gk);
-            self.output(&x, &u, &mut y);
+            rows_times(c_rows.as_slice(), &x, &mut y);
+            mat_vec_add(self.d(), &u, &mut y);
             sink(gk * h, &x, &y);
             if k + 1 == n_samples {
                 break;
             }
             let inside = |s: &f64| *s > gk && *s < gk + 1.0;
             if !snapped.iter().any(|(s, _)| inside(s)) {
-                self.advance(&x, &u, &u, &mut x_next);
+                // The held input's step: `advance(x, u, u)` (its Γ1 term is zero).
+                rows_times(phi_rows.as_slice(), &x, &mut x_next);
+                mat_vec_add(self.gamma0(), &u, &mut x_next);
             } else {
                 // Split the step at each interior breakpoint into exact ZOH sub-steps (this
                 // allocates, but only in the few steps that hold a switch).
@@ -274,6 +282,17 @@ impl Discretized {
             std::mem::swap(&mut x, &mut x_next);
         }
         Ok(())
+    }
+}
+
+/// `out[i] = Σ_j m[i][j] v[j]` for a matrix stored by rows (`m.len() = out.len() · v.len()`).
+fn rows_times(rows: &[f64], v: &[f64], out: &mut [f64]) {
+    if v.is_empty() {
+        out.fill(0.0);
+        return;
+    }
+    for (o, row) in out.iter_mut().zip(rows.chunks_exact(v.len().max(1))) {
+        *o = row.iter().zip(v).fold(0.0, |acc, (a, b)| acc + a * b);
     }
 }
 
