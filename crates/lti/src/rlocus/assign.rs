@@ -23,6 +23,29 @@ pub(super) fn assign(predicted: &[Complex64], next: &[Complex64]) -> Vec<usize> 
         .flat_map(|a| next.iter().map(move |b| modulus(a - b)))
         .collect();
     let cost = |i: usize, j: usize| costs[i * n + j];
+    // Every assignment costs at least the sum of the row minima; when the rows' nearest
+    // columns are all different, that permutation attains the bound and is optimal (along a
+    // locus, where steps are short compared with the distances between branches, it nearly
+    // always is), so the augmenting paths are needed only when two rows want one column.
+    let nearest: Vec<usize> = (0..n)
+        .map(|i| {
+            (0..n)
+                .min_by(|&a, &b| cost(i, a).total_cmp(&cost(i, b)))
+                .expect("n > 1")
+        })
+        .collect();
+    let mut taken = vec![false; n];
+    if costs.iter().all(|c| c.is_finite())
+        && nearest.iter().all(|&j| !std::mem::replace(&mut taken[j], true))
+    {
+        return nearest;
+    }
+    hungarian(&costs, n)
+}
+
+/// The optimal assignment of the `n × n` costs (row-major) by augmenting paths.
+fn hungarian(costs: &[f64], n: usize) -> Vec<usize> {
+    let cost = |i: usize, j: usize| costs[i * n + j];
     // 1-based arrays as in the classic formulation; index 0 is the virtual column.
     let inf = f64::INFINITY;
     let mut u = vec![0.0; n + 1];
@@ -112,6 +135,36 @@ mod tests {
         let predicted = [c(0.9, 0.0), c(1.2, 0.0)];
         let next = [c(1.0, 0.0), c(0.0, 0.0)];
         assert_eq!(assign(&predicted, &next), vec![1, 0]);
+    }
+
+    #[test]
+    fn the_nearest_root_shortcut_is_the_optimal_assignment() {
+        // Random sets (a fixed linear congruential sequence): whenever every branch's nearest
+        // root differs, the shortcut's permutation has the optimal cost (the augmenting paths'
+        // result, compared to 1e-12: the same distances summed in another order).
+        let mut state = 12345u64;
+        let mut rnd = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut shortcuts = 0;
+        for _ in 0..200 {
+            let n = 2 + (rnd() * 6.0) as usize;
+            let predicted: Vec<_> = (0..n).map(|_| c(rnd(), rnd())).collect();
+            let next: Vec<_> = predicted.iter().map(|p| p + c(0.3 * rnd(), 0.3 * rnd())).collect();
+            let costs: Vec<f64> = predicted
+                .iter()
+                .flat_map(|a| next.iter().map(move |b| (a - b).norm()))
+                .collect();
+            let total = |perm: &[usize]| perm.iter().enumerate().map(|(i, &j)| costs[i * n + j]).sum::<f64>();
+            let fast = assign(&predicted, &next);
+            let full = hungarian(&costs, n);
+            assert!((total(&fast) - total(&full)).abs() <= 1e-12, "{fast:?} vs {full:?}");
+            let mut seen = vec![false; n];
+            assert!(fast.iter().all(|&j| !std::mem::replace(&mut seen[j], true)));
+            shortcuts += usize::from(fast == full);
+        }
+        assert!(shortcuts > 100, "{shortcuts}");
     }
 
     #[test]
