@@ -1,6 +1,7 @@
 //! The handlers. Each reads and validates its body ([`crate::request`]), calls the library
 //! (`design::Loop::evaluate`, `Loop::gain_query`, `scenario::edit`, `sim::floquet`) on a
-//! blocking thread, and returns JSON. The API is documented in `docs/studio-api.md`.
+//! blocking thread (the drag updates on at most one per core, in arrival order:
+//! [`crate::interactive_permits`]), and returns JSON. The API is documented in `docs/studio-api.md`.
 
 use crate::State;
 use crate::error::ApiError;
@@ -28,8 +29,9 @@ use std::sync::Arc;
 /// the closed-loop poles and features do not depend on it.
 pub const LOCUS_STEP_FRACTION: f64 = 0.02;
 
-/// The locus' largest turn at an interactive resolution (`locus` set): 10°, twice the
-/// engine's 5°. The chord then stays within 1 − cos 5° = 0.38 % of the local radius of
+/// The locus' largest turn at an interactive resolution (`locus` set, which also rounds the
+/// branch points to a tenth of a pixel: `design::EvaluationOptions::locus_plot_px`): 10°,
+/// twice the engine's 5°. The chord then stays within 1 − cos 5° = 0.38 % of the local radius of
 /// curvature from the true arc (under half a pixel for any arc of radius under 130 px).
 pub const INTERACTIVE_TURN_DEG: f64 = 10.0;
 
@@ -242,8 +244,8 @@ fn design_options(m: &Map<String, Value>) -> Result<EvaluationOptions> {
 }
 
 fn serialise(d: &request::DesignRequest, evaluation: design::Evaluation) -> Result<Vec<u8>> {
-    // The answer is about 200 kB at the page's resolution: start with room for it.
-    let mut out = Vec::with_capacity(256 * 1024);
+    // The answer is about 140 kB at the page's resolution: start with room for it.
+    let mut out = Vec::with_capacity(192 * 1024);
     serde_json::to_writer(
         &mut out,
         &DesignResponse {

@@ -16,8 +16,9 @@
 //! Bounds: bodies over [`MAX_BODY_BYTES`] are refused with 413; a design has at most 10 zeros
 //! and 10 poles, `|K| ≤ 1e12`, at most 20 001 response samples ([`design::evaluation::LIMITS`]);
 //! a Floquet request at most [`api::MAX_FLOQUET_CASES`] orbits; at most
-//! [`runs::MAX_RUNNING`] orbit runs at once, each of at most [`runs::MAX_ORBITS`] orbits. The server binds 127.0.0.1
-//! unless told otherwise; it keeps one scenario (the one it started with, or the last one
+//! [`runs::MAX_RUNNING`] orbit runs at once, each of at most [`runs::MAX_ORBITS`] orbits; at
+//! most [`interactive_permits`] drag updates compute at once (the rest wait in arrival
+//! order). The server binds 127.0.0.1 unless told otherwise; it keeps one scenario (the one it started with, or the last one
 //! loaded), shared by every page connected to it: a local, single-user tool.
 
 pub mod api;
