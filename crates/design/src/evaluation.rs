@@ -528,7 +528,10 @@ mod tests {
         let lp = double_integrator();
         let ev = lp.evaluate(&EvaluationOptions::default()).unwrap();
         let cl = lp.closed_loop().unwrap();
-        assert!(cl.n_inputs() > 1 && cl.n_outputs() > 1, "a multi-channel loop");
+        assert!(
+            cl.n_inputs() > 1 && cl.n_outputs() > 1,
+            "a multi-channel loop"
+        );
         let grid = TimeGrid::until(500.0, 0.1).unwrap();
         let full = lti::timeresp::doublet_response(&cl, 0, 1.0, 1.0, &grid).unwrap();
         let out = lp.sensed().index();

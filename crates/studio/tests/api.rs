@@ -480,13 +480,19 @@ fn the_page_resolution_changes_what_is_drawn_not_the_numbers() {
         assert_eq!(d.len(), e.len());
         for (p, z) in d.iter().zip(e) {
             for (r, x) in [(p[0], z.re), (p[1], z.im)] {
-                assert!((r - x).abs() <= 0.5 * q + 1e-15 * x.abs(), "{r} vs {x}, q = {q}");
+                assert!(
+                    (r - x).abs() <= 0.5 * q + 1e-15 * x.abs(),
+                    "{r} vs {x}, q = {q}"
+                );
             }
             points += 1;
         }
     }
     assert!(points > 100, "{points} points");
-    assert_eq!(page["locus"]["gains"].as_array().unwrap().len(), exact.gains.len());
+    assert_eq!(
+        page["locus"]["gains"].as_array().unwrap().len(),
+        exact.gains.len()
+    );
     // The same request again is answered from the cache, byte for byte.
     let again = post(server(), "/api/design", &body);
     assert_eq!(again.json(), page);

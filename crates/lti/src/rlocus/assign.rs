@@ -36,7 +36,9 @@ pub(super) fn assign(predicted: &[Complex64], next: &[Complex64]) -> Vec<usize> 
         .collect();
     let mut taken = vec![false; n];
     if costs.iter().all(|c| c.is_finite())
-        && nearest.iter().all(|&j| !std::mem::replace(&mut taken[j], true))
+        && nearest
+            .iter()
+            .all(|&j| !std::mem::replace(&mut taken[j], true))
     {
         return nearest;
     }
@@ -144,22 +146,35 @@ mod tests {
         // result, compared to 1e-12: the same distances summed in another order).
         let mut state = 12345u64;
         let mut rnd = || {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (state >> 11) as f64 / (1u64 << 53) as f64
         };
         let mut shortcuts = 0;
         for _ in 0..200 {
             let n = 2 + (rnd() * 6.0) as usize;
             let predicted: Vec<_> = (0..n).map(|_| c(rnd(), rnd())).collect();
-            let next: Vec<_> = predicted.iter().map(|p| p + c(0.3 * rnd(), 0.3 * rnd())).collect();
+            let next: Vec<_> = predicted
+                .iter()
+                .map(|p| p + c(0.3 * rnd(), 0.3 * rnd()))
+                .collect();
             let costs: Vec<f64> = predicted
                 .iter()
                 .flat_map(|a| next.iter().map(move |b| (a - b).norm()))
                 .collect();
-            let total = |perm: &[usize]| perm.iter().enumerate().map(|(i, &j)| costs[i * n + j]).sum::<f64>();
+            let total = |perm: &[usize]| {
+                perm.iter()
+                    .enumerate()
+                    .map(|(i, &j)| costs[i * n + j])
+                    .sum::<f64>()
+            };
             let fast = assign(&predicted, &next);
             let full = hungarian(&costs, n);
-            assert!((total(&fast) - total(&full)).abs() <= 1e-12, "{fast:?} vs {full:?}");
+            assert!(
+                (total(&fast) - total(&full)).abs() <= 1e-12,
+                "{fast:?} vs {full:?}"
+            );
             let mut seen = vec![false; n];
             assert!(fast.iter().all(|&j| !std::mem::replace(&mut seen[j], true)));
             shortcuts += usize::from(fast == full);

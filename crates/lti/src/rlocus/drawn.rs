@@ -81,9 +81,17 @@ mod tests {
         assert_eq!(q, 1e-4, "view {}", exact.view.size);
         let mut drawn = exact.clone();
         drawn.round_branches(q);
-        for (b, e) in drawn.branches.iter().flatten().zip(exact.branches.iter().flatten()) {
+        for (b, e) in drawn
+            .branches
+            .iter()
+            .flatten()
+            .zip(exact.branches.iter().flatten())
+        {
             for (r, x) in [(b.re, e.re), (b.im, e.im)] {
-                assert!((r - x).abs() <= 0.5 * q + 2.0 * f64::EPSILON * x.abs(), "{r} vs {x}");
+                assert!(
+                    (r - x).abs() <= 0.5 * q + 2.0 * f64::EPSILON * x.abs(),
+                    "{r} vs {x}"
+                );
                 let text = format!("{r}");
                 let decimals = text.split_once('.').map_or(0, |(_, d)| d.len());
                 assert!(decimals <= 4 && !text.contains('e'), "{text}");
@@ -91,7 +99,10 @@ mod tests {
         }
         assert_eq!(drawn.gains, exact.gains);
         assert_eq!(drawn.breakaway_points, exact.breakaway_points);
-        assert_eq!(drawn.imaginary_axis_crossings, exact.imaginary_axis_crossings);
+        assert_eq!(
+            drawn.imaginary_axis_crossings,
+            exact.imaginary_axis_crossings
+        );
         assert_eq!(
             drawn.closed_loop_poles(6.0).unwrap(),
             exact.closed_loop_poles(6.0).unwrap()

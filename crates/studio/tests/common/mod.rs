@@ -36,7 +36,8 @@ impl KeepAlive {
         let s = self.stream.get_mut();
         s.write_all(head.as_bytes())?;
         s.write_all(body)?;
-        let bad = |what: &str| std::io::Error::new(std::io::ErrorKind::InvalidData, what.to_string());
+        let bad =
+            |what: &str| std::io::Error::new(std::io::ErrorKind::InvalidData, what.to_string());
         let mut raw = Vec::new();
         loop {
             let before = raw.len();
