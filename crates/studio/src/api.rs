@@ -1,6 +1,7 @@
 //! The handlers. Each reads and validates its body ([`crate::request`]), calls the library
 //! (`design::Loop::evaluate`, `Loop::gain_query`, `scenario::edit`, `sim::floquet`) on a
-//! blocking thread, and returns JSON. The API is documented in `docs/studio-api.md`.
+//! blocking thread (the drag updates on at most one per core, in arrival order:
+//! [`crate::interactive_permits`]), and returns JSON. The API is documented in `docs/studio-api.md`.
 
 use crate::State;
 use crate::error::ApiError;
@@ -28,8 +29,9 @@ use std::sync::Arc;
 /// the closed-loop poles and features do not depend on it.
 pub const LOCUS_STEP_FRACTION: f64 = 0.02;
 
-/// The locus' largest turn at an interactive resolution (`locus` set): 10°, twice the
-/// engine's 5°. The chord then stays within 1 − cos 5° = 0.38 % of the local radius of
+/// The locus' largest turn at an interactive resolution (`locus` set, which also rounds the
+/// branch points to a tenth of a pixel: `design::EvaluationOptions::locus_plot_px`): 10°,
+/// twice the engine's 5°. The chord then stays within 1 − cos 5° = 0.38 % of the local radius of
 /// curvature from the true arc (under half a pixel for any arc of radius under 130 px).
 pub const INTERACTIVE_TURN_DEG: f64 = 10.0;
 
@@ -66,6 +68,21 @@ async fn blocking<T: Send + 'static>(f: impl FnOnce() -> Result<T> + Send + 'sta
     tokio::task::spawn_blocking(f)
         .await
         .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))?
+}
+
+/// [`blocking`] for a drag update: first waits (asynchronously, in arrival order) for one of
+/// the [`crate::interactive_permits`], so at most that many compute at once on the blocking
+/// pool while the runtime's workers keep accepting and answering connections.
+async fn interactive<T: Send + 'static>(
+    state: &State,
+    f: impl FnOnce() -> Result<T> + Send + 'static,
+) -> Result<T> {
+    let _permit = state
+        .interactive
+        .acquire()
+        .await
+        .map_err(|e| ApiError::status(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()))?;
+    blocking(f).await
 }
 
 fn scenario_of(state: &State) -> Arc<crate::Source> {
@@ -136,7 +153,7 @@ pub async fn design(
 ) -> Result<Response> {
     let b = body(b)?;
     let src = scenario_of(&state);
-    blocking(move || {
+    interactive(&state, move || {
         let json = design_answer_cached(&src, &b)?;
         Ok((
             [(header::CONTENT_TYPE, "application/json")],
@@ -227,8 +244,8 @@ fn design_options(m: &Map<String, Value>) -> Result<EvaluationOptions> {
 }
 
 fn serialise(d: &request::DesignRequest, evaluation: design::Evaluation) -> Result<Vec<u8>> {
-    // The answer is about 200 kB at the page's resolution: start with room for it.
-    let mut out = Vec::with_capacity(256 * 1024);
+    // The answer is about 140 kB at the page's resolution: start with room for it.
+    let mut out = Vec::with_capacity(192 * 1024);
     serde_json::to_writer(
         &mut out,
         &DesignResponse {
@@ -305,6 +322,7 @@ fn locus_options(m: &Map<String, Value>, o: &mut EvaluationOptions) -> Result<()
     .unwrap_or(16.0);
     o.locus_step_fraction = step / w;
     o.locus_max_turn_deg = INTERACTIVE_TURN_DEG;
+    o.locus_plot_px = Some(w);
     Ok(())
 }
 
@@ -364,7 +382,7 @@ pub async fn gain(
 ) -> Result<Response> {
     let b = body(b)?;
     let src = scenario_of(&state);
-    blocking(move || {
+    interactive(&state, move || {
         let (m, d) =
             request::design_body(&b, &src.loops, &["at_zeta", "at_point", "at_settling_s"])?;
         let query = gain_query(&m)?;

@@ -16,8 +16,9 @@
 //! Bounds: bodies over [`MAX_BODY_BYTES`] are refused with 413; a design has at most 10 zeros
 //! and 10 poles, `|K| ≤ 1e12`, at most 20 001 response samples ([`design::evaluation::LIMITS`]);
 //! a Floquet request at most [`api::MAX_FLOQUET_CASES`] orbits; at most
-//! [`runs::MAX_RUNNING`] orbit runs at once, each of at most [`runs::MAX_ORBITS`] orbits. The server binds 127.0.0.1
-//! unless told otherwise; it keeps one scenario (the one it started with, or the last one
+//! [`runs::MAX_RUNNING`] orbit runs at once, each of at most [`runs::MAX_ORBITS`] orbits; at
+//! most [`interactive_permits`] drag updates compute at once (the rest wait in arrival
+//! order). The server binds 127.0.0.1 unless told otherwise; it keeps one scenario (the one it started with, or the last one
 //! loaded), shared by every page connected to it: a local, single-user tool.
 
 pub mod api;
@@ -76,6 +77,16 @@ impl Source {
 pub struct State {
     source: Arc<RwLock<Arc<Source>>>,
     jobs: Arc<runs::Jobs>,
+    /// Permits to compute a drag update ([`api::design`], [`api::gain`]): one per core.
+    interactive: Arc<tokio::sync::Semaphore>,
+}
+
+/// How many drag updates compute at once: the cores available (at least one). A request
+/// beyond them waits for a permit in arrival order (tokio's semaphore is fair) instead of
+/// sharing the cores with every other one: under load each answer then takes its own compute
+/// time after a FIFO wait, rather than all of them finishing late together.
+pub fn interactive_permits() -> usize {
+    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
 }
 
 /// How to start the studio.
@@ -110,6 +121,7 @@ pub fn router(source: Source) -> Router {
     let state = State {
         source: Arc::new(RwLock::new(Arc::new(source))),
         jobs: Arc::new(runs::Jobs::default()),
+        interactive: Arc::new(tokio::sync::Semaphore::new(interactive_permits())),
     };
     Router::new()
         .route("/", get(page::index))
