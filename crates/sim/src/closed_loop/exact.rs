@@ -249,6 +249,7 @@ impl<'a> GridInput<'a> {
     }
 
     /// `u_k`.
+    #[inline]
     pub(super) fn at(&self, k: u64) -> f64 {
         if k >= self.settled_k {
             self.u_settled
@@ -348,11 +349,13 @@ where
                     }
                 }
             }
-            for (c, xc) in x.iter().enumerate() {
-                for b in 0..BLOCK {
-                    let col = &pw[b][c];
+            // One product at a time (its 8 accumulators in 4 registers, the column and x_c
+            // broadcast beside them): with the block index innermost the 32 accumulators took
+            // every SSE2 register and spilled (275 against 207 ms of CPU for the 10-orbit run).
+            for (y, pb) in ys.iter_mut().zip(&pw) {
+                for (col, xc) in pb.iter().zip(&x) {
                     for i in 0..N {
-                        ys[b][i] += col[i] * xc;
+                        y[i] += col[i] * xc;
                     }
                 }
             }
