@@ -13,7 +13,7 @@ use audit::corrected::CorrectedDesign;
 
 /// Appends the tuned designs to the corrected-design section.
 pub fn tuned_blocks(s: &mut Section, corrected: &CorrectedDesign) -> Result<(), ReportError> {
-    s.paragraph("Re-tuned on the consistent model by the automatic tuner (design::tune: Halton global search, then Nelder–Mead from the best points and from the paper's design as a seed), same structure and feedback sign as the paper's compensator, maximising the smallest damping ratio of the fast modes subject to no movable slow mode diverging. A seeded search never ends below its seed on this criterion.");
+    s.paragraph(format!("Re-tuned on the consistent model by the automatic tuner (design::tune: Halton global search, then Nelder–Mead from the best points and from the paper's design as a seed), same structure and feedback sign as the paper's compensator, maximising the smallest damping ratio of the fast modes subject to no movable slow mode diverging, and with every measured pole and every slow pole the loop placed kept at least {:e} 1/s left of the imaginary axis (design::tune::evaluate::DESIGN_MARGIN_PER_S), so that no design sits on a stability boundary where its printed, rounded gain would be unstable. A seeded search never ends below its seed on this criterion.", design::tune::evaluate::DESIGN_MARGIN_PER_S));
     let mut rows = Vec::new();
     for (t, paper) in corrected.tuned.iter().zip(&corrected.consistent) {
         let e = &t.tuned.evaluation;
