@@ -28,7 +28,9 @@
 //!   the nutation momentum points against it ([`NUTATION_PHASE_WINDOW_DEG`]): pulse pairs half a
 //!   nutation cycle apart, which precess H and cancel their nutation (without it, DANDE saturates
 //!   on every pulse's 0.0124° and a saturated DANDE drives the pitch; and when DANDE is off, ANC
-//!   would undo each pulse's precession). ANC waits while a manoeuvre runs.
+//!   would undo each pulse's precession). While DANDE is on a pulse instead waits until the
+//!   nutation is below [`QUIET_NUTATION_FRACTION_OF_BIT`] of one minimum bit's: DANDE damps
+//!   each pulse's nutation alone. ANC waits while a manoeuvre runs.
 //!   The attitude determination behind h_S (Earth sensor and, for the yaw-plane part, a Sun
 //!   sensor on the rotor) is idealised.
 //!
@@ -40,7 +42,9 @@
 //! N–S error = roll φ, E–W error = pitch θ (3-2-1 angles of the platform relative to the LVLH
 //! stability frame, docs/physics.md §4.11), maximum |·| after `evaluation.transient_s`, against
 //! the 0.047° budget ([`crate::metrics::POINTING_BUDGET_DEG`]); nutation angle |h_n|/|H|; the
-//! armature voltage |e0 + δe|; thruster pulses, impulse and propellant.
+//! armature voltage |e0 + δe|; thruster pulses, impulse and propellant. The 2 % (1/e) time of the
+//! initial nutation is read up to the first pulse; each later pulse's nutation (DANDE on) has
+//! its own 2 % time, the longest reported.
 //!
 //! The LVLH frame keeps the spin axis on the orbit normal; in it the inclination has no effect
 //! (docs/physics.md §4.9), which the runs in the three orbits therefore do not test.
@@ -85,6 +89,17 @@ pub const NUTATION_PHASE_WINDOW_DEG: f64 = 20.0;
 /// nutation-frequency command into a pitch torque: 0.27° of E–W error after a 0.025° nutation
 /// in the first runs); the remaining 20 % keeps the pitch loop's authority.
 pub const DANDE_SHARE: f64 = 0.8;
+
+/// While DANDE is on, a precession pulse waits until the nutation is below this fraction of the
+/// nutation one minimum angular impulse bit gives (0.0124° at the defaults, so 1.24e−4°): each
+/// pulse is then an isolated disturbance that DANDE damps (ln 100 / 0.2 = 23 s between the pulses
+/// of a manoeuvre; the roll drifts 1e−3° per orbit, so the wait costs nothing), and no pulse
+/// lands on a nutation DANDE is still damping. Without the wait the start-up manoeuvre fired
+/// between 6 and 8 s and between 14 and 16 s into the initial 0.01° and the nutation 2 % time was 37.3 s instead of the
+/// design's 19.6 s (docs/attitude-system.md §4). 1 % sits above the DANDE-damped residue the
+/// I_YZ coupling leaves (< 1e−4°, `crates/sim/tests/system_flight.rs`) and below the 2 % level
+/// of the initial nutation (2e−4°).
+pub const QUIET_NUTATION_FRACTION_OF_BIT: f64 = 0.01;
 
 /// One evaluation case.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -134,12 +149,16 @@ pub struct ThrusterUse {
 pub struct NutationFigures {
     /// Initial nutation angle, degrees.
     pub initial_deg: f64,
-    /// Last time before the end of the transient at which the nutation exceeded 2 % of the
-    /// initial, s (the 2 % time of the initial nutation; `None`: never below it in the transient).
+    /// The 2 % time of the initial nutation: the last time before the end of the transient and
+    /// before the first thruster pulse (a pulse is a new nutation disturbance) at which the
+    /// nutation exceeded 2 % of the initial, s (`None`: still above it then).
     pub settling_2pct_s: Option<f64>,
-    /// Last time before the end of the transient at which the nutation exceeded 1/e of the
-    /// initial, s (the nutation damping time; `None`: never below it in the transient).
+    /// The nutation damping time: as `settling_2pct_s` for 1/e of the initial, s.
     pub damping_time_1e_s: Option<f64>,
+    /// The longest 2 % time of a pulse's nutation while DANDE is on: over the pulses, the time
+    /// from the pulse to the last time the nutation exceeded 2 % of its largest value since the
+    /// pulse (until the next pulse or the end), s (`None`: no such pulse settled).
+    pub after_pulse_2pct_max_s: Option<f64>,
     /// Max nutation angle after the transient, degrees.
     pub after_transient_max_deg: f64,
     /// Max nutation angle over the run, degrees.
@@ -349,6 +368,45 @@ impl Phase {
     }
 }
 
+/// The 2 % time of one pulse's nutation ([`NutationFigures::after_pulse_2pct_max_s`]).
+#[derive(Debug, Clone, Copy)]
+struct PulseSettling {
+    fired_s: f64,
+    peak_deg: f64,
+    last_above_s: f64,
+    above: bool,
+}
+
+impl PulseSettling {
+    fn new(fired_s: f64) -> Self {
+        Self {
+            fired_s,
+            peak_deg: 0.0,
+            last_above_s: fired_s,
+            above: true,
+        }
+    }
+    fn observe(&mut self, t: f64, nut_deg: f64) {
+        self.peak_deg = self.peak_deg.max(nut_deg);
+        self.above = nut_deg > 0.02 * self.peak_deg;
+        if self.above {
+            self.last_above_s = t;
+        }
+    }
+    /// The pulse's 2 % time, if its nutation was below 2 % of its peak at the last sample.
+    fn settled_s(self) -> Option<f64> {
+        (!self.above).then_some(self.last_above_s - self.fired_s)
+    }
+}
+
+fn max_opt(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(x.max(y)),
+        (x, None) => x,
+        (None, y) => y,
+    }
+}
+
 fn wrap(a: f64) -> f64 {
     let w = a.rem_euclid(std::f64::consts::TAU);
     if w > std::f64::consts::PI {
@@ -436,6 +494,7 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
             initial_deg: 0.0,
             settling_2pct_s: None,
             damping_time_1e_s: None,
+            after_pulse_2pct_max_s: None,
             after_transient_max_deg: 0.0,
             max_deg: 0.0,
         },
@@ -455,6 +514,10 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
     let mut impulse = 0.0;
     let mut last_above_2pct: Option<f64> = Some(0.0);
     let mut last_above_1e: Option<f64> = Some(0.0);
+    // Whether the nutation was above 2 % (1/e) of the initial at the last step counted (the
+    // last before the first pulse or the end of the transient): then it never settled.
+    let (mut above_2pct, mut above_1e) = (true, true);
+    let mut after_pulse: Option<PulseSettling> = None;
     let sample_every = ((ev.output_step_s / h).round() as u64).max(1);
     let quantum_steps = (th.quantum_s / h).round();
     let mut fault_done = case.fault == Fault::None;
@@ -521,14 +584,20 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
         }
         out.max_abs_voltage_v = out.max_abs_voltage_v.max((e0 + de).abs());
         out.nutation.max_deg = out.nutation.max_deg.max(deg(nut));
-        if t <= ev.transient_s {
-            if deg(nut) > 0.02 * out.nutation.initial_deg {
+        if t <= ev.transient_s && out.thrusters.pulses == 0 {
+            above_2pct = deg(nut) > 0.02 * out.nutation.initial_deg;
+            above_1e = deg(nut) > (-1.0f64).exp() * out.nutation.initial_deg;
+            if above_2pct {
                 last_above_2pct = Some(t);
             }
-            if deg(nut) > (-1.0f64).exp() * out.nutation.initial_deg {
+            if above_1e {
                 last_above_1e = Some(t);
             }
-        } else {
+        }
+        if let Some(a) = after_pulse.as_mut() {
+            a.observe(t, deg(nut));
+        }
+        if t > ev.transient_s {
             let p = &mut out.pointing;
             p.ns_after_transient_max_abs_deg = p.ns_after_transient_max_abs_deg.max(roll.abs());
             p.ew_after_transient_max_abs_deg = p.ew_after_transient_max_abs_deg.max(pitch.abs());
@@ -578,7 +647,11 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
             // moving H; fired when the nutation it meets points against it (within
             // NUTATION_PHASE_WINDOW_DEG), a pair of pulses half a nutation cycle apart moves H
             // twice and leaves no nutation. While a manoeuvre runs it also does ANC's work.
-            let want = if manoeuvring {
+            let quiet = !sys.dande_on
+                || nut < QUIET_NUTATION_FRACTION_OF_BIT * th.min_angular_impulse_nms() / hb.norm();
+            let want = if manoeuvring && !quiet {
+                None
+            } else if manoeuvring {
                 let d = c_bs * Vector3::new(-h_s.x, 0.0, -h_s.z);
                 let small = hn.norm() < 0.25 * th.min_angular_impulse_nms();
                 let phased = d.norm() > 0.0
@@ -615,6 +688,12 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
                                 });
                                 sys.pulse_sign = sign;
                                 out.thrusters.pulses += 1;
+                                let done = after_pulse.take().and_then(PulseSettling::settled_s);
+                                out.nutation.after_pulse_2pct_max_s =
+                                    max_opt(out.nutation.after_pulse_2pct_max_s, done);
+                                if sys.dande_on {
+                                    after_pulse = Some(PulseSettling::new(t));
+                                }
                                 if is_anc {
                                     out.thrusters.anc_pulses += 1;
                                 }
@@ -637,7 +716,9 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
         rk.step(&mut sys, t, &mut x, h);
         out.steps += 1;
     }
-    out.nutation.settling_2pct_s = last_above_2pct.filter(|t| *t < ev.transient_s);
+    let done = after_pulse.take().and_then(PulseSettling::settled_s);
+    out.nutation.after_pulse_2pct_max_s = max_opt(out.nutation.after_pulse_2pct_max_s, done);
+    out.nutation.settling_2pct_s = last_above_2pct.filter(|_| !above_2pct);
     let p = &mut out.pointing;
     p.within_budget_after_transient = !out.diverged
         && p.ns_after_transient_max_abs_deg <= POINTING_BUDGET_DEG
@@ -645,6 +726,6 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
     out.thrusters.impulse_n_s = impulse;
     out.thrusters.propellant_kg = th.propellant_kg(impulse);
     out.thrusters.impulse_per_day_n_s = impulse / duration_s * 86_400.0;
-    out.nutation.damping_time_1e_s = last_above_1e.filter(|t| *t < ev.transient_s);
+    out.nutation.damping_time_1e_s = last_above_1e.filter(|_| !above_1e);
     out
 }

@@ -36,14 +36,24 @@ fn dande_damps_the_initial_nutation_and_the_pointing_holds() {
         1500.0,
     );
     assert!(!r.diverged);
-    // The linear design's 2 % time is 19.6 s. From 0.01° the run's is longer: DANDE's share of
-    // the drive (±16.2 V) is reached above 0.0058° of nutation (2.8e3 V/deg), so the first
-    // seconds decay at the voltage limit, and the first precession pulse adds 0.0124°.
+    // The linear design's 2 % time is ln 50 / 0.2 = 19.56 s. DANDE is linear at 0.01° (its
+    // command peaks at 10.9 V, inside its ±16.2 V share) and the start-up precession manoeuvre
+    // waits until DANDE has damped the nutation (sim::system::QUIET_NUTATION_FRACTION_OF_BIT),
+    // so the run's 2 % time is the design's: within 1 s (the ripple of |h_n| at the beat of the
+    // nutation and filter pairs, read at the 0.02 s step; 19.94 s measured), and < 30 s.
     let t2 = r
         .nutation
         .settling_2pct_s
-        .expect("settles in the transient");
-    assert!(t2 > 19.5 && t2 < 60.0, "{t2}");
+        .expect("settles before the first pulse");
+    assert!((t2 - 50f64.ln() / 0.2).abs() < 1.0, "{t2}");
+    // The manoeuvre's pulses each start a new nutation (one minimum bit: ≈ 0.01°), which DANDE
+    // damps alone: its 2 % time is the design's too (20.2 s measured), within the same 1 s.
+    assert!(r.thrusters.pulses >= 1, "{:?}", r.thrusters);
+    let tp = r
+        .nutation
+        .after_pulse_2pct_max_s
+        .expect("every pulse's nutation settles");
+    assert!((tp - 50f64.ln() / 0.2).abs() < 1.0, "{tp}");
     // After the transient, no pulse has fired (the roll drifts 1e-3°/orbit towards the 0.02°
     // deadband): the nutation is DANDE-damped to the I_YZ-coupled residue.
     assert!(
@@ -166,7 +176,7 @@ fn internal_motor_torque_conserves_h_and_a_pulse_changes_it_by_its_impulse() {
     assert!((dh - want).norm() / want.norm() < 1e-3, "{dh} vs {want}");
 }
 
-/// In DANDE's linear range (0.005° < 0.0058°) and with no precession pulse, the nonlinear
+/// In DANDE's linear range (0.005°; its ±16.2 V share is reached near 0.015°) and with no precession pulse, the nonlinear
 /// model's nutation 2 % time is the linear design's ln 50 / 0.2 = 19.56 s: measured 19.94 s (the
 /// nutation angle |h_n|/|H| has a ripple at the beat of the nutation and filter pairs, and the
 /// last 2 % exceedance is read at the 0.02 s step), so within 1 s.
