@@ -15,6 +15,7 @@ pub mod interconnect;
 mod linalg;
 pub mod margins;
 pub mod poly;
+pub mod riccati;
 pub mod rlocus;
 pub mod serde_complex;
 pub mod ss;

@@ -6,6 +6,7 @@
 //! canonical realisation. Transmission zeros are in [`zeros`](mod@zeros), interconnections in
 //! [`crate::interconnect`], controllability in [`crate::controllability`].
 
+pub mod modal_part;
 pub mod zeros;
 
 use crate::{Complex64, LtiError, Polynomial, TransferFunction, linalg};

@@ -103,7 +103,7 @@ pub struct ModalHold {
 
 /// An eigenvector of `a` for `lam` by inverse iteration (module docs), unit length; `None` if
 /// the shifted matrix is singular to working precision.
-fn eigenvector(a: &DMatrix<f64>, lam: Complex64, scale: f64) -> Option<Vec<Complex64>> {
+pub(crate) fn eigenvector(a: &DMatrix<f64>, lam: Complex64, scale: f64) -> Option<Vec<Complex64>> {
     let n = a.nrows();
     let shift = lam + Complex64::new(1e-10 * scale.max(lam.norm()), 0.0);
     let m = DMatrix::from_fn(n, n, |i, j| {
