@@ -15,6 +15,7 @@ pub mod error;
 pub mod evaluation;
 pub mod gain_query;
 pub mod loops;
+pub mod lqg;
 pub mod paper_designs;
 pub mod sensed;
 pub mod sweep;

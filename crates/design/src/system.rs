@@ -280,7 +280,7 @@ fn sorted_poles(ss: &StateSpace) -> Result<Vec<Complex64>, DesignError> {
 
 /// PBH σ of each pole of `ss` from its input 0 (absolute, relative to the largest), in the
 /// order of [`StateSpace::poles`].
-fn reaches(ss: &StateSpace) -> Result<Vec<(Complex64, f64, f64)>, DesignError> {
+pub(crate) fn reaches(ss: &StateSpace) -> Result<Vec<(Complex64, f64, f64)>, DesignError> {
     let one = ss.subsystem(&[DELTA_E], &(0..ss.n_outputs()).collect::<Vec<_>>())?;
     let modes = one.controllability_modes(lti::PBH_DEFAULT_TOL)?;
     let max = modes
@@ -306,7 +306,7 @@ fn slowest_reachable(ss: &StateSpace) -> Result<f64, DesignError> {
 /// |Im λ| > 0.3 ω_n (the nutation pair and the band-pass filter's pair; at high DANDE gain they
 /// split to 0.75 and 1.25 ω_n, so a band around ω_n would lose them; the pitch pairs have
 /// |Im λ| ≤ 0.05 rad/s).
-fn nutation_decay(poles: &[Complex64], wn: f64) -> f64 {
+pub(crate) fn nutation_decay(poles: &[Complex64], wn: f64) -> f64 {
     poles
         .iter()
         .filter(|p| p.im.abs() > 0.3 * wn)
@@ -539,10 +539,7 @@ fn classify(
     filter: &[Complex64],
 ) -> &'static str {
     if reach < REACH_TOL {
-        if (pole.im.abs() - n0).abs() < 0.05 * n0 {
-            return "orbital roll-yaw (direction of H): thrusters";
-        }
-        return "axial momentum (spin-axis H): thrusters";
+        return classify_mode(pole, reach, wn, n0);
     }
     if pole.im.abs() > 0.3 * wn {
         let nearest_filter = filter
@@ -559,6 +556,23 @@ fn classify(
         "pitch / rotor"
     } else {
         "compensator"
+    }
+}
+
+/// What a closed-loop mode is, for any controller on the consistent plant: the two modes the
+/// motor cannot reach by their frequency, the rest by band (the nutation band |Im λ| > 0.3 ω_n,
+/// where the nutation pair and any filter or estimator pair at nutation sit; the slow band).
+pub(crate) fn classify_mode(pole: Complex64, reach: f64, wn: f64, n0: f64) -> &'static str {
+    if reach < REACH_TOL {
+        if (pole.im.abs() - n0).abs() < 0.05 * n0 {
+            return "orbital roll-yaw (direction of H): thrusters";
+        }
+        return "axial momentum (spin-axis H): thrusters";
+    }
+    if pole.im.abs() > 0.3 * wn {
+        "nutation band (nutation, filter or estimator)"
+    } else {
+        "pitch / rotor / controller"
     }
 }
 

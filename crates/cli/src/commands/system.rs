@@ -7,6 +7,7 @@ use crate::args::SimulateArgs;
 use crate::commands::load;
 use crate::output::{num, outln};
 use anyhow::{Context, Result, bail};
+use design::lqg::{LqgCrossCheck, LqgSpec, lqg_cross_check};
 use design::system::{DespinDesign, design_despin};
 use scenario::{Fault, ModelId, OrbitPreset, Scenario};
 use serde::Serialize;
@@ -28,11 +29,24 @@ struct DesignOut<'a> {
     #[serde(flatten)]
     design: &'a DespinDesign,
     meets_requirements: bool,
+    cross_check: &'a LqgCrossCheck,
+}
+
+/// The LQG cross-check of `d` (design::lqg), its voltage figure read from the evaluation's
+/// initial nutation (p0 = ν |H|/J_x, as `sim::system` starts its flights).
+fn cross_check(sc: &Scenario, d: &DespinDesign) -> Result<LqgCrossCheck> {
+    let plant = sc.plant(ModelId::Physical)?;
+    let p = sc.spacecraft.physical;
+    let h = p.jy_total_kgm2() * p.mean_motion_rad_s() + p.rotor_momentum_rel_nms();
+    let p0 = sc.system.evaluation.initial_nutation_deg.to_radians() * h / p.jx_kgm2();
+    lqg_cross_check(&plant, d, &LqgSpec::default(), p0)
+        .context("LQG cross-check of [system.despin]")
 }
 
 /// `dualspin design --system`.
 pub fn design(sc: &Scenario, json: bool) -> Result<()> {
     let d = despin_design(sc)?;
+    let x = cross_check(sc, &d)?;
     if json {
         let doc = DesignOut {
             scenario: &sc.name,
@@ -40,6 +54,7 @@ pub fn design(sc: &Scenario, json: bool) -> Result<()> {
             sensors: SENSORS,
             design: &d,
             meets_requirements: d.meets_requirements(),
+            cross_check: &x,
         };
         outln!("{}", serde_json::to_string_pretty(&doc)?);
         return Ok(());
@@ -131,6 +146,48 @@ pub fn design(sc: &Scenario, json: bool) -> Result<()> {
             if c.met { "met" } else { "NOT met" }
         );
     }
+    outln!();
+    outln!(
+        "LQG cross-check (LQR + Kalman filter on the motor-reachable part, the orbital pair \
+         dropped; Bryson weights, state weight ×{} for the same nutation decay)",
+        num(x.state_weight_scale)
+    );
+    outln!(
+        "  {:>10}  {:>16}  {:>12}  {:>14}  {:>14}  {:>18}",
+        "design",
+        "nutation (1/s)",
+        "2 % time (s)",
+        "GM at δe (dB)",
+        "PM at δe (°)",
+        "peak |δe| (V)"
+    );
+    for (name, f) in [("classical", &x.classical), ("LQG", &x.lqg)] {
+        let opt = |v: Option<f64>| v.map_or("none".to_string(), num);
+        outln!(
+            "  {:>10}  {:>16}  {:>12}  {:>14}  {:>14}  {:>18}",
+            name,
+            num(f.nutation_decay_per_s),
+            num(f.nutation_settling_2pct_s),
+            opt(f.actuator_min_gain_margin_db),
+            opt(f.actuator_min_phase_margin_deg),
+            format!(
+                "{} (from {}°)",
+                num(f.peak_delta_e_v),
+                num(sc.system.evaluation.initial_nutation_deg)
+            )
+        );
+    }
+    let slow: Vec<String> = x
+        .lqg
+        .modes
+        .iter()
+        .filter(|m| m.decay_per_s < 0.01)
+        .map(|m| format!("{} (reach {})", re_str(-m.decay_per_s), num(m.reach)))
+        .collect();
+    outln!(
+        "  LQG modes slower than 0.01 1/s (real parts): {}",
+        list(&slow)
+    );
     Ok(())
 }
 
