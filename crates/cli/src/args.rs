@@ -435,8 +435,12 @@ pub struct StudioArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct FloquetArgs {
     /// The loop: longitudinal (θ-feedback), lateral (p-feedback) or directional (r-feedback).
-    #[arg(long = "loop", value_enum)]
-    pub loop_id: LoopId,
+    #[arg(long = "loop", value_enum, required_unless_present = "system")]
+    pub loop_id: Option<LoopId>,
+    /// The despin controller's joint loop instead (pitch lead and DANDE of `design --system`)
+    /// on the physical model in the LVLH frame.
+    #[arg(long, conflicts_with_all = ["loop_id", "model", "frame"])]
+    pub system: bool,
     /// Plant model: paper_eq6 (`paper`, Eq. 6 time-varying), paper_eq2 (no gravity gradient) or
     /// physical (the nonlinear model has no Floquet analysis).
     #[arg(long, value_enum, default_value_t = ModelId::PaperEq6)]

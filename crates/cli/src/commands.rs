@@ -11,7 +11,7 @@ mod report;
 mod rlocus;
 mod simulate;
 mod sweep;
-mod system;
+pub(crate) mod system;
 
 use crate::args::{Cli, Command, ScenarioAction};
 use crate::output::{out, outln};

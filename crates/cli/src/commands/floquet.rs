@@ -14,7 +14,9 @@ use model::ModelId;
 use scenario::{InputChoice, InputKind};
 use serde::Serialize;
 use sim::floquet::chart::chart_points;
-use sim::floquet::{FloquetAnalysis, FloquetOptions, Stability, closed_loop_floquet};
+use sim::floquet::{
+    FloquetAnalysis, FloquetOptions, Stability, closed_loop_floquet, despin_floquet,
+};
 use sim::sweep::{parse_range, run_parallel};
 use sim::{Overrides, Study};
 
@@ -102,6 +104,12 @@ pub fn run(args: &FloquetArgs) -> Result<()> {
         );
     }
     let i_deg = args.i_deg.unwrap_or(scenario.orbit.i_deg);
+    if args.system {
+        return run_system(args, &scenario, &e_values, i_deg);
+    }
+    let loop_id = args
+        .loop_id
+        .context("--loop: expected a loop (or --system)")?;
     // Build every case first, so a bad argument fails before any work.
     let cases = e_values
         .iter()
@@ -114,7 +122,7 @@ pub fn run(args: &FloquetArgs) -> Result<()> {
                 input: Some(InputChoice::Kind(InputKind::None)),
                 ..Overrides::default()
             };
-            Study::new(&scenario, args.loop_id, &o).map_err(study_error)
+            Study::new(&scenario, loop_id, &o).map_err(study_error)
         })
         .collect::<Result<Vec<Study>>>()?;
     let opts = FloquetOptions::default();
@@ -126,16 +134,107 @@ pub fn run(args: &FloquetArgs) -> Result<()> {
         .zip(results)
         .map(|(c, r)| r.map_err(|err| anyhow!("case e = {}: {err}", c.e())))
         .collect::<Result<Vec<_>>>()?;
-    let frame = args.frame;
-    let loop_name = args.loop_id.name();
+    let cases: Vec<Case> = cases
+        .iter()
+        .map(|c| Case {
+            e: c.e(),
+            i_deg: c.i_deg(),
+            orbit: *c.orbit(),
+        })
+        .collect();
+    let view = View {
+        loop_name: loop_id.name(),
+        model: args.model,
+        frame: args.frame,
+    };
+    print(args, &view, &cases, &analyses, i_deg)
+}
+
+/// One case's orbit.
+struct Case {
+    e: f64,
+    i_deg: f64,
+    orbit: orbit::Orbit,
+}
+
+impl Case {
+    fn e(&self) -> f64 {
+        self.e
+    }
+    fn i_deg(&self) -> f64 {
+        self.i_deg
+    }
+    fn orbit(&self) -> &orbit::Orbit {
+        &self.orbit
+    }
+}
+
+/// What was analysed, for the output.
+struct View {
+    loop_name: &'static str,
+    model: ModelId,
+    frame: model::ReferenceFrame,
+}
+
+/// `floquet --system`: the despin joint loop (`sim::floquet::despin`) over the cases.
+fn run_system(
+    args: &FloquetArgs,
+    scenario: &scenario::Scenario,
+    e_values: &[f64],
+    i_deg: f64,
+) -> Result<()> {
+    let d = crate::commands::system::despin_design(scenario)?;
+    let frame = model::ReferenceFrame::Lvlh;
+    let model = sim::closed_loop::AttitudeModel::Physical(
+        model::timevarying::PhysicalTimeVarying::new(&scenario.spacecraft.physical, frame)
+            .context("physical model")?,
+    );
+    let pitch = sim::closed_loop::ClosedLoop::from_loop(model, &d.pitch)
+        .context("the despin pitch loop")?;
+    let joint = d.closed_loop().context("the despin joint loop")?;
+    let cases = e_values
+        .iter()
+        .map(|&e| {
+            let orbit = scenario
+                .orbit_at(e, i_deg)
+                .map_err(|err| anyhow!("--e: {err}"))?;
+            Ok(Case { e, i_deg, orbit })
+        })
+        .collect::<Result<Vec<Case>>>()?;
+    let opts = FloquetOptions::default();
+    let results = run_parallel(&cases, |_, c| {
+        despin_floquet(&pitch, &joint, c.orbit(), &opts)
+    });
+    let analyses = cases
+        .iter()
+        .zip(results)
+        .map(|(c, r)| r.map_err(|err| anyhow!("case e = {}: {err}", c.e())))
+        .collect::<Result<Vec<_>>>()?;
+    let view = View {
+        loop_name: "despin",
+        model: ModelId::Physical,
+        frame,
+    };
+    print(args, &view, &cases, &analyses, i_deg)
+}
+
+fn print(
+    args: &FloquetArgs,
+    view: &View,
+    cases: &[Case],
+    analyses: &[FloquetAnalysis],
+    i_deg: f64,
+) -> Result<()> {
+    let frame = view.frame;
+    let loop_name = view.loop_name;
     if let Some(path) = &args.svg {
         let orbits: Vec<_> = cases.iter().map(|c| *c.orbit()).collect();
         let plot = report::content::floquet::chart_plot(
             &format!(
                 "Floquet stability chart: {} loop, {} model",
-                loop_name, args.model
+                loop_name, view.model
             ),
-            &[(loop_name.to_string(), chart_points(&orbits, &analyses))],
+            &[(loop_name.to_string(), chart_points(&orbits, analyses))],
         );
         let svg = plot.to_svg().context("--svg")?;
         sim::output::write_file(path, &svg).with_context(|| format!("--svg {}", path.display()))?;
@@ -143,10 +242,10 @@ pub fn run(args: &FloquetArgs) -> Result<()> {
     if args.json {
         let out: Vec<CaseJson> = cases
             .iter()
-            .zip(&analyses)
+            .zip(analyses)
             .map(|(c, a)| CaseJson {
                 loop_name,
-                model: args.model,
+                model: view.model,
                 frame,
                 e: c.e(),
                 i_deg: c.i_deg(),
@@ -172,12 +271,12 @@ pub fn run(args: &FloquetArgs) -> Result<()> {
         crate::output::print_json(&serde_json::json!({ "cases": out }))?;
         return Ok(());
     }
-    if let [a] = analyses.as_slice() {
+    if let [a] = analyses {
         let c = &cases[0];
         outln!(
             "dualspin floquet: {} loop on the {} model ({frame} frame), e = {}, i = {} deg, T = {} s ({} intervals of {} s, {} sweeps)",
             loop_name,
-            args.model,
+            view.model,
             c.e(),
             c.i_deg(),
             num(a.period_s),
@@ -206,11 +305,11 @@ pub fn run(args: &FloquetArgs) -> Result<()> {
         outln!(
             "dualspin floquet: {} loop on the {} model ({frame} frame), i = {i_deg} deg, {} cases",
             loop_name,
-            args.model,
+            view.model,
             analyses.len()
         );
         outln!("\n{:>8} {:>14} {:>10}", "e", "max Re μ", "verdict");
-        for (c, a) in cases.iter().zip(&analyses) {
+        for (c, a) in cases.iter().zip(analyses) {
             outln!(
                 "{:>8} {:>14} {:>10}",
                 num(c.e()),

@@ -66,12 +66,14 @@
 //! [`chart::stability_chart`] over many orbits in parallel.
 
 pub mod chart;
+pub mod despin;
 pub mod modes;
 pub mod periodic_qr;
 pub mod system;
 pub mod transition;
 
 pub use chart::{ChartPoint, stability_chart};
+pub use despin::{DespinPeriodic, despin_floquet};
 pub use modes::{FloquetAnalysis, FloquetMode, MARGINAL_TOL, Stability};
 pub use system::{ClosedLoopPeriodic, ConstantSystem, PeriodicFn, PeriodicSystem};
 
