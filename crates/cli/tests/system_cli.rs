@@ -23,6 +23,17 @@ fn design_system_json_has_the_controller_modes_margins_and_checks() {
     }
     let t = v["nutation_settling_2pct_s"].as_f64().unwrap();
     assert!((t - 50f64.ln() / 0.2).abs() < 1e-6, "{t}");
+    // The LQG cross-check (design::lqg, tested in crates/design/tests/system_lqg.rs): the
+    // orbital pair dropped, and the classical figures there are the design's own (21.17 dB at
+    // the actuator, the break point above, to the bisection's 1e-9).
+    let x = &v["cross_check"];
+    assert_eq!(x["dropped_modes"].as_array().unwrap().len(), 2);
+    let gm = x["classical"]["actuator_min_gain_margin_db"]
+        .as_f64()
+        .unwrap();
+    let want = v["break_points"][0]["min_gain_margin_db"].as_f64().unwrap();
+    assert!((gm - want).abs() < 1e-9, "{gm} vs {want}");
+    assert!(x["lqg"]["peak_delta_e_v"].as_f64().unwrap() > 0.0);
 }
 
 #[test]
@@ -89,4 +100,30 @@ fn bad_system_flags_exit_2_naming_the_flag() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains(needle), "{args:?}: {err}");
     }
+}
+
+/// `floquet --system`: the despin joint loop; at e = 0 its exponents are the joint loop's
+/// circular-orbit poles (1e-6 relative, at least 1e-10: the floquet module's accuracy, as in
+/// crates/sim/tests/floquet_despin.rs), and a loop with --system is refused with exit 2.
+#[test]
+fn floquet_system_is_the_despin_loop() {
+    let v = json(&["floquet", "--system", "--e", "0", "--json"]);
+    let c = &v["cases"][0];
+    assert_eq!(c["loop"], "despin");
+    let (ex, po) = (
+        c["exponents"].as_array().unwrap(),
+        c["circular_poles"].as_array().unwrap(),
+    );
+    assert_eq!(ex.len(), 10);
+    for (x, p) in ex.iter().zip(po) {
+        let (xr, xi, pr, pi) = (
+            x[0].as_f64().unwrap(),
+            x[1].as_f64().unwrap(),
+            p[0].as_f64().unwrap(),
+            p[1].as_f64().unwrap(),
+        );
+        let err = (xr - pr).hypot(xi - pi);
+        assert!(err <= (1e-6 * pr.hypot(pi)).max(1e-10), "{x} vs {p}");
+    }
+    common::refused(&["floquet", "--system", "--loop", "lateral"], "--loop");
 }
