@@ -40,8 +40,8 @@
 
 use crate::DesignError;
 use crate::system::{
-    CANCEL_EXCLUDE_REL, DespinDesign, REACH_TOL, SystemMode, classify_mode, nutation_decay,
-    reaches, settling_2pct_s,
+    CANCEL_EXCLUDE_REL, DespinDesign, ModeSummary, REACH_TOL, SystemMode, classify_mode,
+    nutation_decay, reaches, settling_2pct_s,
 };
 use lti::margins::crossings::{Margins, frequency_grid, margins};
 use lti::riccati::solve_care;
@@ -217,7 +217,7 @@ fn figures(
 ) -> Result<ControllerFigures, DesignError> {
     let g = plant_y(plant)?;
     let cl = close(&g, k)?;
-    let mut modes: Vec<SystemMode> = reaches(&cl)?
+    let modes: Vec<SystemMode> = reaches(&cl)?
         .into_iter()
         .map(|(pole, pbh_sigma, reach)| SystemMode {
             pole,
@@ -228,24 +228,14 @@ fn figures(
             kind: classify_mode(pole, reach, wn, n0),
         })
         .collect();
-    modes.sort_by(|a, b| {
-        a.pole
-            .re
-            .total_cmp(&b.pole.re)
-            .then(a.pole.im.total_cmp(&b.pole.im))
-    });
-    let poles: Vec<Complex64> = modes.iter().map(|m| m.pole).collect();
-    let nutation_decay_per_s = nutation_decay(&poles, wn);
-    let slowest_reachable_decay_per_s = modes
-        .iter()
-        .filter(|m| m.motor_reachable)
-        .map(|m| m.decay_per_s)
-        .fold(f64::INFINITY, f64::min);
-    let excluded: Vec<f64> = modes
-        .iter()
-        .filter(|m| !m.motor_reachable && m.pole.im.abs() > 0.0)
-        .map(|m| m.pole.im.abs())
-        .collect();
+    let ModeSummary {
+        modes,
+        poles,
+        nutation_decay_per_s,
+        slowest_reachable_decay_per_s,
+        excluded,
+        ..
+    } = ModeSummary::of(modes, wn);
     let mut grid_poles = g.poles()?;
     grid_poles.extend(k.ss.poles()?);
     grid_poles.extend(&poles);

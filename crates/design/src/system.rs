@@ -302,6 +302,47 @@ fn slowest_reachable(ss: &StateSpace) -> Result<f64, DesignError> {
         .fold(f64::INFINITY, f64::min))
 }
 
+/// A closed loop's modes sorted (by Re, then Im) and what the requirements read off them.
+pub(crate) struct ModeSummary {
+    pub modes: Vec<SystemMode>,
+    pub poles: Vec<Complex64>,
+    pub nutation_decay_per_s: f64,
+    pub slowest_reachable_decay_per_s: f64,
+    pub unreachable_max_re_per_s: f64,
+    /// |Im λ| of the oscillatory modes the motor cannot reach: the frequencies the margins'
+    /// grid leaves out ([`CANCEL_EXCLUDE_REL`]).
+    pub excluded: Vec<f64>,
+}
+
+impl ModeSummary {
+    /// Sorts `modes` and reads the summary (nutation: the pair near `wn`, rad/s).
+    pub(crate) fn of(mut modes: Vec<SystemMode>, wn: f64) -> Self {
+        modes.sort_by(|a, b| {
+            a.pole
+                .re
+                .total_cmp(&b.pole.re)
+                .then(a.pole.im.total_cmp(&b.pole.im))
+        });
+        let poles: Vec<Complex64> = modes.iter().map(|m| m.pole).collect();
+        let reachable = |r: bool| modes.iter().filter(move |m| m.motor_reachable == r);
+        Self {
+            nutation_decay_per_s: nutation_decay(&poles, wn),
+            slowest_reachable_decay_per_s: reachable(true)
+                .map(|m| m.decay_per_s)
+                .fold(f64::INFINITY, f64::min),
+            unreachable_max_re_per_s: reachable(false)
+                .map(|m| m.pole.re)
+                .fold(f64::NEG_INFINITY, f64::max),
+            excluded: reachable(false)
+                .filter(|m| m.pole.im.abs() > 0.0)
+                .map(|m| m.pole.im.abs())
+                .collect(),
+            poles,
+            modes,
+        }
+    }
+}
+
 /// The nutation decay of a closed loop: the smallest −Re λ among the oscillatory poles with
 /// |Im λ| > 0.3 ω_n (the nutation pair and the band-pass filter's pair; at high DANDE gain they
 /// split to 0.75 and 1.25 ω_n, so a band around ω_n would lose them; the pitch pairs have
@@ -433,7 +474,7 @@ pub fn design_despin(
     let joint = dande.closed_loop()?;
     // Modes, reach and classification.
     let n0 = plant_orbit_rate(plant)?;
-    let mut modes: Vec<SystemMode> = reaches(&joint)?
+    let modes: Vec<SystemMode> = reaches(&joint)?
         .into_iter()
         .map(|(pole, pbh_sigma, reach)| {
             let motor_reachable = reach >= REACH_TOL;
@@ -448,29 +489,14 @@ pub fn design_despin(
             }
         })
         .collect();
-    modes.sort_by(|a, b| {
-        a.pole
-            .re
-            .total_cmp(&b.pole.re)
-            .then(a.pole.im.total_cmp(&b.pole.im))
-    });
-    let joint_poles: Vec<Complex64> = modes.iter().map(|m| m.pole).collect();
-    let nutation_decay_per_s = nutation_decay(&joint_poles, wn);
-    let slowest_reachable_decay_per_s = modes
-        .iter()
-        .filter(|m| m.motor_reachable)
-        .map(|m| m.decay_per_s)
-        .fold(f64::INFINITY, f64::min);
-    let unreachable_max_re_per_s = modes
-        .iter()
-        .filter(|m| !m.motor_reachable)
-        .map(|m| m.pole.re)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let excluded: Vec<f64> = modes
-        .iter()
-        .filter(|m| !m.motor_reachable && m.pole.im.abs() > 0.0)
-        .map(|m| m.pole.im.abs())
-        .collect();
+    let ModeSummary {
+        modes,
+        poles: joint_poles,
+        nutation_decay_per_s,
+        slowest_reachable_decay_per_s,
+        unreachable_max_re_per_s,
+        excluded,
+    } = ModeSummary::of(modes, wn);
     let break_points = break_points(plant, &pitch, &dande, &joint_poles, &excluded)?;
     let mut checks = vec![
         Check {

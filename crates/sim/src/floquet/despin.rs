@@ -17,7 +17,7 @@
 //! the lead (`design::Loop::closed_loop`).
 
 use super::system::{ClosedLoopPeriodic, PeriodicSystem};
-use super::{FloquetAnalysis, FloquetOptions, spectrum};
+use super::{FloquetAnalysis, FloquetOptions};
 use crate::SimError;
 use crate::closed_loop::ClosedLoop;
 use lti::StateSpace;
@@ -97,13 +97,5 @@ pub fn despin_floquet(
     opts: &FloquetOptions,
 ) -> Result<FloquetAnalysis, SimError> {
     let sys = DespinPeriodic::new(pitch, joint, *orbit)?;
-    let e = orbit.eccentricity();
-    let perigee_rate = (1.0 + e).sqrt() / (1.0 - e).powf(1.5);
-    let opts = FloquetOptions {
-        max_step_s: opts.max_step_s / perigee_rate,
-        ..*opts
-    };
-    let sp = spectrum(&sys, &opts)?;
-    let poles = joint.poles()?;
-    FloquetAnalysis::pair(&sp, &poles)
+    super::in_orbit(&sys, orbit, opts, &joint.poles()?)
 }

@@ -361,13 +361,23 @@ pub fn closed_loop_floquet(
     opts: &FloquetOptions,
 ) -> Result<FloquetAnalysis, SimError> {
     let sys = ClosedLoopPeriodic::new(cl, *orbit);
+    in_orbit(&sys, orbit, opts, &cl.nominal().poles()?)
+}
+
+/// The analysis of `sys`, periodic in `orbit`, paired with the circular loop's `poles`: the
+/// longest interval `opts.max_step_s` divided by the perigee's rate relative to the mean
+/// motion, `√(1 + e)/(1 − e)^1.5`, so the time variation is resolved where it is fastest.
+pub(crate) fn in_orbit<S: PeriodicSystem>(
+    sys: &S,
+    orbit: &Orbit,
+    opts: &FloquetOptions,
+    poles: &[Complex64],
+) -> Result<FloquetAnalysis, SimError> {
     let e = orbit.eccentricity();
     let perigee_rate = (1.0 + e).sqrt() / (1.0 - e).powf(1.5);
     let opts = FloquetOptions {
         max_step_s: opts.max_step_s / perigee_rate,
         ..*opts
     };
-    let sp = spectrum(&sys, &opts)?;
-    let poles = cl.nominal().poles()?;
-    FloquetAnalysis::pair(&sp, &poles)
+    FloquetAnalysis::pair(&spectrum(sys, &opts)?, poles)
 }
