@@ -353,6 +353,21 @@ fn physical_model_designs_recompute_and_beat_the_paper_gains() {
     }
 }
 
+/// Part 3's corrected design of `lp`: its structure, either gain sign, |K| up to 1e7, the
+/// paper's criterion with no slow mode diverging, seeded with the paper's design.
+fn corrected_design(lp: &Loop) -> TunedDesign {
+    let mut structure = LoopStructure::like(lp.compensator());
+    structure.gain_sign = GainSign::Both;
+    structure.gain_abs[1] = 1e7;
+    tune(
+        lp,
+        &structure,
+        Criterion::StableNutationDamping,
+        &seeded(lp),
+    )
+    .unwrap()
+}
+
 #[test]
 fn corrected_designs_on_the_physical_model_have_no_divergence() {
     // Part 3: the paper's criterion with no slow mode diverging, on the consistent model. The
@@ -360,16 +375,7 @@ fn corrected_designs_on_the_physical_model_have_no_divergence() {
     // model has no divergence of its own, the loops create it); the tuned ones do not.
     for name in ["longitudinal", "lateral", "directional"] {
         let lp = on_model(name, ModelId::Physical);
-        let mut structure = LoopStructure::like(lp.compensator());
-        structure.gain_sign = GainSign::Both;
-        structure.gain_abs[1] = 1e7;
-        let t = tune(
-            &lp,
-            &structure,
-            Criterion::StableNutationDamping,
-            &seeded(&lp),
-        )
-        .unwrap();
+        let t = corrected_design(&lp);
         check_recomputed(&lp, &t);
         assert!(
             !matches!(t.evaluation.verdict, Verdict::Unstable { .. }),
@@ -421,16 +427,7 @@ fn directional_design_keeps_its_margin_off_the_stability_boundary() {
     }
     // 1e-3 of K: the issue prints the crossing to 4 decimals.
     assert!((lo - 90173.8868).abs() < 1e-3, "crossing at K = {lo}");
-    let mut structure = LoopStructure::like(lp.compensator());
-    structure.gain_sign = GainSign::Both;
-    structure.gain_abs[1] = 1e7;
-    let t = tune(
-        &lp,
-        &structure,
-        Criterion::StableNutationDamping,
-        &seeded(&lp),
-    )
-    .unwrap();
+    let t = corrected_design(&lp);
     let c = &t.evaluation.compensator;
     // The placed slow pair keeps the stated margin, and the design is stable outright.
     let s = placed_slow_max_re(&split, c);
