@@ -1,6 +1,6 @@
 //! The handlers. Each reads and validates its body ([`crate::request`]), calls the library
 //! (`design::Loop::evaluate`, `Loop::gain_query`, `scenario::edit`, `sim::floquet`) on a
-//! blocking thread (the drag updates on at most one per core, in arrival order:
+//! blocking thread (the drag updates on at most one per core and one more, in arrival order:
 //! [`crate::interactive_permits`]), and returns JSON. The API is documented in `docs/studio-api.md`.
 
 use crate::State;

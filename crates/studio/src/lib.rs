@@ -77,16 +77,19 @@ impl Source {
 pub struct State {
     source: Arc<RwLock<Arc<Source>>>,
     jobs: Arc<runs::Jobs>,
-    /// Permits to compute a drag update ([`api::design`], [`api::gain`]): one per core.
+    /// Permits to compute a drag update ([`api::design`], [`api::gain`]): one per core, and one.
     interactive: Arc<tokio::sync::Semaphore>,
 }
 
-/// How many drag updates compute at once: the cores available (at least one). A request
-/// beyond them waits for a permit in arrival order (tokio's semaphore is fair) instead of
-/// sharing the cores with every other one: under load each answer then takes its own compute
-/// time after a FIFO wait, rather than all of them finishing late together.
+/// How many drag updates compute at once: the cores available plus one. A request beyond
+/// them waits for a permit in arrival order (tokio's semaphore is fair) instead of sharing the
+/// cores with every other one: under load each answer then takes its own compute time after a
+/// FIFO wait, rather than all of them finishing late together. The one extra keeps every core
+/// computing while a finished answer is written and the next waiter woken: with exactly one
+/// per core the 2-core load test reached 546–609 req/s (p99 115–126 ms), with one more
+/// 655–753 req/s (p99 86–103 ms), with two more 585–689 (p99 92–115 ms) (bench/README.md).
 pub fn interactive_permits() -> usize {
-    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get) + 1
 }
 
 /// How to start the studio.
