@@ -19,6 +19,20 @@ fn temp_dir(tag: &str) -> PathBuf {
     d
 }
 
+/// Runs dualspin with `args`, reads the first 10 bytes of its standard output and closes the
+/// pipe: the rest of the output meets a broken pipe.
+fn read_ten_bytes_then_close(args: &[&str]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dualspin"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 10];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    child.wait_with_output().unwrap()
+}
+
 #[test]
 fn a_directory_dualspin_did_not_write_is_never_replaced() {
     let root = temp_dir("dir");
@@ -75,16 +89,7 @@ fn an_svg_onto_a_symlink_replaces_the_target_and_keeps_the_link() {
 
 #[test]
 fn a_closed_stdout_ends_quietly_and_a_full_one_exits_2() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_dualspin"))
-        .args(["rlocus", "--loop", "lateral", "--json"])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut first = [0u8; 10];
-    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
-    // The reader is gone (dropped): the rest of the output meets a broken pipe.
-    let out = child.wait_with_output().unwrap();
+    let out = read_ten_bytes_then_close(&["rlocus", "--loop", "lateral", "--json"]);
     assert_eq!(out.status.code(), Some(0));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
@@ -201,15 +206,7 @@ fn a_csv_onto_dev_stdout_through_a_pipe_is_written_through() {
     assert!(out.lines().filter(|l| !l.starts_with('#')).count() > 2);
     // Its reader going away ends the run quietly, through `/dev/stdout` as through `-`.
     for csv in ["/dev/stdout", "-"] {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_dualspin"))
-            .args(["simulate", "--orbits", "1", "--csv", csv])
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let mut first = [0u8; 10];
-        child.stdout.take().unwrap().read_exact(&mut first).unwrap();
-        let out = child.wait_with_output().unwrap();
+        let out = read_ten_bytes_then_close(&["simulate", "--orbits", "1", "--csv", csv]);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(0), "{csv}: {err}");
         assert!(err.is_empty(), "{csv}: {err}");

@@ -23,7 +23,9 @@ fn main() {
         bytes += last.len();
     }
     if let Some(path) = std::env::var_os("DRAG_PROFILE_DUMP") {
-        std::fs::write(path, &last).expect("writes the last answer");
+        let text = String::from_utf8(last).expect("the answer is JSON text");
+        sim::output::write_file(std::path::Path::new(&path), &text)
+            .expect("writes the last answer");
     }
     println!("{n} answers, {} bytes each on average", bytes / n.max(1));
 }
