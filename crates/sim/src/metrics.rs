@@ -243,6 +243,9 @@ impl AngleTracker {
     /// run and is finite is taken in one vectorised pass: each of its samples would only have
     /// replaced the candidate. Any other block goes sample by sample.
     pub fn push_block(&mut self, k0: u64, dt_s: f64, ys: &[f64]) {
+        /// Lanes of the block pass (three accumulators of four lanes fit the 16 SSE2
+        /// registers beside the loads; eight spilled).
+        const LANES: usize = 4;
         let n = ys.len();
         let t_first = k0 as f64 * dt_s;
         let t_last = (k0 + n as u64 - 1) as f64 * dt_s;
@@ -250,21 +253,37 @@ impl AngleTracker {
         let halves_ok = t_last <= self.half_s || t_first > self.half_s;
         if n >= 2 && trend_ok && halves_ok && self.dt != 0.0 {
             let rising = self.trend == 1;
-            let mut amax = 0.0f64;
-            let mut finite = true;
-            let mut monotone = if rising {
-                ys[0] >= self.cand.1
-            } else {
-                ys[0] <= self.cand.1
-            };
-            for y in ys {
+            // One pass in independent lanes (so it vectorises without reordering any sum):
+            // the largest |y|, the smallest step in the trend's direction (the first against
+            // the candidate), and y · 0 (0 for finite y, NaN otherwise).
+            let sign = if rising { 1.0 } else { -1.0 };
+            let mut amax = [0.0f64; LANES];
+            let mut dmin = [f64::INFINITY; LANES];
+            let mut screen = [0.0f64; LANES];
+            dmin[0] = sign * (ys[0] - self.cand.1);
+            let mut ys_l = ys[1..].chunks_exact(LANES);
+            let mut prev_l = ys[..n - 1].chunks_exact(LANES);
+            for (yl, pl) in (&mut ys_l).zip(&mut prev_l) {
+                for t in 0..LANES {
+                    let (y, a) = (yl[t], yl[t].abs());
+                    amax[t] = if a > amax[t] { a } else { amax[t] };
+                    let d = sign * (y - pl[t]);
+                    dmin[t] = if d < dmin[t] { d } else { dmin[t] };
+                    screen[t] += y * 0.0;
+                }
+            }
+            // The remainder, and ys[0] (its step against itself is 0).
+            let rest = ys_l.remainder().iter().zip(prev_l.remainder());
+            for (&y, &p) in rest.chain([(&ys[0], &ys[0])]) {
                 let a = y.abs();
-                finite &= a < f64::MAX;
-                amax = if a > amax { a } else { amax };
+                amax[0] = if a > amax[0] { a } else { amax[0] };
+                let d = sign * (y - p);
+                dmin[0] = if d < dmin[0] { d } else { dmin[0] };
+                screen[0] += y * 0.0;
             }
-            for w in ys.windows(2) {
-                monotone &= if rising { w[1] >= w[0] } else { w[1] <= w[0] };
-            }
+            let amax = amax.iter().fold(0.0f64, |m, a| if *a > m { *a } else { m });
+            let finite = screen.iter().all(|s| *s == 0.0) && amax < f64::MAX;
+            let monotone = dmin.iter().all(|d| *d >= 0.0);
             if finite && monotone {
                 self.samples += n as u64;
                 if amax > self.max_abs {

@@ -186,21 +186,31 @@ fn check(cl: &ClosedLoop, orbit: &Orbit, cfg: &RunConfig) -> Basis {
     assert!(d <= 1e-9, "{}: modal vs dense states {d:e}", cl.name());
     let (z_dense, dense) = block_states(cl, cfg, false);
     assert_eq!(dense, Basis::Dense);
-    assert_eq!(
-        z_dense, z_ref,
-        "the dense block path is the per-sample path"
+    // The settled part by powers of Φ (closed_loop::powers docs): both paths accumulate
+    // rounding of order N n ε over N steps of an n-state loop.
+    let d = max_rel_diff(&z_dense, &z_ref);
+    let bound = z_ref.len() as f64 * z_ref[0].len() as f64 * f64::EPSILON;
+    eprintln!(
+        "{}: dense blocks vs per-sample {d:e} (bound {bound:e})",
+        cl.name()
+    );
+    assert!(
+        d <= bound,
+        "{}: dense blocks vs per-sample states {d:e} > {bound:e}",
+        cl.name()
     );
     for modal in [true, false] {
         let (r, _) = run_exact_with_metrics(cl, orbit, cfg, None, &|_| {}, modal).expect("runs");
         let got = [&r.angles.phi, &r.angles.theta, &r.angles.psi];
         let s = m_ref.iter().fold(0.0f64, |a, m| a.max(m.max_abs_deg));
         for (j, name) in ["phi", "theta", "psi"].iter().enumerate() {
-            if modal {
-                metrics_agree(got[j], &m_ref[j], s, &format!("{} {name}", cl.name()));
-            } else {
-                // Same samples, block tracker: identical metrics.
-                assert_eq!(got[j], &m_ref[j], "{} {name} (dense blocks)", cl.name());
-            }
+            let basis = if modal { "modal" } else { "dense" };
+            metrics_agree(
+                got[j],
+                &m_ref[j],
+                s,
+                &format!("{} {name} ({basis})", cl.name()),
+            );
         }
     }
     basis
@@ -270,5 +280,51 @@ fn modal_path_matches_with_a_bias_state_and_a_sampled_input() {
     assert_eq!(
         check(&paper_loop("lateral", &orbit), &orbit, &cfg),
         Basis::Modal
+    );
+}
+
+#[test]
+fn the_dense_block_path_stops_where_the_per_sample_path_does() {
+    // The paper's r-loop keeps the unstable real pole +4.8828e-4 1/s (docs/physics.md §5.6):
+    // its doublet response overflows f64 after ~1.5e6 s (tests/non_finite.rs). The chunked
+    // settled part (closed_loop::powers) must end at the same first non-finite sample as
+    // the per-sample recurrence, having emitted the samples before it.
+    let orbit = Orbit::paper(0.0, 0.0).expect("valid");
+    let cl = paper_loop("directional", &orbit);
+    let (dt_s, n_samples) = (100.0, 25_000u64);
+    let z0 = vec![0.0; cl.n_states()];
+    let input = doublet(100.0);
+    let reference =
+        sim::closed_loop::exact::run_exact(&cl, &z0, dt_s, n_samples, &input, |_, _, _, _| {
+            std::ops::ControlFlow::Continue(())
+        })
+        .expect("runs");
+    let stop = reference.non_finite_at_s.expect("overflows within the run");
+    let mut emitted = 0u64;
+    let (stats, basis) = run_exact_blocks(
+        &cl,
+        &z0,
+        dt_s,
+        n_samples,
+        &input,
+        &[(PHI, 1.0), (THETA, 1.0), (PSI, 1.0)],
+        false,
+        |b| {
+            assert_eq!(b.k0, emitted, "consecutive blocks");
+            assert!(
+                b.rows
+                    .iter()
+                    .all(|r| r[..b.len].iter().all(|v| v.is_finite()))
+            );
+            emitted += b.len as u64;
+        },
+    )
+    .expect("runs");
+    assert_eq!(basis, Basis::Dense);
+    assert_eq!(stats.non_finite_at_s, Some(stop));
+    assert_eq!(
+        emitted as f64 * dt_s,
+        stop,
+        "every sample before the first non-finite one"
     );
 }

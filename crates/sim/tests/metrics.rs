@@ -114,3 +114,59 @@ fn pointing_uses_roll_and_pitch_only() {
     let p = Pointing::from_metrics(&roll, &roll);
     assert!(p.within_budget);
 }
+
+mod block_equals_samples {
+    //! `AngleTracker::push_block` (the vectorised pass over a block that extends the trend)
+    //! gives exactly the metrics of `push` sample by sample: on slow and fast oscillations,
+    //! flat stretches (equal samples), blocks straddling the run's half, and non-finite samples.
+    use super::*;
+    use proptest::prelude::*;
+
+    fn both(
+        ys: &[f64],
+        dt: f64,
+        block: usize,
+    ) -> (sim::metrics::AngleMetrics, sim::metrics::AngleMetrics) {
+        let duration = (ys.len() - 1) as f64 * dt;
+        let mut a = AngleTracker::new(MetricsConfig::new(duration));
+        let mut b = AngleTracker::new(MetricsConfig::new(duration));
+        for (k, y) in ys.iter().enumerate() {
+            a.push(k as f64 * dt, *y);
+        }
+        for (i, blk) in ys.chunks(block).enumerate() {
+            b.push_block((i * block) as u64, dt, blk);
+        }
+        (a.finish(), b.finish())
+    }
+
+    proptest! {
+        #[test]
+        fn push_block_is_push(
+            amp in 1e-3f64..1e3,
+            period_s in 0.05f64..500.0,
+            decay in -0.01f64..0.05,
+            flat_from in 0usize..3000,
+            flat_len in 0usize..400,
+            bad in proptest::option::of((0usize..3000, prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)])),
+            block in prop_oneof![Just(7usize), Just(32), Just(128)],
+        ) {
+            let dt = 0.01;
+            let mut ys: Vec<f64> = (0..3000)
+                .map(|k| {
+                    let t = k as f64 * dt;
+                    amp * (-decay * t).exp() * (std::f64::consts::TAU * t / period_s).sin()
+                })
+                .collect();
+            let flat_end = (flat_from + flat_len).min(ys.len());
+            let level = ys[flat_from];
+            ys[flat_from..flat_end].fill(level);
+            if let Some((at, v)) = bad {
+                ys[at] = v;
+            }
+            let (a, b) = both(&ys, dt, block);
+            // AngleMetrics holds f64s that may be NaN only where both paths agree on NaN:
+            // compare their debug forms, which print NaN alike.
+            prop_assert_eq!(format!("{a:?}"), format!("{b:?}"));
+        }
+    }
+}

@@ -21,7 +21,8 @@
 //! # Integrators ([`run`])
 //! * time-invariant runs (the coefficients do not vary: e = 0, and i = 0 or an LVLH frame):
 //!   exact zero-/first-order-hold discretisation on the output grid ([`exact`]; in blocks of
-//!   samples for the runs with metrics, [`modal`], densely or in the loop's real modal basis);
+//!   samples for the runs with metrics, [`modal`]: densely, the settled part by powers of Φ
+//!   forming only the requested rows (`powers`), or in the loop's real modal basis);
 //! * time-varying runs: adaptive DOP853 with dense output at the output step, or the 4th-order
 //!   Magnus method with an exact exponential ([`varying`]); [`Integrator::Auto`] chooses
 //!   (see [`run`]).
@@ -29,6 +30,7 @@
 pub mod exact;
 pub mod modal;
 pub mod orbit_table;
+mod powers;
 pub mod report;
 pub mod run;
 pub mod varying;

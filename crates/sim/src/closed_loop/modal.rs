@@ -1,5 +1,7 @@
 //! Time-invariant runs in blocks of samples, in the loop's real modal basis when it has a
-//! well-conditioned one ([`lti::timeresp::modal`]), else by the dense recurrence of [`super::exact`].
+//! well-conditioned one ([`lti::timeresp::modal`]), else by the dense recurrence of [`super::exact`]
+//! (its settled part by powers of Φ, `super::powers`: the headline path, see
+//! [`super::report::run_with_metrics`]).
 //!
 //! The same exact-hold recurrence as [`super::exact`] (the bias augmentation, the impulse's
 //! jump, the split of steps at interior breakpoints, the first-order hold of sampled inputs),
@@ -35,9 +37,10 @@
 
 use super::ClosedLoop;
 use super::exact::{
-    ExactStats, GridInput, augmented, hold, initial_augmented, interior_breaks, run_exact,
-    split_step,
+    ExactStats, GridInput, MAX_FIXED, augmented, hold, initial_augmented, interior_breaks,
+    run_exact, split_step,
 };
+use super::powers::{Gather, run_settled};
 use crate::SimError;
 use lti::timeresp::{ModalBlock, ModalHold};
 use scenario::ReferenceInput;
@@ -436,7 +439,9 @@ fn fused_block<const NB: usize>(
     y[..NB].copy_from_slice(&yr);
 }
 
-/// The dense recurrence ([`run_exact`]) with its samples gathered into blocks.
+/// The dense recurrence with its samples gathered into blocks: [`run_exact`] step by step up
+/// to the sample from which the input is settled and no step is split, then by powers of Φ
+/// ([`super::powers`]), which forms only the requested rows.
 fn dense_blocks<S: FnMut(&SampleBlock<'_>)>(
     cl: &ClosedLoop,
     z0: &[f64],
@@ -446,37 +451,46 @@ fn dense_blocks<S: FnMut(&SampleBlock<'_>)>(
     rows: &[(usize, f64)],
     mut sink: S,
 ) -> Result<(ExactStats, Basis), SimError> {
-    let mut out = vec![[0.0; BLOCK_LEN]; rows.len()];
-    let mut u = [0.0; BLOCK_LEN];
-    let mut k0 = 0u64;
-    let mut len = 0usize;
-    let stats = run_exact(cl, z0, dt_s, n_samples, input, |k, _, z, uk| {
-        if len == 0 {
-            k0 = k;
-        }
-        for (o, &(r, f)) in out.iter_mut().zip(rows) {
-            o[len] = z[r] * f;
-        }
-        u[len] = uk;
-        len += 1;
-        if len == BLOCK_LEN {
-            sink(&SampleBlock {
-                k0,
-                len,
-                rows: &out,
-                u: &u,
-            });
-            len = 0;
-        }
+    let (a, b, with_bias) = augmented(cl);
+    let grid = GridInput::new(input, dt_s);
+    let after_splits = interior_breaks(input, dt_s, n_samples)
+        .last()
+        .map_or(0, |(k, _)| k + 1);
+    // The last sample of the step-by-step part (all of them for a loop too large for the
+    // compile-time kernels).
+    let last = n_samples.saturating_sub(1);
+    let k1 = if a.nrows() <= MAX_FIXED {
+        grid.settled_k.max(after_splits).min(last)
+    } else {
+        last
+    };
+    let mut gather = Gather::new(rows.len());
+    let n = cl.n_states();
+    let mut z = vec![0.0; a.nrows()];
+    if with_bias {
+        z[n] = 1.0;
+    }
+    let mut stats = run_exact(cl, z0, dt_s, k1 + 1, input, |k, _, zk, uk| {
+        gather.push(k, zk, uk, rows, &mut sink);
+        z[..n].copy_from_slice(zk);
         std::ops::ControlFlow::Continue(())
     })?;
-    if len > 0 {
-        sink(&SampleBlock {
-            k0,
-            len,
-            rows: &out,
-            u: &u,
-        });
+    if stats.non_finite_at_s.is_none() && k1 + 1 < n_samples {
+        let d = hold(&a, &b, dt_s)?;
+        let g0: Vec<f64> = d.gamma0().column(0).iter().copied().collect();
+        macro_rules! settled {
+            ($($m:literal)*) => {
+                match a.nrows() {
+                    $($m => run_settled::<$m, _>(
+                        d.phi(), &g0, grid.u_settled, &z, k1, n_samples, dt_s, rows,
+                        &mut gather, &mut sink, &mut stats,
+                    ),)*
+                    _ => unreachable!("k1 is the last sample for loops beyond MAX_FIXED"),
+                }
+            };
+        }
+        settled!(1 2 3 4 5 6 7 8 9 10 11 12);
     }
+    gather.flush(&mut sink);
     Ok((stats, Basis::Dense))
 }

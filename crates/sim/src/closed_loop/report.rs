@@ -191,9 +191,11 @@ pub fn header_lines(h: &RunHeader, integrator: &super::Integrator) -> Vec<String
 
 /// Runs `cl` with metrics on all angles, writing every sample to `csv` if given, and calling
 /// `progress(k)` every 2^16 samples. Time-invariant runs go through
-/// [`run_exact_with_metrics`] by the dense recurrence in blocks: on this machine's baseline
-/// x86-64 build (SSE2, 16 vector registers) the modal kernel spills its lanes and measured
-/// slower (bench/README.md, issue 16), so the modal basis is on request.
+/// [`run_exact_with_metrics`] by the dense recurrence in blocks, its settled part by powers
+/// of Φ forming only the requested rows (independent products, vectorised over the samples:
+/// 4× less CPU than the step-by-step recurrence on the 10-orbit headline run, bench/README.md,
+/// issue 16). The modal basis is on request: on the baseline x86-64 build (SSE2, 16 vector
+/// registers) its fused kernel spills its lanes and measured slower.
 pub fn run_with_metrics(
     cl: &ClosedLoop,
     orbit: &Orbit,

@@ -11,42 +11,64 @@
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-static PENDING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// A list of temporaries (one per process, [`PENDING`]; the tests make their own, so that
+/// they do not remove each other's files when they run in parallel).
+struct Registry(Mutex<Vec<PathBuf>>);
 
-fn pending() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
-    // A panic while the lock was held leaves a list that is still valid: keep using it.
-    PENDING
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner)
+impl Registry {
+    const fn new() -> Self {
+        Self(Mutex::new(Vec::new()))
+    }
+
+    fn list(&self) -> std::sync::MutexGuard<'_, Vec<PathBuf>> {
+        // A panic while the lock was held leaves a list that is still valid: keep using it.
+        self.0
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    fn register(&self, path: &Path) {
+        self.list().push(path.to_path_buf());
+    }
+
+    fn release(&self, path: &Path) {
+        let mut p = self.list();
+        if let Some(i) = p.iter().rposition(|q| q == path) {
+            p.swap_remove(i);
+        }
+    }
+
+    fn remove_all(&self) -> usize {
+        let mut p = self.list();
+        let mut removed = 0;
+        for path in p.drain(..) {
+            let gone = match std::fs::symlink_metadata(&path) {
+                Ok(m) if m.is_dir() => std::fs::remove_dir_all(&path).is_ok(),
+                Ok(_) => std::fs::remove_file(&path).is_ok(),
+                Err(_) => false,
+            };
+            removed += usize::from(gone);
+        }
+        removed
+    }
 }
+
+static PENDING: Registry = Registry::new();
 
 /// Registers `path`, a file or directory this process created and will rename or remove.
 pub fn register(path: &Path) {
-    pending().push(path.to_path_buf());
+    PENDING.register(path);
 }
 
 /// Forgets `path` (renamed onto its target, or removed).
 pub fn release(path: &Path) {
-    let mut p = pending();
-    if let Some(i) = p.iter().rposition(|q| q == path) {
-        p.swap_remove(i);
-    }
+    PENDING.release(path);
 }
 
 /// Removes every registered temporary (files, and directories with their contents); returns how
 /// many were removed. Only paths this process registered are touched.
 pub fn remove_all() -> usize {
-    let mut p = pending();
-    let mut removed = 0;
-    for path in p.drain(..) {
-        let gone = match std::fs::symlink_metadata(&path) {
-            Ok(m) if m.is_dir() => std::fs::remove_dir_all(&path).is_ok(),
-            Ok(_) => std::fs::remove_file(&path).is_ok(),
-            Err(_) => false,
-        };
-        removed += usize::from(gone);
-    }
-    removed
+    PENDING.remove_all()
 }
 
 #[cfg(test)]
@@ -64,14 +86,15 @@ mod tests {
             std::fs::write(f, "x").unwrap();
         }
         std::fs::write(dir.join("sub/inner"), "x").unwrap();
-        register(&file);
-        register(&dir.join("sub"));
-        register(&released);
-        release(&released);
-        assert_eq!(remove_all(), 2);
+        let r = Registry::new();
+        r.register(&file);
+        r.register(&dir.join("sub"));
+        r.register(&released);
+        r.release(&released);
+        assert_eq!(r.remove_all(), 2);
         assert!(!file.exists() && !dir.join("sub").exists());
         assert!(kept.exists() && released.exists());
-        assert_eq!(remove_all(), 0, "the list is empty after a removal");
+        assert_eq!(r.remove_all(), 0, "the list is empty after a removal");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
