@@ -144,7 +144,8 @@ pub struct RunArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub width: Option<f64>,
     /// Integrator: auto (exact for time-invariant linear runs, else DOP853), exact, dop853,
-    /// magnus4 (linear models) or rk4 (nonlinear model, fixed step min(--dt, 0.01 s)).
+    /// magnus4 or periodic (linear models: one-step transitions tabulated over the orbit's
+    /// phase, e ≤ 0.5) or rk4 (nonlinear model, fixed step min(--dt, 0.01 s)).
     #[arg(long, value_enum, default_value_t = IntegratorKind::Auto)]
     pub integrator: IntegratorKind,
     /// DOP853 relative tolerance, 1e-14 to 1e-3 [default: 1e-10; nonlinear model: 1e-12 with
@@ -157,6 +158,11 @@ pub struct RunArgs {
     /// Largest Magnus 4 step, s (at most 1e8 steps per run) [default: 1].
     #[arg(long, allow_negative_numbers = true)]
     pub magnus_step: Option<f64>,
+    /// Largest step of the grid the metrics are taken on, s [default: resolved to the loop's
+    /// fastest mode, 0.3 rad of it]; at least the output step makes the metrics the output
+    /// samples' (what a peer that only samples the output computes).
+    #[arg(long, allow_negative_numbers = true)]
+    pub metrics_step: Option<f64>,
     /// Initial state: equilibrium (balances the physical model's roll bias) or zero.
     #[arg(long, value_enum, default_value_t = InitialKind::Equilibrium)]
     pub initial: InitialKind,
@@ -200,6 +206,7 @@ impl RunArgs {
             rtol: self.rtol,
             atol: self.atol,
             magnus_step_s: self.magnus_step,
+            metrics_step_s: self.metrics_step,
             initial: Some(self.initial),
             compensator: None,
             sensor: None,

@@ -164,6 +164,7 @@ fn flag(field: &str) -> &str {
         "rtol" => "--rtol",
         "atol" => "--atol",
         "magnus_step_s" => "--magnus-step",
+        "metrics_step_s" => "--metrics-step",
         other => other,
     }
 }

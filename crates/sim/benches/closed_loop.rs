@@ -54,6 +54,7 @@ fn config(dt_s: f64, integrator: Integrator) -> RunConfig {
         },
         integrator,
         initial: InitialState::Zero,
+        metrics_step_s: None,
     }
 }
 

@@ -69,6 +69,9 @@ lti::choice! {
         Magnus4 = "magnus4",
         /// Classical RK4 at the fixed step min(dt, 0.01 s) (nonlinear runs).
         Rk4 = "rk4",
+        /// The periodic hold: one-step transitions over the output step tabulated over the
+        /// orbit's phase (linear time-varying runs, e ≤ 0.5).
+        Periodic = "periodic",
     }
 }
 
@@ -120,6 +123,8 @@ pub struct Overrides {
     pub atol: Option<f64>,
     /// Largest Magnus 4 step, s.
     pub magnus_step_s: Option<f64>,
+    /// Largest step of the metrics' grid, s (`None`: resolved to the loop's fastest mode).
+    pub metrics_step_s: Option<f64>,
     /// The initial state.
     pub initial: Option<InitialKind>,
     /// The loop's compensator replaced (its sensed state and sign kept); the open loop is
@@ -308,7 +313,8 @@ impl Study {
             (IntegratorKind::Auto | IntegratorKind::Rk4, ModelId::Nonlinear) => Integrator::Auto,
             (IntegratorKind::Auto, _) => Integrator::Auto,
             (IntegratorKind::Exact, ModelId::Nonlinear)
-            | (IntegratorKind::Magnus4, ModelId::Nonlinear) => {
+            | (IntegratorKind::Magnus4, ModelId::Nonlinear)
+            | (IntegratorKind::Periodic, ModelId::Nonlinear) => {
                 return Err(invalid(
                     "integrator",
                     "auto, dop853 or rk4 with the nonlinear model",
@@ -318,12 +324,13 @@ impl Study {
             (IntegratorKind::Rk4, _) => {
                 return Err(invalid(
                     "integrator",
-                    "auto, exact, dop853 or magnus4 with a linear model (rk4 is for the nonlinear model)",
+                    "auto, exact, dop853, magnus4 or periodic with a linear model (rk4 is for the nonlinear model)",
                     kind,
                 ));
             }
             (IntegratorKind::Exact, _) => Integrator::Exact,
             (IntegratorKind::Dop853, _) => Integrator::Dop853 { rtol, atol },
+            (IntegratorKind::Periodic, _) => Integrator::Periodic,
             (IntegratorKind::Magnus4, _) => {
                 let step_s = positive("magnus_step_s", o.magnus_step_s.unwrap_or(MAGNUS_STEP_S))?;
                 if duration_s / step_s > MAX_MAGNUS_STEPS {
@@ -343,12 +350,17 @@ impl Study {
             InitialKind::Equilibrium => InitialState::Equilibrium,
             InitialKind::Zero => InitialState::Zero,
         };
+        let metrics_step_s = o
+            .metrics_step_s
+            .map(|s| positive("metrics_step_s", s))
+            .transpose()?;
         let config = RunConfig {
             duration_s,
             dt_s,
             input,
             integrator,
             initial,
+            metrics_step_s,
         };
         sample_count(&config)?;
         if model != ModelId::Nonlinear {

@@ -46,6 +46,7 @@ fn doublet(duration_s: f64, dt_s: f64, integrator: Integrator) -> RunConfig {
         },
         integrator,
         initial: InitialState::Equilibrium,
+        metrics_step_s: None,
     }
 }
 
@@ -267,6 +268,7 @@ fn off_grid_breakpoints_are_split_exactly() {
         },
         integrator,
         initial: InitialState::Zero,
+        metrics_step_s: None,
     };
     let (_, exact) = run(&cl, &orbit, &cfg(Integrator::Exact));
     let tight = Integrator::Dop853 {

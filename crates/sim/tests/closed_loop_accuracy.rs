@@ -28,6 +28,7 @@ fn run(name: &str, integrator: Integrator) -> Vec<Vec<f64>> {
         },
         integrator,
         initial: InitialState::Zero,
+        metrics_step_s: None,
     };
     let mut out = Vec::new();
     let info = simulate(&cl, &orbit, &cfg, |smp| out.push(smp.z[..6].to_vec())).unwrap();
@@ -75,5 +76,26 @@ fn dop853_at_scipy_tolerances_is_accurate_and_magnus_only_on_damped_loops() {
             // 4th-order truncation error accumulated by the undamped integrators: 1.6e-5.
             assert!(em > 1e-7 && em < 1e-4, "{name}: Magnus {em:e}");
         }
+    }
+}
+
+#[test]
+fn the_periodic_hold_is_more_accurate_than_dop853_at_scipy_tolerances() {
+    // The one-step transitions tabulated over the orbit's phase (closed_loop::periodic): nodes
+    // by DOP853 at rtol 1e-13, degree-7 interpolation at M δ ≥ 600 (512 nodes at e = 0.2).
+    // Measured 2.4e-13 on the lateral loop (DOP853 at scipy's tolerances 1.9e-12, scipy
+    // 1.0e-11); the bound is the default DOP853 run's own error on each loop.
+    for (name, bound) in [("lateral", 1.9e-12), ("longitudinal", 1.72e-10)] {
+        let reference = run(
+            name,
+            Integrator::Dop853 {
+                rtol: 1e-13,
+                atol: 1e-20,
+            },
+        );
+        let periodic = run(name, Integrator::Periodic);
+        let ep = error(&periodic, &reference);
+        eprintln!("{name}: periodic hold {ep:e}");
+        assert!(ep < bound, "{name}: periodic hold {ep:e} ≥ {bound:e}");
     }
 }

@@ -38,6 +38,7 @@ fn config(duration_s: f64, dt_s: f64, input: ReferenceInput, initial: InitialSta
         input,
         integrator: Integrator::Exact,
         initial,
+        metrics_step_s: None,
     }
 }
 

@@ -31,6 +31,7 @@ fn exact_runs_match_python_control_forced_response() {
             },
             integrator: Integrator::Exact,
             initial: InitialState::Zero,
+            metrics_step_s: None,
         };
         let mut ours: Vec<[f64; 3]> = Vec::new();
         simulate(&cl, &orbit, &cfg, |smp| {

@@ -92,6 +92,7 @@ fn linear_run(cl: &ClosedLoop, orbit: &Orbit, duration_s: f64) -> Angles {
             atol: 1e-16,
         },
         initial: InitialState::Equilibrium,
+        metrics_step_s: None,
     };
     let mut out = Vec::new();
     let info = simulate(cl, orbit, &cfg, |s| out.push([s.z[3], s.z[5]])).expect("runs");

@@ -49,6 +49,7 @@ fn report_metrics_match_the_linear_run_in_the_circular_orbit() {
         input: input.clone(),
         integrator: Integrator::Auto,
         initial: InitialState::Equilibrium,
+        metrics_step_s: None,
     };
     let linear = run_with_metrics(&cl, &s.orbit, &cfg, None, &|_| {}).expect("runs");
     let z0 = cl.equilibrium().expect("regular closed loop");

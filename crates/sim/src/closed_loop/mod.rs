@@ -23,13 +23,15 @@
 //!   exact zero-/first-order-hold discretisation on the output grid ([`exact`]; in blocks of
 //!   samples for the runs with metrics, [`modal`]: densely, the settled part by powers of Φ
 //!   forming only the requested rows (`powers`), or in the loop's real modal basis);
-//! * time-varying runs: adaptive DOP853 with dense output at the output step, or the 4th-order
-//!   Magnus method with an exact exponential ([`varying`]); [`Integrator::Auto`] chooses
+//! * time-varying runs: adaptive DOP853 with dense output at the output step, the 4th-order
+//!   Magnus method with an exact exponential ([`varying`]), or the periodic hold (one-step
+//!   transitions tabulated over the orbit's phase, `periodic`); [`Integrator::Auto`] chooses
 //!   (see [`run`]).
 
 pub mod exact;
 pub mod modal;
 pub mod orbit_table;
+mod periodic;
 mod powers;
 pub mod report;
 pub mod run;

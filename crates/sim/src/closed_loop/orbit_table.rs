@@ -126,6 +126,11 @@ impl PeriodicTable {
         self.step_s
     }
 
+    /// Nodes per period.
+    pub fn nodes(&self) -> usize {
+        self.mask + 1
+    }
+
     /// Number of fields.
     pub fn fields(&self) -> usize {
         self.fields

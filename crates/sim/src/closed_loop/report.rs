@@ -79,15 +79,20 @@ const METRIC_STEP_RAD: f64 = 0.3;
 
 /// The number of metric samples per output step for `cl` at `cfg` (module docs).
 pub fn metric_substeps(cl: &ClosedLoop, cfg: &RunConfig) -> u64 {
-    let omega_max = cl
-        .nominal()
-        .poles()
-        .map(|p| p.iter().fold(0.0f64, |a, z| a.max(z.norm())))
-        .unwrap_or(0.0);
-    if !(omega_max.is_finite() && omega_max > 0.0) {
-        return 1;
-    }
-    let wanted = (cfg.dt_s * omega_max / METRIC_STEP_RAD).ceil().max(1.0);
+    let wanted = match cfg.metrics_step_s {
+        Some(step_s) => (cfg.dt_s / step_s - 1e-9).ceil().max(1.0),
+        None => {
+            let omega_max = cl
+                .nominal()
+                .poles()
+                .map(|p| p.iter().fold(0.0f64, |a, z| a.max(z.norm())))
+                .unwrap_or(0.0);
+            if !(omega_max.is_finite() && omega_max > 0.0) {
+                return 1;
+            }
+            (cfg.dt_s * omega_max / METRIC_STEP_RAD).ceil().max(1.0)
+        }
+    };
     let outputs = (cfg.duration_s / cfg.dt_s).floor() + 1.0;
     let allowed = (MAX_METRIC_SAMPLES / outputs).floor().max(1.0);
     wanted.min(allowed) as u64

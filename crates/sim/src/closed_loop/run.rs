@@ -20,6 +20,14 @@
 //! Eq. 6 loop) accumulate its 4th-order truncation error (measured 4.4e-4 of θ at h = 1 s and
 //! 1.1e-6 at 0.25 s): so it is not the default (tests/closed_loop_accuracy.rs).
 //!
+//! [`Integrator::Periodic`] (on request, linear time-varying runs with e ≤ 0.5) steps the output
+//! grid by one-step transitions tabulated over the orbit's phase ([`super::periodic`]): on the
+//! lateral loop at e = 0.2 over 3000 s 2.4e-13 of the largest state (DOP853 at the default
+//! tolerances 1.9e-12; on the longitudinal loop 5.0e-11 against 1.72e-10), and ten orbits at
+//! dt = 1 s in a tenth of DOP853's time, since no step resolves the −25.8 1/s pole. Its cost is
+//! per output step: with the metrics resolved to the fastest mode ([`RunConfig::metrics_step_s`]
+//! `None`, 87 metric samples per second on that loop) DOP853's dense output is cheaper.
+//!
 //! Piecewise-constant inputs switch at segment boundaries: DOP853 restarts there, Magnus splits
 //! the step there. An integration that fails (non-finite state, step-size underflow, step
 //! budget) ends the run early and is reported in [`RunInfo::failure`], not as an error: a
@@ -27,6 +35,7 @@
 
 use super::ClosedLoop;
 use super::exact::run_exact;
+use super::periodic::PhaseTable;
 use super::varying::{OrbitSource, VaryingClosedLoop};
 use crate::SimError;
 use crate::integrate::{AdaptiveConfig, AdaptiveRk, DOP853, Magnus4, Output, Stats};
@@ -67,6 +76,10 @@ pub enum Integrator {
         /// Largest step, s.
         step_s: f64,
     },
+    /// The periodic hold (time-varying runs): one-step transitions over the output step
+    /// tabulated over the orbit's phase ([`super::periodic`]), after DOP853 at the default
+    /// tolerances until the input settles.
+    Periodic,
 }
 
 /// `auto`, `exact`, `dop853 (rtol 1e-10, atol 1e-14)`, `magnus4 (step ≤ 0.5 s)`: the wording
@@ -80,6 +93,7 @@ impl std::fmt::Display for Integrator {
                 write!(f, "dop853 (rtol {rtol:e}, atol {atol:e})")
             }
             Integrator::Magnus4 { step_s } => write!(f, "magnus4 (step ≤ {step_s} s)"),
+            Integrator::Periodic => write!(f, "periodic hold"),
         }
     }
 }
@@ -110,6 +124,10 @@ pub struct RunConfig {
     pub integrator: Integrator,
     /// Initial state.
     pub initial: InitialState,
+    /// Largest step of the grid the metrics are taken on, s: `None` resolves the loop's
+    /// fastest mode ([`super::report::metric_substeps`]); `Some(s)` refines the output grid
+    /// only to at most `s` (the output step itself when `s ≥ dt`).
+    pub metrics_step_s: Option<f64>,
 }
 
 /// One output sample.
@@ -382,31 +400,68 @@ pub fn simulate_while<F: FnMut(&Sample<'_>) -> ControlFlow<()>>(
             info.integrator.method = "dop853";
             info.integrator.rtol = Some(rtol);
             info.integrator.atol = Some(atol);
-            let mut rk = AdaptiveRk::new(DOP853, n, AdaptiveConfig::hairer(&DOP853, rtol, atol))?;
-            let mut bounds: Vec<f64> = cfg
+            let mut stats = Stats::default();
+            let res = dop853_run(
+                &mut sys,
+                &mut z,
+                cfg,
+                (rtol, atol),
+                t_end,
+                &mut stats,
+                &mut |k, z| emit(k, z, &mut count),
+            );
+            info.integrator.n_rhs = stats.n_rhs;
+            info.integrator.n_steps = stats.n_accepted;
+            info.integrator.n_rejected = stats.n_rejected;
+            res
+        }
+        Integrator::Periodic => {
+            info.integrator.method = "periodic_hold";
+            info.integrator.rtol = Some(DEFAULT_RTOL);
+            info.integrator.atol = Some(DEFAULT_ATOL);
+            info.integrator.step_s = Some(cfg.dt_s);
+            // DOP853 up to the first grid point from which the input is constant.
+            let settled = cfg
                 .input
                 .breakpoints()
-                .into_iter()
-                .filter(|b| *b > 0.0 && *b < t_end)
-                .collect();
-            bounds.dedup();
-            bounds.push(t_end);
-            let mut t = 0.0;
+                .iter()
+                .fold(0.0f64, |a, b| a.max(*b));
+            let k1 = ((settled / cfg.dt_s - GRID_SNAP).ceil().max(0.0) as u64).min(n_samples - 1);
             let mut stats = Stats::default();
-            let mut res = Ok(());
-            for b in bounds {
-                sys.start_segment(t);
-                let r = dop853_segment(&mut rk, &mut sys, &mut z, t, b, cfg.dt_s, &mut |k, z| {
-                    emit(k, z, &mut count)
-                });
-                match r {
-                    Ok(s) => add(&mut stats, &s),
-                    Err(e) => {
-                        res = Err(e);
+            let mut res = dop853_run(
+                &mut sys,
+                &mut z,
+                cfg,
+                (DEFAULT_RTOL, DEFAULT_ATOL),
+                k1 as f64 * cfg.dt_s,
+                &mut stats,
+                &mut |k, z| emit(k, z, &mut count),
+            );
+            if res.is_ok() && k1 + 1 < n_samples {
+                sys.start_segment(k1 as f64 * cfg.dt_s + GRID_SNAP * cfg.dt_s);
+                let table = PhaseTable::new(
+                    &mut sys,
+                    n,
+                    orbit.period_s(),
+                    orbit.eccentricity(),
+                    cfg.dt_s,
+                )?;
+                let t = table.stats();
+                stats.n_rhs += t.n_rhs;
+                let (mut buf, mut next) = (vec![0.0; n * (n + 1)], vec![0.0; n]);
+                for k in k1..n_samples - 1 {
+                    table.step(k as f64 * cfg.dt_s, &mut z, &mut buf, &mut next);
+                    stats.n_accepted += 1;
+                    let t1 = (k + 1) as f64 * cfg.dt_s;
+                    if z.iter().any(|v| !v.is_finite()) {
+                        res = Err(SimError::NonFiniteState { t_s: t1 });
+                        break;
+                    }
+                    if emit(k + 1, &z, &mut count).is_break() {
+                        res = Err(SimError::Cancelled { t_s: t1 });
                         break;
                     }
                 }
-                t = b;
             }
             info.integrator.n_rhs = stats.n_rhs;
             info.integrator.n_steps = stats.n_accepted;
@@ -493,6 +548,39 @@ fn on_grid(t: f64, dt: f64) -> Option<u64> {
 }
 
 /// Integrates from `t` to `b` with DOP853, emitting the grid samples in (t, b].
+/// DOP853 from `(0, z)` to `t_end` (≤ the run's end) in segments between the input's
+/// breakpoints, emitting the grid samples after the first; its work is added to `stats`.
+fn dop853_run(
+    sys: &mut VaryingClosedLoop<'_>,
+    z: &mut [f64],
+    cfg: &RunConfig,
+    (rtol, atol): (f64, f64),
+    t_end: f64,
+    stats: &mut Stats,
+    emit: &mut dyn FnMut(u64, &[f64]) -> ControlFlow<()>,
+) -> Result<(), SimError> {
+    if t_end <= 0.0 {
+        return Ok(());
+    }
+    let mut rk = AdaptiveRk::new(DOP853, z.len(), AdaptiveConfig::hairer(&DOP853, rtol, atol))?;
+    let mut bounds: Vec<f64> = cfg
+        .input
+        .breakpoints()
+        .into_iter()
+        .filter(|b| *b > 0.0 && *b < t_end)
+        .collect();
+    bounds.dedup();
+    bounds.push(t_end);
+    let mut t = 0.0;
+    for b in bounds {
+        sys.start_segment(t);
+        let s = dop853_segment(&mut rk, sys, z, t, b, cfg.dt_s, emit)?;
+        add(stats, &s);
+        t = b;
+    }
+    Ok(())
+}
+
 fn dop853_segment(
     rk: &mut AdaptiveRk,
     sys: &mut VaryingClosedLoop<'_>,

@@ -95,6 +95,27 @@ impl Magnus4 {
     /// One step of size `h` from `(t, x)`, overwriting `x`.
     pub fn step<S: LinearTimeVarying>(&mut self, sys: &mut S, t: f64, x: &mut [f64], h: f64) {
         let n = x.len();
+        self.factor(sys, t, h);
+        self.z.as_mut_slice()[..n].copy_from_slice(x);
+        self.z[n] = 1.0;
+        self.z_new.gemv(1.0, &self.phi, &self.z, 0.0);
+        x.copy_from_slice(&self.z_new.as_slice()[..n]);
+    }
+
+    /// The augmented one-step factor `e^Ω` of the step of size `h` from `t`, `(n+1) × (n+1)`
+    /// (module docs): the step's approximate transition of `z = (x, 1)`.
+    pub fn transition<S: LinearTimeVarying>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        h: f64,
+    ) -> &DMatrix<f64> {
+        self.factor(sys, t, h);
+        &self.phi
+    }
+
+    /// `e^Ω` of the step from `t` of size `h` into `self.phi`.
+    fn factor<S: LinearTimeVarying>(&mut self, sys: &mut S, t: f64, h: f64) {
         let d = 3f64.sqrt() / 6.0;
         self.load(sys, t + (0.5 - d) * h, false);
         self.load(sys, t + (0.5 + d) * h, true);
@@ -106,10 +127,6 @@ impl Magnus4 {
         self.omega.gemm(k, &self.aug2, &self.aug1, 1.0);
         self.omega.gemm(-k, &self.aug1, &self.aug2, 1.0);
         self.expm.exp_into(&self.omega, &mut self.phi);
-        self.z.as_mut_slice()[..n].copy_from_slice(x);
-        self.z[n] = 1.0;
-        self.z_new.gemv(1.0, &self.phi, &self.z, 0.0);
-        x.copy_from_slice(&self.z_new.as_slice()[..n]);
     }
 
     /// `n_steps` steps of `step_s` from `(t0_s, x)`; `x` holds the final state; `sink(t, x)`
