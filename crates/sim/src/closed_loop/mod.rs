@@ -31,7 +31,7 @@
 pub mod exact;
 pub mod modal;
 pub mod orbit_table;
-mod periodic;
+pub mod periodic;
 mod powers;
 pub mod report;
 pub mod run;
