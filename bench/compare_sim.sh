@@ -11,7 +11,8 @@
 #     median >= 150x.
 #  2. time-varying: scipy solve_ivp DOP853 (rtol 1e-10, atol 1e-14) on the time-varying paper
 #     model at e = 0.2 over H orbits (default 10, the full case: about 75 s on a quiet 2-core
-#     machine), against dualspin DOP853 (same tolerances) over 10 orbits. With --tv-orbits
+#     machine), against dualspin DOP853 (same tolerances) and the periodic hold over 10
+#     orbits, both with --metrics-step 1 (the peer only samples the output). With --tv-orbits
 #     H < 10 scipy's 10-orbit time is *estimated*: its time per evaluation times the
 #     evaluations of dualspin's 10-orbit run (same method, error norm and controller, so the
 #     same steps: measured 7,127,241 vs 7,126,677 evaluations); the output says so. Accuracy
@@ -103,9 +104,12 @@ echo "peer: $PEER_TV"
 # Accuracy horizon: scipy's, at most 3000 s (the lateral paper loop grows without bound, so a
 # longer horizon only measures the relative error of a huge final state).
 H=$(python3 -c "print(min($TV_ORBITS * $PERIOD, 3000.0))")
-COMMON=(simulate --loop "$LOOP" --e 0.2 --i-deg 30 --dt 1 --initial zero)
+# --metrics-step 1: like the peer, which only samples the output every 1 s (by default
+# dualspin also takes its metrics on a grid resolved to the loop's fastest mode, 0.0116 s here).
+COMMON=(simulate --loop "$LOOP" --e 0.2 --i-deg 30 --dt 1 --initial zero --metrics-step 1)
 "$BIN" "${COMMON[@]}" --duration "$H" --integrator dop853 --rtol 1e-13 --atol 1e-20 --csv "$WORK/ref.csv" >/dev/null
 "$BIN" "${COMMON[@]}" --duration "$H" --integrator magnus4 --csv "$WORK/magnus.csv" >/dev/null
+"$BIN" "${COMMON[@]}" --duration "$H" --integrator periodic --csv "$WORK/periodic.csv" >/dev/null
 "$BIN" "${COMMON[@]}" --duration "$H" --csv "$WORK/dop.csv" >/dev/null
 "$BIN" "${COMMON[@]}" --orbits 10 --integrator dop853 --json > "$WORK/dop10.json"
 # Paired: the peer over H orbits, scaled to 10 by evaluations when H < 10 (the estimate below:
@@ -118,15 +122,15 @@ PEER_TV_ARGS=("$PY" bench/peers_sim.py tv --loop "$LOOP" --orbits "$TV_ORBITS" -
 python3 bench/paired.py --pairs "$PAIRS" --label "time-varying DOP853, 10 orbits (peer x $SCALE)" \
   --ours "$(argv_json "$BIN" "${COMMON[@]}" --orbits 10)" --peer "$(argv_json "${PEER_TV_ARGS[@]}")" \
   --peer-scale "$SCALE" --json "$WORK/tv_pairs.json"
-python3 bench/paired.py --pairs "$PAIRS" --label "time-varying Magnus 4, 10 orbits (peer x $SCALE)" \
-  --ours "$(argv_json "$BIN" "${COMMON[@]}" --orbits 10 --integrator magnus4)" --peer "$(argv_json "${PEER_TV_ARGS[@]}")" \
-  --peer-scale "$SCALE" --json "$WORK/tv_mag_pairs.json"
+python3 bench/paired.py --pairs "$PAIRS" --label "time-varying periodic hold, 10 orbits (peer x $SCALE)" \
+  --ours "$(argv_json "$BIN" "${COMMON[@]}" --orbits 10 --integrator periodic)" --peer "$(argv_json "${PEER_TV_ARGS[@]}")" \
+  --peer-scale "$SCALE" --json "$WORK/tv_per_pairs.json"
 "$PY" - "$WORK" "$PEER_TV" "$TV_ORBITS" "$H" <<'EOF2'
 import json, sys
 import numpy as np
 work, peer = sys.argv[1], json.loads(sys.argv[2])
 t_dop = json.load(open(f"{work}/tv_pairs.json"))["ours_median_s"]
-t_mag = json.load(open(f"{work}/tv_mag_pairs.json"))["ours_median_s"]
+t_per = json.load(open(f"{work}/tv_per_pairs.json"))["ours_median_s"]
 h_orbits, h_acc = float(sys.argv[3]), float(sys.argv[4])
 nfev10 = json.load(open(f"{work}/dop10.json"))["integrator"]["n_rhs"]
 def ours(name):
@@ -146,6 +150,7 @@ print(f"accuracy over {h_acc:.0f} s (max error / max |state|, plant states every
 print(f"  scipy DOP853 rtol 1e-10: {err(sc):.2e}")
 print(f"  dualspin default (DOP853 rtol 1e-10): {err(ours('dop')):.2e}")
 print(f"  dualspin Magnus 4, h = 1 s (on request): {err(ours('magnus')):.2e}")
+print(f"  dualspin periodic hold (on request): {err(ours('periodic')):.2e}")
 us = 1e6 * peer["wall_s"] / peer["nfev"]
 print(f"scipy: {peer['wall_s']:.2f} s for {h_orbits:g} orbits ({peer['nfev']} evaluations, {us:.1f} us each)")
 if h_orbits >= 10:
@@ -158,8 +163,7 @@ else:
            f"{peer['wall_s'] * 10.0 / h_orbits:.1f} s, an underestimate (work per orbit grows)")
 print(f"scipy 10 orbits: {peer10:.1f} s ({how})")
 print(f"dualspin 10 orbits ({nfev10} evaluations), medians of the pairs above: DOP853 "
-      f"{t_dop:.3f} s, Magnus 4 {t_mag:.3f} s (target: paired median >= 300x at equal or better accuracy)")
-print(f"  against the issue's peer figure (302 s, 7.5e6 evaluations): {302 / t_dop:.0f}x (DOP853), {302 / t_mag:.0f}x (Magnus 4)")
+      f"{t_dop:.3f} s, periodic hold {t_per:.3f} s (target: paired median >= 300x at equal or better accuracy)")
 EOF2
 
 if [[ "$MEMORY" == 1 ]]; then

@@ -82,8 +82,8 @@ fn dop853_at_scipy_tolerances_is_accurate_and_magnus_only_on_damped_loops() {
 #[test]
 fn the_periodic_hold_is_more_accurate_than_dop853_at_scipy_tolerances() {
     // The one-step transitions tabulated over the orbit's phase (closed_loop::periodic): nodes
-    // by DOP853 at rtol 1e-13, degree-7 interpolation at M δ ≥ 600 (512 nodes at e = 0.2).
-    // Measured 2.4e-13 on the lateral loop (DOP853 at scipy's tolerances 1.9e-12, scipy
+    // by DOP853 at rtol 1e-13, degree-7 interpolation at M δ ≥ 550 (256 nodes at e = 0.2).
+    // Measured 3.2e-13 on the lateral loop (DOP853 at scipy's tolerances 1.9e-12, scipy
     // 1.0e-11); the bound is the default DOP853 run's own error on each loop.
     for (name, bound) in [("lateral", 1.9e-12), ("longitudinal", 1.72e-10)] {
         let reference = run(

@@ -13,7 +13,8 @@
 //! depends on t_k only through its phase t_k mod T, analytically. The `n(n+1)` entries of
 //! `[Φ_h γ_h]` are computed at M equally spaced phases τ_j = jT/M by DOP853 on the matrix
 //! equation at [`NODE_RTOL`] and interpolated to any phase by the degree-7 periodic table
-//! ([`PeriodicTable`]). A step is then one interpolation and one product, whatever the loop's
+//! ([`PeriodicTable`]), the nodes in parallel (rayon). A step is then one interpolation and one
+//! product, whatever the loop's
 //! fast modes: the compensator's −25.8 1/s pole that holds an explicit integrator's step near
 //! 0.13 s on the lateral loop is inside Φ_h.
 //!
@@ -22,10 +23,11 @@
 //!   run's tolerance, so the table is not what limits a run).
 //! * The interpolation: the coefficients are analytic in a strip of half-width δ = acosh(1/e)
 //!   in the mean anomaly, so the degree-7 error decays like (2π/(M δ))^8 (orbit_table docs). M
-//!   is the power of two ≥ [`NODES_PER_STRIP`]/δ (512 at e = 0.2). Measured on the lateral
+//!   is the power of two ≥ [`NODES_PER_STRIP`]/δ (256 at e = 0.2). Measured on the lateral
 //!   loop at e = 0.2 over 3000 s against DOP853 at rtol 1e-13: 128 nodes (M δ = 293) 1.5e-11
-//!   of the largest state, 512 nodes (M δ = 1172) 2.4e-13, 1024 nodes 2.8e-13 (the nodes' own
-//!   error); the (2π/(Mδ))^8 law puts M δ = 600 within 6e-14 of the converged table. A guard
+//!   of the largest state, 256 nodes (M δ = 586) 3.2e-13, 512 nodes 2.4e-13, 1024 nodes
+//!   2.8e-13 (the nodes' own error); the (2π/(Mδ))^8 law puts M δ = 550 within 1e-13 of the
+//!   converged table. A guard
 //!   checks the table: at [`CHECKS`] phases halfway between nodes, spread over the period,
 //!   the transition is computed directly and compared with the interpolant; M doubles while
 //!   the largest difference exceeds [`TABLE_TOL`] of the largest entry, up to [`MAX_NODES`]
@@ -44,6 +46,7 @@ use crate::integrate::{
     AdaptiveConfig, AdaptiveRk, DOP853, LinearTimeVarying, OdeSystem, Output, Stats,
 };
 use nalgebra::DMatrix;
+use rayon::prelude::*;
 
 /// DOP853 relative tolerance of the node transitions.
 pub const NODE_RTOL: f64 = 1e-13;
@@ -55,7 +58,7 @@ pub const NODE_ATOL: f64 = 1e-13;
 /// transition (the default DOP853 run's rtol; the nodes' own error is ~5e-12 of it).
 pub const TABLE_TOL: f64 = 1e-10;
 /// The least M δ (module docs).
-pub const NODES_PER_STRIP: f64 = 600.0;
+pub const NODES_PER_STRIP: f64 = 550.0;
 /// Fewest nodes per period.
 pub const MIN_NODES: usize = 64;
 /// Most nodes per period (8 · 8192 · n(n+1) coefficients: 4.7 MB for n = 8).
@@ -115,11 +118,61 @@ impl std::fmt::Debug for PhaseTable {
     }
 }
 
+/// Node transitions per parallel task.
+const NODES_PER_TASK: usize = 32;
+
+/// `[Φ_h γ_h]` at each of `times` into `out` (`times.len()` blocks of n(n+1)), in parallel
+/// (rayon, a copy of `sys` per task); returns the DOP853 work.
+fn transitions_at(
+    sys: &VaryingClosedLoop<'_>,
+    n: usize,
+    h_s: f64,
+    times: &[f64],
+    out: &mut [f64],
+) -> Result<Stats, SimError> {
+    let fields = n * (n + 1);
+    let tasks: Vec<Stats> = out
+        .par_chunks_mut(NODES_PER_TASK * fields)
+        .zip(times.par_chunks(NODES_PER_TASK))
+        .map(|(block, ts)| {
+            let mut local = sys.clone();
+            let mut ode = MatrixOde {
+                sys: &mut local,
+                n,
+                a: DMatrix::zeros(n, n),
+                g: vec![0.0; n],
+            };
+            let mut rk = AdaptiveRk::new(
+                DOP853,
+                fields,
+                AdaptiveConfig::hairer(&DOP853, NODE_RTOL, NODE_ATOL),
+            )?;
+            let mut stats = Stats::default();
+            for (x, &t) in block.chunks_exact_mut(fields).zip(ts) {
+                x.fill(0.0);
+                for i in 0..n {
+                    x[i * n + i] = 1.0;
+                }
+                let s = rk.integrate(&mut ode, t, x, t + h_s, Output::Ends, |_, _| {})?;
+                stats.n_rhs += s.n_rhs;
+                stats.n_accepted += s.n_accepted;
+                stats.n_rejected += s.n_rejected;
+            }
+            Ok(stats)
+        })
+        .collect::<Result<_, SimError>>()?;
+    Ok(tasks.iter().fold(Stats::default(), |a, s| Stats {
+        n_rhs: a.n_rhs + s.n_rhs,
+        n_accepted: a.n_accepted + s.n_accepted,
+        n_rejected: a.n_rejected + s.n_rejected,
+    }))
+}
+
 impl PhaseTable {
     /// The table of `sys` (its input settled) for steps of `h_s` in an orbit of period
     /// `period_s` and eccentricity `e` (module docs).
     pub fn new(
-        sys: &mut VaryingClosedLoop<'_>,
+        sys: &VaryingClosedLoop<'_>,
         n: usize,
         period_s: f64,
         e: f64,
@@ -140,50 +193,26 @@ impl PhaseTable {
         let first = (NODES_PER_STRIP / delta).ceil().max(MIN_NODES as f64);
         let mut m = (first as usize).next_power_of_two();
         let fields = n * (n + 1);
-        let mut ode = MatrixOde {
-            sys,
-            n,
-            a: DMatrix::zeros(n, n),
-            g: vec![0.0; n],
-        };
-        let mut rk = AdaptiveRk::new(
-            DOP853,
-            fields,
-            AdaptiveConfig::hairer(&DOP853, NODE_RTOL, NODE_ATOL),
-        )?;
-        let mut stats = Stats::default();
-        let mut step = |ode: &mut MatrixOde<'_, '_>, t: f64, out: &mut [f64], stats: &mut Stats| {
-            out.fill(0.0);
-            for i in 0..n {
-                out[i * n + i] = 1.0;
-            }
-            let s = rk.integrate(ode, t, out, t + h_s, Output::Ends, |_, _| {})?;
-            stats.n_rhs += s.n_rhs;
-            stats.n_accepted += s.n_accepted;
-            stats.n_rejected += s.n_rejected;
-            Ok::<(), SimError>(())
+        let node_times = |m: usize, offset: f64| -> Vec<f64> {
+            (0..m)
+                .map(|j| (j as f64 + offset) * period_s / m as f64)
+                .collect()
         };
         let mut values = vec![0.0; m * fields];
-        for j in 0..m {
-            let t = j as f64 * period_s / m as f64;
-            step(
-                &mut ode,
-                t,
-                &mut values[j * fields..(j + 1) * fields],
-                &mut stats,
-            )?;
-        }
-        let mut direct = vec![0.0; fields];
+        let mut stats = transitions_at(sys, n, h_s, &node_times(m, 0.0), &mut values)?;
+        let mut checks = vec![0.0; CHECKS * fields];
         let mut interp = vec![0.0; fields];
         loop {
             let table = PeriodicTable::from_nodes(period_s / m as f64, fields, &values);
             // Halfway between nodes, at CHECKS phases spread over the period (perigee first).
-            let mut worst = 0.0f64;
+            let check_times: Vec<f64> = (0..CHECKS)
+                .map(|c| ((c * m / CHECKS) as f64 + 0.5) * period_s / m as f64)
+                .collect();
+            let s = transitions_at(sys, n, h_s, &check_times, &mut checks)?;
+            stats.n_rhs += s.n_rhs;
             let scale = values.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-            for c in 0..CHECKS {
-                let j = c * m / CHECKS;
-                let t = (j as f64 + 0.5) * period_s / m as f64;
-                step(&mut ode, t, &mut direct, &mut stats)?;
+            let mut worst = 0.0f64;
+            for (direct, &t) in checks.chunks_exact(fields).zip(&check_times) {
                 table.eval_into(t, &mut interp);
                 for (d, i) in direct.iter().zip(&interp) {
                     worst = worst.max((d - i).abs());
@@ -206,17 +235,13 @@ impl PhaseTable {
                 });
             }
             // Double: the old nodes are the even ones of the new table.
-            let mut doubled = vec![0.0; 2 * m * fields];
-            for j in 0..m {
-                doubled[2 * j * fields..(2 * j + 1) * fields]
-                    .copy_from_slice(&values[j * fields..(j + 1) * fields]);
-                let t = (j as f64 + 0.5) * period_s / m as f64;
-                step(
-                    &mut ode,
-                    t,
-                    &mut doubled[(2 * j + 1) * fields..(2 * j + 2) * fields],
-                    &mut stats,
-                )?;
+            let mut mid = vec![0.0; m * fields];
+            let s = transitions_at(sys, n, h_s, &node_times(m, 0.5), &mut mid)?;
+            stats.n_rhs += s.n_rhs;
+            let mut doubled = Vec::with_capacity(2 * m * fields);
+            for (even, odd) in values.chunks_exact(fields).zip(mid.chunks_exact(fields)) {
+                doubled.extend_from_slice(even);
+                doubled.extend_from_slice(odd);
             }
             values = doubled;
             m *= 2;

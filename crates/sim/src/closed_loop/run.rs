@@ -22,7 +22,7 @@
 //!
 //! [`Integrator::Periodic`] (on request, linear time-varying runs with e ≤ 0.5) steps the output
 //! grid by one-step transitions tabulated over the orbit's phase ([`super::periodic`]): on the
-//! lateral loop at e = 0.2 over 3000 s 2.4e-13 of the largest state (DOP853 at the default
+//! lateral loop at e = 0.2 over 3000 s 3.2e-13 of the largest state (DOP853 at the default
 //! tolerances 1.9e-12; on the longitudinal loop 5.0e-11 against 1.72e-10), and ten orbits at
 //! dt = 1 s in a tenth of DOP853's time, since no step resolves the −25.8 1/s pole. Its cost is
 //! per output step: with the metrics resolved to the fastest mode ([`RunConfig::metrics_step_s`]
@@ -439,13 +439,8 @@ pub fn simulate_while<F: FnMut(&Sample<'_>) -> ControlFlow<()>>(
             );
             if res.is_ok() && k1 + 1 < n_samples {
                 sys.start_segment(k1 as f64 * cfg.dt_s + GRID_SNAP * cfg.dt_s);
-                let table = PhaseTable::new(
-                    &mut sys,
-                    n,
-                    orbit.period_s(),
-                    orbit.eccentricity(),
-                    cfg.dt_s,
-                )?;
+                let table =
+                    PhaseTable::new(&sys, n, orbit.period_s(), orbit.eccentricity(), cfg.dt_s)?;
                 let t = table.stats();
                 stats.n_rhs += t.n_rhs;
                 let (mut buf, mut next) = (vec![0.0; n * (n + 1)], vec![0.0; n]);
