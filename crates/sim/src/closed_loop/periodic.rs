@@ -81,19 +81,53 @@ impl OdeSystem for MatrixOde<'_, '_> {
     }
 
     fn rhs(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
-        let n = self.n;
         self.sys.eval(t, &mut self.a, &mut self.g);
-        let a = self.a.as_slice();
-        for (c, (xc, dc)) in x.chunks_exact(n).zip(dx.chunks_exact_mut(n)).enumerate() {
-            if c == n {
-                dc.copy_from_slice(&self.g);
-            } else {
-                dc.fill(0.0);
-            }
-            for (col, xj) in a.chunks_exact(n).zip(xc) {
-                for (d, aij) in dc.iter_mut().zip(col) {
-                    *d += aij * xj;
+        let (a, g) = (self.a.as_slice(), self.g.as_slice());
+        macro_rules! dispatch {
+            ($($m:literal)*) => {
+                match self.n {
+                    $($m => matrix_rhs_fixed::<$m>(a, g, x, dx),)*
+                    n => matrix_rhs_any(n, a, g, x, dx),
                 }
+            };
+        }
+        dispatch!(1 2 3 4 5 6 7 8 9 10 11 12);
+    }
+}
+
+/// `dX = A X (+ g in the last column)` for the n × (n+1) state `x`, column-major, with `n`
+/// known at compile time (each column's sums in registers).
+#[inline(always)]
+fn matrix_rhs_fixed<const N: usize>(a: &[f64], g: &[f64], x: &[f64], dx: &mut [f64]) {
+    let mut cols = [[0.0; N]; N];
+    for (col, src) in cols.iter_mut().zip(a.chunks_exact(N)) {
+        col.copy_from_slice(src);
+    }
+    for (c, (xc, dc)) in x.chunks_exact(N).zip(dx.chunks_exact_mut(N)).enumerate() {
+        let mut acc = [0.0; N];
+        if c == N {
+            acc.copy_from_slice(g);
+        }
+        for (col, xj) in cols.iter().zip(xc) {
+            for i in 0..N {
+                acc[i] += col[i] * xj;
+            }
+        }
+        dc.copy_from_slice(&acc);
+    }
+}
+
+/// [`matrix_rhs_fixed`] for any `n`.
+fn matrix_rhs_any(n: usize, a: &[f64], g: &[f64], x: &[f64], dx: &mut [f64]) {
+    for (c, (xc, dc)) in x.chunks_exact(n).zip(dx.chunks_exact_mut(n)).enumerate() {
+        if c == n {
+            dc.copy_from_slice(g);
+        } else {
+            dc.fill(0.0);
+        }
+        for (col, xj) in a.chunks_exact(n).zip(xc) {
+            for (d, aij) in dc.iter_mut().zip(col) {
+                *d += aij * xj;
             }
         }
     }
