@@ -43,7 +43,7 @@ fn every_choice_flag_lists_its_values() {
         "[possible values: longitudinal, lateral, directional]",
         "[possible values: paper_eq2, paper_eq6, physical, nonlinear]",
         "[possible values: lvlh, equatorial]",
-        "[possible values: auto, exact, dop853, magnus4, rk4]",
+        "[possible values: auto, exact, dop853, magnus4, rk4, periodic]",
         "[possible values: equilibrium, zero]",
         "[possible values: none, impulse, step, doublet, FILE.csv]",
     ] {

@@ -299,3 +299,32 @@ fn lvlh_physical_model_ignores_inclination() {
         "inclination acts in the equatorial frame"
     );
 }
+
+#[test]
+fn the_metrics_grid_is_resolved_to_the_fastest_mode_unless_set() {
+    // The lateral loop's fastest closed-loop pole is the compensator's −25.76 1/s: 0.3 rad of it
+    // is 0.0116 s, so a 1 s output step takes ⌈1 · 25.76 / 0.3⌉ = 86 metric samples per step.
+    // `metrics_step_s` replaces that resolution (the output grid itself at ≥ dt).
+    use sim::closed_loop::report::metric_substeps;
+    let orbit = Orbit::paper(0.2, 30f64.to_radians()).unwrap();
+    let cl = paper_loop("lateral", &orbit);
+    let with = |metrics_step_s| RunConfig {
+        metrics_step_s,
+        ..doublet(3000.0, 1.0, Integrator::Auto)
+    };
+    let omega = cl
+        .nominal()
+        .poles()
+        .unwrap()
+        .iter()
+        .fold(0.0f64, |a, p| a.max(p.norm()));
+    assert_eq!(
+        metric_substeps(&cl, &with(None)),
+        (omega / 0.3).ceil() as u64
+    );
+    assert_eq!(metric_substeps(&cl, &with(None)), 86);
+    assert_eq!(metric_substeps(&cl, &with(Some(1.0))), 1);
+    assert_eq!(metric_substeps(&cl, &with(Some(5.0))), 1);
+    assert_eq!(metric_substeps(&cl, &with(Some(0.25))), 4);
+    assert_eq!(metric_substeps(&cl, &with(Some(0.3))), 4);
+}

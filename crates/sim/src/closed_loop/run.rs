@@ -26,7 +26,7 @@
 //! tolerances 1.9e-12; on the longitudinal loop 5.0e-11 against 1.72e-10), and ten orbits at
 //! dt = 1 s in a tenth of DOP853's time, since no step resolves the −25.8 1/s pole. Its cost is
 //! per output step: with the metrics resolved to the fastest mode ([`RunConfig::metrics_step_s`]
-//! `None`, 87 metric samples per second on that loop) DOP853's dense output is cheaper.
+//! `None`, 86 metric samples per second on that loop) DOP853's dense output is cheaper.
 //!
 //! Piecewise-constant inputs switch at segment boundaries: DOP853 restarts there, Magnus splits
 //! the step there. An integration that fails (non-finite state, step-size underflow, step
