@@ -1,15 +1,21 @@
 //! Assembling the whole report: Part 1 (reproduction and claims), Part 2 (audit), Part 3
 //! (corrected design), the Floquet charts, Part 4 (the attitude stability system), with a
 //! progress callback per step.
+//!
+//! The studies behind the parts are independent of each other, so they are computed in
+//! parallel (rayon, [`STEPS`] after the first) and laid out afterwards in the report's order:
+//! the document is the same as one built step by step, whatever the number of threads.
 
 use super::catalog::{FigureKind, PAPER_FIGURES};
 use super::claims::claims_table;
 use super::responses::{Span, open_loop_figures};
+use super::simulation::SimulationResults;
 use super::{audit, corrected, diagrams, header, rlocus_set, summary};
 use crate::ReportError;
 use crate::document::{Block, Document, Figure, Section};
 use ::audit::claims::{linear_claims, simulation_claims};
 use ::audit::corrected::CorrectedDesign;
+use ::audit::floquet::{LoopChart, TunedChart};
 use ::audit::loci::PaperLoci;
 use ::audit::published::PublishedAudit;
 use ::audit::runs::SimulationRuns;
@@ -17,6 +23,8 @@ use ::audit::summary::Summary;
 use ::audit::system::SystemAudit;
 use ::audit::{AuditOptions, Claim};
 use scenario::Scenario;
+use scenario::analysis::ScenarioAnalysis;
+use std::sync::mpsc::{Sender, channel};
 
 /// What kind of report to build.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -41,8 +49,10 @@ impl ReportOptions {
     }
 }
 
-/// The steps of [`build_report`], for a progress bar.
-pub const STEPS: [&str; 8] = [
+/// The steps of [`build_report`], for a progress bar. Step 0 runs first; the others are
+/// independent of each other and run in parallel ([`build_report_with`]), so they finish in
+/// any order.
+pub const STEPS: [&str; 9] = [
     "analysing the models and loops",
     "open-loop responses",
     "root loci",
@@ -51,6 +61,7 @@ pub const STEPS: [&str; 8] = [
     "claims and audit",
     "corrected design",
     "attitude stability system",
+    "Floquet stability charts",
 ];
 
 /// A merged Monte Carlo campaign for the report's Monte Carlo section (`dualspin report
@@ -63,8 +74,10 @@ pub struct MergedCampaign<'a> {
     pub summary: &'a montecarlo::Summary,
 }
 
-/// Builds the report of `sc`; `progress(done, total, next step)` is called before each step
-/// and once at the end (`done == total`).
+/// Builds the report of `sc`; `progress(done, total, next step)` is called once before the
+/// work starts (`done == 0`), once each time a step of [`STEPS`] finishes (`done` the number
+/// finished, `next` a step still running) and once at the end (`done == total`, `next`
+/// "done"). The calls are made on the calling thread.
 pub fn build_report(
     sc: &Scenario,
     options: &ReportOptions,
@@ -73,30 +86,119 @@ pub fn build_report(
     build_report_with(sc, options, None, progress)
 }
 
-/// [`build_report`] with the Monte Carlo section of a merged `campaign` after Part 3 and the
-/// Floquet charts (the section of `dualspin montecarlo merge --report`, the same layout).
-pub fn build_report_with(
+/// What the steps of [`STEPS`] after the first compute: every study of the report, each
+/// computed once.
+struct Computed {
+    open_loop: Result<Vec<Figure>, ReportError>,
+    loci: Result<(PaperLoci, rlocus_set::LocusSet), ReportError>,
+    diagrams: Result<Vec<Figure>, ReportError>,
+    runs: Result<(SimulationRuns, SimulationResults), ReportError>,
+    published: Result<(PublishedAudit, Section), ReportError>,
+    corrected: Result<Corrected, ReportError>,
+    system: Result<SystemAudit, ReportError>,
+    charts: Result<Vec<LoopChart>, ReportError>,
+}
+
+/// Part 3's design, its section and integrators, and the re-tuned loops' Floquet charts.
+struct Corrected {
+    design: CorrectedDesign,
+    section: Section,
+    integrators: Vec<String>,
+    tuned_charts: Vec<TunedChart>,
+}
+
+/// Runs the steps 1… of [`STEPS`] in parallel (rayon: the steps are independent, and each
+/// also runs its own cases in parallel, so the pool's threads share all of the work); `done(k)`
+/// is sent when step `k` finishes. The results are the same as computed one after the other:
+/// no step reads another's result, and each is deterministic.
+fn compute(
     sc: &Scenario,
     options: &ReportOptions,
-    campaign: Option<MergedCampaign<'_>>,
-    progress: &mut dyn FnMut(usize, usize, &str),
-) -> Result<Document, ReportError> {
-    let total = STEPS.len();
-    let mut step = 0;
-    let mut tick = |progress: &mut dyn FnMut(usize, usize, &str)| {
-        progress(step, total, STEPS.get(step).copied().unwrap_or("done"));
-        step += 1;
+    analysis: &ScenarioAnalysis,
+    done: &Sender<usize>,
+) -> Computed {
+    let audit_options = options.audit();
+    let runs = || {
+        let runs = SimulationRuns::of(sc, &audit_options)?;
+        let sims = super::simulation::simulation_figures(sc, &runs)?;
+        Ok((runs, sims))
     };
-    tick(progress);
-    let analysis = sc.analyze()?;
-    tick(progress);
-    let span = options.response_span(sc);
-    let mut figures: Vec<Figure> = open_loop_figures(sc, span)?;
-    tick(progress);
-    let loci = PaperLoci::of(sc)?;
-    let set = rlocus_set::locus_figures(&loci)?;
-    figures.extend(set.figures.iter().cloned());
-    tick(progress);
+    let system = || Ok(SystemAudit::of(sc, options.quick)?);
+    let corrected = || corrected_part(sc, &audit_options, analysis);
+    let charts = || Ok(::audit::floquet::paper_loop_charts(sc, options.quick)?);
+    let open_loop = || open_loop_figures(sc, options.response_span(sc));
+    let loci = || {
+        let loci = PaperLoci::of(sc)?;
+        let set = rlocus_set::locus_figures(&loci)?;
+        Ok((loci, set))
+    };
+    let diagrams = || block_diagrams(sc);
+    let published = || {
+        let published = PublishedAudit::of(sc, analysis)?;
+        let section = audit::audit_section(analysis, &published)?;
+        Ok((published, section))
+    };
+    // The longest steps first: rayon's join runs its first closure on this thread and offers
+    // the second to the other threads.
+    let ((runs, system), ((corrected, charts), ((open_loop, loci), (diagrams, published)))) =
+        rayon::join(
+            || rayon::join(|| step(done, 4, runs), || step(done, 7, system)),
+            || {
+                rayon::join(
+                    || rayon::join(|| step(done, 6, corrected), || step(done, 8, charts)),
+                    || {
+                        rayon::join(
+                            || rayon::join(|| step(done, 1, open_loop), || step(done, 2, loci)),
+                            || rayon::join(|| step(done, 3, diagrams), || step(done, 5, published)),
+                        )
+                    },
+                )
+            },
+        );
+    Computed {
+        open_loop,
+        loci,
+        diagrams,
+        runs,
+        published,
+        corrected,
+        system,
+        charts,
+    }
+}
+
+/// Runs step `k` of [`STEPS`], then sends `k` (a closed receiver only means nobody is
+/// watching the progress).
+fn step<T>(
+    done: &Sender<usize>,
+    k: usize,
+    f: impl FnOnce() -> Result<T, ReportError>,
+) -> Result<T, ReportError> {
+    let r = f();
+    let _ = done.send(k);
+    r
+}
+
+/// Part 3: the corrected design, its section, and the re-tuned loops' Floquet charts.
+fn corrected_part(
+    sc: &Scenario,
+    audit_options: &AuditOptions,
+    analysis: &ScenarioAnalysis,
+) -> Result<Corrected, ReportError> {
+    let design = CorrectedDesign::of(sc, audit_options)?;
+    let (section, integrators) = corrected::corrected_section(sc, analysis, &design)?;
+    let tuned_charts = ::audit::floquet::tuned_loop_charts(sc, &design.tuned)?;
+    Ok(Corrected {
+        design,
+        section,
+        integrators,
+        tuned_charts,
+    })
+}
+
+/// The block diagrams of the three loops (Figs 4, 13, 28; 16, 22, 33; 23, 27, 38).
+fn block_diagrams(sc: &Scenario) -> Result<Vec<Figure>, ReportError> {
+    let mut figures = Vec::new();
     for (name, numbers) in [
         ("longitudinal", [4, 13, 28]),
         ("lateral", [16, 22, 33]),
@@ -104,21 +206,81 @@ pub fn build_report_with(
     ] {
         figures.extend(diagrams::diagrams_of(&sc.loop_named(name)?, numbers)?);
     }
-    tick(progress);
-    let runs = SimulationRuns::of(sc, &options.audit())?;
-    let sims = super::simulation::simulation_figures(sc, &runs)?;
+    Ok(figures)
+}
+
+/// [`build_report`] with the Monte Carlo section of a merged `campaign` after Part 3 and the
+/// Floquet charts (the section of `dualspin montecarlo merge --report`, the same layout).
+///
+/// The steps after the first run in parallel on rayon's pool ([`compute`]) while this thread
+/// reports their progress; an error is the one of the first failing step in [`STEPS`] order
+/// (the error a sequential build would stop at).
+pub fn build_report_with(
+    sc: &Scenario,
+    options: &ReportOptions,
+    campaign: Option<MergedCampaign<'_>>,
+    progress: &mut dyn FnMut(usize, usize, &str),
+) -> Result<Document, ReportError> {
+    let total = STEPS.len();
+    progress(0, total, STEPS[0]);
+    let analysis = sc.analyze()?;
+    let mut finished = [false; STEPS.len()];
+    finished[0] = true;
+    let mut count = 1;
+    let next = |finished: &[bool]| {
+        finished
+            .iter()
+            .position(|f| !f)
+            .and_then(|k| STEPS.get(k).copied())
+            .unwrap_or("done")
+    };
+    progress(count, total, next(&finished));
+    let (tx, rx) = channel();
+    let computed = std::thread::scope(|s| {
+        let analysis = &analysis;
+        // The sender moves into the worker and is dropped when it returns, which ends this
+        // loop.
+        let worker = s.spawn(move || compute(sc, options, analysis, &tx));
+        for k in rx {
+            if let Some(f) = finished.get_mut(k).filter(|f| !**f) {
+                *f = true;
+                count += 1;
+                if count < total {
+                    progress(count, total, next(&finished));
+                }
+            }
+        }
+        worker.join()
+    })
+    .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+    let Computed {
+        open_loop,
+        loci,
+        diagrams,
+        runs,
+        published,
+        corrected,
+        system,
+        charts,
+    } = computed;
+    // In the order a sequential build would meet them.
+    let mut figures: Vec<Figure> = open_loop?;
+    let (loci, set) = loci?;
+    figures.extend(set.figures.iter().cloned());
+    figures.extend(diagrams?);
+    let (runs, sims) = runs?;
     figures.extend(sims.figures);
-    tick(progress);
     let mut claims: Vec<Claim> = linear_claims(sc, &analysis, &loci)?;
     claims.extend(simulation_claims(&runs)?);
-    let published = PublishedAudit::of(sc, &analysis)?;
-    let audit = audit::audit_section(&analysis, &published)?;
-    tick(progress);
-    let corrected_design = CorrectedDesign::of(sc, &options.audit())?;
-    let (corrected, corrected_integrators) =
-        corrected::corrected_section(sc, &analysis, &corrected_design)?;
-    tick(progress);
-    let system = SystemAudit::of(sc, options.quick)?;
+    let (published, audit) = published?;
+    let Corrected {
+        design: corrected_design,
+        section: corrected,
+        integrators: corrected_integrators,
+        tuned_charts,
+    } = corrected?;
+    let system = system?;
+    let charts = charts?;
     progress(total, total, "done");
 
     let summary = Summary::of(&claims, &published, &corrected_design)?;
@@ -135,8 +297,6 @@ pub fn build_report_with(
     sections.extend(part1(figures, &claims));
     sections.push(audit);
     sections.push(corrected);
-    let charts = ::audit::floquet::paper_loop_charts(sc, options.quick)?;
-    let tuned_charts = ::audit::floquet::tuned_loop_charts(sc, &corrected_design.tuned)?;
     sections.push(super::floquet::floquet_section(
         sc,
         &charts,
@@ -149,6 +309,7 @@ pub fn build_report_with(
     if let Some(c) = campaign {
         sections.push(super::montecarlo::section(c.table, c.summary)?);
     }
+    let span = options.response_span(sc);
     let mut integrators = vec![format!(
         "linear responses: exact zero-order-hold discretisation (lti::timeresp), step {} s over {} s",
         span.dt_s, span.duration_s
