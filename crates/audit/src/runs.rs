@@ -14,16 +14,31 @@
 //! ([`Integrator::Auto`](sim::closed_loop::Integrator::Auto)): exact discretisation when the
 //! coefficients are constant (e = 0), an adaptive integrator otherwise; each run keeps its
 //! [`RunInfo`](sim::closed_loop::RunInfo). Runs are independent and run in parallel (rayon).
+//!
 //! Angles are φ, θ, ψ in degrees (`deg = rad · 180/π`), indexed 0, 1, 2.
+//!
+//! # Runs that are the same computation
+//! A run whose fingerprint ([`sim::Study::linear_fingerprint`]: the settings, the initial state
+//! and the compiled right-hand side, bit for bit) equals an earlier run's is not integrated
+//! again: it takes that run's samples, metrics and run info, which its own integration would
+//! reproduce bit for bit. In the full set these are each loop's runs at e = 0.2 and i = 0°
+//! (short and long) and 15° (short), the same as at i = 30°: inclination does not enter the
+//! paper-fidelity models in LVLH axes, so their tables of the time-varying coefficients are
+//! equal bit for bit (the claims' "no inclination effect" is this equality). That is 9 of the
+//! 24 time-varying runs, about 30 % of their work. (The lateral and directional open loops are
+//! the same Eq. 6 plant with C = 0, but one entry of their A_cl0 is +0 in one and −0 in the
+//! other, so they are not taken as one run.)
 
 mod run;
 
-pub use run::{RunResult, RunSpec, run, run_specs};
+pub use run::{RunResult, RunSpec, record, run, run_specs, study};
 pub use sim::study::RecordedAngles;
 
 use crate::{AuditError, AuditOptions};
 use rayon::prelude::*;
 use scenario::Scenario;
+use sim::Study;
+use sim::closed_loop::RunFingerprint;
 
 /// A loop of the simulations and the attitude angle its claims measure (0 φ, 1 θ, 2 ψ).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -144,14 +159,14 @@ pub struct SimulationRuns {
 }
 
 impl SimulationRuns {
-    /// Runs everything (in parallel).
+    /// Runs everything (in parallel), each distinct computation once (module docs).
     pub fn of(sc: &Scenario, options: &AuditOptions) -> Result<Self, AuditError> {
         let st = Settings::new(sc, options);
         let specs = run_specs();
         let jobs: Vec<(usize, RunSpec)> = (0..SIMULATED_LOOPS.len())
             .flat_map(|l| specs.iter().map(move |s| (l, *s)))
             .collect();
-        let results: Vec<Result<(usize, RunResult), AuditError>> = jobs
+        let studies: Vec<Result<Study, AuditError>> = jobs
             .par_iter()
             .map(|(l, rs)| {
                 let name = SIMULATED_LOOPS[*l].name;
@@ -159,7 +174,36 @@ impl SimulationRuns {
                     .loops
                     .get(name)
                     .ok_or_else(|| AuditError::MissingLoop { name: name.into() })?;
-                run(sc, name, spec, *rs, &st).map(|r| (*l, r))
+                study(sc, name, spec, *rs, &st)
+            })
+            .collect();
+        // A study whose fingerprint cannot be formed is simply run (its run reports the error).
+        let prints: Vec<Option<RunFingerprint>> = studies
+            .par_iter()
+            .map(|s| {
+                s.as_ref()
+                    .ok()
+                    .and_then(|s| s.linear_fingerprint().ok().flatten())
+            })
+            .collect();
+        // Each job's source: the first job with its fingerprint (itself if none before).
+        let source: Vec<usize> = (0..jobs.len())
+            .map(|j| {
+                prints[j]
+                    .as_ref()
+                    .and_then(|p| (0..j).find(|&i| prints[i].as_ref() == Some(p)))
+                    .unwrap_or(j)
+            })
+            .collect();
+        drop(prints);
+        let recorded: Vec<Option<Result<RunResult, AuditError>>> = (0..jobs.len())
+            .into_par_iter()
+            .map(|j| match (&studies[j], source[j] == j) {
+                (Ok(s), true) => {
+                    let (l, rs) = jobs[j];
+                    Some(record(SIMULATED_LOOPS[l].name, s, rs))
+                }
+                _ => None,
             })
             .collect();
         let mut loops: Vec<LoopRuns> = SIMULATED_LOOPS
@@ -169,8 +213,23 @@ impl SimulationRuns {
                 runs: Vec::new(),
             })
             .collect();
-        for r in results {
-            let (l, r) = r?;
+        // In job order: the first error is the one a run-by-run loop would meet. A shared run's
+        // source comes before it, so it is in `results` (or its error was returned).
+        let mut results: Vec<RunResult> = Vec::with_capacity(jobs.len());
+        for (j, ((study, rec), &(_, rs))) in
+            studies.into_iter().zip(recorded).zip(&jobs).enumerate()
+        {
+            study?;
+            let r = match rec {
+                Some(r) => r?,
+                None => RunResult {
+                    spec: rs,
+                    recorded: results[source[j]].recorded.clone(),
+                },
+            };
+            results.push(r);
+        }
+        for (r, &(l, _)) in results.into_iter().zip(&jobs) {
             loops[l].runs.push(r);
         }
         Ok(Self {

@@ -32,7 +32,8 @@ use crate::closed_loop::report::{
 };
 use crate::closed_loop::run::{DEFAULT_ATOL, DEFAULT_RTOL, MAGNUS_STEP_S, sample_count};
 use crate::closed_loop::{
-    AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, RunInfo, simulate,
+    AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, RunFingerprint, RunInfo,
+    fingerprint, simulate,
 };
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig};
 use crate::nonlinear::report::{
@@ -459,6 +460,18 @@ impl Study {
     pub fn closed_loop(&self) -> &ClosedLoop {
         &self.linear
     }
+    /// The fingerprint of a linear study's run ([`crate::closed_loop::fingerprint`]): two
+    /// studies with equal fingerprints record the same angles, metrics and run info
+    /// ([`Study::record`]) bit for bit, so one recording serves both. `None` for a nonlinear
+    /// study (its nonlinear run is not fingerprinted) and for a run that is not fingerprinted
+    /// (time-invariant, or e > 0.5).
+    pub fn linear_fingerprint(&self) -> Result<Option<RunFingerprint>, SimError> {
+        if self.nonlinear.is_some() {
+            return Ok(None);
+        }
+        fingerprint(&self.linear, &self.orbit, &self.config)
+    }
+
     /// Output samples the run will emit.
     pub fn samples(&self) -> u64 {
         sample_count(&self.config).expect("validated in Study::new")

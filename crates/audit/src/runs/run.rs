@@ -81,7 +81,32 @@ pub fn run(
     rs: RunSpec,
     st: &Settings,
 ) -> Result<RunResult, AuditError> {
-    let what = format!("{name} run e = {}, i = {}°", rs.e, rs.i_deg);
+    let study = study(sc, name, spec, rs, st)?;
+    record(name, &study, rs)
+}
+
+/// What a run is called in an error.
+fn what(name: &str, rs: RunSpec) -> String {
+    format!("{name} run e = {}, i = {}°", rs.e, rs.i_deg)
+}
+
+/// Runs `study`, the run `rs` of the loop `name` ([`study`]).
+pub fn record(name: &str, study: &Study, rs: RunSpec) -> Result<RunResult, AuditError> {
+    let recorded = study
+        .record()
+        .map_err(AuditError::sim(what(name, rs)))?
+        .linear;
+    Ok(RunResult { spec: rs, recorded })
+}
+
+/// The study of the run `rs` of the loop `name` (`spec`) with the settings `st`, not yet run.
+pub fn study(
+    sc: &Scenario,
+    name: &str,
+    spec: &LoopSpec,
+    rs: RunSpec,
+    st: &Settings,
+) -> Result<Study, AuditError> {
     let loop_id = LoopId::parse(name).ok_or_else(|| AuditError::MissingLoop {
         name: name.to_string(),
     })?;
@@ -106,11 +131,7 @@ pub fn run(
         },
         ..Overrides::default()
     };
-    let recorded = Study::new(sc, loop_id, &overrides)
-        .and_then(|study| study.record())
-        .map_err(AuditError::sim(what))?
-        .linear;
-    Ok(RunResult { spec: rs, recorded })
+    Study::new(sc, loop_id, &overrides).map_err(AuditError::sim(what(name, rs)))
 }
 
 /// Every run of one loop, in a fixed order (module docs of [`super`]).

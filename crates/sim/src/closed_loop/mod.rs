@@ -34,7 +34,8 @@ pub mod run;
 pub mod varying;
 
 pub use run::{
-    InitialState, Integrator, IntegratorInfo, RunConfig, RunInfo, Sample, simulate, simulate_while,
+    InitialState, Integrator, IntegratorInfo, RunConfig, RunFingerprint, RunInfo, Sample,
+    fingerprint, simulate, simulate_while,
 };
 
 use crate::SimError;

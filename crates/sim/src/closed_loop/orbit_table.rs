@@ -149,6 +149,20 @@ impl PeriodicTable {
         (&self.coeffs[j * w..(j + 1) * w], s)
     }
 
+    /// Appends the table's values bit for bit (spacing, its inverse, node mask, field count,
+    /// then every coefficient after their count) to `out`: equal encodings interpolate equal
+    /// values at every t.
+    pub(crate) fn encode(&self, out: &mut Vec<u64>) {
+        out.extend([
+            self.step_s.to_bits(),
+            self.inv_step.to_bits(),
+            self.mask as u64,
+            self.fields as u64,
+            self.coeffs.len() as u64,
+        ]);
+        out.extend(self.coeffs.iter().map(|c| c.to_bits()));
+    }
+
     /// Writes the interpolated fields at `t_s` into `out` (length ≥ [`PeriodicTable::fields`]).
     /// Up to 8 fields run a copy with the count known at compile time.
     #[inline]

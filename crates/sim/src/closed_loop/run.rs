@@ -24,6 +24,17 @@
 //! the step there. An integration that fails (non-finite state, step-size underflow, step
 //! budget) ends the run early and is reported in [`RunInfo::failure`], not as an error: a
 //! diverging closed loop is a result.
+//!
+//! # Identical runs ([`fingerprint`])
+//! A time-varying run is a deterministic function of what its integration reads: the settings,
+//! the initial state and the compiled right-hand side (the closed-loop matrices, the live
+//! time-varying entries and the one-period table of the model's quantities, sampled at the
+//! orbit's Kepler nodes). Two runs whose fingerprints — all of these, bit for bit — are equal
+//! emit the same sample times and states bit for bit, so a caller may integrate one and use
+//! its samples for both: e.g. the paper-fidelity models in LVLH axes at two inclinations
+//! (inclination does not enter them, so their tables are equal). Bits, not values, are
+//! compared: a +0 where the other has −0 makes two fingerprints differ (such runs may differ in
+//! the sign of an exact zero).
 
 use super::ClosedLoop;
 use super::exact::run_exact;
@@ -293,6 +304,71 @@ pub(crate) fn exact_info(
             .non_finite_at_s
             .map(|t_s| SimError::NonFiniteState { t_s }.to_string()),
     }
+}
+
+/// A time-varying run's fingerprint: its settings and every value its integration reads, bit
+/// for bit ([`fingerprint`]). Equal fingerprints mean the same sample times and states.
+#[derive(Clone, PartialEq)]
+pub struct RunFingerprint {
+    /// The settings.
+    pub config: RunConfig,
+    /// The integrator, resolved.
+    pub integrator: Integrator,
+    /// Whether the coefficients are constant, the output count, the initial state (after an
+    /// impulse input's jump), then the compiled right-hand side, as bits.
+    pub bits: Vec<u64>,
+}
+
+/// Its settings and size (the bits are not printed).
+impl std::fmt::Debug for RunFingerprint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RunFingerprint")
+            .field("config", &self.config)
+            .field("integrator", &self.integrator)
+            .field("bits", &format_args!("[{} words]", self.bits.len()))
+            .finish()
+    }
+}
+
+/// The fingerprint of the run of `cl` in `orbit` with `cfg` (module docs, "Identical runs"), or
+/// `None` for a run not fingerprinted: time-invariant runs (exact discretisation, cheap) and
+/// runs that solve the orbit per call (e > [`super::orbit_table::TABLE_MAX_E`]). Errors as
+/// [`simulate`] does on invalid settings.
+///
+/// What two equal fingerprints guarantee: [`simulate`] emits the same number of samples with
+/// the same `index`, `t_s`, `z` and `delta_e_ref_v`, bit for bit, and the same [`RunInfo`].
+/// Not covered: each sample's `delta_n_rad_s`, which is evaluated from the orbit for output
+/// only (and is the same for orbits that differ only in inclination in LVLH axes, but that is
+/// not what is compared).
+pub fn fingerprint(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+) -> Result<Option<RunFingerprint>, SimError> {
+    let n_samples = sample_count(cfg)?;
+    let integrator = resolve_integrator(cl, orbit, cfg)?;
+    if integrator == Integrator::Exact {
+        return Ok(None);
+    }
+    let mut z = initial_state(cl, cfg)?;
+    let area = cfg.input.impulse_area_v_s();
+    for (zi, bi) in z.iter_mut().zip(&cl.b_ref) {
+        *zi += bi * area;
+    }
+    let mut bits = vec![
+        u64::from(is_time_invariant(cl, orbit)),
+        n_samples,
+        z.len() as u64,
+    ];
+    bits.extend(z.iter().map(|v| v.to_bits()));
+    if !VaryingClosedLoop::new(cl, *orbit, &cfg.input).encode(&mut bits) {
+        return Ok(None);
+    }
+    Ok(Some(RunFingerprint {
+        config: cfg.clone(),
+        integrator,
+        bits,
+    }))
 }
 
 /// Runs `cl` in `orbit` with `cfg`, calling `sink` once per sample (module docs).

@@ -341,6 +341,47 @@ impl<'a> VaryingClosedLoop<'a> {
     }
 }
 
+/// Appends the bits of `v` to `out`, after its length.
+fn encode_f64s(v: &[f64], out: &mut Vec<u64>) {
+    out.push(v.len() as u64);
+    out.extend(v.iter().map(|x| x.to_bits()));
+}
+
+impl VaryingClosedLoop<'_> {
+    /// Appends every value the right-hand side (and [`LinearTimeVarying::eval`]) reads, bit for
+    /// bit, to `out` — the dimension, `a_eff`, `g_const`, b_ref, b_δn, the live entries, bias
+    /// and δn with their factors, the input's segment mode and the interpolation table — each
+    /// variable-length part after its length, so two systems with equal encodings compute the
+    /// same derivative at every (t, z) bit for bit. The input itself is not encoded (the
+    /// caller compares the run settings). Returns `false`, appending nothing, for a system that
+    /// solves its orbit per call (e > [`TABLE_MAX_E`]): that one is not encoded.
+    pub(crate) fn encode(&self, out: &mut Vec<u64>) -> bool {
+        let VariationSource::Table(t) = &self.source else {
+            return false;
+        };
+        out.push(self.n as u64);
+        encode_f64s(&self.a_eff, out);
+        encode_f64s(&self.g_const, out);
+        encode_f64s(&self.cl.b_ref, out);
+        encode_f64s(&self.cl.b_dn, out);
+        out.push(self.live_entries.len() as u64);
+        for &(f, c, i, j) in &self.live_entries {
+            out.extend([f as u64, c.to_bits(), i as u64, j as u64]);
+        }
+        out.push(self.live_bias.len() as u64);
+        for &(f, c, i) in &self.live_bias {
+            out.extend([f as u64, c.to_bits(), i as u64]);
+        }
+        match self.live_dn {
+            Some((f, c)) => out.extend([1, f as u64, c.to_bits()]),
+            None => out.push(0),
+        }
+        out.push(u64::from(self.piecewise_constant));
+        t.table.encode(out);
+        true
+    }
+}
+
 /// `dz += A z` for a column-major `n × n` matrix `a`, with the dimension known at compile time:
 /// the sums stay in registers (a local array) and the inner loop unrolls and vectorises.
 #[inline(always)]
