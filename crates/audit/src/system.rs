@@ -19,6 +19,13 @@
 //! 2.6e8 RK4 steps for the twelve cases, far beyond a report's time; the report flies
 //! [`REPORT_SPAN_S`] of each (quick: [`QUICK_SPAN_S`]) and says so.
 //!
+//! The saturated-drive case (`motor_saturated`: the drive's clips narrowed to
+//! `[system.faults] saturated_limit_v` at the fault time) is flown with its orbit's case
+//! without fault (`sim::SystemStudy::run_with_saturated`): when that flight's commands stay
+//! inside the narrower clips from the fault time on, the fault changes nothing and its flight
+//! is that one, bit for bit, not flown twice (in the three orbits the drive peaks at 22.5 V
+//! in the start-up transient, before the fault at 600 s, and stays far inside 10 V after it).
+//!
 //! The first [`TRANSIENT_SPAN_S`] of each orbit is flown again with output every
 //! [`FINE_OUTPUT_S`] for the nutation and voltage figures.
 //!
@@ -119,28 +126,48 @@ impl SystemAudit {
         anc_scenario.system.evaluation.output_step_s = FINE_OUTPUT_S;
         let mut fine = sc.clone();
         fine.system.evaluation.output_step_s = FINE_OUTPUT_S;
-        let mut cases: Vec<(&Scenario, OrbitPreset, Fault, Span)> = OrbitPreset::ALL
-            .iter()
-            .flat_map(|o| Fault::ALL.iter().map(move |f| (sc, *o, *f, span)))
-            .collect();
-        let n_evaluation = cases.len();
-        cases.extend(
+        // Each orbit's flight without fault is flown with its saturated-drive case
+        // (`SystemStudy::run_with_saturated`: one flight when the saturated clips never act).
+        let mut jobs: Vec<Job> = Vec::new();
+        for o in OrbitPreset::ALL {
+            for f in Fault::ALL {
+                match f {
+                    Fault::None => jobs.push(Job::WithSaturated(sc, o, span)),
+                    Fault::MotorSaturated => {}
+                    f => jobs.push(Job::One(sc, o, f, span)),
+                }
+            }
+        }
+        jobs.extend(
             OrbitPreset::ALL
                 .iter()
-                .map(|o| (&fine, *o, Fault::None, Span::Seconds(TRANSIENT_SPAN_S))),
+                .map(|o| Job::One(&fine, *o, Fault::None, Span::Seconds(TRANSIENT_SPAN_S))),
         );
-        cases.push((
+        jobs.push(Job::One(
             &anc_scenario,
             OrbitPreset::Paper,
             Fault::DandeFails,
             Span::Seconds(ANC_SPAN_S),
         ));
-        let mut flights = cases
+        let done = jobs
             .par_iter()
-            .map(|(s, orbit, fault, span)| fly(s, &design, *orbit, *fault, *span))
+            .map(|job| job.fly(&design))
             .collect::<Result<Vec<_>, _>>()?;
-        let anc = flights.pop().expect("the ANC case was pushed last");
-        let transients = flights.split_off(n_evaluation);
+        let n_evaluation = OrbitPreset::ALL.len() * Fault::ALL.len();
+        let mut all: Vec<SystemFlight> = done.into_iter().flatten().collect();
+        let anc = all.pop().expect("the ANC case was pushed last");
+        let transients = all.split_off(n_evaluation);
+        // The evaluation flights in the order of OrbitPreset::ALL, then Fault::ALL.
+        let mut flights = Vec::with_capacity(n_evaluation);
+        for o in OrbitPreset::ALL {
+            for f in Fault::ALL {
+                let k = all
+                    .iter()
+                    .position(|x| x.orbit == o && x.fault == f)
+                    .expect("every orbit × fault is flown");
+                flights.push(all.swap_remove(k));
+            }
+        }
         Ok(Self {
             design,
             pitch_locus,
@@ -183,6 +210,36 @@ pub fn study(
     .map_err(AuditError::sim(format!(
         "the attitude system in the {orbit} orbit, fault {fault}"
     )))
+}
+
+/// One parallel job of [`SystemAudit::of`]: a case, or an orbit's case without fault with its
+/// saturated-drive case.
+enum Job<'a> {
+    One(&'a Scenario, OrbitPreset, Fault, Span),
+    WithSaturated(&'a Scenario, OrbitPreset, Span),
+}
+
+impl Job<'_> {
+    fn fly(&self, design: &DespinDesign) -> Result<Vec<SystemFlight>, AuditError> {
+        match *self {
+            Job::One(sc, orbit, fault, span) => Ok(vec![fly(sc, design, orbit, fault, span)?]),
+            Job::WithSaturated(sc, orbit, span) => {
+                let none = study(sc, design, orbit, Fault::None, span)?;
+                let saturated = study(sc, design, orbit, Fault::MotorSaturated, span)?;
+                let e0_v = none.model().nominal_voltage_v();
+                let (a, b) = none.run_with_saturated(&saturated);
+                Ok([(Fault::None, a), (Fault::MotorSaturated, b)]
+                    .into_iter()
+                    .map(|(fault, result)| SystemFlight {
+                        orbit,
+                        fault,
+                        result,
+                        e0_v,
+                    })
+                    .collect())
+            }
+        }
+    }
 }
 
 fn fly(

@@ -182,6 +182,62 @@ pub struct SystemSample {
     pub impulse_n_s: f64,
 }
 
+/// The drive's commands over a flight from the fault time `[system.faults] at_s` on, before the
+/// drive's clips: every DANDE band-pass output and every δe (pitch plus clipped DANDE) the
+/// control law formed, at the steps and at every RK4 stage. What decides whether a saturated
+/// drive would have changed the flight ([`crate::SystemStudy::run_with_saturated`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CommandRange {
+    /// Largest |DANDE output| before its clip, V (NaN if one was NaN).
+    pub dande_max_abs_v: f64,
+    /// Smallest δe before the drive's clip, V (NaN if one was NaN).
+    pub delta_e_min_v: f64,
+    /// Largest δe before the drive's clip, V (NaN if one was NaN).
+    pub delta_e_max_v: f64,
+}
+
+impl CommandRange {
+    /// No command yet.
+    const EMPTY: Self = Self {
+        dande_max_abs_v: 0.0,
+        delta_e_min_v: f64::INFINITY,
+        delta_e_max_v: f64::NEG_INFINITY,
+    };
+
+    /// Widens the range to `v` (a NaN makes the bound NaN, and stays).
+    #[inline]
+    fn widen(bound: &mut f64, v: f64, beyond: impl Fn(f64, f64) -> bool) {
+        if v.is_nan() || beyond(v, *bound) {
+            *bound = v;
+        }
+    }
+
+    #[inline]
+    fn observe(&mut self, dande_v: Option<f64>, delta_e_v: f64) {
+        if let Some(d) = dande_v {
+            if !self.dande_max_abs_v.is_nan() {
+                Self::widen(&mut self.dande_max_abs_v, d.abs(), |v, b| v > b);
+            }
+        }
+        if !self.delta_e_min_v.is_nan() {
+            Self::widen(&mut self.delta_e_min_v, delta_e_v, |v, b| v < b);
+        }
+        if !self.delta_e_max_v.is_nan() {
+            Self::widen(&mut self.delta_e_max_v, delta_e_v, |v, b| v > b);
+        }
+    }
+
+    /// Whether every command lies strictly inside the clips of a drive saturated at `limit_v`
+    /// (so those clips return each command unchanged, and no time counts as saturated):
+    /// |DANDE| ≤ `DANDE_SHARE` (limit − |e0|) and −limit − e0 < δe < limit − e0.
+    pub fn within_saturated(&self, limit_v: f64, e0_v: f64) -> bool {
+        let dande_limit = DANDE_SHARE * (limit_v - e0_v.abs()).max(0.0);
+        self.dande_max_abs_v <= dande_limit
+            && self.delta_e_min_v > -limit_v - e0_v
+            && self.delta_e_max_v < limit_v - e0_v
+    }
+}
+
 /// The result of one case.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SystemResult {
@@ -216,6 +272,10 @@ pub struct SystemResult {
     pub diverged_at_s: Option<f64>,
     /// RK4 steps taken.
     pub steps: u64,
+    /// The drive's commands from the fault time on, before their clips (`None`: the flight
+    /// ended before the fault time). Not written out.
+    #[serde(skip)]
+    pub commands_after_fault_time: Option<CommandRange>,
     /// Samples every `output_step_s`.
     #[serde(skip)]
     pub samples: Vec<SystemSample>,
@@ -237,6 +297,8 @@ struct SystemOde {
     theta_error_rad: f64,
     r_error_rad_s: f64,
     pulse_sign: f64,
+    /// The commands from the fault time on (`None` before it).
+    commands: Option<CommandRange>,
 }
 
 const XC: usize = NONLINEAR_STATES;
@@ -254,10 +316,11 @@ fn body_from_inertial(x: &NonlinearState) -> Matrix3<f64> {
 }
 
 impl SystemOde {
-    /// (θ sensed, r sensed, δe applied) at `x`.
+    /// (θ sensed, r sensed, δe applied) at `x`; from the fault time on, the commands before
+    /// their clips widen [`SystemOde::commands`].
     #[inline]
     fn control(
-        &self,
+        &mut self,
         x: &[f64],
         pl: &NonlinearState,
         c_bi: &Matrix3<f64>,
@@ -270,11 +333,14 @@ impl SystemOde {
             Some(v) => v,
             None => {
                 let mut de = self.pitch.feedback_v(&x[XC..XC + 1], theta);
+                let mut dande = None;
                 if self.dande_on {
-                    de += self
-                        .dande
-                        .feedback_v(&x[XC + 1..XC + 3], r)
-                        .clamp(-self.dande_limit_v, self.dande_limit_v);
+                    let d = self.dande.feedback_v(&x[XC + 1..XC + 3], r);
+                    dande = Some(d);
+                    de += d.clamp(-self.dande_limit_v, self.dande_limit_v);
+                }
+                if let Some(c) = self.commands.as_mut() {
+                    c.observe(dande, de);
                 }
                 de.clamp(self.delta_e_min_v, self.delta_e_max_v)
             }
@@ -449,6 +515,7 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
         theta_error_rad: 0.0,
         r_error_rad_s: 0.0,
         pulse_sign: 0.0,
+        commands: None,
     };
     // Initial state: roll and pitch errors, nutation as a transverse rate p0 = ν0 |H| / J_x,
     // plus the study's offset.
@@ -506,6 +573,7 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
         diverged: false,
         diverged_at_s: None,
         steps: 0,
+        commands_after_fault_time: None,
         samples: Vec::new(),
     };
     let mut pulse: Option<Pulse> = None;
@@ -526,6 +594,9 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
     };
     for k in 0..=n_steps {
         let t = k as f64 * h;
+        if sys.commands.is_none() && t >= spec.faults.at_s {
+            sys.commands = Some(CommandRange::EMPTY);
+        }
         // Faults.
         if !fault_done && t >= spec.faults.at_s {
             fault_done = true;
@@ -727,5 +798,6 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
     out.thrusters.propellant_kg = th.propellant_kg(impulse);
     out.thrusters.impulse_per_day_n_s = impulse / duration_s * 86_400.0;
     out.nutation.damping_time_1e_s = last_above_1e.filter(|_| !above_1e);
+    out.commands_after_fault_time = sys.commands;
     out
 }

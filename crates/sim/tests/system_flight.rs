@@ -191,3 +191,89 @@ fn in_the_linear_range_the_nonlinear_2pct_time_is_the_designs() {
     assert_eq!(r.thrusters.pulses, 0);
     assert!(r.saturated_s == 0.0 && r.max_abs_voltage_v < 28.0);
 }
+
+/// The samples' values, bit for bit.
+fn sample_bits(r: &SystemResult) -> Vec<[u64; 6]> {
+    r.samples
+        .iter()
+        .map(|s| {
+            [
+                s.t_s,
+                s.roll_deg,
+                s.pitch_deg,
+                s.nutation_deg,
+                s.delta_e_v,
+                s.impulse_n_s,
+            ]
+            .map(f64::to_bits)
+        })
+        .collect()
+}
+
+fn pair(sc: &Scenario, duration_s: f64) -> (sim::SystemStudy, sim::SystemStudy) {
+    let plant = sc.plant(ModelId::Physical).expect("plant");
+    let d = design_despin(&plant, &sc.system.despin, &sc.system.requirements).expect("design");
+    let study = |fault| {
+        Study::system(
+            sc,
+            &SystemOverrides {
+                fault: Some(fault),
+                span: Some(Span::Seconds(duration_s)),
+                design: Some(d.clone()),
+                ..SystemOverrides::default()
+            },
+        )
+        .expect("a valid flight")
+    };
+    (study(Fault::None), study(Fault::MotorSaturated))
+}
+
+#[test]
+fn a_saturated_drive_whose_clips_never_act_shares_the_flight_without_fault() {
+    // At the defaults the drive peaks at 22.5 V in the start-up transient, before the fault at
+    // 600 s, and its commands after it stay far inside the 10 V drive's clips.
+    let sc = Scenario::paper_default();
+    let (none, saturated) = pair(&sc, 1000.0);
+    let (a, b) = none.run_with_saturated(&saturated);
+    let flown = saturated.run();
+    assert_eq!(b, flown, "the shared flight is the saturated flight");
+    assert_eq!(sample_bits(&b), sample_bits(&flown));
+    assert_eq!(b.case.fault, Fault::MotorSaturated);
+    assert_eq!(sample_bits(&a), sample_bits(&b), "one flight for both");
+    let c = a
+        .commands_after_fault_time
+        .expect("the flight passes the fault time");
+    let e0 = none.model().nominal_voltage_v();
+    assert!(
+        c.within_saturated(sc.system.faults.saturated_limit_v, e0),
+        "{c:?}"
+    );
+    assert!(
+        !c.within_saturated(e0 - 0.1, e0),
+        "a drive below e0 clips every command"
+    );
+    // Before the fault time nothing is measured, and nothing can differ.
+    let (short_none, short_saturated) = pair(&sc, 500.0);
+    let (a, b) = short_none.run_with_saturated(&short_saturated);
+    assert_eq!(a.commands_after_fault_time, None);
+    assert_eq!(b, short_saturated.run());
+}
+
+#[test]
+fn a_saturated_drive_whose_clips_act_is_flown() {
+    // A drive saturating below the stationary voltage e0 (7.79 V) clips every command: the
+    // flight differs from the one without fault, and is flown.
+    let mut sc = Scenario::paper_default();
+    sc.system.faults.saturated_limit_v = 7.5;
+    let (none, saturated) = pair(&sc, 1000.0);
+    let (a, b) = none.run_with_saturated(&saturated);
+    let flown = saturated.run();
+    assert_eq!(b, flown);
+    assert_eq!(sample_bits(&b), sample_bits(&flown));
+    assert_ne!(
+        sample_bits(&a),
+        sample_bits(&b),
+        "the clips changed the flight"
+    );
+    assert!(b.saturated_s > 0.0);
+}

@@ -229,6 +229,53 @@ impl SystemStudy {
     pub fn run_summary(&self) -> SystemResult {
         fly(self, false)
     }
+
+    /// Flies this study and `saturated` ([`SystemStudy::run`] of each), sharing one flight when
+    /// that is provably the same computation: when this study has no fault, `saturated` is the
+    /// same study (every field equal) with the fault `motor_saturated`, and this flight's drive
+    /// commands from the fault time on stay strictly inside the saturated drive's clips
+    /// ([`crate::system::CommandRange::within_saturated`]; or the flight ended before the fault
+    /// time), the
+    /// fault's only act — narrowing those clips — returns every command unchanged, so the
+    /// saturated flight is this one bit for bit and is not flown again (its result is this
+    /// one's with its own case). Otherwise both are flown. Returns (this flight, `saturated`'s).
+    pub fn run_with_saturated(&self, saturated: &SystemStudy) -> (SystemResult, SystemResult) {
+        let none = self.run();
+        let pair = self.case.fault == Fault::None
+            && saturated.case.fault == Fault::MotorSaturated
+            && SystemCase {
+                fault: Fault::MotorSaturated,
+                ..self.case
+            } == saturated.case
+            && self.spec == saturated.spec
+            && self.orbit == saturated.orbit
+            && self.params == saturated.params
+            && self.model == saturated.model
+            && self.pitch == saturated.pitch
+            && self.dande == saturated.dande
+            && self.duration_s == saturated.duration_s
+            && self.n_steps == saturated.n_steps
+            && self.initial_offset == saturated.initial_offset;
+        let limit_v = self
+            .spec
+            .faults
+            .saturated_limit_v
+            .min(self.spec.motor_voltage_limit_v);
+        let e0_v = self.model.nominal_voltage_v();
+        let unclipped = !none.diverged
+            && none
+                .commands_after_fault_time
+                .is_none_or(|c| c.within_saturated(limit_v, e0_v));
+        if pair && unclipped {
+            let shared = SystemResult {
+                case: saturated.case,
+                ..none.clone()
+            };
+            (none, shared)
+        } else {
+            (none, saturated.run())
+        }
+    }
 }
 
 #[cfg(test)]
