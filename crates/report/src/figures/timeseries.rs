@@ -193,9 +193,14 @@ impl TimeSeriesPlot {
     /// The data as CSV: one `x` column and one column per series when all series share their
     /// abscissae, otherwise long format `series,x,y`.
     pub fn to_csv(&self) -> String {
+        use std::fmt::Write;
+        // Written in place (`write!` into the one string; a `String` never fails to take it):
+        // a long flight is a few million numbers.
         let shared = self.series.windows(2).all(|w| w[0].x == w[1].x);
         let mut out = String::new();
         if shared && !self.series.is_empty() {
+            let rows = self.series[0].x.len();
+            out.reserve(rows * (self.series.len() + 1) * 24);
             out += &csv_field(&self.x_label);
             for s in &self.series {
                 out.push(',');
@@ -203,21 +208,23 @@ impl TimeSeriesPlot {
             }
             out.push('\n');
             for (k, x) in self.series[0].x.iter().enumerate() {
-                out += &format!("{x:e}");
+                let _ = write!(out, "{x:e}");
                 for s in &self.series {
-                    out += &format!(",{:e}", s.y[k]);
+                    let _ = write!(out, ",{:e}", s.y[k]);
                 }
                 out.push('\n');
             }
         } else {
-            out += &format!(
-                "series,{},{}\n",
+            let _ = writeln!(
+                out,
+                "series,{},{}",
                 csv_field(&self.x_label),
                 csv_field(&self.y_label)
             );
             for s in &self.series {
+                let name = csv_field(&s.name);
                 for (x, y) in s.x.iter().zip(&s.y) {
-                    out += &format!("{},{x:e},{y:e}\n", csv_field(&s.name));
+                    let _ = writeln!(out, "{name},{x:e},{y:e}");
                 }
             }
         }
