@@ -204,10 +204,10 @@ impl CommandRange {
         delta_e_max_v: f64::NEG_INFINITY,
     };
 
-    /// Widens the range to `v` (a NaN makes the bound NaN, and stays).
+    /// Widens `bound` to `v` (a NaN makes the bound NaN, and it stays NaN).
     #[inline]
     fn widen(bound: &mut f64, v: f64, beyond: impl Fn(f64, f64) -> bool) {
-        if v.is_nan() || beyond(v, *bound) {
+        if !bound.is_nan() && (v.is_nan() || beyond(v, *bound)) {
             *bound = v;
         }
     }
@@ -215,16 +215,10 @@ impl CommandRange {
     #[inline]
     fn observe(&mut self, dande_v: Option<f64>, delta_e_v: f64) {
         if let Some(d) = dande_v {
-            if !self.dande_max_abs_v.is_nan() {
-                Self::widen(&mut self.dande_max_abs_v, d.abs(), |v, b| v > b);
-            }
+            Self::widen(&mut self.dande_max_abs_v, d.abs(), |v, b| v > b);
         }
-        if !self.delta_e_min_v.is_nan() {
-            Self::widen(&mut self.delta_e_min_v, delta_e_v, |v, b| v < b);
-        }
-        if !self.delta_e_max_v.is_nan() {
-            Self::widen(&mut self.delta_e_max_v, delta_e_v, |v, b| v > b);
-        }
+        Self::widen(&mut self.delta_e_min_v, delta_e_v, |v, b| v < b);
+        Self::widen(&mut self.delta_e_max_v, delta_e_v, |v, b| v > b);
     }
 
     /// Whether every command lies strictly inside the clips of a drive saturated at `limit_v`
@@ -800,4 +794,42 @@ pub(crate) fn fly(study: &SystemStudy, keep_samples: bool) -> SystemResult {
     out.nutation.damping_time_1e_s = last_above_1e.filter(|_| !above_1e);
     out.commands_after_fault_time = sys.commands;
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_command_range_is_inside_the_saturated_clips_only_strictly_and_never_with_a_nan() {
+        let e0 = 7.79;
+        let limit = 10.0;
+        // The saturated drive: δe in (−17.79, 2.21) V, |DANDE| ≤ 0.8 (10 − 7.79) = 1.768 V.
+        let mut c = CommandRange::EMPTY;
+        assert!(c.within_saturated(limit, e0), "no command: nothing clipped");
+        c.observe(Some(-1.0), -3.0);
+        c.observe(None, 2.0);
+        assert_eq!(
+            (c.dande_max_abs_v, c.delta_e_min_v, c.delta_e_max_v),
+            (1.0, -3.0, 2.0)
+        );
+        assert!(c.within_saturated(limit, e0));
+        let mut at_limit = c;
+        at_limit.observe(None, limit - e0);
+        assert!(
+            !at_limit.within_saturated(limit, e0),
+            "a command on the clip counts"
+        );
+        let mut dande = c;
+        dande.observe(Some(1.8), 0.0);
+        assert!(!dande.within_saturated(limit, e0));
+        let mut nan = c;
+        nan.observe(Some(f64::NAN), 0.0);
+        nan.observe(Some(0.5), 0.0);
+        assert!(nan.dande_max_abs_v.is_nan(), "a NaN stays");
+        assert!(!nan.within_saturated(limit, e0));
+        let mut nan_de = c;
+        nan_de.observe(None, f64::NAN);
+        assert!(!nan_de.within_saturated(limit, e0));
+    }
 }
