@@ -25,9 +25,7 @@
 //! Energy: T = ½ ωᵀ J ω + I_S Ω ω_y + ½ I_S Ω². Torque-free with the motor off (T_m = 0) both T and
 //! the inertial H_I = C_IB H are constant.
 
-use super::attitude::{
-    EulerSequence, inertial_from_body, quaternion_from_inertial_from_body, quaternion_rate,
-};
+use super::attitude::{EulerSequence, inertial_from_body, quaternion_from_inertial_from_body};
 use super::frame::OrbitSample;
 use super::motor::split_motor;
 use crate::DualspinError;
@@ -96,6 +94,51 @@ pub struct NonlinearModel {
     inertia_kgm2: Matrix3<f64>,
     platform_inertia_inv: Matrix3<f64>,
     nominal_voltage_v: f64,
+    /// b = N/R_dc of `motor`, formed once ([`DespinMotor::gain_nm_per_v`] divides per call).
+    motor_gain_nm_per_v: f64,
+    /// `inertia_kgm2` and `platform_inertia_inv` by their nonzero entries (X is a principal
+    /// axis of both), for the right-hand side.
+    inertia: XPrincipal,
+    platform_inv: XPrincipal,
+}
+
+/// A symmetric 3×3 matrix with X a principal axis, [[xx, 0, 0], [0, yy, yz], [0, yz, zz]],
+/// by its four nonzero entries: the products skip the zeros. m·v is then (xx v0, yy v1 + yz v2,
+/// yz v1 + zz v2), the full product's value (its terms 0·v_j are zeros added exactly; only a
+/// zero's sign, or a NaN from 0·∞ in a state that is no longer finite anyway, can differ).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct XPrincipal {
+    xx: f64,
+    yy: f64,
+    yz: f64,
+    zz: f64,
+}
+
+impl XPrincipal {
+    /// The nonzero entries of `m`, which must have the structure (checked in debug builds).
+    fn of(m: &Matrix3<f64>) -> Self {
+        debug_assert!(
+            m[(0, 1)] == 0.0 && m[(0, 2)] == 0.0 && m[(1, 0)] == 0.0 && m[(2, 0)] == 0.0,
+            "X must be a principal axis"
+        );
+        debug_assert_eq!(m[(1, 2)], m[(2, 1)], "symmetric");
+        Self {
+            xx: m[(0, 0)],
+            yy: m[(1, 1)],
+            yz: m[(1, 2)],
+            zz: m[(2, 2)],
+        }
+    }
+
+    /// m·v (type docs).
+    #[inline(always)]
+    fn apply(&self, v: [f64; 3]) -> [f64; 3] {
+        [
+            self.xx * v[0],
+            self.yy * v[1] + self.yz * v[2],
+            self.yz * v[1] + self.zz * v[2],
+        ]
+    }
 }
 
 impl NonlinearModel {
@@ -128,6 +171,9 @@ impl NonlinearModel {
             inertia_kgm2: inertia,
             platform_inertia_inv: platform_inv,
             nominal_voltage_v: motor.nominal_voltage_v(params.rotor_rate_rel_platform_rad_s()),
+            motor_gain_nm_per_v: motor.gain_nm_per_v(),
+            inertia: XPrincipal::of(&inertia),
+            platform_inv: XPrincipal::of(&platform_inv),
         }
     }
 
@@ -172,9 +218,13 @@ impl NonlinearModel {
     #[inline]
     pub fn motor_torque_nm(&self, delta_e_v: f64, rotor_rate_rad_s: f64) -> f64 {
         match self.options.motor {
-            MotorDrive::Driven => self
-                .motor
-                .torque_nm(self.nominal_voltage_v + delta_e_v, rotor_rate_rad_s),
+            // DespinMotor::torque_nm with b formed once: the same expression, the same value.
+            MotorDrive::Driven => {
+                self.motor_gain_nm_per_v
+                    * (self.nominal_voltage_v + delta_e_v
+                        - self.motor.back_emf_v_s_per_rad * rotor_rate_rad_s)
+                    - self.motor.friction_nms_per_rad * rotor_rate_rad_s
+            }
             MotorDrive::OpenCircuit => -self.motor.friction_nms_per_rad * rotor_rate_rad_s,
             MotorDrive::Off => 0.0,
         }
@@ -231,7 +281,7 @@ impl NonlinearModel {
 
     /// [`Self::rhs`] with C_BI = `body_from_inertial` of `x`'s quaternion already computed
     /// (callers that also need the attitude for sensing compute it once).
-    #[inline]
+    #[inline(always)]
     pub fn rhs_with_attitude(
         &self,
         x: &NonlinearState,
@@ -254,7 +304,7 @@ impl NonlinearModel {
     /// thruster's spin-axis component, [`super::thrusters`]). The whole-vehicle row gains
     /// T_ext and the rotor row T_ra, so after the elimination of Ω̇ (module docs)
     /// `J_p ω̇ = −ω × H + T_gg + T_ext − (T_m + T_ra) ŷ` and `Ω̇ = (T_m + T_ra)/I_S − ω̇_y`.
-    #[inline]
+    #[inline(always)]
     pub fn rhs_with_torques(
         &self,
         x: &NonlinearState,
@@ -264,24 +314,49 @@ impl NonlinearModel {
         external_nm: &Vector3<f64>,
         rotor_axial_nm: f64,
     ) -> NonlinearState {
-        let q = quat(x);
-        let w = Vector3::new(x[RATE], x[RATE + 1], x[RATE + 2]);
-        let tm = self.motor_torque_nm(delta_e_v, x[ROTOR]) + rotor_axial_nm;
-        let mut torque = -w.cross(&self.angular_momentum_body(x)) + external_nm;
+        // Scalar arithmetic on values in registers (the 3-vectors as arrays, every product
+        // in nalgebra's order: m·v = Σ_j m_{:,j} v_j, j = 0, 1, 2, the inertias' zeros
+        // skipped, `XPrincipal`): the same sums as the nalgebra form (`tests::rhs_reference`),
+        // without the temporaries it passes through memory between separate functions.
+        let [q0, q1, q2, q3, wx, wy, wz, om] = *x;
+        let w = [wx, wy, wz];
+        let tm = self.motor_torque_nm(delta_e_v, om) + rotor_axial_nm;
+        let j = &self.inertia;
+        let mut h = j.apply(w);
+        h[1] += self.params.is_rotor_kgm2() * om;
+        let wxh = cross(w, h);
+        let mut torque = [
+            -wxh[0] + external_nm.x,
+            -wxh[1] + external_nm.y,
+            -wxh[2] + external_nm.z,
+        ];
         if self.options.gravity_gradient {
-            torque += self.gravity_gradient_nm(body_from_inertial, orbit);
+            // T_gg = 3 w2 ĉ × J ĉ, ĉ = C_BI R̂ (gravity_gradient::torque_nm).
+            let r = &orbit.r_hat_eci;
+            let c = mat_vec(body_from_inertial, [r.x, r.y, r.z]);
+            let g = cross(c, j.apply(c));
+            let k = 3.0 * orbit.w2_rad2_s2;
+            for n in 0..3 {
+                torque[n] += k * g[n];
+            }
         }
-        torque.y -= tm;
-        let wdot = self.platform_inertia_inv * torque;
-        let omega_dot = tm / self.params.is_rotor_kgm2() - wdot.y;
-        let mut qd = quaternion_rate(&q, &w);
-        let n2 = q.iter().map(|v| v * v).sum::<f64>();
+        torque[1] -= tm;
+        let wdot = self.platform_inv.apply(torque);
+        let omega_dot = tm / self.params.is_rotor_kgm2() - wdot[1];
+        // q̇ = ½ q ⊗ (0, ω) (attitude::quaternion_rate) + κ (1 − |q|²) q.
+        let vd = cross([q1, q2, q3], w);
+        let vdot = q1 * wx + q2 * wy + q3 * wz;
+        let n2 = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
         let restore = QUATERNION_NORM_GAIN_PER_S * (1.0 - n2);
-        for n in 0..4 {
-            qd[n] += restore * q[n];
-        }
         [
-            qd[0], qd[1], qd[2], qd[3], wdot.x, wdot.y, wdot.z, omega_dot,
+            -0.5 * vdot + restore * q0,
+            0.5 * (q0 * wx + vd[0]) + restore * q1,
+            0.5 * (q0 * wy + vd[1]) + restore * q2,
+            0.5 * (q0 * wz + vd[2]) + restore * q3,
+            wdot[0],
+            wdot[1],
+            wdot[2],
+            omega_dot,
         ]
     }
 
@@ -373,10 +448,123 @@ fn quat(x: &NonlinearState) -> [f64; 4] {
     [x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]
 }
 
+/// m·v summed as nalgebra does (column by column): (m_i0 v0 + m_i1 v1) + m_i2 v2.
+#[inline(always)]
+fn mat_vec(m: &Matrix3<f64>, v: [f64; 3]) -> [f64; 3] {
+    let row = |i: usize| m[(i, 0)] * v[0] + m[(i, 1)] * v[1] + m[(i, 2)] * v[2];
+    [row(0), row(1), row(2)]
+}
+
+/// a × b as nalgebra forms it.
+#[inline(always)]
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::identify::dimensional_example;
+    use crate::nonlinear::attitude::quaternion_rate;
+
+    /// The right-hand side as first written (nalgebra vectors, `gravity_gradient::torque_nm`,
+    /// `DespinMotor::torque_nm`, `quaternion_rate`): the reference of the scalar form.
+    fn rhs_reference(
+        m: &NonlinearModel,
+        x: &NonlinearState,
+        c_bi: &Matrix3<f64>,
+        orbit: &OrbitSample,
+        delta_e_v: f64,
+        external_nm: &Vector3<f64>,
+        rotor_axial_nm: f64,
+    ) -> NonlinearState {
+        let q = quat(x);
+        let w = Vector3::new(x[RATE], x[RATE + 1], x[RATE + 2]);
+        let motor = match m.options.motor {
+            MotorDrive::Driven => m.motor.torque_nm(m.nominal_voltage_v + delta_e_v, x[ROTOR]),
+            MotorDrive::OpenCircuit => -m.motor.friction_nms_per_rad * x[ROTOR],
+            MotorDrive::Off => 0.0,
+        };
+        let tm = motor + rotor_axial_nm;
+        let mut torque = -w.cross(&m.angular_momentum_body(x)) + external_nm;
+        if m.options.gravity_gradient {
+            let c = c_bi * orbit.r_hat_eci;
+            torque += gravity_gradient::torque_nm(&m.inertia_kgm2, &c, orbit.w2_rad2_s2);
+        }
+        torque.y -= tm;
+        let wdot = m.platform_inertia_inv * torque;
+        let omega_dot = tm / m.params.is_rotor_kgm2() - wdot.y;
+        let mut qd = quaternion_rate(&q, &w);
+        let n2 = q.iter().map(|v| v * v).sum::<f64>();
+        let restore = QUATERNION_NORM_GAIN_PER_S * (1.0 - n2);
+        for n in 0..4 {
+            qd[n] += restore * q[n];
+        }
+        [
+            qd[0], qd[1], qd[2], qd[3], wdot.x, wdot.y, wdot.z, omega_dot,
+        ]
+    }
+
+    #[test]
+    fn scalar_rhs_equals_the_nalgebra_form() {
+        // The same operations in the same order (Rust neither reassociates nor contracts
+        // floating-point expressions), so the same bits: asserted exactly. Should nalgebra
+        // ever reorder its sums, the difference would be rounding (a few ulps of each
+        // component's terms) and this tolerance would have to say so.
+        let p = dimensional_example().expect("identifies");
+        let base = NonlinearModel::new(
+            &p,
+            split_motor(&p, 0.02).expect("c < k"),
+            NonlinearOptions::default(),
+        );
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut u = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for motor in [MotorDrive::Driven, MotorDrive::OpenCircuit, MotorDrive::Off] {
+            for gravity_gradient in [true, false] {
+                let m = base.with_options(NonlinearOptions {
+                    gravity_gradient,
+                    motor,
+                });
+                for _ in 0..200 {
+                    // A quaternion off the unit sphere by up to 1e-3 (the restoring term acts),
+                    // rates up to 0.1 rad/s, the rotor near Ω_R0.
+                    let q = [1.0 + 1e-3 * u(), 0.3 * u(), 0.3 * u(), 0.3 * u()];
+                    let x = [
+                        q[0],
+                        q[1],
+                        q[2],
+                        q[3],
+                        0.1 * u(),
+                        1e-3 + 0.1 * u(),
+                        0.1 * u(),
+                        p.rotor_rate_rel_platform_rad_s() + 0.1 * u(),
+                    ];
+                    let c_bi = inertial_from_body(&q).transpose();
+                    let r = Vector3::new(u(), u(), u()).normalize();
+                    let orbit = OrbitSample {
+                        w2_rad2_s2: 1.3e-6 * (1.0 + 0.5 * u()),
+                        r_hat_eci: r,
+                        eci_from_stability: Matrix3::identity(),
+                        frame_rate_rad_s: 1e-3,
+                    };
+                    let ext = Vector3::new(u(), u(), u());
+                    let (de, axial) = (2.0 * u(), 0.5 * u());
+                    let want = rhs_reference(&m, &x, &c_bi, &orbit, de, &ext, axial);
+                    let got = m.rhs_with_torques(&x, &c_bi, &orbit, de, &ext, axial);
+                    assert_eq!(got, want, "{motor:?}, gravity gradient {gravity_gradient}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn motor_drives_give_their_torques() {
