@@ -258,12 +258,16 @@ pub fn simulate_nonlinear_streaming<F: Fn(f64) -> f64 + Clone>(
             }
             let n_steps = (run.duration_s / step_s).round() as u64;
             let every = ((run.output_step_s / step_s).round() as u64).max(1);
-            let mut count = 0u64;
+            // Steps to the next output (a countdown, not a division per step): outputs at
+            // steps 0, every, 2 every, … and at the last step.
+            let (mut count, mut until) = (0u64, 0u64);
             let mut rk = FixedRk::rk4(sys.dim());
             rk.integrate(&mut sys, 0.0, &mut x, step_s, n_steps, |t, x| {
-                if count.is_multiple_of(every) || count == n_steps {
+                if until == 0 || count == n_steps {
                     record(t, x);
+                    until = every;
                 }
+                until -= 1;
                 count += 1;
             })?
         }
