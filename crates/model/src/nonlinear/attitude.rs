@@ -102,19 +102,29 @@ impl EulerSequence {
     /// reads its sensed angle at every right-hand side).
     #[inline]
     pub fn angle_from_product(self, a: &Matrix3<f64>, b: &Matrix3<f64>, index: usize) -> f64 {
+        self.angle_reader(index).from_product(a, b)
+    }
+
+    /// What [`Self::angle_from_product`] reads for angle `index` (0 = φ, 1 = θ, 2 = ψ), decided
+    /// once: a closed loop that reads the same angle at every right-hand side keeps this.
+    pub fn angle_reader(self, index: usize) -> AngleReader {
         let (ax, which) = self.layout();
         let (i, j, k) = (ax[0], ax[1], ax[2]);
         let eps = cyclic_sign(ax);
-        let c = |r: usize, s: usize| {
-            a[(r, 0)] * b[(0, s)] + a[(r, 1)] * b[(1, s)] + a[(r, 2)] * b[(2, s)]
-        };
-        if which[1] == index {
-            (-eps * c(i, k)).clamp(-1.0, 1.0).asin()
+        let kind = if which[1] == index {
+            AngleKind::Asin { entry: (i, k) }
         } else if which[0] == index {
-            (eps * c(j, k)).atan2(c(k, k))
+            AngleKind::Atan2 {
+                num: (j, k),
+                den: (k, k),
+            }
         } else {
-            (eps * c(i, j)).atan2(c(i, i))
-        }
+            AngleKind::Atan2 {
+                num: (i, j),
+                den: (i, i),
+            }
+        };
+        AngleReader { kind, eps }
     }
 
     /// Angle rates (φ̇, θ̇, ψ̇), rad/s, from the body-axis rate of B relative to S, ω_B/S
@@ -135,6 +145,60 @@ impl EulerSequence {
             out[which[n]] = abc[n];
         }
         Some(out)
+    }
+}
+
+/// One Euler angle of a product of two DCMs, its entries chosen once
+/// ([`EulerSequence::angle_reader`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AngleReader {
+    kind: AngleKind,
+    eps: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum AngleKind {
+    /// The middle angle, asin(−ε C_rs).
+    Asin { entry: (usize, usize) },
+    /// An outer angle, atan2(ε C_num, C_den).
+    Atan2 {
+        num: (usize, usize),
+        den: (usize, usize),
+    },
+}
+
+impl AngleReader {
+    /// The angle of C = `a · b`, rad ([`EulerSequence::angle_from_dcm`] of the product).
+    #[inline]
+    pub fn from_product(&self, a: &Matrix3<f64>, b: &Matrix3<f64>) -> f64 {
+        let c = |(r, s): (usize, usize)| {
+            a[(r, 0)] * b[(0, s)] + a[(r, 1)] * b[(1, s)] + a[(r, 2)] * b[(2, s)]
+        };
+        match self.kind {
+            AngleKind::Asin { entry } => asin_clamped(-self.eps * c(entry)),
+            AngleKind::Atan2 { num, den } => (self.eps * c(num)).atan2(c(den)),
+        }
+    }
+}
+
+/// Below this |x|, [`asin_clamped`] sums the series (its truncation bound).
+pub const ASIN_SERIES_BELOW: f64 = 1e-3;
+
+/// asin of `x` clamped to [−1, 1] (a DCM entry a rounding beyond ±1 still reads ±90°).
+///
+/// For |x| < [`ASIN_SERIES_BELOW`] (the small angles a sensed attitude takes) the series
+/// x + x³/6 + 3x⁵/40 replaces the library call, which sits on the closed loop's critical path
+/// at every right-hand side: the next term, (15/336) x⁷, is below 4.5e-20 |x| (2e-4 of the last
+/// bit), and the correction x³ (1/6 + 3x²/40) < 1.7e-7 |x| carries its own few roundings at
+/// 1e-7 of an ulp of x, so the sum is asin(x) rounded once: within 1 ulp of the library's
+/// value (test `series_asin_is_the_library_asin`).
+#[inline(always)]
+pub fn asin_clamped(x: f64) -> f64 {
+    if x.abs() < ASIN_SERIES_BELOW {
+        let x2 = x * x;
+        x + x * x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0))
+    } else {
+        x.clamp(-1.0, 1.0).asin()
     }
 }
 
@@ -159,6 +223,7 @@ pub fn frame_rotation(axis: usize, x_rad: f64) -> Matrix3<f64> {
 
 /// C_IB = R(q) of a scalar-first Hamilton quaternion (normalised here, so a state whose norm
 /// has drifted still gives a rotation).
+#[inline]
 pub fn inertial_from_body(q: &[f64; 4]) -> Matrix3<f64> {
     let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
     let s = 2.0 / n2;
@@ -233,6 +298,41 @@ mod tests {
                 assert!((seq.angle_from_product(&a, &b, index) - want).abs() < 1e-15);
             }
         }
+    }
+
+    #[test]
+    fn series_asin_is_the_library_asin() {
+        // Within 1 ulp of the library (both are asin(x) rounded to nearest, the library's
+        // correctly rounded, the series' rounded once after an error below 1e-3 ulp: they can
+        // differ only when asin(x) lies within that of a rounding midpoint). Log-spaced
+        // magnitudes from 1e-300 to the threshold, both signs, and the threshold's neighbours.
+        let mut differ = 0;
+        let n = 200_000;
+        for k in 0..=n {
+            let e = -300.0 + 297.0 * f64::from(k) / f64::from(n);
+            for x in [10f64.powf(e), -(10f64.powf(e) * 0.987_654_321)] {
+                let (got, want) = (asin_clamped(x), x.asin());
+                let ulp = want.abs() * f64::EPSILON;
+                assert!((got - want).abs() <= ulp, "x = {x:e}: {got:e} vs {want:e}");
+                differ += usize::from(got != want);
+            }
+        }
+        // Nearly always the same bits (measured: 0 of 400,002 on glibc 2.36).
+        assert!(differ < 40, "{differ} of {} differ", 2 * (n + 1));
+        for x in [
+            ASIN_SERIES_BELOW,
+            -ASIN_SERIES_BELOW,
+            0.5,
+            -1.0,
+            1.0 + 1e-15,
+            2.0,
+        ] {
+            assert_eq!(asin_clamped(x), x.clamp(-1.0, 1.0).asin());
+        }
+        let below = ASIN_SERIES_BELOW * (1.0 - f64::EPSILON);
+        assert!((asin_clamped(below) - below.asin()).abs() <= below * f64::EPSILON);
+        assert!(asin_clamped(f64::NAN).is_nan());
+        assert_eq!(asin_clamped(0.0), 0.0);
     }
 
     #[test]

@@ -12,7 +12,7 @@ use super::controller::RealisedCompensator;
 use super::sensor::Sensor;
 use crate::integrate::OdeSystem;
 use design::SensedState;
-use model::nonlinear::attitude::inertial_from_body;
+use model::nonlinear::attitude::{AngleReader, inertial_from_body};
 use model::nonlinear::model::{QUAT, RATE};
 use model::nonlinear::{
     EulerSequence, NONLINEAR_STATES, NonlinearModel, NonlinearState, OrbitSample, ReferenceFrame,
@@ -46,15 +46,52 @@ pub fn sensed_value(
     orbit: &OrbitSample,
     seq: EulerSequence,
 ) -> f64 {
-    let angle =
-        |index| seq.angle_from_product(body_from_inertial, &orbit.eci_from_stability, index);
-    match which {
-        SensedState::P => x[RATE],
-        SensedState::Q => x[RATE + 1] - model.params().mean_motion_rad_s(),
-        SensedState::R => x[RATE + 2],
-        SensedState::Phi => angle(0),
-        SensedState::Theta => angle(1),
-        SensedState::Psi => angle(2),
+    SensedReader::new(which, model, seq).read(x, body_from_inertial, orbit)
+}
+
+/// How [`sensed_value`] reads one sensed state, decided once (which state entry and offset, or
+/// which DCM entries and function), so that a loop reading it at every right-hand side does not
+/// redo the choice.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SensedReader {
+    /// x[index] − offset (p, q − n0, r).
+    Rate {
+        /// The plant-state index.
+        index: usize,
+        /// Subtracted, rad/s.
+        offset: f64,
+    },
+    /// An Euler angle of C_BS = C_BI C_IS.
+    Angle(AngleReader),
+}
+
+impl SensedReader {
+    /// The reader of `which` for `model` and angles in `seq`.
+    pub fn new(which: SensedState, model: &NonlinearModel, seq: EulerSequence) -> Self {
+        let rate = |index, offset| SensedReader::Rate { index, offset };
+        match which {
+            SensedState::P => rate(RATE, 0.0),
+            SensedState::Q => rate(RATE + 1, model.params().mean_motion_rad_s()),
+            SensedState::R => rate(RATE + 2, 0.0),
+            SensedState::Phi => SensedReader::Angle(seq.angle_reader(0)),
+            SensedState::Theta => SensedReader::Angle(seq.angle_reader(1)),
+            SensedState::Psi => SensedReader::Angle(seq.angle_reader(2)),
+        }
+    }
+
+    /// The sensed value at plant state `x` with attitude C_BI = `body_from_inertial`.
+    #[inline]
+    pub fn read(
+        &self,
+        x: &NonlinearState,
+        body_from_inertial: &Matrix3<f64>,
+        orbit: &OrbitSample,
+    ) -> f64 {
+        match self {
+            // x − 0 is x: p and r read exactly their state.
+            SensedReader::Rate { index, offset } => x[*index] - offset,
+            SensedReader::Angle(a) => a.from_product(body_from_inertial, &orbit.eci_from_stability),
+        }
     }
 }
 
@@ -62,9 +99,9 @@ pub fn sensed_value(
 #[derive(Debug, Clone)]
 pub struct NonlinearClosedLoop<F> {
     model: NonlinearModel,
-    sequence: EulerSequence,
     orbit: OrbitCache,
-    controller: Option<RealisedCompensator>,
+    /// The compensator and how its sensed state is read.
+    controller: Option<(RealisedCompensator, SensedReader)>,
     sensor: Sensor,
     reference: F,
 }
@@ -77,9 +114,12 @@ impl<F: Fn(f64) -> f64> NonlinearClosedLoop<F> {
         controller: Option<RealisedCompensator>,
         reference: F,
     ) -> Self {
+        let controller = controller.map(|c| {
+            let reader = SensedReader::new(c.sensed(), &setup.model, setup.sequence);
+            (c, reader)
+        });
         Self {
             model: setup.model.clone(),
-            sequence: setup.sequence,
             orbit: OrbitCache::new(setup.orbit, setup.frame),
             controller,
             sensor: Sensor::IDEAL,
@@ -96,52 +136,59 @@ impl<F: Fn(f64) -> f64> NonlinearClosedLoop<F> {
 
     /// Number of compensator states.
     pub fn compensator_order(&self) -> usize {
-        self.controller
-            .as_ref()
-            .map_or(0, RealisedCompensator::order)
+        self.controller.as_ref().map_or(0, |(c, _)| c.order())
     }
 
     /// δe (V) at time `t_s` and closed-loop state `x`.
     pub fn delta_e_v(&mut self, t_s: f64, x: &[f64]) -> f64 {
         let plant = plant_state(x);
         let orbit = *self.orbit.at(t_s);
-        self.delta_e_at(t_s, &plant, &x[NONLINEAR_STATES..], &orbit)
-    }
-
-    #[inline]
-    fn delta_e_at(&self, t_s: f64, plant: &NonlinearState, xc: &[f64], orbit: &OrbitSample) -> f64 {
-        let c_bi = inertial_from_body(&quaternion(plant)).transpose();
-        let y = self.sensed(t_s, plant, &c_bi, orbit);
-        self.delta_e_from(t_s, xc, y)
-    }
-
-    /// The sensed value as the sensor reads it at `t_s`, or 0 in open loop.
-    #[inline]
-    fn sensed(
-        &self,
-        t_s: f64,
-        plant: &NonlinearState,
-        c_bi: &Matrix3<f64>,
-        orbit: &OrbitSample,
-    ) -> f64 {
-        self.controller.as_ref().map_or(0.0, |c| {
-            let y = sensed_value(c.sensed(), &self.model, plant, c_bi, orbit, self.sequence);
-            self.sensor.reading(t_s, y)
-        })
-    }
-
-    #[inline]
-    fn delta_e_from(&self, t_s: f64, xc: &[f64], y: f64) -> f64 {
-        let r = (self.reference)(t_s);
-        self.controller
-            .as_ref()
-            .map_or(r, |c| r + c.feedback_v(xc, y))
+        let c_bi = body_from_inertial(&plant);
+        let y = sensed(&self.controller, &self.sensor, t_s, &plant, &c_bi, &orbit);
+        delta_e_from(
+            &self.controller,
+            &self.reference,
+            t_s,
+            &x[NONLINEAR_STATES..],
+            y,
+        )
     }
 }
 
-#[inline]
-fn quaternion(x: &NonlinearState) -> [f64; 4] {
-    [x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]
+/// The sensed value as the sensor reads it at `t_s`, or 0 in open loop.
+#[inline(always)]
+fn sensed(
+    controller: &Option<(RealisedCompensator, SensedReader)>,
+    sensor: &Sensor,
+    t_s: f64,
+    plant: &NonlinearState,
+    c_bi: &Matrix3<f64>,
+    orbit: &OrbitSample,
+) -> f64 {
+    controller.as_ref().map_or(0.0, |(_, reader)| {
+        sensor.reading(t_s, reader.read(plant, c_bi, orbit))
+    })
+}
+
+/// δe = δe_ref + σ u_C (or δe_ref in open loop), V.
+#[inline(always)]
+fn delta_e_from<F: Fn(f64) -> f64>(
+    controller: &Option<(RealisedCompensator, SensedReader)>,
+    reference: &F,
+    t_s: f64,
+    xc: &[f64],
+    y: f64,
+) -> f64 {
+    let r = reference(t_s);
+    controller
+        .as_ref()
+        .map_or(r, |(c, _)| r + c.feedback_v(xc, y))
+}
+
+/// C_BI = R(q)ᵀ of the plant state's quaternion.
+#[inline(always)]
+fn body_from_inertial(x: &NonlinearState) -> Matrix3<f64> {
+    inertial_from_body(&[x[QUAT], x[QUAT + 1], x[QUAT + 2], x[QUAT + 3]]).transpose()
 }
 
 /// The first eight entries of a closed-loop state as a plant state.
@@ -159,16 +206,25 @@ impl<F: Fn(f64) -> f64> OdeSystem for NonlinearClosedLoop<F> {
 
     #[inline]
     fn rhs(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
-        let plant = plant_state(x);
-        let orbit = *self.orbit.at(t);
-        let xc = &x[NONLINEAR_STATES..];
-        let c_bi = inertial_from_body(&quaternion(&plant)).transpose();
-        let y = self.sensed(t, &plant, &c_bi, &orbit);
-        let de = self.delta_e_from(t, xc, y);
-        let f = self.model.rhs_with_attitude(&plant, &c_bi, &orbit, de);
-        dx[..NONLINEAR_STATES].copy_from_slice(&f);
-        if let Some(c) = &self.controller {
-            c.state_rate(xc, y, &mut dx[NONLINEAR_STATES..]);
+        // Disjoint borrows of the fields: the orbit sample is read in place, not copied, and
+        // the plant state by reference.
+        let Self {
+            model,
+            orbit,
+            controller,
+            sensor,
+            reference,
+        } = self;
+        let (plant, xc) = x.split_at(NONLINEAR_STATES);
+        let plant: &NonlinearState = plant.try_into().expect("the state holds the plant");
+        let orbit = orbit.at(t);
+        let c_bi = body_from_inertial(plant);
+        let y = sensed(controller, sensor, t, plant, &c_bi, orbit);
+        let de = delta_e_from(controller, reference, t, xc, y);
+        let (dplant, dxc) = dx.split_at_mut(NONLINEAR_STATES);
+        dplant.copy_from_slice(&model.rhs_with_attitude(plant, &c_bi, orbit, de));
+        if let Some((c, _)) = controller {
+            c.state_rate(xc, y, dxc);
         }
     }
 }
