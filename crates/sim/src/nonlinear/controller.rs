@@ -6,7 +6,10 @@
 //! ```text
 //! δe = δe_ref + σ u_C,    σ = −1 (negative feedback) or +1 (positive)   (design crate docs)
 //! ```
-//! The matrices are copied into flat arrays so that the hot path does not allocate.
+//! The matrices are copied into flat arrays so that the hot path does not allocate, and σ is
+//! folded into the output row once: σ (C_C x_C + D_C y) = (σ C_C) x_C + (σ D_C) y exactly, since
+//! σ = ±1 and rounding is symmetric in sign (one multiplication less on the right-hand side's
+//! critical path).
 
 use crate::SimError;
 use design::{Loop, SensedState};
@@ -22,10 +25,11 @@ pub struct RealisedCompensator {
     n: usize,
     a: [[f64; MAX_COMPENSATOR_ORDER]; MAX_COMPENSATOR_ORDER],
     b: [f64; MAX_COMPENSATOR_ORDER],
+    /// σ C_C.
     c: [f64; MAX_COMPENSATOR_ORDER],
+    /// σ D_C.
     d: f64,
     sensed: SensedState,
-    sign: f64,
 }
 
 impl RealisedCompensator {
@@ -43,21 +47,21 @@ impl RealisedCompensator {
                 found: n,
             });
         }
+        let sign = lp.feedback().factor();
         let mut out = Self {
             n,
             a: [[0.0; MAX_COMPENSATOR_ORDER]; MAX_COMPENSATOR_ORDER],
             b: [0.0; MAX_COMPENSATOR_ORDER],
             c: [0.0; MAX_COMPENSATOR_ORDER],
-            d: ss.d()[(0, 0)],
+            d: sign * ss.d()[(0, 0)],
             sensed: lp.sensed(),
-            sign: lp.feedback().factor(),
         };
         for i in 0..n {
             for j in 0..n {
                 out.a[i][j] = ss.a()[(i, j)];
             }
             out.b[i] = ss.b()[(i, 0)];
-            out.c[i] = ss.c()[(0, i)];
+            out.c[i] = sign * ss.c()[(0, i)];
         }
         Ok(out)
     }
@@ -72,11 +76,11 @@ impl RealisedCompensator {
         self.sensed
     }
 
-    /// σ u_C = σ (C_C x_C + D_C y): the feedback part of δe, V.
+    /// σ u_C = σ (C_C x_C + D_C y): the feedback part of δe, V (σ folded in, module docs).
     #[inline]
     pub fn feedback_v(&self, xc: &[f64], y: f64) -> f64 {
         let u: f64 = self.c[..self.n].iter().zip(xc).map(|(c, x)| c * x).sum();
-        self.sign * (u + self.d * y)
+        u + self.d * y
     }
 
     /// ẋ_C = A_C x_C + B_C y, written into `dxc`.
