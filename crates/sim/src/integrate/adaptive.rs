@@ -29,6 +29,7 @@
 
 use super::dense::Dense;
 use super::dop853_coeffs as d8;
+use super::kernel::Kernel;
 use super::tableau::{DenseOutput, ErrorEstimator, Tableau};
 use super::{OdeSystem, Stats, combine_sparse, nonzeros};
 use crate::SimError;
@@ -151,7 +152,8 @@ pub enum Output {
 pub struct AdaptiveRk {
     tableau: Tableau,
     config: AdaptiveConfig,
-    k: Vec<Vec<f64>>,
+    /// The stages, one after another ([`super::combine`]).
+    k: Vec<f64>,
     y_new: Vec<f64>,
     scratch: Vec<f64>,
     /// DOP853's two error vectors (2 × dim) and a zero vector, for [`Self::error_norm`].
@@ -163,6 +165,9 @@ pub struct AdaptiveRk {
     b_nz: Vec<(usize, f64)>,
     e5_nz: Vec<(usize, f64)>,
     e3_nz: Vec<(usize, f64)>,
+    /// DOP853's sums with the dimension and weights fixed at compile time, for dimensions
+    /// 1–16 (the same values as the lists above, faster; [`super::kernel`]).
+    kernel: Option<Kernel>,
     dense: Dense,
 }
 
@@ -216,7 +221,7 @@ impl AdaptiveRk {
         Ok(Self {
             tableau,
             config,
-            k: vec![vec![0.0; dim]; n_k],
+            k: vec![0.0; dim * n_k],
             y_new: vec![0.0; dim],
             scratch: vec![0.0; dim],
             err_vectors: vec![0.0; 2 * dim],
@@ -225,6 +230,11 @@ impl AdaptiveRk {
             b_nz: nonzeros(tableau.b),
             e5_nz: nonzeros(&d8::E5),
             e3_nz: nonzeros(&d8::B3),
+            kernel: if tableau == super::DOP853 {
+                Kernel::for_dim(dim)
+            } else {
+                None
+            },
             dense: Dense::new(&tableau, dim),
         })
     }
@@ -247,7 +257,7 @@ impl AdaptiveRk {
             ErrorEstimator::None => 0.0,
             ErrorEstimator::Embedded { e } => {
                 self.scratch.fill(0.0);
-                for (ej, kj) in e.iter().zip(&self.k[..=s]) {
+                for (ej, kj) in e.iter().zip(self.k.chunks_exact(n).take(s + 1)) {
                     for (v, ki) in self.scratch.iter_mut().zip(kj) {
                         *v += h * ej * ki;
                     }
@@ -258,15 +268,22 @@ impl AdaptiveRk {
                 // e5 = Σ_j E5_j k_j and e3 = Σ_j B_j k_j − Σ BHH_j k_j (stage-wise sums over
                 // whole vectors, so the small-dimension kernels of `combine` apply), then the
                 // scaled norms.
-                let (e5v, e3v) = self.err_vectors.split_at_mut(n);
-                combine_sparse(e5v, &self.zeros, 1.0, &self.e5_nz, &self.k[..12]);
-                combine_sparse(e3v, &self.zeros, 1.0, &self.e3_nz, &self.k[..12]);
-                let (mut e5, mut e3) = (0.0, 0.0);
-                for (i, (xi, yi)) in x.iter().zip(&self.y_new).enumerate() {
-                    let sc = self.config.atol + self.config.rtol * xi.abs().max(yi.abs());
-                    e5 += (e5v[i] / sc).powi(2);
-                    e3 += (e3v[i] / sc).powi(2);
-                }
+                let (atol, rtol) = (self.config.atol, self.config.rtol);
+                let (e5, e3) = match self.kernel {
+                    Some(kern) => kern.error(x, &self.y_new, &self.k, atol, rtol),
+                    None => {
+                        let (e5v, e3v) = self.err_vectors.split_at_mut(n);
+                        combine_sparse(e5v, &self.zeros, 1.0, &self.e5_nz, &self.k);
+                        combine_sparse(e3v, &self.zeros, 1.0, &self.e3_nz, &self.k);
+                        let (mut e5, mut e3) = (0.0, 0.0);
+                        for (i, (xi, yi)) in x.iter().zip(&self.y_new).enumerate() {
+                            let sc = atol + rtol * xi.abs().max(yi.abs());
+                            e5 += (e5v[i] / sc).powi(2);
+                            e3 += (e3v[i] / sc).powi(2);
+                        }
+                        (e5, e3)
+                    }
+                };
                 let deno = e5 + 0.01 * e3;
                 let deno = if deno > 0.0 { deno } else { 1.0 };
                 h.abs() * e5 / (n as f64 * deno).sqrt()
@@ -278,7 +295,7 @@ impl AdaptiveRk {
     /// Hairer's starting step (HNW I §II.4, "automatic selection of the initial step").
     fn initial_step<S: OdeSystem>(&mut self, sys: &mut S, t0: f64, x: &[f64], span: f64) -> f64 {
         let c = self.config;
-        let f0 = &self.k[0];
+        let f0 = &self.k[..x.len()];
         let d0 = rms_scaled(x, x, x, &c);
         let d1 = rms_scaled(f0, x, x, &c);
         let h0 = if d0 < 1e-5 || d1 < 1e-5 {
@@ -292,7 +309,7 @@ impl AdaptiveRk {
         }
         sys.rhs(t0 + h0, &self.scratch, &mut self.y_new);
         for i in 0..x.len() {
-            self.y_new[i] -= self.k[0][i];
+            self.y_new[i] -= self.k[i];
         }
         let d2 = rms_scaled(&self.y_new, x, x, &c) / h0;
         let q = f64::from(self.tableau.order);
@@ -369,9 +386,10 @@ impl AdaptiveRk {
         let s = tab.stages();
         let c = self.config;
         let mut stats = Stats::default();
-        sys.rhs(t0_s, x, &mut self.k[0]);
+        let n = x.len();
+        sys.rhs(t0_s, x, &mut self.k[..n]);
         stats.n_rhs += 1;
-        if self.k[0].iter().any(|v| !v.is_finite()) {
+        if self.k[..n].iter().any(|v| !v.is_finite()) {
             return Err(SimError::NonFiniteState { t_s: t0_s });
         }
         let span = t_end_s - t0_s;
@@ -407,14 +425,27 @@ impl AdaptiveRk {
             if last {
                 h = t_end_s - t;
             }
-            for i in 1..s {
-                let (done, rest) = self.k.split_at_mut(i);
-                combine_sparse(&mut self.scratch, x, h, &self.a_nz[i], done);
-                sys.rhs(t + tab.c[i] * h, &self.scratch, &mut rest[0]);
+            if let Some(kern) = self.kernel {
+                // DOP853's 11 stages after the first, each call site with its row fixed.
+                macro_rules! stages {
+                    ($($i:literal)*) => {$({
+                        let (done, rest) = self.k.split_at_mut($i * n);
+                        kern.stage::<$i>(&mut self.scratch, x, h, done);
+                        sys.rhs(t + tab.c[$i] * h, &self.scratch, &mut rest[..n]);
+                    })*};
+                }
+                stages!(1 2 3 4 5 6 7 8 9 10 11);
+                kern.stage::<12>(&mut self.y_new, x, h, &self.k);
+            } else {
+                for i in 1..s {
+                    let (done, rest) = self.k.split_at_mut(i * n);
+                    combine_sparse(&mut self.scratch, x, h, &self.a_nz[i], done);
+                    sys.rhs(t + tab.c[i] * h, &self.scratch, &mut rest[..n]);
+                }
+                combine_sparse(&mut self.y_new, x, h, &self.b_nz, &self.k);
             }
-            combine_sparse(&mut self.y_new, x, h, &self.b_nz, &self.k[..s]);
             let t_new = if last { t_end_s } else { t + h };
-            sys.rhs(t_new, &self.y_new, &mut self.k[s]);
+            sys.rhs(t_new, &self.y_new, &mut self.k[s * n..(s + 1) * n]);
             stats.n_rhs += s as u64;
             let err = self.error_norm(x, h);
             if err <= 1.0 {
@@ -455,10 +486,11 @@ impl AdaptiveRk {
                     }
                 }
                 x.copy_from_slice(&self.y_new);
-                self.k.swap(0, s);
+                // FSAL: the last stage is the next step's first.
+                self.k.copy_within(s * n..(s + 1) * n, 0);
                 t = t_new;
                 if sys.project(t, x) {
-                    sys.rhs(t, x, &mut self.k[0]);
+                    sys.rhs(t, x, &mut self.k[..n]);
                     stats.n_rhs += 1;
                 }
                 if (output == Output::Steps || (last && output == Output::Ends))

@@ -25,7 +25,8 @@ impl Dense {
     }
 
     /// Prepares the polynomial of the step from `(t, x_old)` to `x_new` of size `h`, given the
-    /// stages `k` (FSAL stage at index `tableau.stages()`). DOP853 evaluates its three extra
+    /// stages `k` (one after another, [`super::combine`]; FSAL stage at index
+    /// `tableau.stages()`). DOP853 evaluates its three extra
     /// stages here (into `k[13..16]`, using `scratch`); returns the RHS calls spent.
     #[allow(clippy::too_many_arguments)] // one call site; the pieces are the step's state
     pub(crate) fn prepare<S: OdeSystem>(
@@ -36,15 +37,16 @@ impl Dense {
         h: f64,
         x_old: &[f64],
         x_new: &[f64],
-        k: &mut [Vec<f64>],
+        k: &mut [f64],
         scratch: &mut [f64],
     ) -> u64 {
         match tableau.dense {
             DenseOutput::None => 0,
             DenseOutput::Polynomial { p } => {
+                let n = x_old.len();
                 for (col, row) in self.rows.iter_mut().enumerate() {
                     row.fill(0.0);
-                    for (j, kj) in k.iter().take(p.len()).enumerate() {
+                    for (j, kj) in k.chunks_exact(n).take(p.len()).enumerate() {
                         let f = h * p[j][col];
                         if f != 0.0 {
                             for (r, ki) in row.iter_mut().zip(kj) {
@@ -56,12 +58,13 @@ impl Dense {
                 0
             }
             DenseOutput::Dop853 => {
+                let n = x_old.len();
                 for s in 13..16 {
-                    let (done, rest) = k.split_at_mut(s);
+                    let (done, rest) = k.split_at_mut(s * n);
                     combine(scratch, x_old, h, d8::A[s], done);
-                    sys.rhs(t + d8::C[s] * h, scratch, &mut rest[0]);
+                    sys.rhs(t + d8::C[s] * h, scratch, &mut rest[..n]);
                 }
-                let (f_old, f_new) = (&k[0], &k[12]);
+                let (f_old, f_new) = (&k[..n], &k[12 * n..13 * n]);
                 for i in 0..x_old.len() {
                     let dy = x_new[i] - x_old[i];
                     self.rows[0][i] = dy;

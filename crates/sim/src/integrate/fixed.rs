@@ -1,5 +1,6 @@
 //! Fixed-step explicit Runge–Kutta.
 
+use super::kernel::Kernel;
 use super::{OdeSystem, Stats, Tableau, combine, tableau::RK4};
 use crate::SimError;
 
@@ -8,8 +9,12 @@ use crate::SimError;
 #[derive(Debug, Clone)]
 pub struct FixedRk {
     tableau: Tableau,
-    k: Vec<Vec<f64>>,
+    /// The stages, one after another ([`super::combine`]).
+    k: Vec<f64>,
     y: Vec<f64>,
+    /// RK4's sums with the dimension and weights fixed at compile time, for dimensions 1–16
+    /// (the same values as [`combine`], faster; [`super::kernel`]).
+    kernel: Option<Kernel>,
 }
 
 impl FixedRk {
@@ -18,8 +23,13 @@ impl FixedRk {
     pub fn new(tableau: Tableau, dim: usize) -> Self {
         Self {
             tableau,
-            k: vec![vec![0.0; dim]; tableau.stages()],
+            k: vec![0.0; dim * tableau.stages()],
             y: vec![0.0; dim],
+            kernel: if tableau == RK4 {
+                Kernel::for_dim(dim)
+            } else {
+                None
+            },
         }
     }
 
@@ -36,10 +46,25 @@ impl FixedRk {
     /// One step of size `h` from `(t, x)`, overwriting `x`; returns the number of RHS calls.
     pub fn step<S: OdeSystem>(&mut self, sys: &mut S, t: f64, x: &mut [f64], h: f64) -> u64 {
         let tab = self.tableau;
+        let n = x.len();
+        if let Some(kern) = self.kernel {
+            sys.rhs(t, x, &mut self.k[..n]);
+            macro_rules! stages {
+                ($($i:literal)*) => {$({
+                    let (done, rest) = self.k.split_at_mut($i * n);
+                    kern.rk4::<$i>(&mut self.y, x, h, done);
+                    sys.rhs(t + tab.c[$i] * h, &self.y, &mut rest[..n]);
+                })*};
+            }
+            stages!(1 2 3);
+            kern.rk4::<4>(&mut self.y, x, h, &self.k);
+            x.copy_from_slice(&self.y);
+            return 4;
+        }
         for i in 0..tab.stages() {
-            let (done, rest) = self.k.split_at_mut(i);
+            let (done, rest) = self.k.split_at_mut(i * n);
             combine(&mut self.y, x, h, tab.a[i], done);
-            sys.rhs(t + tab.c[i] * h, &self.y, &mut rest[0]);
+            sys.rhs(t + tab.c[i] * h, &self.y, &mut rest[..n]);
         }
         let y = &mut self.y;
         combine(y, x, h, tab.b, &self.k);

@@ -50,6 +50,7 @@ mod dense;
 pub mod dop853_coeffs;
 pub mod expm;
 pub mod fixed;
+mod kernel;
 pub mod magnus;
 pub mod tableau;
 
@@ -87,10 +88,12 @@ pub struct Stats {
 }
 
 /// `y = x + h Σ_j a_j k_j` over the given stages (no allocation). Zero weights are skipped.
-/// Small dimensions (≤ 16: every closed loop and the nonlinear plant) run a copy with the
-/// dimension known at compile time, whose sums stay in registers.
+/// The stages are stored one after another in `k` (stage j at `k[j·n..(j+1)·n]`, n = `y.len()`);
+/// `a` may be shorter than the number of stages. Small dimensions (≤ 16: every closed loop and
+/// the nonlinear plant) run a copy with the dimension known at compile time, whose sums stay in
+/// registers.
 #[inline]
-pub(crate) fn combine(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[Vec<f64>]) {
+pub(crate) fn combine(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[f64]) {
     macro_rules! dispatch {
         ($($m:literal)*) => {
             match y.len() {
@@ -103,15 +106,13 @@ pub(crate) fn combine(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[Vec<f64>
 }
 
 #[inline(always)]
-fn combine_fixed<const N: usize>(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[Vec<f64>]) {
+fn combine_fixed<const N: usize>(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[f64]) {
+    let (k, _) = k.as_chunks::<N>();
     let mut acc = [0.0; N];
     for (aj, kj) in a.iter().zip(k) {
         if *aj == 0.0 {
             continue;
         }
-        let kj: &[f64; N] = kj[..N]
-            .try_into()
-            .expect("stages have the state's dimension");
         for i in 0..N {
             acc[i] += aj * kj[i];
         }
@@ -123,9 +124,9 @@ fn combine_fixed<const N: usize>(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k:
     }
 }
 
-fn combine_any(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[Vec<f64>]) {
+fn combine_any(y: &mut [f64], x: &[f64], h: f64, a: &[f64], k: &[f64]) {
     y.copy_from_slice(x);
-    for (aj, kj) in a.iter().zip(k) {
+    for (aj, kj) in a.iter().zip(k.chunks_exact(y.len())) {
         if *aj == 0.0 {
             continue;
         }
@@ -148,16 +149,17 @@ pub(crate) fn nonzeros(a: &[f64]) -> Vec<(usize, f64)> {
 /// [`combine`] over the nonzero weights only (`a` from [`nonzeros`]; DOP853's stage rows are a
 /// quarter zeros): the same sums in the same order.
 #[inline]
-pub(crate) fn combine_sparse(y: &mut [f64], x: &[f64], h: f64, a: &[(usize, f64)], k: &[Vec<f64>]) {
+pub(crate) fn combine_sparse(y: &mut [f64], x: &[f64], h: f64, a: &[(usize, f64)], k: &[f64]) {
     macro_rules! dispatch {
         ($($m:literal)*) => {
             match y.len() {
                 $($m => combine_sparse_fixed::<$m>(y, x, h, a, k),)*
                 _ => {
+                    let n = y.len();
                     y.copy_from_slice(x);
                     for &(j, aj) in a {
                         let f = h * aj;
-                        for (yi, ki) in y.iter_mut().zip(&k[j]) {
+                        for (yi, ki) in y.iter_mut().zip(&k[j * n..(j + 1) * n]) {
                             *yi += f * ki;
                         }
                     }
@@ -174,13 +176,12 @@ fn combine_sparse_fixed<const N: usize>(
     x: &[f64],
     h: f64,
     a: &[(usize, f64)],
-    k: &[Vec<f64>],
+    k: &[f64],
 ) {
+    let (k, _) = k.as_chunks::<N>();
     let mut acc = [0.0; N];
     for &(j, aj) in a {
-        let kj: &[f64; N] = k[j][..N]
-            .try_into()
-            .expect("stages have the state's dimension");
+        let kj = &k[j];
         for i in 0..N {
             acc[i] += aj * kj[i];
         }
