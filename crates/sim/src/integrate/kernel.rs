@@ -117,16 +117,20 @@ fn error<const N: usize>(x: &[f64], y: &[f64], k: &[f64], atol: f64, rtol: f64) 
     let (k, _) = k.as_chunks::<N>();
     let k = &k[..12];
     let (mut a5, mut a3) = ([0.0; N], [0.0; N]);
-    for ((kj, &e5), &e3) in k.iter().zip(&d8::E5).zip(&d8::B3) {
-        // Constant per stage once the loop is unrolled: the zero weights vanish.
+    // An index loop on purpose: written as a zip over the weight arrays it was not unrolled,
+    // and the weights were loaded and tested at run time (callgrind: 62 against 55
+    // instructions per right-hand side).
+    #[allow(clippy::needless_range_loop)]
+    for j in 0..12 {
+        let (e5, e3) = (d8::E5[j], d8::B3[j]);
         if e5 != 0.0 {
             for i in 0..N {
-                a5[i] += e5 * kj[i];
+                a5[i] += e5 * k[j][i];
             }
         }
         if e3 != 0.0 {
             for i in 0..N {
-                a3[i] += e3 * kj[i];
+                a3[i] += e3 * k[j][i];
             }
         }
     }
