@@ -11,7 +11,10 @@
 //!   time variation of the closed loop).
 //!
 //! Systems implement [`OdeSystem`]; the state is a `&[f64]` of length [`OdeSystem::dim`] and
-//! the derivative is written into a caller-owned buffer, so nothing allocates per call.
+//! the derivative is written into a caller-owned buffer, so nothing allocates per call. The
+//! stages are kept one after another in one buffer; for DOP853 and RK4 with 1–16 states the
+//! stage sums run as functions with the dimension and the weights fixed at compile time
+//! (`kernel`, the same sums as the general path bit for bit).
 //!
 //! Why not a crate (checked December 2026): `ode_solvers` 0.6.2 (DOP853, DOPRI5) takes `&self`
 //! systems, stores every output in vectors and ties the state to its own nalgebra types;
