@@ -54,7 +54,7 @@ pub fn sensed_value(
 /// redo the choice.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SensedReader {
-    /// x[index] − offset (p, q − n0, r).
+    /// x\[index\] − offset (p, q − n0, r).
     Rate {
         /// The plant-state index.
         index: usize,
