@@ -32,7 +32,7 @@ const BLOCK: usize = 4;
 
 /// `Φ v` for a column-major `[[f64; N]; N]`.
 #[inline]
-fn matvec<const N: usize>(p: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
+pub(super) fn matvec<const N: usize>(p: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
     let mut y = [0.0; N];
     for (c, vc) in v.iter().enumerate() {
         for i in 0..N {
@@ -40,6 +40,17 @@ fn matvec<const N: usize>(p: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
         }
     }
     y
+}
+
+/// `m` (N × N) as a column-major fixed-size array.
+pub(super) fn fixed_matrix<const N: usize>(m: &DMatrix<f64>) -> [[f64; N]; N] {
+    let mut p = [[0.0; N]; N];
+    for (j, col) in p.iter_mut().enumerate() {
+        for (i, v) in col.iter_mut().enumerate() {
+            *v = m[(i, j)];
+        }
+    }
+    p
 }
 
 /// Breakpoints within this fraction of a step from a grid point are on it (as in lti).
@@ -300,12 +311,7 @@ where
     // first-order-hold term of the block's last step vanishes only then).
     let foh = g1.iter().any(|v| *v != 0.0);
     let need = if foh { BLOCK as u64 } else { BLOCK as u64 - 1 };
-    let mut p = [[0.0; N]; N];
-    for (j, col) in p.iter_mut().enumerate() {
-        for (i, v) in col.iter_mut().enumerate() {
-            *v = phi[(i, j)];
-        }
-    }
+    let p = fixed_matrix::<N>(phi);
     let mut a0 = [0.0; N];
     let mut a1 = [0.0; N];
     a0.copy_from_slice(g0);

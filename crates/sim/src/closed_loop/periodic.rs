@@ -187,18 +187,14 @@ fn transitions_at(
                 for i in 0..n {
                     x[i * n + i] = 1.0;
                 }
-                let s = rk.integrate(&mut ode, t, x, t + h_s, Output::Ends, |_, _| {})?;
-                stats.n_rhs += s.n_rhs;
-                stats.n_accepted += s.n_accepted;
-                stats.n_rejected += s.n_rejected;
+                stats += rk.integrate(&mut ode, t, x, t + h_s, Output::Ends, |_, _| {})?;
             }
             Ok(stats)
         })
         .collect::<Result<_, SimError>>()?;
-    Ok(tasks.iter().fold(Stats::default(), |a, s| Stats {
-        n_rhs: a.n_rhs + s.n_rhs,
-        n_accepted: a.n_accepted + s.n_accepted,
-        n_rejected: a.n_rejected + s.n_rejected,
+    Ok(tasks.into_iter().fold(Stats::default(), |mut a, s| {
+        a += s;
+        a
     }))
 }
 

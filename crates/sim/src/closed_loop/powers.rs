@@ -25,7 +25,7 @@
 //! A chunk whose rows or end state are not all finite is redone step by step from its start,
 //! so the run ends at the first sample with a non-finite state exactly as the dense path does.
 
-use super::exact::ExactStats;
+use super::exact::{ExactStats, fixed_matrix, matvec};
 use super::modal::{BLOCK_LEN, SampleBlock};
 use nalgebra::DMatrix;
 
@@ -107,25 +107,9 @@ struct Settled<const N: usize> {
     bias: Vec<[f64; CHUNK]>,
 }
 
-#[inline]
-fn matvec<const N: usize>(p: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
-    let mut y = [0.0; N];
-    for (col, vc) in p.iter().zip(v) {
-        for i in 0..N {
-            y[i] += col[i] * vc;
-        }
-    }
-    y
-}
-
 impl<const N: usize> Settled<N> {
     fn new(phi: &DMatrix<f64>, g0: &[f64], u: f64, rows: &[(usize, f64)]) -> Self {
-        let mut p = [[0.0; N]; N];
-        for (j, col) in p.iter_mut().enumerate() {
-            for (i, v) in col.iter_mut().enumerate() {
-                *v = phi[(i, j)];
-            }
-        }
+        let p = fixed_matrix::<N>(phi);
         let mut f1 = [0.0; N];
         for (f, g) in f1.iter_mut().zip(g0) {
             *f = g * u;

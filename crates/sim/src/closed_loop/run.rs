@@ -606,12 +606,6 @@ pub fn simulate_while<F: FnMut(&Sample<'_>) -> ControlFlow<()>>(
     }
 }
 
-fn add(total: &mut Stats, s: &Stats) {
-    total.n_rhs += s.n_rhs;
-    total.n_accepted += s.n_accepted;
-    total.n_rejected += s.n_rejected;
-}
-
 fn on_grid(t: f64, dt: f64) -> Option<u64> {
     let g = t / dt;
     let r = g.round();
@@ -646,7 +640,7 @@ fn dop853_run(
     for b in bounds {
         sys.start_segment(t);
         let s = dop853_segment(&mut rk, sys, z, t, b, cfg.dt_s, emit)?;
-        add(stats, &s);
+        *stats += s;
         t = b;
     }
     Ok(())
@@ -673,7 +667,7 @@ fn dop853_segment(
                 return Ok(s);
             }
             let s = rk.integrate(sys, t, z, tg, Output::Ends, |_, _| {})?;
-            add(&mut stats, &s);
+            stats += s;
             if emit(k, z).is_break() {
                 return Err(SimError::Cancelled { t_s: tg });
             }
@@ -694,6 +688,6 @@ fn dop853_segment(
         j += 1;
         flow
     })?;
-    add(&mut stats, &s);
+    stats += s;
     Ok(stats)
 }

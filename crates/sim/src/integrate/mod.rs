@@ -90,6 +90,14 @@ pub struct Stats {
     pub n_rejected: u64,
 }
 
+impl std::ops::AddAssign for Stats {
+    fn add_assign(&mut self, s: Stats) {
+        self.n_rhs += s.n_rhs;
+        self.n_accepted += s.n_accepted;
+        self.n_rejected += s.n_rejected;
+    }
+}
+
 /// `y = x + h Σ_j a_j k_j` over the given stages (no allocation). Zero weights are skipped.
 /// The stages are stored one after another in `k` (stage j at `k[j·n..(j+1)·n]`, n = `y.len()`);
 /// `a` may be shorter than the number of stages. Small dimensions (≤ 16: every closed loop and
