@@ -266,7 +266,7 @@ pub fn build_report_with(
     // In the order a sequential build would meet them.
     let mut figures: Vec<Figure> = open_loop?;
     let (loci, set) = loci?;
-    figures.extend(set.figures.iter().cloned());
+    figures.extend(set.figures);
     figures.extend(diagrams?);
     let (runs, sims) = runs?;
     figures.extend(sims.figures);
@@ -379,16 +379,22 @@ fn part1(mut figures: Vec<Figure>, claims: &[Claim]) -> Vec<Section> {
         kinds(FigureKind::Diagram)
     ));
     let mut out = vec![head];
+    // Each figure moves into the one group whose range holds its number (the ranges are
+    // disjoint), in number order.
+    let mut figures: Vec<Option<Figure>> = figures.into_iter().map(Some).collect();
     for (id, title, range) in groups {
         let mut s = Section::new(3, id, title);
         if id == "part-1-simulation" {
             s.blocks.push(super::floquet::link_from_simulations());
         }
-        for f in figures
-            .iter()
-            .filter(|f| figure_number(&f.id).is_some_and(|n| range.contains(&n)))
-        {
-            s.blocks.push(Block::Figure(Box::new(f.clone())));
+        for slot in figures.iter_mut() {
+            let in_group = slot
+                .as_ref()
+                .and_then(|f| figure_number(&f.id))
+                .is_some_and(|n| range.contains(&n));
+            if let Some(f) = slot.take_if(|_| in_group) {
+                s.blocks.push(Block::Figure(Box::new(f)));
+            }
         }
         out.push(s);
     }
