@@ -199,6 +199,11 @@ pub struct VaryingClosedLoop<'a> {
     /// Live values of the current evaluation (table: the interpolated fields; direct: the flat
     /// layout of [`Variation`]).
     buf: [f64; FLAT],
+    /// The bits of the t whose table values `buf` holds (`None`: none yet, or a direct
+    /// source): DOP853 evaluates its 12th stage (c = 1) and the step's end, the next step's
+    /// first stage, both at t + h, and a table's values are a function of t alone, so the
+    /// second reads them again.
+    buf_t_bits: Option<u64>,
     /// A_cl0 plus the constant entries of ΔA, column-major.
     a_eff: Vec<f64>,
     /// The constant forcing: bias and b_δn δn where constant.
@@ -271,6 +276,7 @@ impl<'a> VaryingClosedLoop<'a> {
             input,
             source,
             buf: [0.0; FLAT],
+            buf_t_bits: None,
             a_eff,
             g_const,
             live_entries,
@@ -297,12 +303,16 @@ impl<'a> VaryingClosedLoop<'a> {
         }
     }
 
-    /// Fills `buf` with the live values at `t`.
+    /// Fills `buf` with the live values at `t` (a table's at the t of the last call are still
+    /// there).
     #[inline]
     fn update(&mut self, t: f64) {
         match &mut self.source {
             VariationSource::Table(table) => {
-                table.table.eval_into(t, &mut self.buf);
+                if self.buf_t_bits != Some(t.to_bits()) {
+                    table.table.eval_into(t, &mut self.buf);
+                    self.buf_t_bits = Some(t.to_bits());
+                }
             }
             VariationSource::Direct(prop, var) => {
                 let rates = prop.rates_at(t);
