@@ -33,7 +33,7 @@ use crate::closed_loop::report::{
 use crate::closed_loop::run::{DEFAULT_ATOL, DEFAULT_RTOL, MAGNUS_STEP_S, sample_count};
 use crate::closed_loop::{
     AttitudeModel, ClosedLoop, InitialState, Integrator, RunConfig, RunFingerprint, RunInfo,
-    fingerprint, simulate,
+    fingerprint, simulate_states,
 };
 use crate::metrics::{AngleMetrics, AngleTracker, MetricsConfig};
 use crate::nonlinear::report::{
@@ -609,7 +609,8 @@ impl Study {
         ];
         let mut t_s = Vec::new();
         let mut angles_deg: [Vec<f64>; 3] = Default::default();
-        let info = simulate(&self.linear, &self.orbit, &self.config, |s| {
+        // The angles only: the samples' δn is not evaluated.
+        let info = simulate_states(&self.linear, &self.orbit, &self.config, |s| {
             t_s.push(s.t_s);
             for (j, idx) in [PHI, THETA, PSI].into_iter().enumerate() {
                 let v = s.z[idx].to_degrees();

@@ -297,3 +297,36 @@ fn lvlh_physical_model_ignores_inclination() {
         "inclination acts in the equatorial frame"
     );
 }
+
+#[test]
+fn simulate_states_emits_the_same_samples_without_the_drift_rate() {
+    let orbit = Orbit::paper(0.2, 30f64.to_radians()).unwrap();
+    let cl = paper_loop("lateral", &orbit);
+    let cfg = doublet(200.0, 0.5, Integrator::Auto);
+    let collect = |states: bool| {
+        let mut rows: Vec<(u64, Vec<u64>, u64, f64)> = Vec::new();
+        let mut sink = |s: &sim::closed_loop::Sample<'_>| {
+            rows.push((
+                s.t_s.to_bits(),
+                s.z.iter().map(|v| v.to_bits()).collect(),
+                s.delta_e_ref_v.to_bits(),
+                s.delta_n_rad_s,
+            ))
+        };
+        let info = if states {
+            sim::closed_loop::simulate_states(&cl, &orbit, &cfg, &mut sink)
+        } else {
+            simulate(&cl, &orbit, &cfg, &mut sink)
+        }
+        .unwrap();
+        (rows, info)
+    };
+    let (full, info_full) = collect(false);
+    let (states, info_states) = collect(true);
+    assert_eq!(info_full, info_states);
+    assert_eq!(full.len(), states.len());
+    for (a, b) in full.iter().zip(&states) {
+        assert_eq!((&a.0, &a.1, &a.2), (&b.0, &b.1, &b.2));
+        assert!(a.3.is_finite() && b.3.is_nan());
+    }
+}

@@ -35,7 +35,7 @@ pub mod varying;
 
 pub use run::{
     InitialState, Integrator, IntegratorInfo, RunConfig, RunFingerprint, RunInfo, Sample,
-    fingerprint, simulate, simulate_while,
+    fingerprint, simulate, simulate_states, simulate_while,
 };
 
 use crate::SimError;

@@ -384,6 +384,22 @@ pub fn simulate<F: FnMut(&Sample<'_>)>(
     })
 }
 
+/// [`simulate`] for a sink that reads only each sample's index, time, state and δe_ref: on a
+/// time-varying run every sample's `delta_n_rad_s` is NaN (it is not evaluated, and no orbit
+/// table is built for it; a time-invariant run's is 0 as in [`simulate`]). The samples are
+/// otherwise those of [`simulate`], bit for bit (the same integration).
+pub fn simulate_states<F: FnMut(&Sample<'_>)>(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+    mut sink: F,
+) -> Result<RunInfo, SimError> {
+    simulate_with(cl, orbit, cfg, false, |s| {
+        sink(s);
+        ControlFlow::Continue(())
+    })
+}
+
 /// [`simulate`] with a sink that may stop the run: when it returns `ControlFlow::Break` after
 /// a sample, the run ends there (no further step is taken) and returns
 /// [`SimError::Cancelled`] with that sample's time. Every integrator honours it at each
@@ -392,6 +408,17 @@ pub fn simulate_while<F: FnMut(&Sample<'_>) -> ControlFlow<()>>(
     cl: &ClosedLoop,
     orbit: &Orbit,
     cfg: &RunConfig,
+    sink: F,
+) -> Result<RunInfo, SimError> {
+    simulate_with(cl, orbit, cfg, true, sink)
+}
+
+/// [`simulate_while`], the samples' δn evaluated when `delta_n` (else NaN).
+fn simulate_with<F: FnMut(&Sample<'_>) -> ControlFlow<()>>(
+    cl: &ClosedLoop,
+    orbit: &Orbit,
+    cfg: &RunConfig,
+    delta_n: bool,
     mut sink: F,
 ) -> Result<RunInfo, SimError> {
     let n_samples = sample_count(cfg)?;
@@ -433,18 +460,24 @@ pub fn simulate_while<F: FnMut(&Sample<'_>) -> ControlFlow<()>>(
     for (zi, bi) in z.iter_mut().zip(&cl.b_ref) {
         *zi += bi * area;
     }
-    let mut out_prop = OrbitSource::for_orbit(*orbit);
+    let mut out_prop = delta_n.then(|| OrbitSource::for_orbit(*orbit));
     let mut out_var = Variation::default();
     let mut emit = |k: u64, z: &[f64], count: &mut u64| {
         let t = k as f64 * cfg.dt_s;
-        cl.model().eval(&out_prop.rates_at(t), &mut out_var);
+        let delta_n_rad_s = match out_prop.as_mut() {
+            Some(p) => {
+                cl.model().eval(&p.rates_at(t), &mut out_var);
+                out_var.delta_n_rad_s
+            }
+            None => f64::NAN,
+        };
         *count += 1;
         sink(&Sample {
             index: k,
             t_s: t,
             z,
             delta_e_ref_v: cfg.input.value_at(t + GRID_SNAP * cfg.dt_s),
-            delta_n_rad_s: out_var.delta_n_rad_s,
+            delta_n_rad_s,
         })
     };
     let mut count = 0;
