@@ -166,37 +166,51 @@ fn write_marker(root: &Path) -> Result<(), ReportError> {
     .map_err(io("write", &marker))
 }
 
-/// Writes every file into the fresh directory `root`.
+/// Writes every file into the fresh directory `root`: the files and their names are formed in
+/// order (the first bad name is the error), then written in parallel (rayon; the first failed
+/// write in that order is the error).
 fn fill(doc: &Document, root: &Path) -> Result<Vec<PathBuf>, ReportError> {
+    use rayon::prelude::*;
+    use std::borrow::Cow;
     for d in [root.to_path_buf(), root.join("figures"), root.join("data")] {
         std::fs::create_dir_all(&d).map_err(io("create", &d))?;
     }
     write_marker(root)?;
     let mut names = BTreeSet::new();
-    let mut files = Vec::new();
-    let mut put = |rel: PathBuf, contents: &str| -> Result<(), ReportError> {
-        let path = root.join(&rel);
-        std::fs::write(&path, contents).map_err(io("write", &path))?;
-        files.push(rel);
-        Ok(())
-    };
+    let mut files: Vec<(PathBuf, Cow<'_, str>)> = Vec::new();
     for f in doc.figures() {
         check_name(&f.id, &mut names)?;
-        put(
+        files.push((
             Path::new("figures").join(format!("{}.svg", f.id)),
-            &f.standalone_svg(),
-        )?;
+            Cow::Owned(f.standalone_svg()),
+        ));
         for d in &f.data {
             check_name(&d.name, &mut names)?;
-            put(Path::new("data").join(&d.name), &d.contents)?;
+            files.push((Path::new("data").join(&d.name), Cow::Borrowed(&d.contents)));
         }
     }
     for t in doc.tables() {
         check_name(&t.id, &mut names)?;
-        put(Path::new("data").join(format!("{}.csv", t.id)), &t.to_csv())?;
+        files.push((
+            Path::new("data").join(format!("{}.csv", t.id)),
+            Cow::Owned(t.to_csv()),
+        ));
     }
-    put(PathBuf::from("report.md"), &markdown::render(doc))?;
-    put(PathBuf::from("index.html"), &html::render(doc))?;
+    files.push((
+        PathBuf::from("report.md"),
+        Cow::Owned(markdown::render(doc)),
+    ));
+    files.push((PathBuf::from("index.html"), Cow::Owned(html::render(doc))));
+    files
+        .par_iter()
+        .map(|(rel, contents)| {
+            let path = root.join(rel);
+            std::fs::write(&path, contents.as_bytes()).map_err(io("write", &path))
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .collect::<Result<(), _>>()?;
+    let mut files: Vec<PathBuf> = files.into_iter().map(|(rel, _)| rel).collect();
     files.sort();
     Ok(files)
 }
