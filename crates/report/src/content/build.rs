@@ -212,9 +212,9 @@ fn block_diagrams(sc: &Scenario) -> Result<Vec<Figure>, ReportError> {
 /// [`build_report`] with the Monte Carlo section of a merged `campaign` after Part 3 and the
 /// Floquet charts (the section of `dualspin montecarlo merge --report`, the same layout).
 ///
-/// The steps after the first run in parallel on rayon's pool ([`compute`]) while this thread
-/// reports their progress; an error is the one of the first failing step in [`STEPS`] order
-/// (the error a sequential build would stop at).
+/// The steps after the first run in parallel on rayon's pool (a join tree, the longest first)
+/// while this thread reports their progress; an error is the one of the first failing step in
+/// [`STEPS`] order (the error a sequential build would stop at).
 pub fn build_report_with(
     sc: &Scenario,
     options: &ReportOptions,
