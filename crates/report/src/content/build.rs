@@ -212,9 +212,9 @@ fn block_diagrams(sc: &Scenario) -> Result<Vec<Figure>, ReportError> {
 /// [`build_report`] with the Monte Carlo section of a merged `campaign` after Part 3 and the
 /// Floquet charts (the section of `dualspin montecarlo merge --report`, the same layout).
 ///
-/// The steps after the first run in parallel on rayon's pool (`compute`) while this thread
-/// reports their progress; an error is the one of the first failing step in [`STEPS`] order
-/// (the error a sequential build would stop at).
+/// The steps after the first run in parallel on rayon's pool (a join tree, the longest first)
+/// while this thread reports their progress; an error is the one of the first failing step in
+/// [`STEPS`] order (the error a sequential build would stop at).
 pub fn build_report_with(
     sc: &Scenario,
     options: &ReportOptions,
@@ -266,7 +266,7 @@ pub fn build_report_with(
     // In the order a sequential build would meet them.
     let mut figures: Vec<Figure> = open_loop?;
     let (loci, set) = loci?;
-    figures.extend(set.figures.iter().cloned());
+    figures.extend(set.figures);
     figures.extend(diagrams?);
     let (runs, sims) = runs?;
     figures.extend(sims.figures);
@@ -379,16 +379,22 @@ fn part1(mut figures: Vec<Figure>, claims: &[Claim]) -> Vec<Section> {
         kinds(FigureKind::Diagram)
     ));
     let mut out = vec![head];
+    // Each figure moves into the one group whose range holds its number (the ranges are
+    // disjoint), in number order.
+    let mut figures: Vec<Option<Figure>> = figures.into_iter().map(Some).collect();
     for (id, title, range) in groups {
         let mut s = Section::new(3, id, title);
         if id == "part-1-simulation" {
             s.blocks.push(super::floquet::link_from_simulations());
         }
-        for f in figures
-            .iter()
-            .filter(|f| figure_number(&f.id).is_some_and(|n| range.contains(&n)))
-        {
-            s.blocks.push(Block::Figure(Box::new(f.clone())));
+        for slot in figures.iter_mut() {
+            let in_group = slot
+                .as_ref()
+                .and_then(|f| figure_number(&f.id))
+                .is_some_and(|n| range.contains(&n));
+            if let Some(f) = slot.take_if(|_| in_group) {
+                s.blocks.push(Block::Figure(Box::new(f)));
+            }
         }
         out.push(s);
     }
