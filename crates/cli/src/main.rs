@@ -7,6 +7,7 @@
 
 mod args;
 mod commands;
+mod cpu;
 mod output;
 mod pdf;
 
@@ -25,6 +26,8 @@ fn reader_went_away(e: &anyhow::Error) -> bool {
 }
 
 fn main() -> ExitCode {
+    // First: a CPU without the instructions of this build gets a message, not SIGILL.
+    cpu::ensure_supported();
     // SIGINT/SIGTERM: remove the temporaries of outputs being written (the targets are only
     // ever replaced by a rename, so they hold the old file), then exit as a shell expects
     // (128 + SIGINT). Failing to install the handler leaves the default behaviour.
