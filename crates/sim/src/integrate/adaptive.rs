@@ -445,10 +445,23 @@ impl AdaptiveRk {
                 combine_sparse(&mut self.y_new, x, h, &self.b_nz, &self.k);
             }
             let t_new = if last { t_end_s } else { t + h };
-            sys.rhs(t_new, &self.y_new, &mut self.k[s * n..(s + 1) * n]);
-            stats.n_rhs += s as u64;
+            // The last stage f(t_new, y_new) (the next step's first): an embedded pair's e may
+            // weigh it, so it comes before the error; DOP853's estimate reads only the 12
+            // stages before it, so there it is evaluated after the error and only when the step
+            // is accepted, as in Hairer's dop853.f (a rejected step costs 11 evaluations, not
+            // 12; the same steps and values).
+            let fsal_after_error = tab.error == ErrorEstimator::Dop853;
+            if !fsal_after_error {
+                sys.rhs(t_new, &self.y_new, &mut self.k[s * n..(s + 1) * n]);
+                stats.n_rhs += 1;
+            }
+            stats.n_rhs += s as u64 - 1;
             let err = self.error_norm(x, h);
             if err <= 1.0 {
+                if fsal_after_error {
+                    sys.rhs(t_new, &self.y_new, &mut self.k[s * n..(s + 1) * n]);
+                    stats.n_rhs += 1;
+                }
                 stats.n_accepted += 1;
                 if let Some(dt) = out_step {
                     let mut prepared = false;

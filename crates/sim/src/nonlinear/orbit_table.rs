@@ -18,9 +18,13 @@
 //!
 //! Cost per evaluation (issue 16): the cubic of the current interval is kept in the power basis
 //! of s (rewritten once per interval, `Segment`), so a sample is s by one multiplication, three
-//! Horner steps per axis, one square root and one reciprocal 1/R from which r̂, μ/R³ and ν̇ are
-//! products; the interval is looked up only when t leaves it. The same cubic as the Hermite
-//! form to rounding (3.8e-16 of |r|, test `power_basis_matches_the_hermite_form`).
+//! Horner steps per axis, then R = √(r·r) and 1/R² side by side (the square root and the
+//! division need not wait for each other), 1/R = R · 1/R², and r̂, μ/R³ and ν̇ as products; the
+//! interval is looked up only when t leaves it. The sample sits at the start of every
+//! right-hand side's chain of dependent operations, so its latency counts: forming 1/R as
+//! 1/√(r·r), the division after the square root, made the nonlinear closed loop 3 % slower
+//! (bench/README.md). The same cubic as the Hermite form to rounding (3.8e-16 of |r|, test
+//! `power_basis_matches_the_hermite_form`).
 
 use model::nonlinear::{OrbitSample, ReferenceFrame};
 use nalgebra::{Matrix3, Vector3};
@@ -157,12 +161,14 @@ impl OrbitCache {
         &self.sample
     }
 
-    /// Recomputes the sample for `t_s`: one square root and one division (1/R, then products).
+    /// Recomputes the sample for `t_s`: one square root and one division, in parallel (R and
+    /// 1/R², then 1/R = R · 1/R² and products).
     #[inline]
     fn refresh(&mut self, t_s: f64) {
         let r = self.position_eci_km(t_s);
-        let radius = r.norm();
-        let inv_r = 1.0 / radius;
+        let r2 = r.norm_squared();
+        let inv_r2 = 1.0 / r2;
+        let inv_r = r2.sqrt() * inv_r2;
         let r_hat = r * inv_r;
         let (eci_from_stability, rate) = match self.frame {
             ReferenceFrame::Lvlh => {
@@ -170,22 +176,23 @@ impl OrbitCache {
                 let y = self.normal_eci;
                 (
                     Matrix3::from_columns(&[y.cross(&z), y, z]),
-                    self.h_norm_km2_s * (inv_r * inv_r),
+                    self.h_norm_km2_s * inv_r2,
                 )
             }
             ReferenceFrame::Equatorial => {
                 let rho2 = r.x * r.x + r.y * r.y;
-                let inv_rho = 1.0 / rho2.sqrt();
+                let inv_rho2 = 1.0 / rho2;
+                let inv_rho = rho2.sqrt() * inv_rho2;
                 let z = Vector3::new(-r.x * inv_rho, -r.y * inv_rho, 0.0);
                 let y = Vector3::z();
                 (
                     Matrix3::from_columns(&[y.cross(&z), y, z]),
-                    self.h_km2_s.z * (inv_rho * inv_rho),
+                    self.h_km2_s.z * inv_rho2,
                 )
             }
         };
         self.sample = OrbitSample {
-            w2_rad2_s2: self.mu_km3_s2 * (inv_r * inv_r * inv_r),
+            w2_rad2_s2: self.mu_km3_s2 * (inv_r * inv_r2),
             r_hat_eci: r_hat,
             eci_from_stability,
             frame_rate_rad_s: rate,
