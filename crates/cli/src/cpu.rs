@@ -1,8 +1,8 @@
 //! The instructions this binary was compiled to use, checked before anything else runs.
 //!
 //! On x86-64 the workspace builds for x86-64-v3 (`.cargo/config.toml`: AVX2, FMA, BMI1/2,
-//! F16C, LZCNT, MOVBE on top of SSE4.2), with which the integrators run 17–24 % faster
-//! (bench/README.md, "x86-64-v3"). A CPU without one of them would stop at the first such
+//! F16C, LZCNT, MOVBE on top of SSE4.2), with which the nonlinear integrators run 9–24 % faster
+//! (bench/README.md, "Third pass"). A CPU without one of them would stop at the first such
 //! instruction with SIGILL and no message. [`ensure_supported`] first reads the CPU's feature
 //! bits (CPUID leaves 1, 7 and 0x8000_0001; OSXSAVE for the operating system's saving of the AVX
 //! registers) and, if a feature the build enabled is missing, prints what to do and exits with
