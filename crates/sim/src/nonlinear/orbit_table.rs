@@ -15,19 +15,19 @@
 //! |f⁽⁶⁾| ≲ 10 |f| ν̇_max⁶ (ν̇_max = 1.33e-3 rad/s at the perigee of the paper's e = 0.2 orbit),
 //! about 1e-20 of |f|, far below rounding; measured against the exact orbit (tests
 //! `interpolation_matches_the_exact_orbit`, `inverse_radius_is_one_over_the_exact_radius`):
-//! 1/R to 6e-16 (paper) and 2.1e-15 (Molniya), r̂ to 3e-16. Everything else is products, with no
-//! trigonometry, square root or division: r̂ = r u, w2 = μ u³, the frame axes (LVLH: Z = −r̂,
-//! Y = the constant orbit normal; equatorial: Y = Z_ECI, Z = −(x, y, 0)/ρ, which keeps its
-//! square root) and the frame rates ν̇ = |r × v| u², α̇ = (r × v)_z/ρ² with the constant angular
-//! momentum. Nodes are computed on demand and kept in a small direct-mapped cache, so any time
-//! order works.
+//! 1/R to 6.7e-16 (paper) and 2.2e-15 (Molniya), r̂ to 1.7e-15 and 6.9e-15. Everything else is
+//! products, with no trigonometry, square root or division: r̂ = r u, w2 = μ u³, the frame axes
+//! (LVLH: Z = −r̂, Y = the constant orbit normal; equatorial: Y = Z_ECI, Z = −(x, y, 0)/ρ, which
+//! keeps its square root) and the frame rates ν̇ = |r × v| u², α̇ = (r × v)_z/ρ² with the
+//! constant angular momentum. Nodes are computed on demand and kept in a small direct-mapped
+//! cache, so any time order works.
 //!
 //! Cost per evaluation (issue 16): the quintics of the current interval are kept in the power
 //! basis of s (formed once per interval, `Segment`) and evaluated by Estrin's scheme, r and u
 //! side by side, and the interval is looked up only when t leaves it. The sample sits at the
 //! start of every right-hand side's chain of dependent operations, so its latency counts: the
 //! cubic Hermite of r used before, then R = √(r·r) and a division for 1/R, made the nonlinear
-//! closed loop about 10 % slower, and its 1/R was 250 times less accurate (1.4e-13,
+//! closed loop about 10 % slower, and its 1/R was 200 times less accurate (1.4e-13,
 //! bench/README.md).
 
 use model::nonlinear::{OrbitSample, ReferenceFrame};
@@ -187,8 +187,8 @@ impl OrbitCache {
         // One multiplication (Δ = 2 is a power of two: exact).
         const INV_SPACING: f64 = 1.0 / NODE_SPACING_S;
         let s = (t_s - self.segment.t0_s) * INV_SPACING;
-        // Stage times of a step fall in the current interval nearly always; `!(..)` also
-        // catches the NaN of the first call.
+        // Stage times of a step fall in the current interval nearly always; the NaN of the
+        // first call is outside the range too.
         if (0.0..1.0).contains(&s) {
             return s;
         }
