@@ -13,7 +13,7 @@
 //!
 //! Their error is ≤ Δ⁶ max|f⁽⁶⁾| / 46080 (the Hermite remainder of 2 × 3 conditions): with
 //! |f⁽⁶⁾| ≲ 10 |f| ν̇_max⁶ (ν̇_max = 1.33e-3 rad/s at the perigee of the paper's e = 0.2 orbit),
-//! about 1e-20 of |f|, far below rounding; measured against the exact orbit (tests
+//! below 1e-19 of |f|, far below rounding; measured against the exact orbit (tests
 //! `interpolation_matches_the_exact_orbit`, `inverse_radius_is_one_over_the_exact_radius`):
 //! 1/R to 6.7e-16 (paper) and 2.2e-15 (Molniya), r̂ to 1.7e-15 and 6.9e-15. Everything else is
 //! products, with no trigonometry, square root or division: r̂ = r u, w2 = μ u³, the frame axes
@@ -292,7 +292,7 @@ mod tests {
     #[test]
     fn interpolation_matches_the_exact_orbit() {
         // Every field of the sample against the exact Kepler orbit. Module docs: the
-        // interpolation error is ~1e-20, so what is left is rounding, of both sides (the
+        // interpolation error is below 1e-19, so what is left is rounding, of both sides (the
         // node derivatives, the power-basis coefficients, the exact side's Kepler solve).
         // Measured, maximum over LVLH and equatorial (r̂, w2, rate, frame): paper orbit 1.7e-15,
         // 1.6e-15, 1.6e-15, 2.0e-15; Molniya 6.9e-15, 6.4e-15, 4.2e-15, 6.9e-15 (its apogee
