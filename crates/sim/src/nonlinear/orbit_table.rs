@@ -317,7 +317,6 @@ mod tests {
                         *w = w.max(e);
                     }
                 }
-                println!("T = {} s, {frame:?}: {worst:?}", orbit.period_s());
                 for (w, tol) in worst.iter().zip(TOLERANCES) {
                     assert!(w < &tol, "T = {} s, {frame:?}: {worst:?}", orbit.period_s());
                 }
